@@ -1,0 +1,42 @@
+PYTHON ?= python3.11
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+DEVSTAMP := $(VENV)/.installed-dev
+
+.PHONY: venv venv-dev serve test test-slow bench openapi clean
+
+$(PY):
+	$(PYTHON) -m venv $(VENV) || python3 -m venv $(VENV)
+
+$(STAMP): pyproject.toml | $(PY)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e .
+	touch $@
+
+$(DEVSTAMP): pyproject.toml | $(PY)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e '.[dev]'
+	touch $(STAMP) $@
+
+venv: $(STAMP)
+
+venv-dev: $(DEVSTAMP)
+
+serve: $(STAMP)
+	$(VENV)/bin/uvicorn app.main:app --host 127.0.0.1 --port 8000
+
+test: $(DEVSTAMP)
+	$(PY) -m pytest
+
+test-slow: $(DEVSTAMP)
+	$(PY) -m pytest -m slow
+
+bench: $(STAMP)
+	$(PY) bench/bench_exact.py
+
+openapi: $(STAMP)
+	$(PY) -m app.export_openapi
+
+clean:
+	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info

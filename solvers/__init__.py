@@ -1,0 +1,21 @@
+"""advcoord solvers: exact worst cases of adversarial influence on log-linear learning.
+
+Pure mathematics: no web framework is imported here.
+"""
+
+from .api import Curve, Pattern, WorstCase, curve, worst_case
+from .closed_form import Saturation, saturation
+from .errors import AdvcoordError, InvalidInput, SolverFailure
+
+__all__ = [
+    "AdvcoordError",
+    "InvalidInput",
+    "SolverFailure",
+    "Pattern",
+    "WorstCase",
+    "Curve",
+    "Saturation",
+    "worst_case",
+    "curve",
+    "saturation",
+]

@@ -1,0 +1,207 @@
+"""Exact worst case on a finite n-ring with budget B = ⌊γn⌋ (SI and DI).
+
+A profile with m ≥ 1 x-segments and m y-segments has half-welfare
+Σg = (1+α)X + (n−X) − (2+α)m, where X is the number of x agents, and its cost is the sum
+of its segments' costs (segments.py), whatever their order: on a ring any lists of m
+x-lengths and m y-lengths interleave into one profile.  So, with α = p/q,
+
+    min q·Σg = q·n + min_m [ p·X_m − (2q+p)·m ],
+    X_m = min{ X : CX_m(X) + CY_m(n−X) ≤ B' },
+
+where CX_m(X) (CY_m(Y)) is the least cost of m x- (y-)segments of total length X (Y) and
+B' = B for SI, B − 1 for DI (the offensive adversary).  CX_m is non-increasing on its
+domain (lengthening an x-segment never costs more) and CY_m non-decreasing (shortening a
+y-segment never costs more), so each min-plus step reads one entry per run of equal
+segment cost.  The profiles without segments are all-x (η = 1) and all-y (η = 1/(1+α));
+all-y costs ⌈αn⌉ static y-adversaries (⌊αn⌋+1 strictly).
+
+DI is a superset of SI (a static placement is a stationary policy), so its value is the
+least of: the aggressive policies above, every static placement (the SI value), and all-y
+held dynamically.  Under any policy that keeps a y-adversary on an x agent next to the
+longest y run, every state but all-x has a zero-resistance path to all-y, so all-x and
+all-y are the only recurrent classes; leaving all-x costs 1+2α (one flip with help, then
+zero), so all-y is stochastically stable iff leaving all-y costs ≥ 1+2α (> strictly):
+- one adversary (no defenders): leaving all-y costs exactly 2, so α ≤ 1/2 (α < 1/2);
+- three (Definition 3 targeting all-y: two defenders on the longest y run plus the
+  offensive one): leaving costs ≥ 2 + (1−α) (a second non-zero step is needed), so
+  α ≤ 2/3 (α < 2/3) suffices.  For larger α all-y is charged the static count: a bound
+  the resistance-tree checker can only lower.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numpy as np
+
+from .segments import PatternCost, pattern_cost, si_all_y_cost, x_segment_cost, y_segment_cost
+
+__all__ = ["MAX_FINITE_N", "FiniteWorstCase", "finite_worst_case"]
+
+MAX_FINITE_N = 2000
+_INF = np.int64(1 << 40)
+
+
+@dataclass(frozen=True)
+class FiniteWorstCase:
+    """The worst ring profile found: its shape, patterns and the adversaries it uses."""
+
+    efficiency: Fraction
+    shape: str  # "all-x", "all-y" or "patterns"
+    patterns: tuple[tuple[PatternCost, int], ...]  # (pattern, repetitions)
+    adversaries: int
+    policy: str  # "none", "static", "aggressive", "frontier"
+
+
+def _runs(cost: list[int | None], n: int) -> list[tuple[int, int, int]]:
+    """Maximal runs (first, last, cost) of equal finite cost over lengths 1..n."""
+    runs: list[tuple[int, int, int]] = []
+    for length in range(1, n + 1):
+        c = cost[length]
+        if c is None:
+            continue
+        if runs and runs[-1][2] == c and runs[-1][1] == length - 1:
+            runs[-1] = (runs[-1][0], length, c)
+        else:
+            runs.append((length, length, c))
+    return runs
+
+
+def _x_step(prev: np.ndarray, runs, start: int) -> np.ndarray:
+    """CX_m from CX_{m−1} (INF below ``start``, non-increasing above): l = run's first."""
+    n1 = prev.size
+    new = np.full(n1, _INF, dtype=np.int64)
+    for a, _b, v in runs:
+        if start + a < n1:
+            seg = prev[start: n1 - a] + v
+            np.minimum(new[start + a:], seg, out=new[start + a:])
+    return new
+
+
+def _y_window_index(total: np.ndarray, a: int, b: int, start: int) -> np.ndarray:
+    return np.maximum(total - b, start)
+
+
+def _y_step(prev: np.ndarray, runs, start: int) -> np.ndarray:
+    """CY_m from CY_{m−1} (INF below ``start``, non-decreasing above): l as long as allowed."""
+    n1 = prev.size
+    new = np.full(n1, _INF, dtype=np.int64)
+    for a, b, v in runs:
+        if start + a >= n1:
+            continue
+        total = np.arange(start + a, n1)
+        cand = prev[_y_window_index(total, a, b, start)] + v
+        np.minimum(new[start + a:], cand, out=new[start + a:])
+    return new
+
+
+def _tables(model, n, alpha, ties, m_max):
+    cx = [None] + [x_segment_cost(model, l, alpha, ties) for l in range(1, n + 1)]
+    cy = [None] + [y_segment_cost(model, l, alpha, ties) for l in range(1, n + 1)]
+    xr, yr = _runs(cx, n), _runs(cy, n)
+    if not xr or not yr:
+        return cx, cy, xr, yr, [], []
+    base_x = np.array([_INF if c is None else c for c in cx], dtype=np.int64)
+    base_y = np.array([_INF if c is None else c for c in cy], dtype=np.int64)
+    CX, CY = [base_x], [base_y]
+    for m in range(2, m_max + 1):
+        CX.append(_x_step(CX[-1], xr, (m - 1) * xr[0][0]))
+        CY.append(_y_step(CY[-1], yr, (m - 1) * yr[0][0]))
+    return cx, cy, xr, yr, CX, CY
+
+
+def _backtrack_x(CX, runs, m, X) -> list[int]:
+    lengths = []
+    while m > 1:
+        prev, target = CX[m - 2], CX[m - 1][X]
+        a = next(a for a, _b, v in runs if X - a >= 0 and prev[X - a] + v == target)
+        lengths.append(a)
+        X -= a
+        m -= 1
+    return lengths + [X]
+
+
+def _backtrack_y(CY, runs, m, Y, ly_min) -> list[int]:
+    lengths = []
+    while m > 1:
+        prev, target, start = CY[m - 2], CY[m - 1][Y], (m - 1) * ly_min
+        for a, b, v in runs:
+            idx = max(Y - b, start)
+            if idx <= Y - a and prev[idx] + v == target:
+                lengths.append(Y - idx)
+                Y = idx
+                break
+        m -= 1
+    return lengths + [Y]
+
+
+def _best_patterns(model, n, alpha, ties, avail):
+    """min over m ≥ 1 of p·X − (2q+p)·m with the chosen segment lengths, or None."""
+    p, q = alpha.numerator, alpha.denominator
+    probe_x = [x_segment_cost(model, l, alpha, ties) for l in range(1, n + 1)]
+    probe_y = [y_segment_cost(model, l, alpha, ties) for l in range(1, n + 1)]
+    fx = [l for l, c in enumerate(probe_x, 1) if c is not None]
+    fy = [l for l, c in enumerate(probe_y, 1) if c is not None]
+    if avail <= 0 or not fx or not fy:
+        return None
+    min_pair_cost = min(c for c in probe_x if c is not None) + min(c for c in probe_y if c is not None)
+    m_max = min(n // (fx[0] + fy[0]), avail // max(min_pair_cost, 1))
+    if m_max < 1:
+        return None
+    _cx, _cy, xr, yr, CX, CY = _tables(model, n, alpha, ties, m_max)
+    best = None
+    for m in range(1, m_max + 1):
+        total = CX[m - 1] + CY[m - 1][::-1]  # total[X] = CX_m(X) + CY_m(n − X)
+        ok = np.nonzero(total <= avail)[0]
+        if ok.size == 0:
+            continue
+        X = int(ok[0])
+        score = p * X - (2 * q + p) * m
+        if best is None or score < best[0]:
+            best = (score, m, X, int(total[X]))
+    if best is None:
+        return None
+    _, m, X, used = best
+    lxs = _backtrack_x(CX, xr, m, X)
+    lys = _backtrack_y(CY, yr, m, n - X, yr[0][0])
+    return best[0], used, lxs, lys
+
+
+def _pattern_result(model, n, alpha, ties, avail, policy, extra) -> FiniteWorstCase | None:
+    found = _best_patterns(model, n, alpha, ties, avail)
+    if found is None:
+        return None
+    score, used, lxs, lys = found
+    p, q = alpha.numerator, alpha.denominator
+    eff = Fraction(q * n + score, q) / ((1 + alpha) * n)
+    pairs = Counter(zip(sorted(lxs), sorted(lys)))
+    pats = tuple((pattern_cost(model, lx, ly, alpha, ties), r) for (lx, ly), r in sorted(pairs.items()))
+    assert sum(pc.adversaries * r for pc, r in pats) == used
+    return FiniteWorstCase(eff, "patterns", pats, used + extra, policy)
+
+
+def _all_y(model, n, alpha, ties, budget) -> FiniteWorstCase | None:
+    options = [(si_all_y_cost(n, alpha, ties), "static")]
+    if model == "DI":
+        for count, limit in ((1, Fraction(1, 2)), (3, Fraction(2, 3))):
+            if alpha < limit or (ties == "adversary" and alpha == limit):
+                options.append((count, "frontier" if count == 1 else "aggressive"))
+    cost, policy = min(options)
+    if cost > budget:
+        return None
+    return FiniteWorstCase(1 / (1 + alpha), "all-y", (), cost, policy)
+
+
+def finite_worst_case(model: str, alpha: Fraction, budget: int, n: int, ties: str) -> FiniteWorstCase:
+    """The exact minimum efficiency over every profile of the n-ring (arguments checked)."""
+    options = [FiniteWorstCase(Fraction(1), "all-x", (), 0, "none")]
+    if model == "DI":
+        options.append(finite_worst_case("SI", alpha, budget, n, ties))
+        agg = _pattern_result("DI", n, alpha, ties, budget - 1, "aggressive", 1)
+    else:
+        agg = _pattern_result("SI", n, alpha, ties, budget, "static", 0)
+    all_y = _all_y(model, n, alpha, ties, budget)
+    options += [o for o in (agg, all_y) if o is not None]
+    return min(options, key=lambda o: (o.efficiency, o.adversaries))
