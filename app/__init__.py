@@ -1,0 +1,1 @@
+"""advcoord HTTP service (FastAPI). Routes are thin: validate, call solvers, convert."""

@@ -1,0 +1,102 @@
+"""``advcoord`` command line: worst-case, saturation, curve.  Bad input exits with status 2."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from fractions import Fraction
+
+from .api import MAX_CURVE_POINTS, curve, worst_case
+from .closed_form import saturation
+from .errors import InvalidInput
+from .report import curve_json, saturation_json, worst_case_json
+
+__all__ = ["main", "build_parser"]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="advcoord", description="Exact worst cases of adversarial "
+                                     "influence on log-linear learning in ring coordination games.")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    wc = sub.add_parser("worst-case", help="least efficiency an adversary can force")
+    _common(wc)
+    wc.add_argument("--gamma", required=True, help="budget fraction γ ∈ [0,1], e.g. 3/5 or 0.6")
+    wc.add_argument("--json", action="store_true", help="print the result as JSON")
+
+    sat = sub.add_parser("saturation", help="Theorem 3.4: ℓ*, value, γ_sat for SI and DI")
+    sat.add_argument("--alpha", required=True)
+    sat.add_argument("--json", action="store_true")
+
+    cv = sub.add_parser("curve", help="worst-case efficiency along γ = 0, 1/(P−1), …, 1")
+    _common(cv)
+    cv.add_argument("--points", type=int, default=101, help=f"grid points, 2..{MAX_CURVE_POINTS}")
+    fmt = cv.add_mutually_exclusive_group()
+    fmt.add_argument("--csv", action="store_true", help="print gamma,efficiency rows")
+    fmt.add_argument("--json", action="store_true")
+    return parser
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--model", required=True, help="SI, DI, SU or DU")
+    p.add_argument("--alpha", required=True, help="α ∈ [0,1), e.g. 3/10 or 0.3")
+    p.add_argument("--n", type=int, default=None, help="ring size (SI/DI; default: n → ∞)")
+    p.add_argument("--k", type=int, default=1, help="ring connectivity (SU/DU)")
+    p.add_argument("--ties", default="adversary", choices=["adversary", "strict"])
+    p.add_argument("--method", default="exact")
+
+
+def _print_worst_case(args) -> None:
+    wc = worst_case(args.model, alpha=args.alpha, gamma=args.gamma, k=args.k, n=args.n,
+                    ties=args.ties, method=args.method)
+    if args.json:
+        print(json.dumps(worst_case_json(wc), indent=2))
+        return
+    where = "n → ∞" if wc.n is None else f"n = {wc.n}, budget {wc.budget}"
+    print(f"{wc.model}  α = {wc.alpha}  γ = {wc.gamma}  ({where}, ties = {wc.ties})")
+    print(f"efficiency = {wc.efficiency}  ≈ {float(wc.efficiency):.6f}   policy: {wc.policy}")
+    for p in wc.patterns:
+        amount = f"share {p.share}" if p.share is not None else f"× {p.repetitions}"
+        shape = f"x^{p.lx} y^{p.ly}" if p.kind == "pattern" else p.kind
+        need = "" if p.adversaries is None else f", {p.adversaries} adversaries each"
+        print(f"  {shape:<14} {amount}{need}")
+
+
+def _print_saturation(args) -> None:
+    s = saturation(args.alpha)
+    if args.json:
+        print(json.dumps(saturation_json(s), indent=2))
+        return
+    print(f"α = {s.alpha}: ℓ* = {s.ell_star}, value = {s.value} ≈ {float(s.value):.6f}")
+    print(f"γ_sat SI = {s.gamma_sat_si} ≈ {float(s.gamma_sat_si):.6f}, "
+          f"γ_sat DI = {s.gamma_sat_di} ≈ {float(s.gamma_sat_di):.6f}")
+
+
+def _print_curve(args) -> None:
+    if not 2 <= args.points <= MAX_CURVE_POINTS:
+        raise InvalidInput("points", f"must be between 2 and {MAX_CURVE_POINTS}, got {args.points}")
+    grid = [Fraction(i, args.points - 1) for i in range(args.points)]
+    c = curve(args.model, alpha=args.alpha, gammas=grid, k=args.k, n=args.n, ties=args.ties, method=args.method)
+    if args.json:
+        print(json.dumps(curve_json(c), indent=2))
+        return
+    if args.csv:
+        print("gamma,gamma_exact,efficiency,efficiency_exact")
+    for g, e in zip(c.gammas, c.efficiencies):
+        print(f"{float(g)},{g},{float(e)},{e}" if args.csv else f"{str(g):>10}  {float(e):.6f}  {e}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    handler = {"worst-case": _print_worst_case, "saturation": _print_saturation, "curve": _print_curve}
+    try:
+        handler[args.command](args)
+    except InvalidInput as err:
+        print(f"advcoord: error: {err}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

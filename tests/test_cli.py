@@ -1,0 +1,58 @@
+import json
+
+import pytest
+
+from solvers.cli import main
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_worst_case_json_shape(capsys):
+    code, out, _ = run(capsys, "worst-case", "--model", "SI", "--alpha", "3/10", "--gamma", "3/5", "--json")
+    data = json.loads(out)
+    assert code == 0
+    assert data["efficiency"] == {"exact": "43/65", "value": 43 / 65}
+    assert [(p["lx"], p["ly"], p["share"]["exact"]) for p in data["patterns"]] == [(4, 9, "13/20"), (2, 5, "7/20")]
+
+
+def test_worst_case_finite_text(capsys):
+    code, out, _ = run(capsys, "worst-case", "--model", "DI", "--alpha", "0.5", "--gamma", "0.6", "--n", "10",
+                       "--ties", "strict")
+    assert code == 0 and "efficiency = 17/30" in out and "budget 6" in out
+
+
+def test_saturation(capsys):
+    code, out, _ = run(capsys, "saturation", "--alpha", "1/2", "--json")
+    data = json.loads(out)
+    assert code == 0 and data["ell_star"] == 5 and data["gamma_sat_di"]["exact"] == "2/7"
+
+
+def test_curve_csv(capsys):
+    code, out, _ = run(capsys, "curve", "--model", "SI", "--alpha", "1/2", "--points", "5", "--csv")
+    rows = out.strip().splitlines()
+    assert code == 0 and len(rows) == 6 and rows[-1].endswith(",11/21")
+
+
+@pytest.mark.parametrize("argv, field", [
+    (["--model", "SI", "--alpha", "1", "--gamma", "0.5"], "alpha"),
+    (["--model", "SI", "--alpha", "-0.1", "--gamma", "0.5"], "alpha"),
+    (["--model", "SI", "--alpha", "0.3", "--gamma", "1.5"], "gamma"),
+    (["--model", "SI", "--alpha", "abc", "--gamma", "0.5"], "alpha"),
+    (["--model", "SI", "--alpha", "0.3", "--gamma", "0.5", "--n", "2"], "n"),
+    (["--model", "SU", "--alpha", "0.3", "--gamma", "0.5", "--k", "0"], "k"),
+    (["--model", "XX", "--alpha", "0.3", "--gamma", "0.5"], "model"),
+    (["--model", "DI", "--alpha", "0.3", "--gamma", "0.5", "--k", "2"], "k"),
+    (["--model", "SI", "--alpha", "0.3", "--gamma", "0.5", "--method", "magic"], "method"),
+])
+def test_bad_input_exits_2_naming_the_field(capsys, argv, field):
+    code, out, err = run(capsys, "worst-case", *argv)
+    assert code == 2 and out == "" and err.startswith(f"advcoord: error: {field}: ")
+
+
+def test_bad_points(capsys):
+    code, _, err = run(capsys, "curve", "--model", "SI", "--alpha", "0.5", "--points", "1")
+    assert code == 2 and "points:" in err
