@@ -80,10 +80,6 @@ def _x_step(prev: np.ndarray, runs, start: int) -> np.ndarray:
     return new
 
 
-def _y_window_index(total: np.ndarray, a: int, b: int, start: int) -> np.ndarray:
-    return np.maximum(total - b, start)
-
-
 def _y_step(prev: np.ndarray, runs, start: int) -> np.ndarray:
     """CY_m from CY_{m−1} (INF below ``start``, non-decreasing above): l as long as allowed."""
     n1 = prev.size
@@ -92,24 +88,25 @@ def _y_step(prev: np.ndarray, runs, start: int) -> np.ndarray:
         if start + a >= n1:
             continue
         total = np.arange(start + a, n1)
-        cand = prev[_y_window_index(total, a, b, start)] + v
+        cand = prev[np.maximum(total - b, start)] + v
         np.minimum(new[start + a:], cand, out=new[start + a:])
     return new
 
 
-def _tables(model, n, alpha, ties, m_max):
-    cx = [None] + [x_segment_cost(model, l, alpha, ties) for l in range(1, n + 1)]
-    cy = [None] + [y_segment_cost(model, l, alpha, ties) for l in range(1, n + 1)]
-    xr, yr = _runs(cx, n), _runs(cy, n)
-    if not xr or not yr:
-        return cx, cy, xr, yr, [], []
-    base_x = np.array([_INF if c is None else c for c in cx], dtype=np.int64)
-    base_y = np.array([_INF if c is None else c for c in cy], dtype=np.int64)
-    CX, CY = [base_x], [base_y]
+def _tables(xr, yr, n: int, m_max: int) -> tuple[list[np.ndarray], list[np.ndarray]]:
+    """CX_m and CY_m for m = 1..m_max (index m−1), from the runs of segment costs."""
+    CX, CY = [_run_array(xr, n)], [_run_array(yr, n)]
     for m in range(2, m_max + 1):
         CX.append(_x_step(CX[-1], xr, (m - 1) * xr[0][0]))
         CY.append(_y_step(CY[-1], yr, (m - 1) * yr[0][0]))
-    return cx, cy, xr, yr, CX, CY
+    return CX, CY
+
+
+def _run_array(runs, n: int) -> np.ndarray:
+    arr = np.full(n + 1, _INF, dtype=np.int64)
+    for a, b, v in runs:
+        arr[a: b + 1] = v
+    return arr
 
 
 def _backtrack_x(CX, runs, m, X) -> list[int]:
@@ -140,17 +137,15 @@ def _backtrack_y(CY, runs, m, Y, ly_min) -> list[int]:
 def _best_patterns(model, n, alpha, ties, avail):
     """min over m ≥ 1 of p·X − (2q+p)·m with the chosen segment lengths, or None."""
     p, q = alpha.numerator, alpha.denominator
-    probe_x = [x_segment_cost(model, l, alpha, ties) for l in range(1, n + 1)]
-    probe_y = [y_segment_cost(model, l, alpha, ties) for l in range(1, n + 1)]
-    fx = [l for l, c in enumerate(probe_x, 1) if c is not None]
-    fy = [l for l, c in enumerate(probe_y, 1) if c is not None]
-    if avail <= 0 or not fx or not fy:
+    xr = _runs([None] + [x_segment_cost(model, l, alpha, ties) for l in range(1, n + 1)], n)
+    yr = _runs([None] + [y_segment_cost(model, l, alpha, ties) for l in range(1, n + 1)], n)
+    if avail <= 0 or not xr or not yr:
         return None
-    min_pair_cost = min(c for c in probe_x if c is not None) + min(c for c in probe_y if c is not None)
-    m_max = min(n // (fx[0] + fy[0]), avail // max(min_pair_cost, 1))
+    min_pair_cost = min(v for *_, v in xr) + min(v for *_, v in yr)
+    m_max = min(n // (xr[0][0] + yr[0][0]), avail // max(min_pair_cost, 1))
     if m_max < 1:
         return None
-    _cx, _cy, xr, yr, CX, CY = _tables(model, n, alpha, ties, m_max)
+    CX, CY = _tables(xr, yr, n, m_max)
     best = None
     for m in range(1, m_max + 1):
         total = CX[m - 1] + CY[m - 1][::-1]  # total[X] = CX_m(X) + CY_m(n − X)

@@ -108,3 +108,9 @@ def test_properties_asymptotic(alpha, g1, g2, ties):
     di = worst_case("DI", alpha=alpha, gamma=hi, ties=ties).efficiency
     assert di <= worst_case("SI", alpha=alpha, gamma=hi, ties=ties).efficiency
     assert di <= worst_case("DU", alpha=alpha, gamma=hi).efficiency
+
+
+@pytest.mark.parametrize("alpha", [Fraction(1, 4), Fraction(1, 2), Fraction(2, 3)], ids=str)
+def test_si_finite_equals_brute_force_n10(alpha, ties):
+    for b in range(11):
+        assert finite_worst_case("SI", alpha, b, 10, ties).efficiency == brute_force_si(10, alpha, b, ties)
