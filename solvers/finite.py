@@ -22,10 +22,13 @@ longest y run, every state but all-x has a zero-resistance path to all-y, so all
 all-y are the only recurrent classes; leaving all-x costs 1+2α (one flip with help, then
 zero), so all-y is stochastically stable iff leaving all-y costs ≥ 1+2α (> strictly):
 - one adversary (no defenders): leaving all-y costs exactly 2, so α ≤ 1/2 (α < 1/2);
-- three (Definition 3 targeting all-y: two defenders on the longest y run plus the
-  offensive one): leaving costs ≥ 2 + (1−α) (a second non-zero step is needed), so
-  α ≤ 2/3 (α < 2/3) suffices.  For larger α all-y is charged the static count: a bound
-  the resistance-tree checker can only lower.
+- three (Definition 3 targeting all-y: two defenders on the ends of the longest y run
+  plus the offensive one): leaving all-y costs exactly 2 + (n−2)(1−α) when that is below
+  4.  The first flip costs 2; a path with no second step of cost ≥ 2 keeps one x run and
+  one y run whose two ends are defended, so it needs n−2 flips of cost 1−α; any other path
+  costs ≥ 4 > 1+2α.  So all-y is stable iff (n−2)(1−α) ≥ 2α−1 (unique iff >), which
+  holds on every ring for α ≤ 2/3 and on rings long enough for any α < 1.
+Both rules are checked against an exact resistance computation on small rings.
 """
 
 from __future__ import annotations
@@ -177,12 +180,23 @@ def _pattern_result(model, n, alpha, ties, avail, policy, extra) -> FiniteWorstC
     return FiniteWorstCase(eff, "patterns", pats, used + extra, policy)
 
 
+def _dynamic_all_y_options(n, alpha, ties) -> list[tuple[int, str]]:
+    """(adversaries, policy) of the dynamic policies that hold all-y (module docstring)."""
+    def holds(slack: Fraction) -> bool:  # leaving all-y costs slack more than entering it
+        return slack >= 0 if ties == "adversary" else slack > 0
+
+    options = []
+    if holds(1 - 2 * alpha):
+        options.append((1, "frontier"))
+    if holds((n - 2) * (1 - alpha) - (2 * alpha - 1)):
+        options.append((3, "aggressive"))
+    return options
+
+
 def _all_y(model, n, alpha, ties, budget) -> FiniteWorstCase | None:
     options = [(si_all_y_cost(n, alpha, ties), "static")]
     if model == "DI":
-        for count, limit in ((1, Fraction(1, 2)), (3, Fraction(2, 3))):
-            if alpha < limit or (ties == "adversary" and alpha == limit):
-                options.append((count, "frontier" if count == 1 else "aggressive"))
+        options += _dynamic_all_y_options(n, alpha, ties)
     cost, policy = min(options)
     if cost > budget:
         return None

@@ -56,6 +56,7 @@ def test_finite_patterns_fill_the_ring_within_budget(model, alpha, n, ties):
     # Table 1 (γ = 0.6, strict): the exact finite-n worst cases behind the simulated cells
     ("SI", "0.3", 10, Fraction(89, 130)), ("SI", "0.5", 20, Fraction(13, 20)), ("SI", "0.7", 30, Fraction(56, 85)),
     ("DI", "0.5", 10, Fraction(17, 30)), ("DI", "0.7", 30, Fraction(137, 255)), ("SI", "0.7", 10, Fraction(1)),
+    ("DI", "0.7", 10, Fraction(10, 17)),  # all-y held by Definition 3 with 3 adversaries
 ])
 def test_table_1_finite_cells(model, alpha, n, expected):
     assert worst_case(model, alpha=alpha, gamma="0.6", n=n, ties="strict").efficiency == expected
