@@ -142,6 +142,8 @@ def _asymptotic(model, alpha, gamma, ties) -> dict:
     if gamma == 0:
         return _no_attack()
     value, used = asymptotic_envelope(model, alpha, ties).evaluate(gamma)
+    if value == 1 + alpha:
+        return _no_attack()
     pats = []
     for vertex, share in used:
         pc = vertex.pattern
@@ -152,8 +154,6 @@ def _asymptotic(model, alpha, gamma, ties) -> dict:
                                 pc.y_adversaries, vertex.cost, share=share))
     spent = sum((v.cost * s for v, s in used), Fraction(0))
     policy = "static" if model == "SI" else "aggressive"
-    if value == 1 + alpha:
-        return _no_attack()
     return dict(efficiency=value / (1 + alpha), patterns=tuple(pats), policy=policy, budget=None,
                 adversaries_used=spent)
 
@@ -200,7 +200,7 @@ def curve(model: str, *, alpha: object, gammas: Iterable[object], k: int = 1, n:
             parsed.append(parse_gamma(g))
         except InvalidInput as err:
             raise InvalidInput(f"gammas[{i}]", err.reason) from None
-    effs = tuple(worst_case(model, alpha=alpha, gamma=g, k=k, n=n, ties=ties, method=method).efficiency
-                 for g in parsed)
-    first = worst_case(model, alpha=alpha, gamma=parsed[0], k=k, n=n, ties=ties, method=method)
-    return Curve(first.model, first.alpha, first.k, first.n, first.ties, tuple(parsed), effs)
+    results = [worst_case(model, alpha=alpha, gamma=g, k=k, n=n, ties=ties, method=method) for g in parsed]
+    first = results[0]
+    return Curve(first.model, first.alpha, first.k, first.n, first.ties, tuple(parsed),
+                 tuple(r.efficiency for r in results))
