@@ -34,6 +34,7 @@ test-slow: $(DEVSTAMP)
 
 bench: $(STAMP)
 	$(PY) bench/bench_exact.py
+	$(PY) bench/bench_milp.py
 
 openapi: $(STAMP)
 	$(PY) -m app.export_openapi

@@ -7,20 +7,25 @@ below trust their arguments.
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from fractions import Fraction
 
+from .certificate import Certificate, Status
 from .closed_form import du_efficiency, su_converted_share, su_efficiency
 from .errors import InvalidInput
 from .exact import asymptotic_envelope
 from .finite import MAX_FINITE_N, finite_worst_case
+from .milp import DEFAULT_TIME_LIMIT, solve_asymptotic
+from .milp_finite import solve_finite
 from .model import budget, parse_alpha, parse_gamma, parse_ring_size
 from .segments import INFORMED_MODELS, parse_model, parse_ties
 
-__all__ = ["METHODS", "MAX_CURVE_POINTS", "Pattern", "WorstCase", "Curve", "worst_case", "curve"]
+__all__ = ["METHODS", "MAX_CURVE_POINTS", "MAX_TIME_LIMIT", "Pattern", "WorstCase", "Curve", "worst_case",
+           "curve"]
 
-METHODS = ("exact",)
+METHODS = ("milp", "exact")
 MAX_CURVE_POINTS = 10_001
+MAX_TIME_LIMIT = 600.0
 
 
 @dataclass(frozen=True)
@@ -55,12 +60,13 @@ class WorstCase:
     k: int
     n: int | None
     ties: str
-    method: str
+    method: str  # "milp", "exact" or, for SU and DU, "closed-form"
     efficiency: Fraction
     patterns: tuple[Pattern, ...]
     policy: str
     budget: int | None  # ⌊γn⌋ for finite n
     adversaries_used: Fraction  # per agent (asymptotic) or a count (finite n)
+    certificate: Certificate | None = None  # method="milp" only
 
 
 def _check_k(k: object, model: str, n: int | None) -> int:
@@ -79,6 +85,15 @@ def _check_method(method: object) -> str:
     return method  # type: ignore[return-value]
 
 
+def _check_solver_options(time_limit: object, cross_check: object) -> tuple[float, bool]:
+    if isinstance(time_limit, bool) or not isinstance(time_limit, (int, float)) \
+            or not 0 < time_limit <= MAX_TIME_LIMIT:
+        raise InvalidInput("time_limit", f"must be a number of seconds in (0, {MAX_TIME_LIMIT:g}], got {time_limit!r}")
+    if not isinstance(cross_check, bool):
+        raise InvalidInput("cross_check", f"must be true or false, got {cross_check!r}")
+    return float(time_limit), cross_check
+
+
 def _check(model, alpha, gamma, k, n, ties, method):
     model = parse_model(model)
     alpha, gamma = parse_alpha(alpha), parse_gamma(gamma)
@@ -90,21 +105,26 @@ def _check(model, alpha, gamma, k, n, ties, method):
 
 
 def worst_case(model: str, *, alpha: object, gamma: object, k: int = 1, n: int | None = None,
-               ties: str = "adversary", method: str = "exact") -> WorstCase:
+               ties: str = "adversary", method: str = "milp", time_limit: float = DEFAULT_TIME_LIMIT,
+               cross_check: bool = False) -> WorstCase:
     """The exact worst-case efficiency of log-linear learning under attack.
 
     ``model`` ∈ {SI, DI, SU, DU}; ``n=None`` gives the n → ∞ bound (Theorems 2.1, 2.2, 3.1,
     3.2, exact infimum), an integer n the exact minimum on the n-ring with budget ⌊γn⌋.
+    SI and DI are solved by ``method="milp"`` (HiGHS, with a ``certificate``; its status
+    says whether the value is proven) or ``"exact"`` (envelope / DP); SU and DU by their
+    closed forms.  ``time_limit`` (seconds) bounds a MILP solve; ``cross_check=True``
+    also runs the exact method and records its value in the certificate.
     """
     model, alpha, gamma, k, n, ties, method = _check(model, alpha, gamma, k, n, ties, method)
-    args = dict(model=model, alpha=alpha, gamma=gamma, k=k, n=n, ties=ties, method=method)
+    time_limit, cross_check = _check_solver_options(time_limit, cross_check)
+    args = dict(model=model, alpha=alpha, gamma=gamma, k=k, n=n, ties=ties)
     if model == "SU":
-        return WorstCase(**args, **_su(alpha, gamma, k))
+        return WorstCase(**args, method="closed-form", **_su(alpha, gamma, k))
     if model == "DU":
-        return WorstCase(**args, **_du(alpha, gamma, k))
-    if n is None:
-        return WorstCase(**args, **_asymptotic(model, alpha, gamma, ties))
-    return WorstCase(**args, **_finite(model, alpha, gamma, n, ties))
+        return WorstCase(**args, method="closed-form", **_du(alpha, gamma, k))
+    solve = _asymptotic if n is None else _finite
+    return WorstCase(**args, method=method, **solve(model, alpha, gamma, n, ties, method, time_limit, cross_check))
 
 
 def _limit(kind: str, cost: Fraction, share: Fraction) -> Pattern:
@@ -138,12 +158,35 @@ def _du(alpha, gamma, k) -> dict:
                 policy="random-uninformed", budget=None, adversaries_used=Fraction(0))
 
 
-def _asymptotic(model, alpha, gamma, ties) -> dict:
+def _checked(cert: Certificate, exact_value: Fraction | None, value: Fraction) -> Certificate:
+    """Record the exact method's efficiency; a disagreement makes the result ``failed``."""
+    if exact_value is None:
+        return cert
+    status, message = cert.status, cert.message
+    if status is Status.OPTIMAL and exact_value != value:
+        status, message = Status.FAILED, f"cross-check: exact method gives {exact_value}"
+    return replace(cert, status=status, message=message, cross_check=exact_value)
+
+
+def _trivial_certificate(message: str) -> Certificate:
+    return Certificate("milp", Status.OPTIMAL, (), 0.0, 0, 0, 0.0, 0.0, message)
+
+
+def _asymptotic(model, alpha, gamma, n, ties, method, time_limit, cross_check) -> dict:
     if gamma == 0:
-        return _no_attack()
-    value, used = asymptotic_envelope(model, alpha, ties).evaluate(gamma)
+        cert = _trivial_certificate("gamma = 0: no adversary, nothing to solve")
+        cert = _checked(cert, Fraction(1) if cross_check else None, Fraction(1))
+        return {**_no_attack(), "certificate": cert if method == "milp" else None}
+    cert = None
+    if method == "milp":
+        sol = solve_asymptotic(model, alpha, gamma, ties, time_limit=time_limit)
+        value, used = sol.value, sol.mix
+        exact = asymptotic_envelope(model, alpha, ties).evaluate(gamma)[0] if cross_check else None
+        cert = _checked(sol.certificate, None if exact is None else exact / (1 + alpha), value / (1 + alpha))
+    else:
+        value, used = asymptotic_envelope(model, alpha, ties).evaluate(gamma)
     if value == 1 + alpha:
-        return _no_attack()
+        return {**_no_attack(), "certificate": cert}
     pats = []
     for vertex, share in used:
         pc = vertex.pattern
@@ -155,14 +198,20 @@ def _asymptotic(model, alpha, gamma, ties) -> dict:
     spent = sum((v.cost * s for v, s in used), Fraction(0))
     policy = "static" if model == "SI" else "aggressive"
     return dict(efficiency=value / (1 + alpha), patterns=tuple(pats), policy=policy, budget=None,
-                adversaries_used=spent)
+                adversaries_used=spent, certificate=cert)
 
 
-def _finite(model, alpha, gamma, n, ties) -> dict:
+def _finite(model, alpha, gamma, n, ties, method, time_limit, cross_check) -> dict:
     b = budget(gamma, n)
-    res = finite_worst_case(model, alpha, b, n, ties)
+    cert = None
+    if method == "milp":
+        res, cert = solve_finite(model, alpha, b, n, ties, time_limit=time_limit)
+        exact = finite_worst_case(model, alpha, b, n, ties).efficiency if cross_check else None
+        cert = _checked(cert, exact, res.efficiency)
+    else:
+        res = finite_worst_case(model, alpha, b, n, ties)
     if res.shape == "all-x":
-        return {**_no_attack(n), "budget": b}
+        return {**_no_attack(n), "budget": b, "certificate": cert}
     if res.shape == "all-y":
         pats = (Pattern("long-y", None, None, res.adversaries, 0, res.adversaries,
                         Fraction(res.adversaries, n), repetitions=1),)
@@ -170,7 +219,7 @@ def _finite(model, alpha, gamma, n, ties) -> dict:
         pats = tuple(Pattern("pattern", pc.lx, pc.ly, pc.adversaries, pc.x_adversaries, pc.y_adversaries,
                              Fraction(pc.adversaries, pc.length), repetitions=r) for pc, r in res.patterns)
     return dict(efficiency=res.efficiency, patterns=pats, policy=res.policy, budget=b,
-                adversaries_used=Fraction(res.adversaries))
+                adversaries_used=Fraction(res.adversaries), certificate=cert)
 
 
 @dataclass(frozen=True)
@@ -188,7 +237,11 @@ class Curve:
 
 def curve(model: str, *, alpha: object, gammas: Iterable[object], k: int = 1, n: int | None = None,
           ties: str = "adversary", method: str = "exact") -> Curve:
-    """``worst_case(...).efficiency`` at every γ of ``gammas`` (at most MAX_CURVE_POINTS)."""
+    """``worst_case(...).efficiency`` at every γ of ``gammas`` (at most MAX_CURVE_POINTS).
+
+    The default method is "exact": one envelope per (model, α, ties) serves every γ, where
+    "milp" solves one MILP per point (about 3 ms each).
+    """
     grid = list(gammas) if not isinstance(gammas, (str, bytes)) else None
     if grid is None or not grid:
         raise InvalidInput("gammas", "expected a non-empty list of rationals in [0, 1]")

@@ -8,6 +8,7 @@ import sys
 from fractions import Fraction
 
 from .api import MAX_CURVE_POINTS, curve, worst_case
+from .milp import DEFAULT_TIME_LIMIT
 from .closed_form import saturation
 from .errors import InvalidInput
 from .report import curve_json, saturation_json, worst_case_json
@@ -24,6 +25,8 @@ def build_parser() -> argparse.ArgumentParser:
     _common(wc)
     wc.add_argument("--gamma", required=True, help="budget fraction γ ∈ [0,1], e.g. 3/5 or 0.6")
     wc.add_argument("--json", action="store_true", help="print the result as JSON")
+    wc.add_argument("--time-limit", type=float, default=DEFAULT_TIME_LIMIT, help="seconds for a MILP solve")
+    wc.add_argument("--cross-check", action="store_true", help="also run the exact method (milp)")
 
     sat = sub.add_parser("saturation", help="Theorem 3.4: ℓ*, value, γ_sat for SI and DI")
     sat.add_argument("--alpha", required=True)
@@ -44,12 +47,13 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--n", type=int, default=None, help="ring size (SI/DI; default: n → ∞)")
     p.add_argument("--k", type=int, default=1, help="ring connectivity (SU/DU)")
     p.add_argument("--ties", default="adversary", choices=["adversary", "strict"])
-    p.add_argument("--method", default="exact")
+    p.add_argument("--method", default=None, help="milp (worst-case default) or exact (curve default)")
 
 
 def _print_worst_case(args) -> None:
     wc = worst_case(args.model, alpha=args.alpha, gamma=args.gamma, k=args.k, n=args.n,
-                    ties=args.ties, method=args.method)
+                    ties=args.ties, method=args.method or "milp", time_limit=args.time_limit,
+                    cross_check=args.cross_check)
     if args.json:
         print(json.dumps(worst_case_json(wc), indent=2))
         return
@@ -61,6 +65,11 @@ def _print_worst_case(args) -> None:
         shape = f"x^{p.lx} y^{p.ly}" if p.kind == "pattern" else p.kind
         need = "" if p.adversaries is None else f", {p.adversaries} adversaries each"
         print(f"  {shape:<14} {amount}{need}")
+    cert = wc.certificate
+    if cert is not None:
+        check = "" if cert.cross_check is None else f", exact method: {cert.cross_check}"
+        print(f"certificate: {cert.status.value} ({cert.solves} HiGHS solves, {len(cert.rounds)} rounds, "
+              f"{cert.nodes} nodes{check}) {cert.message}".rstrip())
 
 
 def _print_saturation(args) -> None:
@@ -77,7 +86,8 @@ def _print_curve(args) -> None:
     if not 2 <= args.points <= MAX_CURVE_POINTS:
         raise InvalidInput("points", f"must be between 2 and {MAX_CURVE_POINTS}, got {args.points}")
     grid = [Fraction(i, args.points - 1) for i in range(args.points)]
-    c = curve(args.model, alpha=args.alpha, gammas=grid, k=args.k, n=args.n, ties=args.ties, method=args.method)
+    c = curve(args.model, alpha=args.alpha, gammas=grid, k=args.k, n=args.n, ties=args.ties,
+              method=args.method or "exact")
     if args.json:
         print(json.dumps(curve_json(c), indent=2))
         return

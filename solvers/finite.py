@@ -41,7 +41,7 @@ import numpy as np
 
 from .segments import PatternCost, pattern_cost, si_all_y_cost, x_segment_cost, y_segment_cost
 
-__all__ = ["MAX_FINITE_N", "FiniteWorstCase", "finite_worst_case"]
+__all__ = ["MAX_FINITE_N", "FiniteWorstCase", "all_y_option", "finite_worst_case"]
 
 MAX_FINITE_N = 2000
 _INF = np.int64(1 << 40)
@@ -193,7 +193,8 @@ def _dynamic_all_y_options(n, alpha, ties) -> list[tuple[int, str]]:
     return options
 
 
-def _all_y(model, n, alpha, ties, budget) -> FiniteWorstCase | None:
+def all_y_option(model, n, alpha, ties, budget) -> FiniteWorstCase | None:
+    """The cheapest way to hold all-y within ``budget`` (static; DI also dynamic), or None."""
     options = [(si_all_y_cost(n, alpha, ties), "static")]
     if model == "DI":
         options += _dynamic_all_y_options(n, alpha, ties)
@@ -211,6 +212,6 @@ def finite_worst_case(model: str, alpha: Fraction, budget: int, n: int, ties: st
         agg = _pattern_result("DI", n, alpha, ties, budget - 1, "aggressive", 1)
     else:
         agg = _pattern_result("SI", n, alpha, ties, budget, "static", 0)
-    all_y = _all_y(model, n, alpha, ties, budget)
+    all_y = all_y_option(model, n, alpha, ties, budget)
     options += [o for o in (agg, all_y) if o is not None]
     return min(options, key=lambda o: (o.efficiency, o.adversaries))

@@ -9,9 +9,10 @@ from dataclasses import asdict
 from fractions import Fraction
 
 from .api import Curve, Pattern, WorstCase
+from .certificate import Certificate
 from .closed_form import Saturation
 
-__all__ = ["rational_json", "worst_case_json", "saturation_json", "curve_json"]
+__all__ = ["rational_json", "certificate_json", "worst_case_json", "saturation_json", "curve_json"]
 
 
 def rational_json(value: Fraction) -> dict:
@@ -24,6 +25,31 @@ def _pattern_json(p: Pattern) -> dict:
     out["cost_per_agent"] = rational_json(p.cost_per_agent)
     out["share"] = None if p.share is None else rational_json(p.share)
     return out
+
+
+def _float_or_none(x: float) -> float | None:
+    return x if x == x and abs(x) != float("inf") else None  # JSON has no inf/NaN
+
+
+def certificate_json(cert: Certificate) -> dict:
+    rounds = [{"mu": rational_json(r.mu), "pi": rational_json(r.pi),
+               "entering": None if r.entering is None else {"lx": r.entering[0], "ly": r.entering[1]},
+               "trace": [{"lambda": rational_json(s.lam), "F": rational_json(s.value)} for s in r.trace]}
+              for r in cert.rounds]
+    return {
+        "method": cert.method,
+        "status": cert.status.value,
+        "message": cert.message,
+        "dinkelbach_trace": [{"lambda": rational_json(s.lam), "F": rational_json(s.value)}
+                             for s in cert.dinkelbach_trace],
+        "rounds": rounds,
+        "mip_gap": _float_or_none(cert.mip_gap),
+        "nodes": cert.nodes,
+        "solves": cert.solves,
+        "build_seconds": cert.build_seconds,
+        "solve_seconds": cert.solve_seconds,
+        "cross_check": None if cert.cross_check is None else rational_json(cert.cross_check),
+    }
 
 
 def worst_case_json(wc: WorstCase) -> dict:
@@ -40,6 +66,7 @@ def worst_case_json(wc: WorstCase) -> dict:
         "budget": wc.budget,
         "adversaries_used": rational_json(wc.adversaries_used),
         "patterns": [_pattern_json(p) for p in wc.patterns],
+        "certificate": None if wc.certificate is None else certificate_json(wc.certificate),
     }
 
 

@@ -19,6 +19,21 @@ def test_worst_case_json_shape(capsys):
     assert [(p["lx"], p["ly"], p["share"]["exact"]) for p in data["patterns"]] == [(4, 9, "13/20"), (2, 5, "7/20")]
 
 
+def test_worst_case_milp_json_prints_the_certificate(capsys):
+    code, out, _ = run(capsys, "worst-case", "--model", "DI", "--alpha", "3/10", "--gamma", "3/5",
+                       "--method", "milp", "--cross-check", "--json")
+    cert = json.loads(out)["certificate"]
+    assert code == 0 and cert["status"] == "optimal" and cert["cross_check"]["exact"] == "37/65"
+    trace = cert["dinkelbach_trace"]
+    assert trace[-1]["F"]["exact"] == "0" and cert["solves"] >= len(trace) and cert["mip_gap"] == 0
+
+
+def test_worst_case_exact_method_has_no_certificate(capsys):
+    code, out, _ = run(capsys, "worst-case", "--model", "SI", "--alpha", "0.3", "--gamma", "0.6", "--method",
+                       "exact", "--json")
+    assert code == 0 and json.loads(out)["certificate"] is None
+
+
 def test_worst_case_finite_text(capsys):
     code, out, _ = run(capsys, "worst-case", "--model", "DI", "--alpha", "0.5", "--gamma", "0.6", "--n", "10",
                        "--ties", "strict")

@@ -19,7 +19,11 @@ from solvers.finite import MAX_FINITE_N
     (dict(model="DI", alpha="0.3", gamma="0.5", k=2), "k"),
     (dict(model="SU", alpha="0.1", gamma="0.5", k=3, n=5), "n"),
     (dict(model="SI", alpha="0.3", gamma="0.5", ties="loose"), "ties"),
-    (dict(model="SI", alpha="0.3", gamma="0.5", method="milp"), "method"),
+    (dict(model="SI", alpha="0.3", gamma="0.5", method="simplex"), "method"),
+    (dict(model="SI", alpha="0.3", gamma="0.5", time_limit=0), "time_limit"),
+    (dict(model="SI", alpha="0.3", gamma="0.5", time_limit=True), "time_limit"),
+    (dict(model="SI", alpha="0.3", gamma="0.5", time_limit=601), "time_limit"),
+    (dict(model="SI", alpha="0.3", gamma="0.5", cross_check="yes"), "cross_check"),
 ])
 def test_invalid_input_names_the_argument(kwargs, field):
     model = kwargs.pop("model")
@@ -37,7 +41,8 @@ def test_gamma_zero_is_harmless_for_every_model():
 def test_inputs_are_echoed_exactly():
     wc = worst_case("si", alpha=0.3, gamma="3/5", n=20, ties="strict")
     assert (wc.model, wc.alpha, wc.gamma, wc.n, wc.ties, wc.k, wc.method) == (
-        "SI", Fraction(3, 10), Fraction(3, 5), 20, "strict", 1, "exact")
+        "SI", Fraction(3, 10), Fraction(3, 5), 20, "strict", 1, "milp")
+    assert worst_case("SU", alpha=0.3, gamma="3/5").method == "closed-form"
 
 
 def test_curve_matches_pointwise_and_checks_grid():

@@ -1,0 +1,142 @@
+"""The MILP layer (issue 3): Pyomo/HiGHS column generation and the cvxpy finite ILP,
+against the exact envelope and the exact DP."""
+
+from fractions import Fraction
+
+import highspy
+import pyomo.environ as pyo
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from solvers import worst_case
+from solvers.certificate import Status, status_from_highs
+from solvers.exact import asymptotic_envelope
+from solvers.finite import finite_worst_case
+from solvers.milp import length_bounds, pricing_model, solve_asymptotic
+from solvers.milp_finite import solve_finite
+from solvers.segments import x_segment_cost, y_segment_cost
+
+rationals_below_one = st.builds(lambda q, p: Fraction(p % q, q), st.integers(1, 40), st.integers(0, 39))
+budgets = st.builds(lambda s, r: Fraction(r % (s + 1), s), st.integers(1, 40), st.integers(1, 40))
+models = st.sampled_from(["SI", "DI"])
+ties_ = st.sampled_from(["adversary", "strict"])
+
+
+@settings(max_examples=400, deadline=None)
+@given(models, rationals_below_one, budgets, ties_)
+def test_milp_equals_exact_envelope(model, alpha, gamma, ties):
+    sol = solve_asymptotic(model, alpha, gamma, ties)
+    assert sol.certificate.status is Status.OPTIMAL, sol.certificate.message
+    assert sol.value == asymptotic_envelope(model, alpha, ties).evaluate(gamma)[0]
+    assert sum(share for _, share in sol.mix) == 1
+    assert sum(col.cost * share for col, share in sol.mix) <= gamma
+    assert sum(col.value * share for col, share in sol.mix) == sol.value
+
+
+@settings(max_examples=250, deadline=None)
+@given(models, rationals_below_one, st.integers(3, 40), st.integers(0, 40), ties_)
+def test_finite_ilp_equals_dp(model, alpha, n, budget, ties):
+    budget = min(budget, n)
+    res, cert = solve_finite(model, alpha, budget, n, ties)
+    assert cert.status is Status.OPTIMAL, cert.message
+    dp = finite_worst_case(model, alpha, budget, n, ties)
+    assert res.efficiency == dp.efficiency
+    if res.shape == "patterns":
+        assert sum(pc.length * r for pc, r in res.patterns) == n
+        assert res.adversaries <= budget
+
+
+@settings(max_examples=60, deadline=None)
+@given(models, rationals_below_one, budgets, ties_)
+def test_dinkelbach_trace_decreases_strictly_and_ends_at_zero(model, alpha, gamma, ties):
+    cert = solve_asymptotic(model, alpha, gamma, ties).certificate
+    for rnd in cert.rounds:
+        lams = [step.lam for step in rnd.trace]
+        assert all(a > b for a, b in zip(lams, lams[1:]))
+        assert all(step.value < 0 for step in rnd.trace[:-1])
+        assert rnd.trace[-1].value == 0
+    last = cert.rounds[-1]
+    assert last.entering is None and last.trace[-1].lam >= last.pi
+    assert all(r.entering is not None and r.trace[-1].lam < r.pi for r in cert.rounds[:-1])
+
+
+def test_dual_bound_equals_value():
+    alpha, gamma = Fraction(3, 10), Fraction(3, 5)
+    sol = solve_asymptotic("SI", alpha, gamma, "strict")
+    last = sol.certificate.rounds[-1]
+    assert last.pi - last.mu * gamma == sol.value == Fraction(43, 50)
+
+
+@pytest.mark.parametrize("model", ["SI", "DI"])
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+@pytest.mark.parametrize("alpha", [Fraction(0), Fraction(1, 7), Fraction(1, 2), Fraction(2, 3), Fraction(99, 100)])
+def test_pricing_constraints_encode_the_segment_counts(model, alpha, ties):
+    """For every (lx, ly) in the box, the least counts the Pyomo rows allow are SPEC §4's."""
+    m = pricing_model(model, alpha, ties)
+    x_lo, x_hi, y_lo, y_hi = length_bounds(model, alpha, ties)
+
+    def allowed(**values) -> bool:
+        for name, val in values.items():
+            getattr(m, name).set_value(val, skip_validation=True)
+        return all(_satisfied(con) for con in m.component_data_objects(pyo.Constraint))
+
+    for lx in range(x_lo, x_hi + 1):
+        for ly in range(y_lo, min(y_hi, y_lo + 12) + 1):
+            least = next(((cx, cy) for cx in range(0, lx + 1) for cy in range(0, ly + 1)
+                         for d in ((0, 1) if model == "DI" else (None,))
+                         if allowed(lx=lx, ly=ly, cx=cx, cy=cy, **({} if d is None else {"defend": d}))), None)
+            costs = (x_segment_cost(model, lx, alpha, ties), y_segment_cost(model, ly, alpha, ties))
+            assert least == (None if None in costs else costs)
+
+
+def _satisfied(con) -> bool:
+    body = pyo.value(con.body)
+    return (con.lower is None or body >= pyo.value(con.lower)) and (con.upper is None or body <= pyo.value(con.upper))
+
+
+def test_every_highs_model_status_maps_to_a_status():
+    expected = {"kOptimal": Status.OPTIMAL, "kInfeasible": Status.INFEASIBLE, "kTimeLimit": Status.TIME_LIMIT}
+    members = highspy.HighsModelStatus.__members__
+    assert set(expected) <= set(members)
+    for name, member in members.items():
+        assert status_from_highs(member) is expected.get(name, Status.FAILED)
+    assert status_from_highs("kSomethingNew") is Status.FAILED
+
+
+def test_one_millisecond_time_limit_is_a_status_not_an_exception():
+    alpha, gamma = Fraction(1234, 9999), Fraction(5, 9)
+    wc = worst_case("SI", alpha=alpha, gamma=gamma, time_limit=0.001)
+    assert wc.certificate.status is Status.TIME_LIMIT
+    exact = worst_case("SI", alpha=alpha, gamma=gamma, method="exact").efficiency
+    assert wc.efficiency >= exact  # a feasible attack, not yet proven least
+    res, cert = solve_finite("DI", Fraction(1234, 9999), 1500, 2000, "adversary", time_limit=1e-6)
+    assert cert.status is Status.TIME_LIMIT
+
+
+@pytest.mark.parametrize("model", ["SI", "DI"])
+@pytest.mark.parametrize("alpha, gamma", [
+    ("0.3", 0), ("0.3", 1), (0, "1/2"), (0, 1), ("99/100", "1/2"), ("99/100", 1), ("1/2", "1/1000"),
+])
+def test_degenerate_inputs_agree_with_exact(model, alpha, gamma):
+    for n in (None, 10, 37):
+        wc = worst_case(model, alpha=alpha, gamma=gamma, n=n, cross_check=True)
+        assert wc.certificate.status is Status.OPTIMAL, wc.certificate.message
+        assert wc.certificate.cross_check == wc.efficiency
+        assert wc.efficiency == worst_case(model, alpha=alpha, gamma=gamma, n=n, method="exact").efficiency
+
+
+@pytest.mark.parametrize("model", ["SI", "DI"])
+def test_budget_too_small_for_any_y_segment_leaves_all_x(model):
+    wc = worst_case(model, alpha="0.7", gamma="0.1", n=10)  # budget 1 holds nothing (α > 1/2)
+    assert wc.efficiency == 1 and wc.policy == "none" and wc.certificate.status is Status.OPTIMAL
+
+
+@pytest.mark.parametrize("model, alpha, expected", [
+    ("SI", "0.3", Fraction(43, 65)), ("SI", "0.5", Fraction(16, 25)), ("SI", "0.7", Fraction(11, 17)),
+    ("DI", "0.3", Fraction(37, 65)), ("DI", "0.5", Fraction(13, 24)), ("DI", "0.7", Fraction(107, 204)),
+])
+def test_table1_bounds_by_milp(model, alpha, expected):
+    wc = worst_case(model, alpha=alpha, gamma="0.6", ties="strict", cross_check=True)
+    assert wc.efficiency == expected == wc.certificate.cross_check
+    assert wc.certificate.status is Status.OPTIMAL and wc.certificate.mip_gap <= 1e-9
