@@ -172,19 +172,39 @@ def _trivial_certificate(message: str) -> Certificate:
     return Certificate("milp", Status.OPTIMAL, (), 0.0, 0, 0, 0.0, 0.0, message)
 
 
+def _solve_family(family, alpha, gamma, ties, method, time_limit, cross_check):
+    """(E(γ), mix, certificate) of one envelope (SI static or DI aggressive)."""
+    if method == "exact":
+        value, used = asymptotic_envelope(family, alpha, ties).evaluate(gamma)
+        return value, used, None
+    sol = solve_asymptotic(family, alpha, gamma, ties, time_limit=time_limit)
+    exact = asymptotic_envelope(family, alpha, ties).evaluate(gamma)[0] if cross_check else None
+    cert = _checked(sol.certificate, None if exact is None else exact / (1 + alpha), sol.value / (1 + alpha))
+    return sol.value, sol.mix, cert
+
+
+def _best_family(model, alpha, gamma, ties, method, time_limit, cross_check):
+    """SI: its envelope.  DI: the lower of its aggressive envelope and SI's (a static policy
+    is a dynamic one); a certificate is optimal only if both solves are."""
+    value, used, cert = _solve_family(model, alpha, gamma, ties, method, time_limit, cross_check)
+    if model == "SI":
+        return "SI", value, used, cert
+    si_value, si_used, si_cert = _solve_family("SI", alpha, gamma, ties, method, time_limit, cross_check)
+    if cert is not None and si_cert.status is not Status.OPTIMAL:
+        cert = replace(cert, status=si_cert.status, message=f"SI part: {si_cert.message}")
+    if si_value < value:
+        note = "static SI placement beats the aggressive policy"
+        merged = None if cert is None else replace(si_cert, status=cert.status, message=note)
+        return "SI", si_value, si_used, merged
+    return "DI", value, used, cert
+
+
 def _asymptotic(model, alpha, gamma, n, ties, method, time_limit, cross_check) -> dict:
     if gamma == 0:
         cert = _trivial_certificate("gamma = 0: no adversary, nothing to solve")
         cert = _checked(cert, Fraction(1) if cross_check else None, Fraction(1))
         return {**_no_attack(), "certificate": cert if method == "milp" else None}
-    cert = None
-    if method == "milp":
-        sol = solve_asymptotic(model, alpha, gamma, ties, time_limit=time_limit)
-        value, used = sol.value, sol.mix
-        exact = asymptotic_envelope(model, alpha, ties).evaluate(gamma)[0] if cross_check else None
-        cert = _checked(sol.certificate, None if exact is None else exact / (1 + alpha), value / (1 + alpha))
-    else:
-        value, used = asymptotic_envelope(model, alpha, ties).evaluate(gamma)
+    family, value, used, cert = _best_family(model, alpha, gamma, ties, method, time_limit, cross_check)
     if value == 1 + alpha:
         return {**_no_attack(), "certificate": cert}
     pats = []
@@ -196,7 +216,7 @@ def _asymptotic(model, alpha, gamma, n, ties, method, time_limit, cross_check) -
             pats.append(Pattern("pattern", pc.lx, pc.ly, pc.adversaries, pc.x_adversaries,
                                 pc.y_adversaries, vertex.cost, share=share))
     spent = sum((v.cost * s for v, s in used), Fraction(0))
-    policy = "static" if model == "SI" else "aggressive"
+    policy = "static" if family == "SI" else "aggressive"
     return dict(efficiency=value / (1 + alpha), patterns=tuple(pats), policy=policy, budget=None,
                 adversaries_used=spent, certificate=cert)
 

@@ -99,6 +99,8 @@ def pricing_model(model: str, alpha: Fraction, ties: str) -> pyo.ConcreteModel:
         m.y_count = pyo.Constraint(expr=m.cy == 2)
         m.x_count = pyo.Constraint(expr=m.cx == 2 * m.defend)
         m.x_falls = pyo.Constraint(expr=p * (m.lx - 1) >= (q - p + strict) * (1 - m.defend))
+        if p == 0 and strict:  # no x-segment can be held uniquely (segments.py): infeasible
+            m.x_held = pyo.Constraint(expr=m.lx <= 1)
     return m
 
 
@@ -164,6 +166,10 @@ def solve_asymptotic(model: str, alpha: Fraction, gamma: Fraction, ties: str, *,
     master, stats, rounds = Master(model, alpha), _Stats(), []
     _, x_hi, y_lo, _ = length_bounds(model, alpha, ties)
     seed = pattern_cost(model, x_hi, y_lo, alpha, ties)
+    if seed is None:  # no pattern can be held (DI, α = 0, strict): the limits decide
+        value, mix, _, _ = master.solve(gamma)
+        cert = Certificate("milp", Status.OPTIMAL, (), 0.0, 0, 0, build, 0.0, "no feasible pattern")
+        return MilpSolution(value, mix, cert)
     status, message = Status.OPTIMAL, ""
     while True:
         value, mix, mu, pi = master.solve(gamma)

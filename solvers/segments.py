@@ -16,6 +16,10 @@ DI (dynamic informed, aggressive policy, Definition 3):
   y-segment  2, feasible iff ly ≥ (2+α)/(1−α)   | ly > (2+α)/(1−α)
   x-segment  lx ≥ 2 (Lemma 5.2); 2 defenders iff α(lx−1) < 1−α | α(lx−1) ≤ 1−α, else 0
   plus one offensive adversary for the whole ring (finite n only).
+  At α = 0 x and y are symmetric and, with ``strict``, no segment profile is the unique
+  SSS of Definition 3's policy (shifted profiles tie; found by the exact resistance-tree
+  check of solvers.stability on every ring tried), so DI strict has no segment patterns
+  at α = 0.
 
 All arithmetic is on integers: α = p/q in lowest terms.
 """
@@ -111,8 +115,8 @@ def x_segment_cost(model: str, lx: int, alpha: Fraction, ties: str) -> int | Non
         else:
             need = slack // (q + p) + 1 if slack >= 0 else 0
         return need if need <= lx else None
-    if lx < 2:
-        return None
+    if lx < 2 or (p == 0 and ties == "strict"):
+        return None  # α = 0, strict: see the module docstring
     falls = p * (lx - 1), q - p  # α(lx−1) vs 1−α, scaled by q
     defend = falls[0] < falls[1] if ties == "adversary" else falls[0] <= falls[1]
     return 2 if defend else 0
@@ -144,12 +148,12 @@ def min_y_length(model: str, alpha: Fraction, ties: str) -> int:
     return ly
 
 
-def min_x_length(model: str, alpha: Fraction, ties: str) -> int:
-    """The shortest x-segment that can be held (feasibility is monotone in lx)."""
-    lx = 1
-    while x_segment_cost(model, lx, alpha, ties) is None:
-        lx += 1
-    return lx
+def min_x_length(model: str, alpha: Fraction, ties: str) -> int | None:
+    """The shortest x-segment that can be held (feasibility is monotone in lx), or None."""
+    for lx in range(1, 4):
+        if x_segment_cost(model, lx, alpha, ties) is not None:
+            return lx
+    return None
 
 
 def si_all_y_cost(n: int, alpha: Fraction, ties: str) -> int:

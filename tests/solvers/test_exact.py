@@ -69,6 +69,8 @@ def test_envelope_equals_all_pairs_enumeration(p, q, g, model, ties):
     ell = min_y_length(model, alpha, ties)
     max_lx = 2 * q + 4 if alpha == 0 else int(2 / alpha) + 4
     ref = _all_pairs_value(model, alpha, g, ties, max_lx, ell + 2 * q + 3)
+    if model == "DI":  # a static placement is a dynamic policy
+        ref = min(ref, _all_pairs_value("SI", alpha, g, ties, max_lx, ell + 2 * q + 3))
     assert worst_case(model, alpha=alpha, gamma=g, ties=ties).efficiency == ref
 
 

@@ -51,6 +51,9 @@ def test_finite_ilp_equals_dp(model, alpha, n, budget, ties):
 @given(models, rationals_below_one, budgets, ties_)
 def test_dinkelbach_trace_decreases_strictly_and_ends_at_zero(model, alpha, gamma, ties):
     cert = solve_asymptotic(model, alpha, gamma, ties).certificate
+    if not cert.rounds:  # DI, α = 0, strict: no pattern can be held
+        assert (model, alpha, ties, cert.message) == ("DI", 0, "strict", "no feasible pattern")
+        return
     for rnd in cert.rounds:
         lams = [step.lam for step in rnd.trace]
         assert all(a > b for a, b in zip(lams, lams[1:]))

@@ -28,7 +28,8 @@ def test_di_costs_follow_spec_section_4(alpha, ties):
     for lx in range(2, 60):
         fall = alpha * (lx - 1)
         defend = fall < 1 - alpha if ties == "adversary" else fall <= 1 - alpha
-        assert x_segment_cost("DI", lx, alpha, ties) == (2 if defend else 0)
+        held = not (alpha == 0 and ties == "strict")  # symmetric game: never unique
+        assert x_segment_cost("DI", lx, alpha, ties) == ((2 if defend else 0) if held else None)
     assert x_segment_cost("DI", 1, alpha, ties) is None
 
 
@@ -48,7 +49,7 @@ def test_min_lengths(alpha, ties):
     expected = math.ceil(star) if ties == "adversary" else math.floor(star) + 1
     for model in ("SI", "DI"):
         assert min_y_length(model, alpha, ties) == expected
-    assert min_x_length("DI", alpha, ties) == 2
+    assert min_x_length("DI", alpha, ties) == (None if alpha == 0 and ties == "strict" else 2)
     assert min_x_length("SI", alpha, ties) == (3 if alpha == 0 and ties == "strict" else 2)
 
 

@@ -1,0 +1,84 @@
+"""realize → validate round trips (issue 4): the attack built on the ring is stable under its
+tie convention (the unique SSS under ``strict``) and its exact η is the finite worst case."""
+
+from fractions import Fraction
+
+import pytest
+
+from solvers import InvalidInput, worst_case
+from solvers.realize import realize
+from solvers.stability import validate
+
+ALPHAS = [Fraction(0), Fraction(1, 5), Fraction(3, 10), Fraction(1, 2), Fraction(2, 3), Fraction(7, 10),
+          Fraction(9, 10)]
+GAMMAS = [Fraction(1, 5), Fraction(2, 5), Fraction(3, 5), Fraction(4, 5), Fraction(1)]
+
+
+def _round_trip(model, alpha, gamma, n, ties):
+    at = realize(model, alpha=alpha, gamma=gamma, n=n, ties=ties)
+    v = validate(alpha=alpha, profile=at.profile, policy=at.policy)
+    exact = worst_case(model, alpha=alpha, gamma=gamma, n=n, ties=ties, method="exact").efficiency
+    assert v.efficiency == at.efficiency == exact
+    assert v.target_stable and at.adversaries_used <= at.budget
+    if ties == "strict" and at.profile != "x" * n:
+        assert v.target_unique, (at.profile, v)
+
+
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+@pytest.mark.parametrize("alpha", ALPHAS, ids=str)
+@pytest.mark.parametrize("n", [5, 10, 20, 30, 57, 200])
+def test_si_round_trip(alpha, n, ties):
+    for gamma in GAMMAS:
+        _round_trip("SI", alpha, gamma, n, ties)
+
+
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+@pytest.mark.parametrize("alpha", ALPHAS, ids=str)
+@pytest.mark.parametrize("n", [3, 5, 8, 10, 12])
+def test_di_round_trip_by_resistance_trees(alpha, n, ties):
+    for gamma in GAMMAS:
+        _round_trip("DI", alpha, gamma, n, ties)
+
+
+@pytest.mark.parametrize("alpha", [Fraction(1, 5), Fraction(1, 2), Fraction(7, 10), Fraction(9, 10)], ids=str)
+@pytest.mark.parametrize("n", [4, 7, 10])
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+def test_du_rule_matches_resistance_trees(alpha, n, ties):
+    for b in range(1, n + 1):
+        at = realize("DU", alpha=alpha, gamma=Fraction(b, n), n=n, ties=ties)
+        v = validate(alpha=alpha, profile="y" * n, policy=at.policy)
+        if ties == "adversary":
+            assert v.target_stable == (at.efficiency == 1 / (1 + alpha))
+        else:
+            assert v.target_unique == (at.efficiency == 1 / (1 + alpha))
+
+
+@pytest.mark.parametrize("alpha", [Fraction(3, 10), Fraction(1, 2), Fraction(7, 10)], ids=str)
+def test_su_arrangement_is_validated_and_harmless_below_alpha(alpha):
+    for n in (10, 20, 30):
+        for gamma in GAMMAS + [alpha / 2]:
+            at = realize("SU", alpha=alpha, gamma=gamma, n=n)
+            v = validate(alpha=alpha, profile=at.profile, policy=at.policy)
+            assert v.target_stable and v.efficiency == at.efficiency
+            if gamma * n < alpha * n - 1:
+                assert at.efficiency == 1
+
+
+def test_table1_finite_cells_are_realized():
+    at = realize("SI", alpha="0.5", gamma="0.6", n=30, ties="strict")
+    assert at.efficiency == Fraction(29, 45) and len(at.profile) == 30  # paper: 0.6444
+    at = realize("DI", alpha="0.5", gamma="0.6", n=10, ties="strict")
+    assert at.efficiency == Fraction(17, 30) and at.policy.kind == "aggressive"  # paper: 0.5666
+
+
+@pytest.mark.parametrize("kwargs, field", [
+    (dict(model="SX", alpha="0.3", gamma="0.5", n=10), "model"),
+    (dict(model="SI", alpha="1", gamma="0.5", n=10), "alpha"),
+    (dict(model="SI", alpha="0.3", gamma="0.5", n=2), "n"),
+    (dict(model="SI", alpha="0.3", gamma="0.5", n=10**9), "n"),
+    (dict(model="SI", alpha="0.3", gamma="0.5", n=10, ties="loose"), "ties"),
+])
+def test_bad_input(kwargs, field):
+    model = kwargs.pop("model")
+    with pytest.raises(InvalidInput, match=f"^{field}: "):
+        realize(model, **kwargs)
