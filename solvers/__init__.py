@@ -6,6 +6,10 @@ Pure mathematics: no web framework is imported here.
 from .api import Curve, Pattern, WorstCase, curve, worst_case
 from .closed_form import Saturation, saturation
 from .errors import AdvcoordError, InvalidInput, SolverFailure
+from .policies import Policy
+from .realize import RingAttack, realize
+from .simulate import SimulationResult, simulate
+from .stability import Validation, validate
 
 __all__ = [
     "AdvcoordError",
@@ -18,4 +22,11 @@ __all__ = [
     "worst_case",
     "curve",
     "saturation",
+    "Policy",
+    "RingAttack",
+    "realize",
+    "Validation",
+    "validate",
+    "SimulationResult",
+    "simulate",
 ]

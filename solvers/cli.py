@@ -11,7 +11,10 @@ from .api import MAX_CURVE_POINTS, curve, worst_case
 from .milp import DEFAULT_TIME_LIMIT
 from .closed_form import saturation
 from .errors import InvalidInput
-from .report import curve_json, saturation_json, worst_case_json
+from .realize import realize
+from .report import curve_json, ring_attack_json, saturation_json, simulation_json, table1_cell_json, worst_case_json
+from .simulate import simulate
+from .table1 import render_table1, table1
 
 __all__ = ["main", "build_parser"]
 
@@ -38,7 +41,30 @@ def build_parser() -> argparse.ArgumentParser:
     fmt = cv.add_mutually_exclusive_group()
     fmt.add_argument("--csv", action="store_true", help="print gamma,efficiency rows")
     fmt.add_argument("--json", action="store_true")
+    sim = sub.add_parser("simulate", help="realize the worst-case attack on an n-ring and simulate it")
+    sim.add_argument("--model", required=True, help="SI, DI, SU or DU")
+    sim.add_argument("--alpha", required=True)
+    sim.add_argument("--gamma", required=True)
+    sim.add_argument("--n", type=int, required=True)
+    sim.add_argument("--ties", default="adversary", choices=["adversary", "strict"])
+    _simulation_options(sim)
+    sim.add_argument("--replicas", type=int, default=1)
+    sim.add_argument("--initial", default=None, help="target (default; DU: random), random, all-x, all-y or a profile")
+    sim.add_argument("--json", action="store_true")
+
+    tab = sub.add_parser("table1", help="the paper's Table 1: simulated vs exact, four models")
+    tab.add_argument("--gamma", default="0.6")
+    tab.add_argument("--reps", type=int, default=30)
+    tab.add_argument("--ties", default="strict", choices=["adversary", "strict"])
+    _simulation_options(tab)
+    tab.add_argument("--json", action="store_true")
     return parser
+
+
+def _simulation_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--beta", type=float, default=25.0)
+    p.add_argument("--steps", type=int, default=1_000_000)
+    p.add_argument("--seed", type=int, default=0)
 
 
 def _common(p: argparse.ArgumentParser) -> None:
@@ -97,9 +123,45 @@ def _print_curve(args) -> None:
         print(f"{float(g)},{g},{float(e)},{e}" if args.csv else f"{str(g):>10}  {float(e):.6f}  {e}")
 
 
+def _print_simulation(args) -> None:
+    attack = realize(args.model, alpha=args.alpha, gamma=args.gamma, n=args.n, ties=args.ties)
+    initial = args.initial or ("random" if attack.model == "DU" else "target")
+    res = simulate(alpha=args.alpha, beta=args.beta, n=args.n, policy=attack, steps=args.steps,
+                   replicas=args.replicas, seed=args.seed, initial=initial)
+    if args.json:
+        print(json.dumps({"attack": ring_attack_json(attack), "simulation": simulation_json(res)}, indent=2))
+        return
+    print(f"{attack.model}  α = {attack.alpha}  γ = {attack.gamma}  n = {attack.n}  ({attack.policy.kind}, "
+          f"{attack.adversaries_used} of {attack.budget} adversaries)")
+    print(f"target {attack.profile}   exact η = {attack.efficiency} ≈ {float(attack.efficiency):.4f}")
+    err = "" if res.stderr is None else f" ± {res.stderr:.4f}"
+    at = "" if res.time_at_target is None else f", at target {res.time_at_target:.4f} of the time"
+    print(f"simulated η = {res.mean_efficiency:.4f}{err} (β = {res.beta:g}, {res.replicas} × {res.steps} steps{at}; "
+          f"{res.updates_per_second:.3g} updates/s)")
+
+
+def _progress(done: int, total: int, label: str) -> None:
+    width = 30
+    filled = width * done // total
+    print(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} {label:<24}", end="", file=sys.stderr,
+          flush=True)
+    if done == total:
+        print(file=sys.stderr)
+
+
+def _print_table1(args) -> None:
+    cells = table1(gamma=args.gamma, reps=args.reps, steps=args.steps, beta=args.beta, ties=args.ties,
+                   seed=args.seed, progress=_progress)
+    if args.json:
+        print(json.dumps([table1_cell_json(c) for c in cells], indent=2))
+        return
+    print(render_table1(cells, args))
+
+
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    handler = {"worst-case": _print_worst_case, "saturation": _print_saturation, "curve": _print_curve}
+    handler = {"worst-case": _print_worst_case, "saturation": _print_saturation, "curve": _print_curve,
+               "simulate": _print_simulation, "table1": _print_table1}
     try:
         handler[args.command](args)
     except InvalidInput as err:

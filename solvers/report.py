@@ -11,8 +11,13 @@ from fractions import Fraction
 from .api import Curve, Pattern, WorstCase
 from .certificate import Certificate
 from .closed_form import Saturation
+from .policies import Policy
+from .realize import RingAttack
+from .simulate import SimulationResult
+from .stability import Validation
 
-__all__ = ["rational_json", "certificate_json", "worst_case_json", "saturation_json", "curve_json"]
+__all__ = ["rational_json", "certificate_json", "worst_case_json", "saturation_json", "curve_json",
+           "policy_json", "ring_attack_json", "simulation_json", "validation_json", "table1_cell_json"]
 
 
 def rational_json(value: Fraction) -> dict:
@@ -79,3 +84,32 @@ def curve_json(c: Curve) -> dict:
     return {"model": c.model, "alpha": rational_json(c.alpha), "k": c.k, "n": c.n, "ties": c.ties,
             "points": [{"gamma": rational_json(g), "efficiency": rational_json(e)}
                        for g, e in zip(c.gammas, c.efficiencies)]}
+
+
+def policy_json(p: Policy) -> dict:
+    return {"kind": p.kind, "n": p.n, "x_adversaries": list(p.x_adversaries), "y_adversaries": list(p.y_adversaries),
+            "target": p.target, "defend": list(p.defend), "random_count": p.random_count, "budget": p.budget}
+
+
+def ring_attack_json(a: RingAttack) -> dict:
+    return {"model": a.model, "alpha": rational_json(a.alpha), "gamma": rational_json(a.gamma), "n": a.n,
+            "ties": a.ties, "profile": a.profile, "x_adversaries": list(a.x_adversaries),
+            "y_adversaries": list(a.y_adversaries), "policy": policy_json(a.policy), "budget": a.budget,
+            "adversaries_used": a.adversaries_used, "efficiency": rational_json(a.efficiency)}
+
+
+def simulation_json(r: SimulationResult) -> dict:
+    out = {k: getattr(r, k) for k in ("mean_efficiency", "stderr", "time_at_target", "updates_per_second",
+                                       "flips", "steps", "replicas", "beta", "seed")}
+    out["replica_means"] = list(r.replica_means)
+    return out
+
+
+def validation_json(v: Validation) -> dict:
+    return {"method": v.method, "efficiency": rational_json(v.efficiency), "target_stable": v.target_stable,
+            "target_unique": v.target_unique, "stable_states": v.stable_states, "worst_profile": v.worst_profile}
+
+
+def table1_cell_json(c) -> dict:
+    return {"model": c.model, "alpha": rational_json(c.alpha), "n": c.n, "simulated": simulation_json(c.simulated),
+            "exact": rational_json(c.exact), "bound": rational_json(c.bound), "paper": c.paper}

@@ -71,3 +71,26 @@ def test_bad_input_exits_2_naming_the_field(capsys, argv, field):
 def test_bad_points(capsys):
     code, _, err = run(capsys, "curve", "--model", "SI", "--alpha", "0.5", "--points", "1")
     assert code == 2 and "points:" in err
+
+
+def test_simulate_json_round_trip(capsys):
+    code, out, _ = run(capsys, "simulate", "--model", "DI", "--alpha", "0.5", "--gamma", "0.6", "--n", "10",
+                       "--ties", "strict", "--steps", "100000", "--replicas", "3", "--json")
+    data = json.loads(out)
+    assert code == 0 and data["attack"]["efficiency"]["exact"] == "17/30"
+    assert abs(data["simulation"]["mean_efficiency"] - 17 / 30) < 1e-3 and data["simulation"]["replicas"] == 3
+
+
+def test_simulate_bad_beta(capsys):
+    code, _, err = run(capsys, "simulate", "--model", "SI", "--alpha", "0.5", "--gamma", "0.6", "--n", "10",
+                       "--beta", "0")
+    assert code == 2 and "beta: " in err
+
+
+def test_table1_layout_and_exact_columns(capsys):
+    code, out, err = run(capsys, "table1", "--reps", "2", "--steps", "2000", "--json")
+    cells = json.loads(out)
+    assert code == 0 and len(cells) == 36 and "36/36" in err
+    for c in cells:
+        if c["model"] in ("SI", "DI") and not (c["model"] == "DI" and c["n"] == 20 and c["alpha"]["exact"] == "3/10"):
+            assert abs(c["exact"]["value"] - c["paper"]) < 1e-4, c  # the paper's Table 1, 4 decimals

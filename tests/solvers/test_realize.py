@@ -82,3 +82,18 @@ def test_bad_input(kwargs, field):
     model = kwargs.pop("model")
     with pytest.raises(InvalidInput, match=f"^{field}: "):
         realize(model, **kwargs)
+
+
+@pytest.mark.parametrize("alpha", [Fraction(3, 10), Fraction(1, 2), Fraction(7, 10)], ids=str)
+@pytest.mark.parametrize("n", [6, 9, 12])
+def test_su_arrangement_is_the_best_placement_for_the_system(alpha, n):
+    """Uninformed: the damage is the least over every placement of ⌊γn⌋ y-adversaries
+    (proof of Thm 2.1); brute force over all of them (agent 0 carries one, by rotation)."""
+    from itertools import combinations
+
+    from solvers.stability import static_stability
+
+    for b in range(1, n + 1):
+        best = max(static_stability(n, alpha, [], (0,) + rest).efficiency
+                   for rest in combinations(range(1, n), b - 1))
+        assert realize("SU", alpha=alpha, gamma=Fraction(b, n), n=n).efficiency == best

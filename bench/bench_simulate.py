@@ -1,0 +1,69 @@
+"""Updates per second of the compiled log-linear learning kernel vs a plain Python loop.
+
+Run: .venv/bin/python bench/bench_simulate.py
+Rings n = 30, 10^3, 10^6 under the realized SI attack (α = 1/2, γ = 0.6, strict).  β = 25
+from the target (the paper's setting: flips are rare, the jump chain skips the idle steps
+exactly) and β = 1 (a flip every few steps: the kernel does O(log n) work per flip).  The
+Python loop runs the same dynamics step by step (u < p) on the same ring, in the same run.
+Then ``advcoord table1`` (30 reps × 10^6 steps per cell, 36 cells) is timed end to end.
+"""
+
+from __future__ import annotations
+
+import math
+import platform
+import random
+import subprocess
+import sys
+import time
+
+from solvers.policies import Policy
+from solvers.realize import realize
+from solvers.simulate import simulate
+
+
+def python_loop(alpha: float, beta: float, attack: Policy, steps: int, seed: int = 0) -> float:
+    """Steps per second of a plain per-step loop with incremental neighbour sums."""
+    rng = random.Random(seed)
+    n = attack.n
+    state = [0 if c == "x" else 1 for c in attack.target]
+    xs, ys = set(attack.x_adversaries), set(attack.y_adversaries)
+    start = time.perf_counter()
+    for _ in range(steps):
+        i = rng.randrange(n)
+        left, right = state[i - 1], state[(i + 1) % n]
+        u_x = (1 + alpha) * ((left == 0) + (right == 0)) + (1 + alpha) * (i in xs)
+        u_y = (left == 1) + (right == 1) + (i in ys)
+        state[i] = 1 if rng.random() < 1.0 / (1.0 + math.exp(beta * (u_x - u_y))) else 0
+    return steps / (time.perf_counter() - start)
+
+
+def tiled(attack, copies: int) -> Policy:
+    """The 30-ring attack repeated ``copies`` times around a longer ring (same patterns)."""
+    n = attack.n
+    shift = lambda idx: tuple(i + k * n for k in range(copies) for i in idx)  # noqa: E731
+    return Policy("static", n * copies, shift(attack.x_adversaries), shift(attack.y_adversaries),
+                  target=attack.profile * copies)
+
+
+def main() -> None:
+    print(f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, one core")
+    print("| n | β | kernel steps | kernel updates/s | flips | Python loop updates/s | speed-up |")
+    print("|---:|---:|---:|---:|---:|---:|---:|")
+    simulate(alpha="0.5", beta=1, n=30, policy=realize("SI", alpha="0.5", gamma="0.6", n=30), steps=10)  # JIT
+    base = realize("SI", alpha="0.5", gamma="0.6", n=30, ties="strict")
+    for n in (30, 990, 999_990):
+        attack = tiled(base, n // 30)
+        for beta, steps in ((25.0, 10**9), (1.0, 10**7 if n < 10**6 else 10**6)):
+            res = simulate(alpha="0.5", beta=beta, n=n, policy=attack, steps=steps)
+            assert n > 30 or beta < 25 or res.time_at_target > 0.999
+            py = python_loop(0.5, beta, attack, 200_000)
+            print(f"| {n} | {beta:g} | {steps:.0e} | {res.updates_per_second:.3g} | {res.flips} | {py:.3g} | "
+                  f"{res.updates_per_second / py:.0f}× |")
+    start = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "solvers.cli", "table1"], check=True, capture_output=True)
+    print(f"\n`advcoord table1` (30 reps × 10^6 steps, 36 cells): {time.perf_counter() - start:.1f} s wall")
+
+
+if __name__ == "__main__":
+    main()
