@@ -19,6 +19,7 @@ from .errors import InvalidInput
 
 __all__ = [
     "MIN_RING",
+    "MAX_ALPHA_DENOMINATOR",
     "to_rational",
     "parse_alpha",
     "parse_gamma",
@@ -32,6 +33,7 @@ __all__ = [
 ]
 
 MIN_RING = 3
+MAX_ALPHA_DENOMINATOR = 10**6
 
 
 def to_rational(value: object, *, field: str) -> Fraction:
@@ -78,6 +80,9 @@ def parse_alpha(value: object) -> Fraction:
     alpha = to_rational(value, field="alpha")
     if not 0 <= alpha < 1:
         raise InvalidInput("alpha", f"must satisfy 0 <= alpha < 1, got {alpha}")
+    if alpha.denominator > MAX_ALPHA_DENOMINATOR:
+        raise InvalidInput("alpha", f"denominator at most {MAX_ALPHA_DENOMINATOR} (exact work grows with it), "
+                           f"got {alpha}")
     return alpha
 
 

@@ -2,7 +2,8 @@
 dynamic program, state-dependent policies on small rings by resistance trees
 (:mod:`solvers.resistance`), and ``validate`` over both.
 
-Static placements: log-linear learning is a potential game with potential
+Static placements (any n; integers scaled by q must stay below 2^62, i.e. (q+p)·n·3 < 2^62):
+log-linear learning is a potential game with potential
 φ(a;S) = W(a)/2 + Σ_{S_x} V(a_i,x) + Σ_{S_y} V(a_i,y), and the stochastically stable states are
 its maximizers.  Around the ring, φ is a sum of link terms and agent terms, so fixing a_0
 and sweeping i = 1..n−1 with the 2 states a_i finds, in O(n) exact integer steps (scaled by
@@ -14,6 +15,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
+
+import numba as nb
+import numpy as np
 
 from .errors import InvalidInput
 from .model import parse_alpha, parse_profile, potential
@@ -43,43 +47,74 @@ class Validation:
     worst_profile: str
 
 
-def _link(a: int, b: int, p: int, q: int) -> int:
+_COUNT_CAP = 1 << 62  # maximizer counts saturate here (only "one" or "several" matters)
+
+
+@nb.njit(cache=True)
+def _link(a, b, p, q):
     return 0 if a != b else (q + p if a == 0 else q)
+
+
+@nb.njit(cache=True)
+def _saturating_add(a, b):
+    return _COUNT_CAP if a >= _COUNT_CAP - b else a + b
+
+
+@nb.njit(cache=True)
+def _static_dp(n, p, q, bonus_x, bonus_y):
+    """(max φ, least welfare among maximizers, #maximizers, a worst maximizer), scaled by q."""
+    best_phi, best_w, total, best_prof = np.int64(-1), np.int64(0), np.int64(0), np.zeros(n, np.uint8)
+    phi = np.zeros((n, 2), np.int64)
+    wel = np.zeros((n, 2), np.int64)
+    cnt = np.zeros((n, 2), np.int64)
+    back = np.zeros((n, 2), np.uint8)
+    for a0 in range(2):
+        bonus0 = bonus_x[0] if a0 == 0 else bonus_y[0]
+        phi[0, a0], wel[0, a0], cnt[0, a0] = bonus0, 0, 1
+        phi[0, 1 - a0], cnt[0, 1 - a0] = np.int64(-(1 << 62)), 0
+        for i in range(1, n):
+            for c in range(2):
+                bonus = bonus_x[i] if c == 0 else bonus_y[i]
+                top, low, k, arg = np.int64(-(1 << 62)), np.int64(0), np.int64(0), 0
+                for b in range(2):
+                    if cnt[i - 1, b] == 0:
+                        continue
+                    link = _link(b, c, p, q)
+                    f, w = phi[i - 1, b] + link + bonus, wel[i - 1, b] + link
+                    if f > top:
+                        top, low, k, arg = f, w, cnt[i - 1, b], b
+                    elif f == top:
+                        k = _saturating_add(k, cnt[i - 1, b])
+                        if w < low:
+                            low, arg = w, b
+                phi[i, c], wel[i, c], cnt[i, c], back[i, c] = top, low, k, arg
+        for c in range(2):
+            if cnt[n - 1, c] == 0:
+                continue
+            link = _link(c, a0, p, q)
+            f, w = phi[n - 1, c] + link, wel[n - 1, c] + link
+            if f > best_phi or (f == best_phi and w < best_w) or best_phi < 0:
+                if f > best_phi:
+                    total = 0
+                best_phi, best_w = f, w
+                state = c
+                for i in range(n - 1, -1, -1):
+                    best_prof[i] = state
+                    state = back[i, state]
+            if f == best_phi:
+                total = _saturating_add(total, cnt[n - 1, c])
+    return best_phi, best_w, total, best_prof
 
 
 def static_stability(n: int, alpha: Fraction, x_adversaries, y_adversaries) -> StaticStability:
     """Maximizers of φ(a;S) on the n-ring (arguments checked), exact."""
     p, q = alpha.numerator, alpha.denominator
-    sx, sy = set(x_adversaries), set(y_adversaries)
-    bonus = [[(q + p) if i in sx else 0, q if i in sy else 0] for i in range(n)]
-    closed = []  # (phi, welfare, count, profile) for a_0 = x and a_0 = y
-    for a0 in (0, 1):
-        rows = [{a0: (bonus[0][a0], 0, 1, None)}]  # rows[i][c]: best prefix ending in c
-        for i in range(1, n):
-            rows.append({c: _merge([(phi + _link(b, c, p, q) + bonus[i][c], w + _link(b, c, p, q), cnt, b)
-                                    for b, (phi, w, cnt, _) in rows[-1].items()]) for c in (0, 1)})
-        phi, w, cnt, last = _merge([(phi + _link(c, a0, p, q), w + _link(c, a0, p, q), cnt, c)
-                                    for c, (phi, w, cnt, _) in rows[-1].items()])
-        closed.append((phi, w, cnt, _backtrack(rows, last)))
-    phi, w, cnt, profile = _merge(closed)
-    return StaticStability(Fraction(phi, q), cnt, Fraction(w, (q + p) * n), profile)
-
-
-def _merge(cands):
-    """Best (phi, welfare, count, back): max phi, then least welfare; counts of max phi add."""
-    top = max(c[0] for c in cands)
-    tied = [c for c in cands if c[0] == top]
-    low = min(tied, key=lambda c: c[1])
-    return (top, low[1], sum(c[2] for c in tied), low[3])
-
-
-def _backtrack(rows, last) -> str:
-    out, c = [], last
-    for i in range(len(rows) - 1, -1, -1):
-        out.append("x" if c == 0 else "y")
-        if i:
-            c = rows[i][c][3]
-    return "".join(reversed(out))
+    bx, by = np.zeros(n, np.int64), np.zeros(n, np.int64)
+    bx[list(x_adversaries)] = q + p
+    by[list(y_adversaries)] = q
+    phi, w, count, prof = _static_dp(n, p, q, bx, by)
+    profile = "".join("x" if c == 0 else "y" for c in prof)
+    return StaticStability(Fraction(int(phi), q), int(count), Fraction(int(w), (q + p) * n), profile)
 
 
 def check_policy(policy: Policy, n: int) -> Policy:

@@ -12,6 +12,7 @@ from solvers.finite import MAX_FINITE_N
     (dict(model="SI", alpha=-0.1, gamma="0.5"), "alpha"),
     (dict(model="SI", alpha="0.3", gamma=1.5), "gamma"),
     (dict(model="SI", alpha="abc", gamma="0.5"), "alpha"),
+    (dict(model="SI", alpha="0.1234567", gamma="0.5"), "alpha"),
     (dict(model="SI", alpha="0.3", gamma="0.5", n=2), "n"),
     (dict(model="SI", alpha="0.3", gamma="0.5", n=MAX_FINITE_N + 1), "n"),
     (dict(model="SU", alpha="0.3", gamma="0.5", k=0), "k"),
