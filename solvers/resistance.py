@@ -27,7 +27,7 @@ from .policies import Policy, place, policy_arrays
 __all__ = ["MAX_DYNAMIC_N", "MAX_CLASSES", "resistance_table", "dynamic_stability"]
 
 MAX_DYNAMIC_N = 14
-MAX_CLASSES = 400
+MAX_CLASSES = 100
 
 
 @nb.njit(cache=True)

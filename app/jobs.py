@@ -1,0 +1,85 @@
+"""The work a solver worker process does: validated primitives in, JSON-ready dicts out.
+
+Routes validate and normalize requests, then send (job name, payload) to a worker
+(:mod:`app.pool`); nothing here touches HTTP.
+"""
+
+from __future__ import annotations
+
+import io
+
+from solvers import Policy, curve, realize, simulate, validate, worst_case
+from solvers.report import curve_json, ring_attack_json, simulation_json, validation_json, worst_case_json
+
+__all__ = ["JOBS", "warm_up"]
+
+
+def _worst_case(p: dict) -> dict:
+    return worst_case_json(worst_case(p.pop("model"), **p))
+
+
+def _curve(p: dict) -> dict:
+    return curve_json(curve(p.pop("model"), **p))
+
+
+def _realize(p: dict) -> dict:
+    return ring_attack_json(realize(p.pop("model"), **p))
+
+
+def _policy(p: dict) -> Policy:
+    return Policy(p["kind"], p["n"], tuple(p["x_adversaries"]), tuple(p["y_adversaries"]), p.get("target"),
+                  tuple(p["defend"]), p["random_count"], p.get("budget", 0))
+
+
+def _validate(p: dict) -> dict:
+    return validation_json(validate(alpha=p["alpha"], profile=p["profile"], policy=_policy(p["policy"])))
+
+
+def _simulate(p: dict) -> dict:
+    attack = None
+    if p.get("attack") is not None:
+        spec = p["attack"]
+        attack = realize(spec["model"], alpha=p["alpha"], gamma=spec["gamma"], n=p["n"], ties=spec["ties"])
+        policy = attack
+    else:
+        policy = _policy(p["policy"])
+    initial = p["initial"] or ("random" if attack is not None and attack.model == "DU" else "target")
+    res = simulate(alpha=p["alpha"], beta=p["beta"], n=p["n"], policy=policy, steps=p["steps"],
+                   replicas=p["replicas"], seed=p["seed"], initial=initial)
+    return {"attack": None if attack is None else ring_attack_json(attack), "simulation": simulation_json(res)}
+
+
+def _figure(p: dict) -> dict:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    dpi = 100
+    fig, ax = plt.subplots(figsize=(p["width"] / dpi, p["height"] / dpi), dpi=dpi)
+    grid = [f"{i}/{p['points'] - 1}" for i in range(p["points"])]
+    for model in p["models"]:
+        c = curve(model, alpha=p["alpha"], gammas=grid, ties=p["ties"])
+        ax.plot([float(g) for g in c.gammas], [float(e) for e in c.efficiencies], label=model)
+    ax.set_xlabel("γ (fraction of agents influenced)")
+    ax.set_ylabel("worst-case efficiency η")
+    ax.set_title(f"Worst-case efficiency, α = {p['alpha']} (n → ∞)")
+    ax.set_ylim(0, 1.02)
+    ax.legend()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi)
+    plt.close(fig)
+    return {"png": buf.getvalue()}
+
+
+JOBS = {"worst_case": _worst_case, "curve": _curve, "realize": _realize, "validate": _validate,
+        "simulate": _simulate, "figure": _figure}
+
+
+def warm_up() -> None:
+    """Load the compiled kernels and solvers once, so the first request is not the slow one."""
+    _worst_case({"model": "SI", "alpha": "3/10", "gamma": "3/5"})
+    _worst_case({"model": "DI", "alpha": "3/10", "gamma": "3/5", "n": 10})
+    at = realize("DI", alpha="1/2", gamma="3/5", n=6, ties="strict")
+    validate(alpha="1/2", profile=at.profile, policy=at.policy)
+    simulate(alpha="1/2", beta=1, n=6, policy=at, steps=100)

@@ -1,0 +1,136 @@
+"""A pool of solver worker processes with a hard per-request time limit.
+
+A thread cannot be killed, a process can: each solve runs in a worker process; if it is
+not done within the time limit the worker is killed (SIGKILL), a fresh one is started in
+the background, and the request gets 504.  When every worker is busy a request is refused
+at once with 503 (admission control) instead of queueing behind long solves; the event
+loop only awaits a thread that polls the worker's pipe, so /healthz keeps answering.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+import multiprocessing as mp
+import threading
+from collections import deque
+
+from solvers import InvalidInput
+
+from .errors import ServiceBusy, SolveTimeout
+
+__all__ = ["WorkerPool", "worker_main"]
+
+log = logging.getLogger("advcoord.pool")
+
+
+def worker_main(conn) -> None:
+    """Entry point of a worker process: run jobs until the pipe closes."""
+    from .jobs import JOBS, warm_up
+
+    warm_up()
+    conn.send(("ready", None))
+    while True:
+        try:
+            job, payload = conn.recv()
+        except (EOFError, OSError):
+            return
+        try:
+            conn.send(("ok", JOBS[job](payload)))
+        except InvalidInput as err:
+            conn.send(("invalid", (err.field, err.reason)))
+        except Exception as err:  # noqa: BLE001 - reported to the caller as a 500
+            conn.send(("error", f"{type(err).__name__}: {err}"))
+
+
+class _Worker:
+    def __init__(self, ctx):
+        self.conn, child = ctx.Pipe()
+        self.process = ctx.Process(target=worker_main, args=(child,), daemon=True)
+        self.process.start()
+        child.close()
+
+    def wait_ready(self, timeout: float) -> bool:
+        return self.conn.poll(timeout) and self.conn.recv()[0] == "ready"
+
+    def call(self, job: str, payload: dict, timeout: float):
+        self.conn.send((job, payload))
+        if not self.conn.poll(timeout):
+            raise TimeoutError
+        return self.conn.recv()
+
+    def kill(self) -> None:
+        self.process.kill()
+        self.process.join(5)
+        self.conn.close()
+
+
+class WorkerPool:
+    def __init__(self, size: int, timeout: float, start_timeout: float = 120.0):
+        self.size, self.timeout, self.start_timeout = size, timeout, start_timeout
+        self._ctx = mp.get_context("spawn")
+        self._idle: deque[_Worker] = deque()
+        self._live = 0
+        self._lock = threading.Lock()
+        self._started = False
+
+    @property
+    def live(self) -> int:
+        return self._live
+
+    def start(self) -> None:
+        with self._lock:
+            if self._started:
+                return
+            self._started = True
+        workers = [_Worker(self._ctx) for _ in range(self.size)]
+        for w in workers:
+            self._adopt(w)
+
+    def _adopt(self, w: _Worker) -> None:
+        if w.wait_ready(self.start_timeout):
+            with self._lock:
+                self._idle.append(w)
+                self._live += 1
+        else:
+            log.error("a solver worker failed to start")
+            w.kill()
+
+    def _replace(self, w: _Worker) -> None:
+        with self._lock:
+            self._live -= 1
+        w.kill()
+        threading.Thread(target=lambda: self._adopt(_Worker(self._ctx)), daemon=True).start()
+
+    def stop(self) -> None:
+        with self._lock:
+            workers, self._idle = list(self._idle), deque()
+            self._live = 0
+            self._started = False
+        for w in workers:
+            w.kill()
+
+    async def run(self, job: str, payload: dict, timeout: float | None = None):
+        """The job's result; InvalidInput, ServiceBusy (503) or SolveTimeout (504) otherwise."""
+        if not self._started:
+            await asyncio.to_thread(self.start)
+        with self._lock:
+            if not self._idle:
+                raise ServiceBusy("every solver worker is busy; retry shortly")
+            w = self._idle.popleft()
+        limit = self.timeout if timeout is None else timeout
+        try:
+            status, value = await asyncio.to_thread(w.call, job, payload, limit)
+        except TimeoutError:
+            self._replace(w)
+            raise SolveTimeout(f"the solve took longer than {limit:g} s and was stopped") from None
+        except (EOFError, OSError, BrokenPipeError):
+            self._replace(w)
+            raise RuntimeError("a solver worker died") from None
+        with self._lock:
+            self._idle.append(w)
+        if status == "invalid":
+            raise InvalidInput(*value)
+        if status == "error":
+            raise RuntimeError(value)
+        return value
