@@ -4,7 +4,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 DEVSTAMP := $(VENV)/.installed-dev
 
-.PHONY: venv venv-dev serve test test-slow bench openapi clean
+.PHONY: venv venv-dev serve test test-slow bench load openapi image check-image lint-docker clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -35,6 +35,18 @@ test-slow: $(DEVSTAMP)
 bench: $(STAMP)
 	$(PY) bench/bench_exact.py
 	$(PY) bench/bench_milp.py
+
+load: $(STAMP)
+	bench/load.sh
+
+image:
+	docker build -t advcoord:latest .
+
+check-image:
+	scripts/check-image.sh
+
+lint-docker: $(DEVSTAMP)
+	$(VENV)/bin/hadolint Dockerfile
 
 openapi: $(STAMP)
 	$(PY) -m app.export_openapi

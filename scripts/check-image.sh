@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Build the Dockerfile with buildah (no Docker engine, no registry) and smoke-test it.
+#  1. a Debian bookworm base (python3.11, venv) made locally with debootstrap;
+#  2. `buildah bud --isolation chroot` of the Dockerfile on that base (pip reaches PyPI);
+#  3. `buildah run`: start uvicorn as the image's user, wait for /healthz, ask one worst case.
+# Needs root, buildah and debootstrap (apt-get install buildah debootstrap).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BASE=localhost/advcoord-base:bookworm
+IMAGE=localhost/advcoord:latest
+CACHE=${ADVCOORD_BASE_CACHE:-/var/tmp/advcoord-base-rootfs}
+export BUILDAH_ISOLATION=chroot STORAGE_DRIVER=${STORAGE_DRIVER:-vfs}
+
+if ! buildah inspect --type image "$BASE" >/dev/null 2>&1; then
+  if [ ! -x "$CACHE/usr/bin/python3" ]; then
+    echo "== debootstrap bookworm into $CACHE"
+    rm -rf "$CACHE"
+    debootstrap --variant=minbase --include=python3,python3-venv,ca-certificates,passwd \
+      bookworm "$CACHE" http://deb.debian.org/debian >/dev/null
+    chroot "$CACHE" apt-get clean
+  fi
+  # This machine reaches PyPI through an egress proxy with its own CA: give the base the
+  # host's extra CAs (none on an ordinary network) so pip inside the build can verify it.
+  if compgen -G "/usr/local/share/ca-certificates/*.crt" >/dev/null; then
+    cp /usr/local/share/ca-certificates/*.crt "$CACHE/usr/local/share/ca-certificates/"
+    chroot "$CACHE" update-ca-certificates >/dev/null
+  fi
+  echo "== base image $BASE"
+  ctr=$(buildah from scratch)
+  mnt=$(buildah mount "$ctr")
+  cp -a "$CACHE"/. "$mnt"/
+  buildah umount "$ctr" >/dev/null
+  buildah config --env PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin --cmd /bin/sh "$ctr"
+  buildah commit --quiet "$ctr" "$BASE" >/dev/null
+  buildah rm "$ctr" >/dev/null
+fi
+
+echo "== buildah bud $IMAGE"
+start=$(date +%s)
+buildah bud --quiet --isolation chroot --format docker --layers=false --build-arg BASE="$BASE" -t "$IMAGE" . >/dev/null
+echo "built in $(( $(date +%s) - start )) s; $(buildah images --format '{{.Size}}' "$IMAGE")"
+echo "user $(buildah inspect --type image --format '{{.Docker.Config.User}}' "$IMAGE"), healthcheck" \
+  "$(buildah inspect --type image --format '{{.Docker.Config.Healthcheck.Test}}' "$IMAGE")"
+
+echo "== smoke test (buildah run)"
+ctr=$(buildah from "$IMAGE")
+trap 'buildah rm "$ctr" >/dev/null 2>&1 || true' EXIT
+buildah run --isolation chroot --user 10001 "$ctr" -- sh -c '
+  uvicorn app.main:app --host 127.0.0.1 --port 8000 >/tmp/uvicorn.log 2>&1 &
+  python3 - <<PY
+import json, sys, time, urllib.request
+url = "http://127.0.0.1:8000"
+for _ in range(120):
+    try:
+        if urllib.request.urlopen(url + "/readyz", timeout=2).status == 200:
+            break
+    except Exception:
+        time.sleep(1)
+else:
+    print(open("/tmp/uvicorn.log").read()); sys.exit(1)
+print("healthz:", urllib.request.urlopen(url + "/healthz").read().decode())
+req = urllib.request.Request(url + "/v1/worst-case", data=json.dumps(
+    {"model": "SI", "alpha": "3/10", "gamma": "3/5"}).encode(), headers={"content-type": "application/json"})
+body = json.load(urllib.request.urlopen(req))
+print("worst-case SI 3/10 3/5:", body["efficiency"]["exact"], body["certificate"]["status"])
+sys.exit(0 if body["efficiency"]["exact"] == "43/65" else 1)
+PY
+'
+echo "== image OK"
