@@ -17,12 +17,15 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from fractions import Fraction
 
+import numpy as np
+
 from .finite import MAX_FINITE_N, finite_worst_case
 from .model import budget, parse_alpha, parse_gamma, parse_ring_size
-from .policies import Policy, target_segments
+from .policies import Policy, place, policy_arrays, target_segments
 from .segments import parse_model, parse_ties, si_all_y_cost, x_segment_cost
 from .stability import static_stability
 
@@ -53,13 +56,27 @@ def spread(count: int, start: int, length: int) -> list[int]:
 
 
 def y_segment_placement(start: int, length: int, need: int, alpha: Fraction) -> list[int]:
-    """W1 ∪ W2 on the y-segment [start, start+length), padded to ``need`` agents."""
-    w1 = {t for t in range(length) if (alpha * (t + 1)).__floor__() > (alpha * t).__floor__()}
+    """W1 ∪ W2 on the y-segment [start, start+length), padded to ``need`` agents.
+
+    |W1| = ⌊α·length⌋, so |W1 ∪ W2| ≤ ⌊α·length⌋ + 3 ≤ need under both conventions when
+    α > 0; at α = 0 (need 2 with ties allowed) the two ends suffice and w is left out.
+    """
+    w1 = {t for t in range(length) if math.floor(alpha * (t + 1)) > math.floor(alpha * t)}
     rest = [t for t in range(length) if t not in w1 and t != length - 1]
-    chosen = w1 | {0, length - 1} | ({max(rest)} if rest else set())
+    chosen = w1 | {0, length - 1}
+    if rest and len(chosen) < need:
+        chosen.add(max(rest))  # w
     pad = [t for t in range(length) if t not in chosen]
     chosen |= set(pad[: max(0, need - len(chosen))])
-    return sorted(start + t for t in chosen)[:need] if len(chosen) > need else sorted(start + t for t in chosen)
+    assert len(chosen) == need, (length, need, alpha)
+    return sorted(start + t for t in chosen)
+
+
+def _all_y_placement(n: int, need: int, alpha: Fraction) -> list[int]:
+    """W1 around the whole ring (spacing ≤ ⌈1/α⌉), padded to ``need`` agents."""
+    chosen = [t for t in range(n) if math.floor(alpha * (t + 1)) > math.floor(alpha * t)][:need]
+    pad = [t for t in range(n) if t not in set(chosen)]
+    return sorted(chosen + pad[: need - len(chosen)])
 
 
 def _x_segment_placement(start: int, length: int, need: int) -> list[int]:
@@ -80,8 +97,7 @@ def _si_static(model, alpha, n, ties, res) -> tuple[str, list[int], list[int]]:
     if res.shape == "all-x":
         return "x" * n, [], []
     if res.shape == "all-y":
-        need = si_all_y_cost(n, alpha, ties)
-        return "y" * n, [], y_segment_placement(0, n, need, alpha)
+        return "y" * n, [], _all_y_placement(n, si_all_y_cost(n, alpha, ties), alpha)
     profile, blocks = _layout(res.patterns)
     xs, ys = [], []
     for start, pc in blocks:
@@ -151,10 +167,7 @@ def realize(model: str, *, alpha: object, gamma: object, n: int, ties: str = "ad
 
 
 def _placement_at(profile: str, policy: Policy) -> tuple[tuple[int, ...], tuple[int, ...]]:
-    import numpy as np
-
-    from .policies import place, policy_arrays
-
+    """The placement the policy uses when the ring is at its target."""
     state = np.array([0 if c == "x" else 1 for c in profile], np.uint8)
     ox, oy = np.zeros(len(profile), np.uint8), np.zeros(len(profile), np.uint8)
     place(state, *policy_arrays(policy), ox, oy)
