@@ -4,7 +4,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 DEVSTAMP := $(VENV)/.installed-dev
 
-.PHONY: venv venv-dev serve test test-slow bench load openapi image check-image lint-docker clean
+.PHONY: venv venv-dev serve test test-fast test-slow bench load openapi image check-image lint-docker clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV) || python3 -m venv $(VENV)
@@ -27,6 +27,9 @@ serve: $(STAMP)
 	$(VENV)/bin/uvicorn app.main:app --host 127.0.0.1 --port 8000
 
 test: $(DEVSTAMP)
+	$(PY) -m pytest -m "slow or not slow"
+
+test-fast: $(DEVSTAMP)
 	$(PY) -m pytest
 
 test-slow: $(DEVSTAMP)

@@ -53,11 +53,16 @@ class Saturation:
 
 def saturation(alpha: object) -> Saturation:
     """ℓ* = ⌈(2+α)/(1−α)⌉, value (ℓ*+α)/((1+α)(ℓ*+2)),
-    γ_sat^SI = (ℓ* + ⌈(2−α)/(1+α)⌉)/(ℓ*+2), γ_sat^DI = (2 + 2·1[α < 1/2])/(ℓ*+2)."""
+    γ_sat^SI = (ℓ* + ⌈(2−α)/(1+α)⌉)/(ℓ*+2), γ_sat^DI = (2 + 2·1[α ≤ 1/2])/(ℓ*+2).
+
+    The theorem prints 1[α < 1/2]: at α = 1/2 the x-segments of 2 of the repeated pattern
+    x²y^ℓ* fall at resistance α = 1−α, a tie, and the exact resistance-tree check shows the
+    ring x²y⁵x²y⁵ losing a y-segment without defenders (segments.x_segment_cost), so they
+    are defended there."""
     a = parse_alpha(alpha)
     ell = min_y_length("SI", a, "adversary")
     x_need = math.ceil((2 - a) / (1 + a))
     value = (ell + a) / ((1 + a) * (ell + 2))
     si = Fraction(ell + x_need, ell + 2)
-    di = Fraction(2 + (2 if a < Fraction(1, 2) else 0), ell + 2)
+    di = Fraction(2 + (2 if a <= Fraction(1, 2) else 0), ell + 2)
     return Saturation(a, ell, value, si, di)

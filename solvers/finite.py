@@ -39,9 +39,10 @@ from fractions import Fraction
 
 import numpy as np
 
-from .segments import PatternCost, pattern_cost, si_all_y_cost, x_segment_cost, y_segment_cost
+from .segments import (PatternCost, pattern_cost, pattern_half_welfare, si_all_y_cost, x_segment_cost,
+                       y_segment_cost)
 
-__all__ = ["MAX_FINITE_N", "FiniteWorstCase", "all_y_option", "finite_worst_case"]
+__all__ = ["MAX_FINITE_N", "FiniteWorstCase", "all_y_option", "single_pair_option", "finite_worst_case"]
 
 MAX_FINITE_N = 2000
 _INF = np.int64(1 << 40)
@@ -180,6 +181,24 @@ def _pattern_result(model, n, alpha, ties, avail, policy, extra) -> FiniteWorstC
     return FiniteWorstCase(eff, "patterns", pats, used + extra, policy)
 
 
+def single_pair_option(model, alpha, ties, n, avail, policy, extra) -> FiniteWorstCase | None:
+    """The best profile with one x- and one y-segment, costed as a ring's only segments
+    (for DI an x-segment at the tie α(lx−1) = 1−α needs no defence then; segments.py)."""
+    best = None
+    for lx in range(1, n):
+        cx = x_segment_cost(model, lx, alpha, ties, single=True)
+        cy = y_segment_cost(model, n - lx, alpha, ties)
+        if cx is None or cy is None or cx + cy > avail:
+            continue
+        key = (pattern_half_welfare(lx, n - lx, alpha), cx + cy)
+        if best is None or key < best[0]:
+            best = (key, PatternCost(lx, n - lx, cx, cy))
+    if best is None:
+        return None
+    (half, used), pc = best
+    return FiniteWorstCase(half / ((1 + alpha) * n), "patterns", ((pc, 1),), used + extra, policy)
+
+
 def _dynamic_all_y_options(n, alpha, ties) -> list[tuple[int, str]]:
     """(adversaries, policy) of the dynamic policies that hold all-y (module docstring)."""
     def holds(slack: Fraction) -> bool:  # leaving all-y costs slack more than entering it
@@ -210,6 +229,8 @@ def finite_worst_case(model: str, alpha: Fraction, budget: int, n: int, ties: st
     if model == "DI":
         options.append(finite_worst_case("SI", alpha, budget, n, ties))
         agg = _pattern_result("DI", n, alpha, ties, budget - 1, "aggressive", 1)
+        single = single_pair_option("DI", alpha, ties, n, budget - 1, "aggressive", 1)
+        options += [single] if single is not None else []
     else:
         agg = _pattern_result("SI", n, alpha, ties, budget, "static", 0)
     all_y = all_y_option(model, n, alpha, ties, budget)

@@ -18,7 +18,7 @@ MILP over integer lengths lx, ly and integer counts cx, cy (α = p/q):
   SI  adversary: q·cy ≥ p(ly+1) + 2q,  (q+p)·cx ≥ 2q − p(lx−1);  strict: + 1 on both right
       sides; cx ≥ 0, cx ≤ lx, cy ≤ ly  (the ceilings/floors of SPEC §4 as integer variables)
   DI  (q−p)·ly ≥ 2q+p (strict +1), cy = 2, cx = 2d with d binary,
-      p(lx−1) ≥ (q−p)(1−d) (strict q−p+1), lx ≥ 2.
+      p(lx−1) ≥ (q−p+1)(1−d), lx ≥ 2 (n → ∞ means many segments: defended at the tie).
 
 With μ > 0 the objective drives cx, cy to their least values; the exact recomputation uses
 the least values in any case (segments.pattern_cost).  The objective is scaled to integer
@@ -98,7 +98,8 @@ def pricing_model(model: str, alpha: Fraction, ties: str) -> pyo.ConcreteModel:
         m.y_held = pyo.Constraint(expr=(q - p) * m.ly >= 2 * q + p + strict)
         m.y_count = pyo.Constraint(expr=m.cy == 2)
         m.x_count = pyo.Constraint(expr=m.cx == 2 * m.defend)
-        m.x_falls = pyo.Constraint(expr=p * (m.lx - 1) >= (q - p + strict) * (1 - m.defend))
+        # undefended only if α(lx−1) > 1−α: many segments are defended at the tie (segments.py)
+        m.x_falls = pyo.Constraint(expr=p * (m.lx - 1) >= (q - p + 1) * (1 - m.defend))
         if p == 0 and strict:  # no x-segment can be held uniquely (segments.py): infeasible
             m.x_held = pyo.Constraint(expr=m.lx <= 1)
     return m

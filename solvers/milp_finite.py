@@ -13,8 +13,9 @@ total splits into k_r lengths in [a_r, b_r]), for x-runs and y-runs:
 
 On a ring any m x-lengths and m y-lengths interleave into a profile, so this is exactly
 the set of segment profiles (finite.py's docstring).  The objective is integral, so the
-absolute gap 1/2 proves the exact optimum.  The ring without segments (all-x, all-y) and
-DI's static and dynamic all-y options are taken from :mod:`solvers.finite`.
+absolute gap 1/2 proves the exact optimum.  The ring without segments (all-x, all-y),
+DI's static and dynamic all-y options and DI's single-pair profiles (costed by the
+single-segment tie rule) are taken from :mod:`solvers.finite`.
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ import numpy as np
 from scipy import sparse
 
 from .certificate import Certificate, Status
-from .finite import FiniteWorstCase, all_y_option
+from .finite import FiniteWorstCase, all_y_option, single_pair_option
 from .highs_model import silence_highs_banner
 from .segments import pattern_cost, x_segment_cost, y_segment_cost
 
@@ -149,6 +150,9 @@ def solve_finite(model: str, alpha: Fraction, budget: int, n: int, ties: str, *,
                 status, message = Status.FAILED, str(err)
         elif st is not Status.INFEASIBLE:
             status, message = st, f"HiGHS stopped on the {family} ILP: {st.value}"
+    if model == "DI":
+        single = single_pair_option("DI", alpha, ties, n, budget - 1, "aggressive", 1)
+        options += [single] if single is not None else []
     all_y = all_y_option(model, n, alpha, ties, budget)
     if all_y is not None:
         options.append(all_y)

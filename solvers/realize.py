@@ -111,8 +111,10 @@ def _di_policy(alpha, n, ties, res) -> tuple[str, Policy]:
         kind = "frontier" if res.policy == "frontier" else "aggressive-all-y"
         return "y" * n, Policy(kind, n, target="y" * n, budget=res.adversaries)
     profile, _ = _layout(res.patterns)
-    defend = tuple(t == 0 and x_segment_cost("DI", length, alpha, ties) == 2
-                   for _, length, t in target_segments(profile))
+    segments = target_segments(profile)
+    single = sum(t == 0 for *_, t in segments) == 1
+    defend = tuple(t == 0 and x_segment_cost("DI", length, alpha, ties, single=single) == 2
+                   for _, length, t in segments)
     return profile, Policy("aggressive", n, target=profile, defend=defend, budget=res.adversaries)
 
 

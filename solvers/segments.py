@@ -14,7 +14,9 @@ SI (static informed, eqs. y_nec / x_nec):
   all-y ring ⌈αn⌉                    | ⌊αn⌋ + 1
 DI (dynamic informed, aggressive policy, Definition 3):
   y-segment  2, feasible iff ly ≥ (2+α)/(1−α)   | ly > (2+α)/(1−α)
-  x-segment  lx ≥ 2 (Lemma 5.2); 2 defenders iff α(lx−1) < 1−α | α(lx−1) ≤ 1−α, else 0
+  x-segment  lx ≥ 2 (Lemma 5.2); 2 defenders iff α(lx−1) ≤ 1−α, else 0 (both conventions,
+             except a ring's only x-segment with ties allowed: iff α(lx−1) < 1−α, as in
+             SPEC §4; see x_segment_cost)
   plus one offensive adversary for the whole ring (finite n only).
   At α = 0 x and y are symmetric and, with ``strict``, no segment profile is the unique
   SSS of Definition 3's policy (shifted profiles tie; found by the exact resistance-tree
@@ -105,8 +107,14 @@ def y_segment_cost(model: str, ly: int, alpha: Fraction, ties: str) -> int | Non
     return 2 if ok else None
 
 
-def x_segment_cost(model: str, lx: int, alpha: Fraction, ties: str) -> int | None:
-    """Adversaries one x-segment of ``lx`` agents needs, or None if it cannot be held."""
+def x_segment_cost(model: str, lx: int, alpha: Fraction, ties: str, *, single: bool = False) -> int | None:
+    """Adversaries one x-segment of ``lx`` agents needs, or None if it cannot be held.
+
+    DI: at the tie α(lx−1) = 1−α an undefended x-segment is held (ties allowed) only when it
+    is the ring's only x-segment (``single=True``); with two or more, the exact
+    resistance-tree check found the target losing a y-segment (n = 13, 14), so several
+    segments are defended at the tie, as with ``strict``.
+    """
     p, q = alpha.numerator, alpha.denominator
     if model == "SI":
         slack = 2 * q - p * (lx - 1)  # q·(2 − α(lx−1))
@@ -118,7 +126,7 @@ def x_segment_cost(model: str, lx: int, alpha: Fraction, ties: str) -> int | Non
     if lx < 2 or (p == 0 and ties == "strict"):
         return None  # α = 0, strict: see the module docstring
     falls = p * (lx - 1), q - p  # α(lx−1) vs 1−α, scaled by q
-    defend = falls[0] < falls[1] if ties == "adversary" else falls[0] <= falls[1]
+    defend = falls[0] < falls[1] if (ties == "adversary" and single) else falls[0] <= falls[1]
     return 2 if defend else 0
 
 

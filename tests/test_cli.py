@@ -43,7 +43,7 @@ def test_worst_case_finite_text(capsys):
 def test_saturation(capsys):
     code, out, _ = run(capsys, "saturation", "--alpha", "1/2", "--json")
     data = json.loads(out)
-    assert code == 0 and data["ell_star"] == 5 and data["gamma_sat_di"]["exact"] == "2/7"
+    assert code == 0 and data["ell_star"] == 5 and data["gamma_sat_di"]["exact"] == "4/7"  # defended at the tie α = 1/2
 
 
 def test_curve_csv(capsys):

@@ -38,7 +38,7 @@ def test_worst_case_exact_values(client):
 
 def test_saturation_and_curve(client):
     r = client.get("/v1/saturation", params={"alpha": "1/2"})
-    assert r.status_code == 200 and r.json()["ell_star"] == 5 and r.json()["gamma_sat_di"]["exact"] == "2/7"
+    assert r.status_code == 200 and r.json()["ell_star"] == 5 and r.json()["gamma_sat_di"]["exact"] == "4/7"
     r = client.post("/v1/curve", json={"model": "SI", "alpha": "1/2", "gammas": ["0", "1/2", "1"]})
     points = r.json()["points"]
     assert [p["efficiency"]["exact"] for p in points] == ["1", "2/3", "11/21"]

@@ -97,3 +97,31 @@ def test_su_arrangement_is_the_best_placement_for_the_system(alpha, n):
         best = max(static_stability(n, alpha, [], (0,) + rest).efficiency
                    for rest in combinations(range(1, n), b - 1))
         assert realize("SU", alpha=alpha, gamma=Fraction(b, n), n=n).efficiency == best
+
+
+# The one family the exact check refutes (n ≤ 14, every budget): with `strict`, α = 1/3,
+# the 14-ring x²y⁴x⁴y⁴ is stochastically stable but ties with the profile that lost its
+# second y-segment (two segment pairs share the one offensive adversary).  Reported, not hidden.
+KNOWN_NOT_UNIQUE = {(14, Fraction(1, 3), 7, "strict"), (14, Fraction(1, 3), 8, "strict")}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+@pytest.mark.parametrize("n", [13, 14])
+def test_di_round_trip_at_the_largest_checked_rings_every_budget(n, ties):
+    for alpha in ALPHAS + [Fraction(1, 4), Fraction(1, 3)]:
+        for b in range(1, n + 1):
+            if (n, alpha, b, ties) in KNOWN_NOT_UNIQUE:
+                at = realize("DI", alpha=alpha, gamma=Fraction(b, n), n=n, ties=ties)
+                v = validate(alpha=alpha, profile=at.profile, policy=at.policy)
+                assert v.target_stable and not v.target_unique and v.efficiency == at.efficiency
+                continue
+            _round_trip("DI", alpha, Fraction(b, n), n, ties)
+
+
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+@pytest.mark.parametrize("alpha", [Fraction(1, 4), Fraction(1, 3), Fraction(1, 2)], ids=str)
+def test_di_round_trip_at_tie_points_every_budget(alpha, ties):
+    """α = 1/m: an x-segment of m agents falls at the tie α(lx−1) = 1−α."""
+    for b in range(1, 13):
+        _round_trip("DI", alpha, Fraction(b, 12), 12, ties)

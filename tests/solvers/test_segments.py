@@ -27,21 +27,25 @@ def test_di_costs_follow_spec_section_4(alpha, ties):
         assert y_segment_cost("DI", ly, alpha, ties) == (2 if ok else None)
     for lx in range(2, 60):
         fall = alpha * (lx - 1)
-        defend = fall < 1 - alpha if ties == "adversary" else fall <= 1 - alpha
+        defend = fall <= 1 - alpha  # several segments: defended at the tie (resistance trees)
+        alone = fall < 1 - alpha if ties == "adversary" else defend  # the ring's only x-segment
         held = not (alpha == 0 and ties == "strict")  # symmetric game: never unique
         assert x_segment_cost("DI", lx, alpha, ties) == ((2 if defend else 0) if held else None)
+        assert x_segment_cost("DI", lx, alpha, ties, single=True) == ((2 if alone else 0) if held else None)
     assert x_segment_cost("DI", 1, alpha, ties) is None
 
 
-@pytest.mark.parametrize("alpha, lx, adversary, strict", [
-    (Fraction(1, 2), 2, 0, 2),   # α = 1/2: an x-segment of 2 needs defence only strictly
+@pytest.mark.parametrize("alpha, lx, alone, several", [
+    (Fraction(1, 2), 2, 0, 2),   # α = 1/2: an x-segment of 2 alone holds undefended (tied)
     (Fraction(1, 3), 3, 0, 2),   # α = 1/m: length m is a tie point
     (Fraction(1, 3), 2, 2, 2),
     (Fraction(1, 3), 4, 0, 0),
 ])
-def test_di_defence_at_tie_points(alpha, lx, adversary, strict):
-    assert x_segment_cost("DI", lx, alpha, "adversary") == adversary
-    assert x_segment_cost("DI", lx, alpha, "strict") == strict
+def test_di_defence_at_tie_points(alpha, lx, alone, several):
+    assert x_segment_cost("DI", lx, alpha, "adversary", single=True) == alone
+    assert x_segment_cost("DI", lx, alpha, "adversary") == several
+    assert x_segment_cost("DI", lx, alpha, "strict") == several
+    assert x_segment_cost("DI", lx, alpha, "strict", single=True) == several
 
 
 def test_min_lengths(alpha, ties):
