@@ -47,6 +47,8 @@ ctr=$(buildah from "$IMAGE")
 trap 'buildah rm "$ctr" >/dev/null 2>&1 || true' EXIT
 buildah run --isolation chroot --user 10001 "$ctr" -- sh -c '
   uvicorn app.main:app --host 127.0.0.1 --port 8000 >/tmp/uvicorn.log 2>&1 &
+  server=$!
+  trap "kill \$server 2>/dev/null" EXIT
   python3 - <<PY
 import json, sys, time, urllib.request
 url = "http://127.0.0.1:8000"
