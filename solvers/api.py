@@ -23,7 +23,7 @@ from .segments import INFORMED_MODELS, parse_model, parse_ties
 __all__ = ["METHODS", "MAX_CURVE_POINTS", "MAX_TIME_LIMIT", "Pattern", "WorstCase", "Curve", "worst_case",
            "curve"]
 
-METHODS = ("milp", "exact")
+METHODS = ("auto", "milp", "exact")
 MAX_CURVE_POINTS = 10_001
 MAX_TIME_LIMIT = 600.0
 
@@ -60,13 +60,23 @@ class WorstCase:
     k: int
     n: int | None
     ties: str
-    method: str  # "milp", "exact" or, for SU and DU, "closed-form"
+    method: str  # the method that gave the answer: "milp", "exact" or, for SU and DU, "closed-form"
     efficiency: Fraction
     patterns: tuple[Pattern, ...]
     policy: str
     budget: int | None  # ⌊γn⌋ for finite n
     adversaries_used: Fraction  # per agent (asymptotic) or a count (finite n)
-    certificate: Certificate | None = None  # method="milp" only
+    certificate: Certificate | None = None  # whenever the MILP ran
+    proven: bool = True  # False only for an explicit method="milp" that did not prove optimality
+    note: str = ""  # why the method differs from the one asked for, or why it is not proven
+
+    @property
+    def lower_bound(self) -> Fraction | None:
+        """A proven lower bound on the worst-case efficiency: the efficiency itself when
+        proven, else the MILP's bound (None when it has none)."""
+        if self.proven:
+            return self.efficiency
+        return None if self.certificate is None else self.certificate.lower_bound
 
 
 def _check_k(k: object, model: str, n: int | None) -> int:
@@ -105,16 +115,18 @@ def _check(model, alpha, gamma, k, n, ties, method):
 
 
 def worst_case(model: str, *, alpha: object, gamma: object, k: int = 1, n: int | None = None,
-               ties: str = "adversary", method: str = "milp", time_limit: float = DEFAULT_TIME_LIMIT,
+               ties: str = "adversary", method: str = "auto", time_limit: float = DEFAULT_TIME_LIMIT,
                cross_check: bool = False) -> WorstCase:
     """The exact worst-case efficiency of log-linear learning under attack.
 
     ``model`` ∈ {SI, DI, SU, DU}; ``n=None`` gives the n → ∞ bound (Theorems 2.1, 2.2, 3.1,
     3.2, exact infimum), an integer n the exact minimum on the n-ring with budget ⌊γn⌋.
-    SI and DI are solved by ``method="milp"`` (HiGHS, with a ``certificate``; its status
-    says whether the value is proven) or ``"exact"`` (envelope / DP); SU and DU by their
-    closed forms.  ``time_limit`` (seconds) bounds a MILP solve; ``cross_check=True``
-    also runs the exact method and records its value in the certificate.
+    SI and DI: ``method="auto"`` (default) runs the MILP (HiGHS, with a ``certificate``)
+    and, if it does not prove optimality, answers by the exact method and says so in
+    ``note``; ``"milp"`` returns the MILP's answer as it is (``proven=False`` with the best
+    attack found and ``lower_bound`` when not optimal); ``"exact"`` runs the envelope / DP
+    only.  SU and DU use their closed forms.  ``time_limit`` (seconds) bounds a MILP
+    solve; ``cross_check=True`` also runs the exact method and records its value.
     """
     model, alpha, gamma, k, n, ties, method = _check(model, alpha, gamma, k, n, ties, method)
     time_limit, cross_check = _check_solver_options(time_limit, cross_check)
@@ -124,7 +136,19 @@ def worst_case(model: str, *, alpha: object, gamma: object, k: int = 1, n: int |
     if model == "DU":
         return WorstCase(**args, method="closed-form", **_du(alpha, gamma, k))
     solve = _asymptotic if n is None else _finite
-    return WorstCase(**args, method=method, **solve(model, alpha, gamma, n, ties, method, time_limit, cross_check))
+    if method == "exact":
+        return WorstCase(**args, method="exact", **solve(model, alpha, gamma, n, ties, "exact", time_limit, False))
+    found = WorstCase(**args, method="milp", **solve(model, alpha, gamma, n, ties, "milp", time_limit, cross_check))
+    cert = found.certificate
+    if cert.status is Status.OPTIMAL:
+        return found
+    why = f"the MILP stopped with status {cert.status.value}" + (f" ({cert.message})" if cert.message else "")
+    if method == "milp":
+        bound = "none" if cert.lower_bound is None else f"{cert.lower_bound} ≈ {float(cert.lower_bound):.6f}"
+        return replace(found, proven=False, note=f"NOT PROVEN: {why}; the attack shown is the best found, its "
+                       f"efficiency an upper bound on the worst case; proven lower bound: {bound}")
+    exact = WorstCase(**args, method="exact", **solve(model, alpha, gamma, n, ties, "exact", time_limit, False))
+    return replace(exact, certificate=cert, note=f"{why}; answered by the exact method instead")
 
 
 def _limit(kind: str, cost: Fraction, share: Fraction) -> Pattern:
@@ -165,11 +189,12 @@ def _checked(cert: Certificate, exact_value: Fraction | None, value: Fraction) -
     status, message = cert.status, cert.message
     if status is Status.OPTIMAL and exact_value != value:
         status, message = Status.FAILED, f"cross-check: exact method gives {exact_value}"
-    return replace(cert, status=status, message=message, cross_check=exact_value)
+    bound = cert.lower_bound if status is Status.OPTIMAL or status is cert.status else None
+    return replace(cert, status=status, message=message, cross_check=exact_value, lower_bound=bound)
 
 
 def _trivial_certificate(message: str) -> Certificate:
-    return Certificate("milp", Status.OPTIMAL, (), 0.0, 0, 0, 0.0, 0.0, message)
+    return Certificate("milp", Status.OPTIMAL, (), 0.0, 0, 0, 0.0, 0.0, message, lower_bound=Fraction(1))
 
 
 def _solve_family(family, alpha, gamma, ties, method, time_limit, cross_check):
@@ -183,18 +208,26 @@ def _solve_family(family, alpha, gamma, ties, method, time_limit, cross_check):
     return sol.value, sol.mix, cert
 
 
+def _least_bound(*bounds: Fraction | None) -> Fraction | None:
+    return None if any(b is None for b in bounds) else min(bounds)
+
+
 def _best_family(model, alpha, gamma, ties, method, time_limit, cross_check):
     """SI: its envelope.  DI: the lower of its aggressive envelope and SI's (a static policy
-    is a dynamic one); a certificate is optimal only if both solves are."""
+    is a dynamic one); a certificate is optimal only if both solves are, and its lower
+    bound is the lesser of the two."""
     value, used, cert = _solve_family(model, alpha, gamma, ties, method, time_limit, cross_check)
     if model == "SI":
         return "SI", value, used, cert
     si_value, si_used, si_cert = _solve_family("SI", alpha, gamma, ties, method, time_limit, cross_check)
-    if cert is not None and si_cert.status is not Status.OPTIMAL:
-        cert = replace(cert, status=si_cert.status, message=f"SI part: {si_cert.message}")
+    if cert is not None:
+        bound = _least_bound(cert.lower_bound, si_cert.lower_bound)
+        cert, si_cert = replace(cert, lower_bound=bound), replace(si_cert, lower_bound=bound)
+        if si_cert.status is not Status.OPTIMAL:
+            cert = replace(cert, status=si_cert.status, message=f"SI part: {si_cert.message}")
     if si_value < value:
         note = "static SI placement beats the aggressive policy"
-        merged = None if cert is None else replace(si_cert, status=cert.status, message=note)
+        merged = None if cert is None else replace(si_cert, status=cert.status, message=cert.message or note)
         return "SI", si_value, si_used, merged
     return "DI", value, used, cert
 

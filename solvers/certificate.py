@@ -36,10 +36,14 @@ def status_from_highs(model_status: object) -> Status:
 
 @dataclass(frozen=True)
 class DinkelbachStep:
-    """One Dinkelbach iteration: the parameter λ_k and F(λ_k) = min N − λ_k·D, exact."""
+    """One Dinkelbach iteration: λ_k and N − λ_k·D at the point found, in rationals.
+
+    A step with ``value`` 0 ends the loop and is always decided by the exact oracle, so
+    0 there is the proven minimum F(λ_k)."""
 
     lam: Fraction
     value: Fraction
+    source: str = "highs"  # who found the point: "highs" (the MILP) or "exact" (pricing_exact)
 
 
 @dataclass(frozen=True)
@@ -65,7 +69,9 @@ class Certificate:
     recomputation from the integer solution agrees (F = 0 at the end of every Dinkelbach
     loop, budget respected) and, for the asymptotic problem, the dual bound π − μγ equals
     the primal value.  ``cross_check`` is the efficiency the independent exact method gives
-    when asked for, ``None`` otherwise.
+    when asked for, ``None`` otherwise.  ``lower_bound`` is a proven lower bound on the
+    efficiency (equal to it when optimal; on a time limit the best bound proven so far, or
+    ``None``).
     """
 
     method: str
@@ -78,6 +84,7 @@ class Certificate:
     solve_seconds: float
     message: str = ""
     cross_check: Fraction | None = None
+    lower_bound: Fraction | None = None  # proven lower bound on the efficiency, if any
 
     @property
     def dinkelbach_trace(self) -> tuple[DinkelbachStep, ...]:

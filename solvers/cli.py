@@ -16,7 +16,10 @@ from .report import curve_json, ring_attack_json, saturation_json, simulation_js
 from .simulate import simulate
 from .table1 import render_table1, table1
 
-__all__ = ["main", "build_parser"]
+__all__ = ["main", "build_parser", "EXIT_INVALID", "EXIT_NOT_PROVEN"]
+
+EXIT_INVALID = 2  # bad input: the message names the argument
+EXIT_NOT_PROVEN = 3  # method=milp stopped before proving optimality (time limit, failure)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -76,13 +79,15 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--method", default=None, help="milp (worst-case default) or exact (curve default)")
 
 
-def _print_worst_case(args) -> None:
+def _print_worst_case(args) -> int:
     wc = worst_case(args.model, alpha=args.alpha, gamma=args.gamma, k=args.k, n=args.n,
-                    ties=args.ties, method=args.method or "milp", time_limit=args.time_limit,
+                    ties=args.ties, method=args.method or "auto", time_limit=args.time_limit,
                     cross_check=args.cross_check)
     if args.json:
         print(json.dumps(worst_case_json(wc), indent=2))
-        return
+        return 0 if wc.proven else EXIT_NOT_PROVEN
+    if not wc.proven:
+        print("NOT PROVEN: the number below is the best attack found, not the worst case")
     where = "n → ∞" if wc.n is None else f"n = {wc.n}, budget {wc.budget}"
     print(f"{wc.model}  α = {wc.alpha}  γ = {wc.gamma}  ({where}, ties = {wc.ties})")
     print(f"efficiency = {wc.efficiency}  ≈ {float(wc.efficiency):.6f}   policy: {wc.policy}")
@@ -96,6 +101,9 @@ def _print_worst_case(args) -> None:
         check = "" if cert.cross_check is None else f", exact method: {cert.cross_check}"
         print(f"certificate: {cert.status.value} ({cert.solves} HiGHS solves, {len(cert.rounds)} rounds, "
               f"{cert.nodes} nodes{check}) {cert.message}".rstrip())
+    if wc.note:
+        print(f"note: {wc.note}")
+    return 0 if wc.proven else EXIT_NOT_PROVEN
 
 
 def _print_saturation(args) -> None:
@@ -163,11 +171,10 @@ def main(argv: list[str] | None = None) -> int:
     handler = {"worst-case": _print_worst_case, "saturation": _print_saturation, "curve": _print_curve,
                "simulate": _print_simulation, "table1": _print_table1}
     try:
-        handler[args.command](args)
+        return handler[args.command](args) or 0
     except InvalidInput as err:
         print(f"advcoord: error: {err}", file=sys.stderr)
-        return 2
-    return 0
+        return EXIT_INVALID
 
 
 if __name__ == "__main__":

@@ -31,12 +31,15 @@ convex hull computed in exact integer arithmetic.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
 
-from .segments import PatternCost, min_y_length, pattern_cost, x_segment_cost, y_segment_cost
+import numpy as np
+from scipy.spatial import ConvexHull, QhullError
+
+from .pricing_exact import count_arrays
+from .segments import PatternCost, min_y_length
 
 __all__ = ["HullPoint", "Envelope", "candidate_patterns", "asymptotic_envelope"]
 
@@ -73,19 +76,8 @@ class Envelope:
         return verts[-1].value, ((verts[-1], Fraction(1)),)
 
 
-def _first_of_each_run(cost: Callable[[int], int | None], start: int, end: int) -> list[int]:
-    """The first feasible length of each run of equal cost in [start, end]."""
-    firsts: list[int] = []
-    seen: set[int] = set()
-    for length in range(start, end + 1):
-        c = cost(length)
-        if c is not None and c not in seen:
-            seen.add(c)
-            firsts.append(length)
-    return firsts
-
-
-def _x_candidates(model: str, alpha: Fraction, ties: str) -> list[int]:
+def _x_candidates(model: str, alpha: Fraction, ties: str) -> np.ndarray:
+    """The first feasible lx of each run of equal x-count (point 3 of the docstring)."""
     p, q = alpha.numerator, alpha.denominator
     if p == 0:
         end = 3
@@ -93,31 +85,68 @@ def _x_candidates(model: str, alpha: Fraction, ties: str) -> list[int]:
         end = 2 * q // p + 2
     else:
         end = (q - p) // p + 2
-    return _first_of_each_run(lambda lx: x_segment_cost(model, lx, alpha, ties), 1, end)
+    lengths = np.arange(1, end + 1, dtype=np.int64)
+    counts = count_arrays(model, alpha, ties, lengths, "x")
+    ok = counts >= 0
+    lengths, counts = lengths[ok], counts[ok]
+    first = np.concatenate([[True], np.diff(counts) != 0]) if lengths.size else np.zeros(0, bool)
+    return lengths[first]
 
 
-def _y_candidates(model: str, alpha: Fraction, ties: str) -> list[int]:
+def _y_candidates(model: str, alpha: Fraction, ties: str) -> np.ndarray:
+    """Both ends of each run of equal y-count over one period (points 1 and 2)."""
     first = min_y_length(model, alpha, ties)
     if model == "DI":
-        return [first]
+        return np.array([first], dtype=np.int64)
     last = first + alpha.denominator - 1
-    cost = [y_segment_cost(model, ly, alpha, ties) for ly in range(first - 1, last + 2)]
-    keep = []
-    for i, ly in enumerate(range(first, last + 1), start=1):
-        if ly in (first, last) or cost[i] != cost[i - 1] or cost[i] != cost[i + 1]:
-            keep.append(ly)
-    return keep
+    cost = count_arrays(model, alpha, ties, np.arange(first - 1, last + 2, dtype=np.int64), "y")
+    mid = cost[1:-1]
+    keep = (mid != cost[:-2]) | (mid != cost[2:])
+    keep[0] = keep[-1] = True
+    return np.arange(first, last + 1, dtype=np.int64)[keep]
 
 
 def candidate_patterns(model: str, alpha: Fraction, ties: str) -> list[PatternCost]:
     """The finite pattern set proven sufficient in the module docstring."""
-    out = []
-    for lx in _x_candidates(model, alpha, ties):
-        for ly in _y_candidates(model, alpha, ties):
-            pc = pattern_cost(model, lx, ly, alpha, ties)
-            if pc is not None:
-                out.append(pc)
-    return out
+    lx, ly, cx, cy = _candidate_arrays(model, alpha, ties)
+    return [PatternCost(int(a), int(b), int(c), int(d)) for a, b, c, d in zip(lx, ly, cx, cy)]
+
+
+def _candidate_arrays(model: str, alpha: Fraction, ties: str) -> tuple[np.ndarray, ...]:
+    """(lx, ly, cx, cy) of the candidate set, feasible patterns only."""
+    xs, ys = _x_candidates(model, alpha, ties), _y_candidates(model, alpha, ties)
+    lx, ly = np.repeat(xs, ys.size), np.tile(ys, xs.size)
+    cx, cy = count_arrays(model, alpha, ties, lx, "x"), count_arrays(model, alpha, ties, ly, "y")
+    ok = (cx >= 0) & (cy >= 0)
+    return lx[ok], ly[ok], cx[ok], cy[ok]
+
+
+def _near_lower_hull(cost: np.ndarray, value: np.ndarray) -> np.ndarray:
+    """Indices of the points within 1e-9 of a lower hull computed in floats.
+
+    The float hull's vertices are input points, so the chain through them lies on or
+    above the exact lower hull up to rounding (below 1e-12 here: coordinates are ≤ 2 and
+    exact to 1e-15); every exact hull vertex therefore passes the test, and the exact
+    hull of the survivors equals the exact hull of all points."""
+    if cost.size < 64:
+        return np.arange(cost.size)
+    order = np.lexsort((value, cost))
+    c, v = cost[order], value[order]
+    try:
+        hull = ConvexHull(np.column_stack([c, v]))
+    except QhullError:  # degenerate (collinear) input: no pre-filter
+        return np.arange(cost.size)
+    idx = np.sort(hull.vertices)
+    chain: list[int] = []
+    for i in idx:  # lower chain of the float hull vertices, by cost
+        while len(chain) >= 2 and ((c[chain[-1]] - c[chain[-2]]) * (v[i] - v[chain[-2]])
+                                   - (v[chain[-1]] - v[chain[-2]]) * (c[i] - c[chain[-2]])) <= 0:
+            chain.pop()
+        chain.append(int(i))
+    envelope = np.interp(c, c[chain], v[chain])
+    keep = v <= envelope + 1e-9
+    keep[chain] = True
+    return np.sort(order[keep])
 
 
 def _homogeneous(points_h: list[tuple[int, int, int, object]]) -> list[tuple[int, int, int, object]]:
@@ -144,9 +173,12 @@ def asymptotic_envelope(model: str, alpha: Fraction, ties: str) -> Envelope:
     p, q = alpha.numerator, alpha.denominator
     rows: list[tuple[int, int, int, object]] = [(0, q + p, q, "long-x")]
     rows.append((p, q, q, "long-y") if model == "SI" else (0, q, q, "long-y"))
-    for pc in candidate_patterns(model, alpha, ties):
-        g_scaled = (q + p) * pc.lx + q * pc.ly - (2 * q + p)  # q·g
-        rows.append((q * pc.adversaries, g_scaled, q * pc.length, pc))
+    lx, ly, cx, cy = _candidate_arrays(model, alpha, ties)
+    adv, length = cx + cy, lx + ly
+    g_scaled = (q + p) * lx + q * ly - (2 * q + p)  # q·g
+    for i in _near_lower_hull(adv / length, g_scaled / (q * length)).tolist():
+        pc = PatternCost(int(lx[i]), int(ly[i]), int(cx[i]), int(cy[i]))
+        rows.append((q * pc.adversaries, int(g_scaled[i]), q * pc.length, pc))
     hull = _homogeneous(rows)
     vertices = []
     for c, g, l, src in hull:

@@ -50,6 +50,7 @@ from .certificate import Certificate, DinkelbachStep, PricingRound, Status
 from .exact import HullPoint
 from .highs_model import MAX_EXACT_COEFFICIENT, HighsModel
 from .milp_master import Master
+from .pricing_exact import ExactPricer
 from .segments import PatternCost, min_y_length, pattern_cost, pattern_half_welfare
 
 __all__ = ["DEFAULT_TIME_LIMIT", "MilpSolution", "length_bounds", "pricing_model", "solve_asymptotic"]
@@ -121,7 +122,7 @@ def _scaled_costs(alpha: Fraction, mu: Fraction, lam: Fraction) -> dict[str, int
 
 class _Stats:
     def __init__(self):
-        self.solves, self.nodes, self.gap, self.seconds = 0, 0, 0.0, 0.0
+        self.solves, self.nodes, self.gap, self.seconds, self.exact = 0, 0, 0.0, 0.0, 0
 
     def add(self, res) -> None:
         self.solves += 1
@@ -130,52 +131,85 @@ class _Stats:
         self.seconds += res.seconds
 
 
-def _dinkelbach(pricer, model, alpha, ties, mu, start, deadline, stats):
-    """(status, message, trace, least-ratio pattern) of min (g + μc)/ℓ from ``start``."""
+def _highs_step(pricer, model, alpha, ties, mu, lam, remaining, stats):
+    """(status, message, pattern or None) of HiGHS's minimizer of N − λD; None: use the
+    exact oracle (coefficients beyond 2^53)."""
+    costs = _scaled_costs(alpha, mu, lam)
+    if costs is None:
+        return Status.OPTIMAL, "", None
+    res = pricer.solve(costs, time_limit=remaining)
+    stats.add(res)
+    if res.status is not Status.OPTIMAL:
+        return res.status, f"HiGHS stopped: {res.status.value}", None
+    v = res.values
+    pc = pattern_cost(model, v["lx"], v["ly"], alpha, ties)
+    if pc is None or pc.x_adversaries > v["cx"] or pc.y_adversaries > v["cy"]:
+        return Status.FAILED, f"HiGHS point {v} breaks the segment rules", None
+    return Status.OPTIMAL, "", pc
+
+
+def _f_value(pc: PatternCost, alpha: Fraction, mu: Fraction, lam: Fraction) -> Fraction:
+    return pattern_half_welfare(pc.lx, pc.ly, alpha) + mu * pc.adversaries - lam * pc.length
+
+
+def _dinkelbach(pricer, oracle, model, alpha, ties, mu, start, deadline, stats):
+    """(status, message, trace, least-ratio pattern) of min (g + μc)/ℓ from ``start``.
+
+    HiGHS proposes the minimizer of each F(λ_k); a step that HiGHS finds to be 0 (or
+    cannot state in integers below 2^53) is decided by the exact oracle, so the final
+    F = 0 of every loop is proven in rationals (pricing_exact)."""
     lam, best, trace = _ratio(start, alpha, mu), start, []
     while True:
-        costs = _scaled_costs(alpha, mu, lam)
-        if costs is None:
-            return Status.FAILED, "objective coefficients exceed 2^53; use method='exact'", trace, best
         remaining = deadline - time.perf_counter()
         if remaining <= 0:
             return Status.TIME_LIMIT, "time limit reached", trace, best
-        res = pricer.solve(costs, time_limit=remaining)
-        stats.add(res)
-        if res.status is not Status.OPTIMAL:
-            return res.status, f"HiGHS stopped: {res.status.value}", trace, best
-        v = res.values
-        pc = pattern_cost(model, v["lx"], v["ly"], alpha, ties)
-        if pc is None or pc.x_adversaries > v["cx"] or pc.y_adversaries > v["cy"]:
-            return Status.FAILED, f"HiGHS point {v} breaks the segment rules", trace, best
-        f_value = pattern_half_welfare(pc.lx, pc.ly, alpha) + mu * pc.adversaries - lam * pc.length
-        trace.append(DinkelbachStep(lam, f_value))
-        if f_value >= 0:
-            if f_value > 0:
-                return Status.FAILED, "HiGHS minimum lies above a known point", trace, best
+        status, message, pc = _highs_step(pricer, model, alpha, ties, mu, lam, remaining, stats)
+        if status is not Status.OPTIMAL:
+            return status, message, trace, best
+        source = "highs"
+        if pc is None or _f_value(pc, alpha, mu, lam) >= 0:
+            point = oracle.solve(mu, lam)
+            stats.exact += 1
+            pc, source = pattern_cost(model, point.lx, point.ly, alpha, ties), "exact"
+            if pc is None or pc.adversaries != point.cx + point.cy:
+                return Status.FAILED, f"exact oracle point {point} breaks the segment rules", trace, best
+        f_value = _f_value(pc, alpha, mu, lam)
+        trace.append(DinkelbachStep(lam, f_value, source))
+        if f_value > 0:
+            return Status.FAILED, "the pricing minimum lies above a known point", trace, best
+        if f_value == 0:
             return Status.OPTIMAL, "", trace, best
         lam, best = _ratio(pc, alpha, mu), pc
 
 
 def solve_asymptotic(model: str, alpha: Fraction, gamma: Fraction, ties: str, *,
                      time_limit: float = DEFAULT_TIME_LIMIT) -> MilpSolution:
-    """E(γ) for SI or DI by column generation with Dinkelbach pricing (arguments checked)."""
+    """E(γ) for SI or DI by column generation with Dinkelbach pricing (arguments checked).
+
+    Every completed pricing round proves the lower bound min(λ*, π) − μγ on E(γ) (the
+    dual point (π', μ) with π' = min(λ*, π) is feasible for every column); the
+    certificate's ``lower_bound`` is the best of them, as an efficiency."""
     t0 = time.perf_counter()
     deadline = t0 + time_limit
+    box = length_bounds(model, alpha, ties)
     pricer = HighsModel(pricing_model(model, alpha, ties))
+    oracle = ExactPricer(model, alpha, ties, box)
     build = time.perf_counter() - t0
     master, stats, rounds = Master(model, alpha), _Stats(), []
-    _, x_hi, y_lo, _ = length_bounds(model, alpha, ties)
-    seed = pattern_cost(model, x_hi, y_lo, alpha, ties)
+    seed = pattern_cost(model, box[1], box[2], alpha, ties)
     if seed is None:  # no pattern can be held (DI, α = 0, strict): the limits decide
         value, mix, _, _ = master.solve(gamma)
-        cert = Certificate("milp", Status.OPTIMAL, (), 0.0, 0, 0, build, 0.0, "no feasible pattern")
+        cert = Certificate("milp", Status.OPTIMAL, (), 0.0, 0, 0, build, 0.0, "no feasible pattern",
+                           lower_bound=value / (1 + alpha))
         return MilpSolution(value, mix, cert)
-    status, message = Status.OPTIMAL, ""
+    status, message, bound = Status.OPTIMAL, "", None
     while True:
         value, mix, mu, pi = master.solve(gamma)
         start = min(master.patterns() + [seed], key=lambda pc: _ratio(pc, alpha, mu))
-        status, message, trace, best = _dinkelbach(pricer, model, alpha, ties, mu, start, deadline, stats)
+        status, message, trace, best = _dinkelbach(pricer, oracle, model, alpha, ties, mu, start, deadline, stats)
+        if status is Status.OPTIMAL:
+            round_bound = min(trace[-1].lam, pi) - mu * gamma
+            bound = round_bound if bound is None else max(bound, round_bound)
         done = status is not Status.OPTIMAL or trace[-1].lam >= pi
         rounds.append(PricingRound(mu, pi, tuple(trace), None if done else (best.lx, best.ly)))
         if done:
@@ -183,8 +217,8 @@ def solve_asymptotic(model: str, alpha: Fraction, gamma: Fraction, ties: str, *,
         if not master.add(best):
             status, message = Status.FAILED, f"pattern {(best.lx, best.ly)} entered twice"
             break
-    if status is Status.OPTIMAL and value != pi - mu * gamma:
+    if status is Status.OPTIMAL and (value != pi - mu * gamma or bound != value):
         status, message = Status.FAILED, "dual bound differs from the primal value"
     cert = Certificate("milp", status, tuple(rounds), stats.gap, stats.nodes, stats.solves,
-                       build, stats.seconds, message)
+                       build, stats.seconds, message, lower_bound=None if bound is None else bound / (1 + alpha))
     return MilpSolution(value, mix, cert)

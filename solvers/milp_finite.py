@@ -158,5 +158,7 @@ def solve_finite(model: str, alpha: Fraction, budget: int, n: int, ties: str, *,
         options.append(all_y)
     best = min(options, key=lambda o: (o.efficiency, o.adversaries))
     total = time.perf_counter() - t0
-    cert = Certificate("milp", status, (), gap, nodes, len(runs), total - solve_seconds, solve_seconds, message)
+    bound = best.efficiency if status is Status.OPTIMAL else None
+    cert = Certificate("milp", status, (), gap, nodes, len(runs), total - solve_seconds, solve_seconds, message,
+                       lower_bound=bound)
     return best, cert

@@ -39,22 +39,30 @@ def _float_or_none(x: float) -> float | None:
 def certificate_json(cert: Certificate) -> dict:
     rounds = [{"mu": rational_json(r.mu), "pi": rational_json(r.pi),
                "entering": None if r.entering is None else {"lx": r.entering[0], "ly": r.entering[1]},
-               "trace": [{"lambda": rational_json(s.lam), "F": rational_json(s.value)} for s in r.trace]}
+               "trace": [_step_json(s) for s in r.trace]}
               for r in cert.rounds]
     return {
         "method": cert.method,
         "status": cert.status.value,
         "message": cert.message,
-        "dinkelbach_trace": [{"lambda": rational_json(s.lam), "F": rational_json(s.value)}
-                             for s in cert.dinkelbach_trace],
+        "dinkelbach_trace": [_step_json(s) for s in cert.dinkelbach_trace],
         "rounds": rounds,
         "mip_gap": _float_or_none(cert.mip_gap),
         "nodes": cert.nodes,
         "solves": cert.solves,
         "build_seconds": cert.build_seconds,
         "solve_seconds": cert.solve_seconds,
-        "cross_check": None if cert.cross_check is None else rational_json(cert.cross_check),
+        "cross_check": _optional(cert.cross_check),
+        "lower_bound": _optional(cert.lower_bound),
     }
+
+
+def _optional(value: Fraction | None) -> dict | None:
+    return None if value is None else rational_json(value)
+
+
+def _step_json(step) -> dict:
+    return {"lambda": rational_json(step.lam), "F": rational_json(step.value), "source": step.source}
 
 
 def worst_case_json(wc: WorstCase) -> dict:
@@ -66,7 +74,10 @@ def worst_case_json(wc: WorstCase) -> dict:
         "n": wc.n,
         "ties": wc.ties,
         "method": wc.method,
+        "proven": wc.proven,
+        "note": wc.note,
         "efficiency": rational_json(wc.efficiency),
+        "lower_bound": _optional(wc.lower_bound),
         "policy": wc.policy,
         "budget": wc.budget,
         "adversaries_used": rational_json(wc.adversaries_used),

@@ -94,3 +94,18 @@ def test_table1_layout_and_exact_columns(capsys):
     for c in cells:
         if c["model"] in ("SI", "DI") and not (c["model"] == "DI" and c["n"] == 20 and c["alpha"]["exact"] == "3/10"):
             assert abs(c["exact"]["value"] - c["paper"]) < 1e-4, c  # the paper's Table 1, 4 decimals
+
+
+def test_not_proven_prints_so_and_exits_3(capsys):
+    code, out, _ = run(capsys, "worst-case", "--model", "SI", "--alpha", "1234/9999", "--gamma", "5/9",
+                       "--method", "milp", "--time-limit", "0.000001")
+    assert code == 3 and out.startswith("NOT PROVEN") and "status time_limit" in out
+    code, out, _ = run(capsys, "worst-case", "--model", "SI", "--alpha", "1234/9999", "--gamma", "5/9",
+                       "--method", "milp", "--time-limit", "0.000001", "--json")
+    data = json.loads(out)
+    assert code == 3 and data["proven"] is False and data["certificate"]["status"] == "time_limit"
+
+
+def test_large_denominator_headline_is_the_worst_case(capsys):
+    code, out, _ = run(capsys, "worst-case", "--model", "SI", "--alpha", "1/999983", "--gamma", "0.6")
+    assert code == 0 and "efficiency = 237496/312495" in out and "certificate: optimal" in out

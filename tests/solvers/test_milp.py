@@ -143,3 +143,80 @@ def test_table1_bounds_by_milp(model, alpha, expected):
     wc = worst_case(model, alpha=alpha, gamma="0.6", ties="strict", cross_check=True)
     assert wc.efficiency == expected == wc.certificate.cross_check
     assert wc.certificate.status is Status.OPTIMAL and wc.certificate.mip_gap <= 1e-9
+
+
+# --- issue 9 item 1: never a wrong headline number -------------------------------------------------
+
+@pytest.mark.parametrize("alpha, expected", [("1/999983", Fraction(237496, 312495)),
+                                             ("499999/999983", Fraction(9499841, 14999820))])
+def test_large_denominators_are_certified_by_exact_pricing(alpha, expected):
+    """α = 1/999983 used to print a wrong 'failed' headline (coefficients beyond 2^53)."""
+    wc = worst_case("SI", alpha=alpha, gamma="0.6")
+    assert wc.method == "milp" and wc.proven and wc.certificate.status is Status.OPTIMAL
+    assert wc.efficiency == expected == worst_case("SI", alpha=alpha, gamma="0.6", method="exact").efficiency
+    assert wc.lower_bound == wc.certificate.lower_bound == expected
+    assert any(step.source == "exact" for rnd in wc.certificate.rounds for step in rnd.trace)
+
+
+def test_every_round_ends_with_an_exact_zero():
+    cert = worst_case("DI", alpha="3/10", gamma="3/5", method="milp").certificate
+    assert all(rnd.trace[-1].source == "exact" and rnd.trace[-1].value == 0 for rnd in cert.rounds)
+
+
+@pytest.mark.parametrize("n", [None, 2000])
+def test_default_method_falls_back_to_exact_and_says_why(n):
+    wc = worst_case("DI", alpha="1234/9999", gamma="5/9", n=n, time_limit=1e-6)
+    exact = worst_case("DI", alpha="1234/9999", gamma="5/9", n=n, method="exact")
+    assert wc.method == "exact" and wc.proven and wc.efficiency == exact.efficiency
+    assert wc.certificate.status is Status.TIME_LIMIT
+    assert wc.note.startswith("the MILP stopped with status time_limit") and "exact method" in wc.note
+
+
+@pytest.mark.parametrize("n", [None, 2000])
+def test_explicit_milp_says_not_proven(n):
+    wc = worst_case("DI", alpha="1234/9999", gamma="5/9", n=n, method="milp", time_limit=1e-6)
+    exact = worst_case("DI", alpha="1234/9999", gamma="5/9", n=n, method="exact").efficiency
+    assert wc.method == "milp" and not wc.proven and wc.note.startswith("NOT PROVEN")
+    assert wc.efficiency >= exact and wc.lower_bound is None
+
+
+def test_a_time_limit_after_one_round_keeps_a_proven_lower_bound(monkeypatch):
+    import solvers.milp as milp
+
+    real, calls = milp._dinkelbach, []
+
+    def stop_in_the_second_round(*args):
+        calls.append(1)
+        if len(calls) == 2:
+            return Status.TIME_LIMIT, "time limit reached", [], args[6]
+        return real(*args)
+
+    monkeypatch.setattr(milp, "_dinkelbach", stop_in_the_second_round)
+    wc = worst_case("SI", alpha="3/10", gamma="3/5", method="milp")
+    exact = Fraction(43, 65)
+    assert not wc.proven and wc.efficiency > exact
+    assert wc.lower_bound is not None and wc.lower_bound <= exact < wc.efficiency
+    assert f"proven lower bound: {wc.lower_bound}" in wc.note
+
+
+def test_cross_check_disagreement_is_failed_and_falls_back(monkeypatch):
+    import solvers.api as api
+
+    real = api.solve_asymptotic
+
+    def off_by_one(*args, **kw):
+        sol = real(*args, **kw)
+        return milp_solution_with(sol, value=sol.value + Fraction(1, 1000))
+
+    monkeypatch.setattr(api, "solve_asymptotic", off_by_one)
+    explicit = worst_case("SI", alpha="3/10", gamma="3/5", method="milp", cross_check=True)
+    assert explicit.certificate.status is Status.FAILED and not explicit.proven
+    assert explicit.certificate.lower_bound is None
+    auto = worst_case("SI", alpha="3/10", gamma="3/5", cross_check=True)
+    assert auto.method == "exact" and auto.efficiency == Fraction(43, 65) and "failed" in auto.note
+
+
+def milp_solution_with(sol, *, value):
+    from dataclasses import replace
+
+    return replace(sol, value=value)
