@@ -27,7 +27,7 @@ def python_loop(alpha: float, beta: float, attack: Policy, steps: int, seed: int
     rng = random.Random(seed)
     n = attack.n
     state = [0 if c == "x" else 1 for c in attack.target]
-    xs, ys = set(attack.x_adversaries), set(attack.y_adversaries)
+    xs, ys = set(attack.policy.x_adversaries), set(attack.policy.y_adversaries)
     start = time.perf_counter()
     for _ in range(steps):
         i = rng.randrange(n)
@@ -42,13 +42,13 @@ def tiled(attack, copies: int) -> Policy:
     """The 30-ring attack repeated ``copies`` times around a longer ring (same patterns)."""
     n = attack.n
     shift = lambda idx: tuple(i + k * n for k in range(copies) for i in idx)  # noqa: E731
-    return Policy("static", n * copies, shift(attack.x_adversaries), shift(attack.y_adversaries),
+    return Policy("static", n * copies, shift(attack.policy.x_adversaries), shift(attack.policy.y_adversaries),
                   target=attack.profile * copies)
 
 
 def main() -> None:
     print(f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, one core")
-    print("| n | β | kernel steps | kernel updates/s | flips | Python loop updates/s | speed-up |")
+    print("| n | β | kernel steps | kernel steps/s | flips | Python loop steps/s | speed-up |")
     print("|---:|---:|---:|---:|---:|---:|---:|")
     simulate(alpha="0.5", beta=1, n=30, policy=realize("SI", alpha="0.5", gamma="0.6", n=30), steps=10)  # JIT
     base = realize("SI", alpha="0.5", gamma="0.6", n=30, ties="strict")
@@ -58,8 +58,8 @@ def main() -> None:
             res = simulate(alpha="0.5", beta=beta, n=n, policy=attack, steps=steps)
             assert n > 30 or beta < 25 or res.time_at_target > 0.999
             py = python_loop(0.5, beta, attack, 200_000)
-            print(f"| {n} | {beta:g} | {steps:.0e} | {res.updates_per_second:.3g} | {res.flips} | {py:.3g} | "
-                  f"{res.updates_per_second / py:.0f}× |")
+            print(f"| {n} | {beta:g} | {steps:.0e} | {res.steps_per_second:.3g} | {res.flips} | {py:.3g} | "
+                  f"{res.steps_per_second / py:.0f}× |")
     start = time.perf_counter()
     subprocess.run([sys.executable, "-m", "solvers.cli", "table1"], check=True, capture_output=True)
     print(f"\n`advcoord table1` (30 reps × 10^6 steps, 36 cells): {time.perf_counter() - start:.1f} s wall")

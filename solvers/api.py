@@ -14,7 +14,8 @@ from .certificate import Certificate, Status
 from .closed_form import du_efficiency, su_converted_share, su_efficiency
 from .errors import InvalidInput
 from .exact import asymptotic_envelope
-from .finite import MAX_FINITE_N, finite_worst_case
+from .finite import MAX_FINITE_N, finite_worst_case, parse_offensive
+from .finite_curve import finite_efficiencies
 from .milp import DEFAULT_TIME_LIMIT, solve_asymptotic
 from .milp_finite import solve_finite
 from .model import budget, parse_alpha, parse_gamma, parse_ring_size
@@ -65,9 +66,12 @@ class WorstCase:
     patterns: tuple[Pattern, ...]
     policy: str
     budget: int | None  # ⌊γn⌋ for finite n
-    adversaries_used: Fraction  # per agent (asymptotic) or a count (finite n)
+    adversaries_per_agent: Fraction  # adversaries spent per agent (finite n: adversaries_used / n)
+    adversaries_used: int | None  # finite n: the count, offensive included; None for n → ∞
     certificate: Certificate | None = None  # whenever the MILP ran
     proven: bool = True  # False only for an explicit method="milp" that did not prove optimality
+    offensive: str = "counted"  # DI on a ring: "free" when the offensive adversary is not counted
+    offensive_adversaries: int = 0  # finite DI aggressive: Definition 3's offensive one (not in patterns)
     note: str = ""  # why the method differs from the one asked for, or why it is not proven
 
     @property
@@ -116,7 +120,7 @@ def _check(model, alpha, gamma, k, n, ties, method):
 
 def worst_case(model: str, *, alpha: object, gamma: object, k: int = 1, n: int | None = None,
                ties: str = "adversary", method: str = "auto", time_limit: float = DEFAULT_TIME_LIMIT,
-               cross_check: bool = False) -> WorstCase:
+               cross_check: bool = False, offensive: str = "counted") -> WorstCase:
     """The exact worst-case efficiency of log-linear learning under attack.
 
     ``model`` ∈ {SI, DI, SU, DU}; ``n=None`` gives the n → ∞ bound (Theorems 2.1, 2.2, 3.1,
@@ -127,10 +131,15 @@ def worst_case(model: str, *, alpha: object, gamma: object, k: int = 1, n: int |
     attack found and ``lower_bound`` when not optimal); ``"exact"`` runs the envelope / DP
     only.  SU and DU use their closed forms.  ``time_limit`` (seconds) bounds a MILP
     solve; ``cross_check=True`` also runs the exact method and records its value.
+    ``offensive="free"`` (DI on an n-ring only) does not count Definition 3's offensive
+    adversary in ⌊γn⌋ (see ``finite.dynamic_budget``).
     """
     model, alpha, gamma, k, n, ties, method = _check(model, alpha, gamma, k, n, ties, method)
     time_limit, cross_check = _check_solver_options(time_limit, cross_check)
+    offensive = parse_offensive(offensive, model, n)
     args = dict(model=model, alpha=alpha, gamma=gamma, k=k, n=n, ties=ties)
+    if offensive == "free":
+        return _worst_case_free(args, method, time_limit, cross_check)
     if model == "SU":
         return WorstCase(**args, method="closed-form", **_su(alpha, gamma, k))
     if model == "DU":
@@ -151,6 +160,23 @@ def worst_case(model: str, *, alpha: object, gamma: object, k: int = 1, n: int |
     return replace(exact, certificate=cert, note=f"{why}; answered by the exact method instead")
 
 
+def _worst_case_free(args: dict, method: str, time_limit: float, cross_check: bool) -> WorstCase:
+    """DI on an n-ring with the offensive adversary not counted (method as in worst_case)."""
+    b = budget(args["gamma"], args["n"])
+    exact = finite_worst_case("DI", args["alpha"], b, args["n"], args["ties"], "free")
+    if method == "exact":
+        return WorstCase(**args, method="exact", **_finite_result(exact, args["n"], b, None), offensive="free")
+    res, cert = solve_finite("DI", args["alpha"], b, args["n"], args["ties"], time_limit=time_limit,
+                             offensive="free")
+    cert = _checked(cert, exact.efficiency if cross_check else None, res.efficiency)
+    found = WorstCase(**args, method="milp", **_finite_result(res, args["n"], b, cert), offensive="free")
+    if cert.status is Status.OPTIMAL or method == "milp":
+        return found if cert.status is Status.OPTIMAL else replace(found, proven=False,
+                                                                 note=f"NOT PROVEN: MILP status {cert.status.value}")
+    return WorstCase(**args, method="exact", **_finite_result(exact, args["n"], b, cert), offensive="free",
+                     note=f"the MILP stopped with status {cert.status.value}; answered by the exact method instead")
+
+
 def _limit(kind: str, cost: Fraction, share: Fraction) -> Pattern:
     return Pattern(kind, None, None, None, None, None, cost, share=share)
 
@@ -160,7 +186,7 @@ def _no_attack(n: int | None = None) -> dict:
     if n is not None:
         pat = Pattern("long-x", None, None, 0, 0, 0, Fraction(0), repetitions=1)
     return dict(efficiency=Fraction(1), patterns=(pat,), policy="none", budget=None,
-                adversaries_used=Fraction(0))
+                adversaries_per_agent=Fraction(0), adversaries_used=None if n is None else 0)
 
 
 def _su(alpha, gamma, k) -> dict:
@@ -171,7 +197,7 @@ def _su(alpha, gamma, k) -> dict:
     if f < 1:
         pats += (_limit("long-x", k * alpha, 1 - f),)
     return dict(efficiency=su_efficiency(alpha, gamma, k), patterns=pats, policy="su-arrangement",
-                budget=None, adversaries_used=gamma)
+                budget=None, adversaries_per_agent=gamma, adversaries_used=None)
 
 
 def _du(alpha, gamma, k) -> dict:
@@ -179,7 +205,7 @@ def _du(alpha, gamma, k) -> dict:
     if eff == 1:
         return _no_attack()
     return dict(efficiency=eff, patterns=(_limit("long-y", Fraction(0), Fraction(1)),),
-                policy="random-uninformed", budget=None, adversaries_used=Fraction(0))
+                policy="random-uninformed", budget=None, adversaries_per_agent=Fraction(0), adversaries_used=None)
 
 
 def _checked(cert: Certificate, exact_value: Fraction | None, value: Fraction) -> Certificate:
@@ -251,7 +277,7 @@ def _asymptotic(model, alpha, gamma, n, ties, method, time_limit, cross_check) -
     spent = sum((v.cost * s for v, s in used), Fraction(0))
     policy = "static" if family == "SI" else "aggressive"
     return dict(efficiency=value / (1 + alpha), patterns=tuple(pats), policy=policy, budget=None,
-                adversaries_used=spent, certificate=cert)
+                adversaries_per_agent=spent, adversaries_used=None, certificate=cert)
 
 
 def _finite(model, alpha, gamma, n, ties, method, time_limit, cross_check) -> dict:
@@ -263,16 +289,22 @@ def _finite(model, alpha, gamma, n, ties, method, time_limit, cross_check) -> di
         cert = _checked(cert, exact, res.efficiency)
     else:
         res = finite_worst_case(model, alpha, b, n, ties)
+    return _finite_result(res, n, b, cert)
+
+
+def _finite_result(res, n: int, b: int, cert: Certificate | None) -> dict:
     if res.shape == "all-x":
         return {**_no_attack(n), "budget": b, "certificate": cert}
+    offensive = 1 if res.policy == "aggressive" else 0
     if res.shape == "all-y":
-        pats = (Pattern("long-y", None, None, res.adversaries, 0, res.adversaries,
-                        Fraction(res.adversaries, n), repetitions=1),)
+        held = res.adversaries - offensive
+        pats = (Pattern("long-y", None, None, held, 0, held, Fraction(held, n), repetitions=1),)
     else:
         pats = tuple(Pattern("pattern", pc.lx, pc.ly, pc.adversaries, pc.x_adversaries, pc.y_adversaries,
                              Fraction(pc.adversaries, pc.length), repetitions=r) for pc, r in res.patterns)
     return dict(efficiency=res.efficiency, patterns=pats, policy=res.policy, budget=b,
-                adversaries_used=Fraction(res.adversaries), certificate=cert)
+                adversaries_per_agent=Fraction(res.adversaries, n), adversaries_used=res.adversaries,
+                offensive_adversaries=offensive, certificate=cert)
 
 
 @dataclass(frozen=True)
@@ -284,16 +316,19 @@ class Curve:
     k: int
     n: int | None
     ties: str
+    method: str
     gammas: tuple[Fraction, ...]
     efficiencies: tuple[Fraction, ...]
+    unproven: tuple[int, ...] = ()  # indices of points an explicit method="milp" did not prove
 
 
 def curve(model: str, *, alpha: object, gammas: Iterable[object], k: int = 1, n: int | None = None,
-          ties: str = "adversary", method: str = "exact") -> Curve:
+          ties: str = "adversary", method: str = "exact", offensive: str = "counted") -> Curve:
     """``worst_case(...).efficiency`` at every γ of ``gammas`` (at most MAX_CURVE_POINTS).
 
-    The default method is "exact": one envelope per (model, α, ties) serves every γ, where
-    "milp" solves one MILP per point (about 3 ms each).
+    The default method is "exact": one envelope per (model, α, ties) serves every γ, and on
+    an n-ring one set of dynamic-programming tables serves every budget
+    (:mod:`solvers.finite_curve`); "milp" and "auto" solve one MILP per point.
     """
     grid = list(gammas) if not isinstance(gammas, (str, bytes)) else None
     if grid is None or not grid:
@@ -306,7 +341,12 @@ def curve(model: str, *, alpha: object, gammas: Iterable[object], k: int = 1, n:
             parsed.append(parse_gamma(g))
         except InvalidInput as err:
             raise InvalidInput(f"gammas[{i}]", err.reason) from None
-    results = [worst_case(model, alpha=alpha, gamma=g, k=k, n=n, ties=ties, method=method) for g in parsed]
-    first = results[0]
-    return Curve(first.model, first.alpha, first.k, first.n, first.ties, tuple(parsed),
-                 tuple(r.efficiency for r in results))
+    model, alpha, _, k, n, ties, method = _check(model, alpha, parsed[0], k, n, ties, method)
+    offensive = parse_offensive(offensive, model, n)
+    if method == "exact" and n is not None:
+        effs = finite_efficiencies(model, alpha, [budget(g, n) for g in parsed], n, ties, offensive)
+        return Curve(model, alpha, k, n, ties, "exact", tuple(parsed), tuple(effs))
+    results = [worst_case(model, alpha=alpha, gamma=g, k=k, n=n, ties=ties, method=method, offensive=offensive)
+               for g in parsed]
+    return Curve(model, alpha, k, n, ties, method, tuple(parsed), tuple(r.efficiency for r in results),
+                 tuple(i for i, r in enumerate(results) if not r.proven))

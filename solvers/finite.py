@@ -39,10 +39,14 @@ from fractions import Fraction
 
 import numpy as np
 
+from .errors import InvalidInput
 from .segments import (PatternCost, pattern_cost, pattern_half_welfare, si_all_y_cost, x_segment_cost,
                        y_segment_cost)
 
-__all__ = ["MAX_FINITE_N", "FiniteWorstCase", "all_y_option", "single_pair_option", "finite_worst_case"]
+__all__ = ["MAX_FINITE_N", "OFFENSIVE", "FiniteWorstCase", "all_y_option", "dynamic_budget", "single_pair_option",
+           "finite_worst_case", "parse_offensive"]
+
+OFFENSIVE = ("counted", "free")
 
 MAX_FINITE_N = 2000
 _INF = np.int64(1 << 40)
@@ -212,27 +216,50 @@ def _dynamic_all_y_options(n, alpha, ties) -> list[tuple[int, str]]:
     return options
 
 
-def all_y_option(model, n, alpha, ties, budget) -> FiniteWorstCase | None:
-    """The cheapest way to hold all-y within ``budget`` (static; DI also dynamic), or None."""
-    options = [(si_all_y_cost(n, alpha, ties), "static")]
+def all_y_option(model, n, alpha, ties, budget, dynamic_budget=None) -> FiniteWorstCase | None:
+    """The cheapest way to hold all-y within ``budget`` (static; DI also dynamic, within
+    ``dynamic_budget``, by default the same), or None."""
+    dynamic_budget = budget if dynamic_budget is None else dynamic_budget
+    options = [(c, p) for c, p in [(si_all_y_cost(n, alpha, ties), "static")] if c <= budget]
     if model == "DI":
-        options += _dynamic_all_y_options(n, alpha, ties)
-    cost, policy = min(options)
-    if cost > budget:
+        options += [(c, p) for c, p in _dynamic_all_y_options(n, alpha, ties) if c <= dynamic_budget]
+    if not options:
         return None
+    cost, policy = min(options)
     return FiniteWorstCase(1 / (1 + alpha), "all-y", (), cost, policy)
 
 
-def finite_worst_case(model: str, alpha: Fraction, budget: int, n: int, ties: str) -> FiniteWorstCase:
-    """The exact minimum efficiency over every profile of the n-ring (arguments checked)."""
+def parse_offensive(offensive: object, model: str, n: int | None) -> str:
+    """"counted" (default) or "free"; "free" applies to DI on a finite ring only."""
+    if offensive not in OFFENSIVE:
+        raise InvalidInput("offensive", f"must be one of {', '.join(OFFENSIVE)}, got {offensive!r}")
+    if offensive == "free" and (model != "DI" or n is None):
+        raise InvalidInput("offensive", "'free' applies to DI on a finite ring (give n)")
+    return offensive  # type: ignore[return-value]
+
+
+def dynamic_budget(budget: int, offensive: str) -> int:
+    """Adversaries a dynamic (DI) policy may use: ⌊γn⌋, or one more when the offensive
+    adversary is not counted (``offensive="free"``, the reading under which the paper's
+    Table 1 shows 0.5730 for DI α = 0.3, n = 20); never any at budget 0."""
+    return budget + 1 if offensive == "free" and budget > 0 else budget
+
+
+def finite_worst_case(model: str, alpha: Fraction, budget: int, n: int, ties: str,
+                      offensive: str = "counted") -> FiniteWorstCase:
+    """The exact minimum efficiency over every profile of the n-ring (arguments checked).
+
+    ``offensive="free"`` (DI) lets the dynamic policies use one adversary beyond
+    ``budget`` (:func:`dynamic_budget`); static placements keep ``budget``."""
     options = [FiniteWorstCase(Fraction(1), "all-x", (), 0, "none")]
+    dyn = dynamic_budget(budget, offensive)
     if model == "DI":
         options.append(finite_worst_case("SI", alpha, budget, n, ties))
-        agg = _pattern_result("DI", n, alpha, ties, budget - 1, "aggressive", 1)
-        single = single_pair_option("DI", alpha, ties, n, budget - 1, "aggressive", 1)
+        agg = _pattern_result("DI", n, alpha, ties, dyn - 1, "aggressive", 1)
+        single = single_pair_option("DI", alpha, ties, n, dyn - 1, "aggressive", 1)
         options += [single] if single is not None else []
     else:
         agg = _pattern_result("SI", n, alpha, ties, budget, "static", 0)
-    all_y = all_y_option(model, n, alpha, ties, budget)
+    all_y = all_y_option(model, n, alpha, ties, budget, dyn)
     options += [o for o in (agg, all_y) if o is not None]
     return min(options, key=lambda o: (o.efficiency, o.adversaries))

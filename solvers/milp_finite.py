@@ -29,7 +29,7 @@ import numpy as np
 from scipy import sparse
 
 from .certificate import Certificate, Status
-from .finite import FiniteWorstCase, all_y_option, single_pair_option
+from .finite import FiniteWorstCase, all_y_option, dynamic_budget, single_pair_option
 from .highs_model import silence_highs_banner
 from .segments import pattern_cost, x_segment_cost, y_segment_cost
 
@@ -131,13 +131,14 @@ def _as_result(model, alpha, ties, n, avail, lxs, lys, policy, extra) -> FiniteW
 
 
 def solve_finite(model: str, alpha: Fraction, budget: int, n: int, ties: str, *,
-                 time_limit: float = 10.0) -> tuple[FiniteWorstCase, Certificate]:
+                 time_limit: float = 10.0, offensive: str = "counted") -> tuple[FiniteWorstCase, Certificate]:
     """The exact finite-n worst case by ILP, with its certificate (arguments checked)."""
     t0 = time.perf_counter()
     options = [FiniteWorstCase(Fraction(1), "all-x", (), 0, "none")]
     runs = [("SI", budget, "static", 0)]
+    dyn = dynamic_budget(budget, offensive)
     if model == "DI":
-        runs.append(("DI", budget - 1, "aggressive", 1))
+        runs.append(("DI", dyn - 1, "aggressive", 1))
     status, message, gap, nodes, solve_seconds = Status.OPTIMAL, "", 0.0, 0, 0.0
     for family, avail, policy, extra in runs:
         remaining = t0 + time_limit - time.perf_counter()
@@ -151,9 +152,9 @@ def solve_finite(model: str, alpha: Fraction, budget: int, n: int, ties: str, *,
         elif st is not Status.INFEASIBLE:
             status, message = st, f"HiGHS stopped on the {family} ILP: {st.value}"
     if model == "DI":
-        single = single_pair_option("DI", alpha, ties, n, budget - 1, "aggressive", 1)
+        single = single_pair_option("DI", alpha, ties, n, dyn - 1, "aggressive", 1)
         options += [single] if single is not None else []
-    all_y = all_y_option(model, n, alpha, ties, budget)
+    all_y = all_y_option(model, n, alpha, ties, budget, dyn)
     if all_y is not None:
         options.append(all_y)
     best = min(options, key=lambda o: (o.efficiency, o.adversaries))

@@ -23,10 +23,11 @@ from fractions import Fraction
 
 import numpy as np
 
-from .finite import MAX_FINITE_N, finite_worst_case
+from .api import worst_case
+from .finite import MAX_FINITE_N, FiniteWorstCase, parse_offensive
 from .model import budget, parse_alpha, parse_gamma, parse_ring_size
 from .policies import Policy, place, policy_arrays, target_segments
-from .segments import parse_model, parse_ties, si_all_y_cost, x_segment_cost
+from .segments import PatternCost, parse_model, parse_ties, si_all_y_cost, x_segment_cost
 from .stability import static_stability
 
 __all__ = ["RingAttack", "realize", "spread", "y_segment_placement"]
@@ -41,13 +42,14 @@ class RingAttack:
     gamma: Fraction
     n: int
     ties: str
-    profile: str
-    x_adversaries: tuple[int, ...]  # static placement (dynamic: the placement at the target)
-    y_adversaries: tuple[int, ...]
+    profile: str  # the target: the worst case's patterns laid out in order from agent 0
+    x_at_target: tuple[int, ...]  # where the policy puts x-adversaries when the ring is at the target
+    y_at_target: tuple[int, ...]  # (a static policy: always; its lists are policy.x/y_adversaries)
     policy: Policy
     budget: int
     adversaries_used: int
     efficiency: Fraction
+    offensive: str = "counted"  # DI: "free" when the offensive adversary is beyond the budget
 
 
 def spread(count: int, start: int, length: int) -> list[int]:
@@ -139,33 +141,47 @@ def _du(alpha, n, b, ties) -> tuple[str, Policy, Fraction]:
     return ("y" * n, policy, 1 / (1 + alpha)) if holds else ("x" * n, policy, Fraction(1))
 
 
-def realize(model: str, *, alpha: object, gamma: object, n: int, ties: str = "adversary") -> RingAttack:
-    """The worst-case attack on the n-ring, built explicitly (see the module docstring)."""
+def realize(model: str, *, alpha: object, gamma: object, n: int, ties: str = "adversary",
+            offensive: str = "counted") -> RingAttack:
+    """The worst-case attack on the n-ring, built explicitly (see the module docstring);
+    ``offensive="free"`` (DI) lets the dynamic policy use ⌊γn⌋ + 1 adversaries."""
     model = parse_model(model)
     a, g = parse_alpha(alpha), parse_gamma(gamma)
     n = parse_ring_size(n, maximum=MAX_FINITE_N)
     ties = parse_ties(ties)
+    offensive = parse_offensive(offensive, model, n)
     b = budget(g, n)
-    head = dict(model=model, alpha=a, gamma=g, n=n, ties=ties, budget=b)
+    head = dict(model=model, alpha=a, gamma=g, n=n, ties=ties, budget=b, offensive=offensive)
     if model == "SU":
         profile, policy, eff = _su(a, n, b)
-        return RingAttack(**head, profile=profile, x_adversaries=(), y_adversaries=policy.y_adversaries,
+        return RingAttack(**head, profile=profile, x_at_target=(), y_at_target=policy.y_adversaries,
                           policy=policy, adversaries_used=b, efficiency=eff)
     if model == "DU":
         profile, policy, eff = _du(a, n, b, ties)
-        return RingAttack(**head, profile=profile, x_adversaries=(), y_adversaries=policy.y_adversaries,
+        return RingAttack(**head, profile=profile, x_at_target=(), y_at_target=policy.y_adversaries,
                           policy=policy, adversaries_used=policy.budget, efficiency=eff)
-    res = finite_worst_case(model, a, b, n, ties)
+    res = _as_finite(worst_case(model, alpha=a, gamma=g, n=n, ties=ties, offensive=offensive))
     if model == "SI" or res.policy in ("static", "none"):
         family = "SI" if res.policy in ("static", "none") else model
         profile, xs, ys = _si_static(family, a, n, ties, res)
         policy = Policy("static", n, tuple(xs), tuple(ys), budget=len(xs) + len(ys))
-        return RingAttack(**head, profile=profile, x_adversaries=tuple(xs), y_adversaries=tuple(ys),
+        return RingAttack(**head, profile=profile, x_at_target=tuple(xs), y_at_target=tuple(ys),
                           policy=policy, adversaries_used=len(xs) + len(ys), efficiency=res.efficiency)
     profile, policy = _di_policy(a, n, ties, res)
     xs, ys = _placement_at(profile, policy)
-    return RingAttack(**head, profile=profile, x_adversaries=xs, y_adversaries=ys, policy=policy,
+    return RingAttack(**head, profile=profile, x_at_target=xs, y_at_target=ys, policy=policy,
                       adversaries_used=res.adversaries, efficiency=res.efficiency)
+
+
+def _as_finite(wc) -> FiniteWorstCase:
+    """The finite result of ``worst_case`` in the layout realize builds from (same patterns,
+    same order: what worst_case prints is what realize lays out)."""
+    if wc.policy == "none":
+        return FiniteWorstCase(wc.efficiency, "all-x", (), 0, "none")
+    if wc.patterns[0].kind == "long-y":
+        return FiniteWorstCase(wc.efficiency, "all-y", (), wc.adversaries_used, wc.policy)
+    pats = tuple((PatternCost(p.lx, p.ly, p.x_adversaries, p.y_adversaries), p.repetitions) for p in wc.patterns)
+    return FiniteWorstCase(wc.efficiency, "patterns", pats, wc.adversaries_used, wc.policy)
 
 
 def _placement_at(profile: str, policy: Policy) -> tuple[tuple[int, ...], tuple[int, ...]]:

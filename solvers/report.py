@@ -80,7 +80,10 @@ def worst_case_json(wc: WorstCase) -> dict:
         "lower_bound": _optional(wc.lower_bound),
         "policy": wc.policy,
         "budget": wc.budget,
-        "adversaries_used": rational_json(wc.adversaries_used),
+        "offensive": wc.offensive,
+        "adversaries_per_agent": rational_json(wc.adversaries_per_agent),
+        "adversaries_used": wc.adversaries_used,
+        "offensive_adversaries": wc.offensive_adversaries,
         "patterns": [_pattern_json(p) for p in wc.patterns],
         "certificate": None if wc.certificate is None else certificate_json(wc.certificate),
     }
@@ -92,9 +95,11 @@ def saturation_json(s: Saturation) -> dict:
 
 
 def curve_json(c: Curve) -> dict:
+    unproven = set(c.unproven)
     return {"model": c.model, "alpha": rational_json(c.alpha), "k": c.k, "n": c.n, "ties": c.ties,
-            "points": [{"gamma": rational_json(g), "efficiency": rational_json(e)}
-                       for g, e in zip(c.gammas, c.efficiencies)]}
+            "method": c.method,
+            "points": [{"gamma": rational_json(g), "efficiency": rational_json(e), "proven": i not in unproven}
+                       for i, (g, e) in enumerate(zip(c.gammas, c.efficiencies))]}
 
 
 def policy_json(p: Policy) -> dict:
@@ -104,13 +109,14 @@ def policy_json(p: Policy) -> dict:
 
 def ring_attack_json(a: RingAttack) -> dict:
     return {"model": a.model, "alpha": rational_json(a.alpha), "gamma": rational_json(a.gamma), "n": a.n,
-            "ties": a.ties, "profile": a.profile, "x_adversaries": list(a.x_adversaries),
-            "y_adversaries": list(a.y_adversaries), "policy": policy_json(a.policy), "budget": a.budget,
+            "ties": a.ties, "offensive": a.offensive, "profile": a.profile,
+            "placement_at_target": {"x_adversaries": list(a.x_at_target), "y_adversaries": list(a.y_at_target)},
+            "policy": policy_json(a.policy), "budget": a.budget,
             "adversaries_used": a.adversaries_used, "efficiency": rational_json(a.efficiency)}
 
 
 def simulation_json(r: SimulationResult) -> dict:
-    out = {k: getattr(r, k) for k in ("mean_efficiency", "stderr", "time_at_target", "updates_per_second",
+    out = {k: getattr(r, k) for k in ("mean_efficiency", "stderr", "time_at_target", "steps_per_second", "flips_per_second",
                                        "flips", "steps", "replicas", "beta", "seed")}
     out["replica_means"] = list(r.replica_means)
     return out
@@ -123,4 +129,5 @@ def validation_json(v: Validation) -> dict:
 
 def table1_cell_json(c) -> dict:
     return {"model": c.model, "alpha": rational_json(c.alpha), "n": c.n, "simulated": simulation_json(c.simulated),
-            "exact": rational_json(c.exact), "bound": rational_json(c.bound), "paper": c.paper}
+            "exact": rational_json(c.exact), "exact_offensive_free": _optional(c.exact_free),
+            "bound": rational_json(c.bound), "paper": c.paper, "reproduces_paper": list(c.reproduces)}

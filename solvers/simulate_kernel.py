@@ -111,13 +111,18 @@ def _half_welfare(state, p, q):
 
 @nb.njit(cache=True)
 def run_replica(state, steps, beta, p, q, code, sx, sy, s0, s1, st, sd, nseg, rand_share,
-                target, seed, occupancy):
-    """Simulate ``steps`` steps from ``state`` (modified in place).
+                target, seed, occupancy, max_flips, eff_sum, reseed):
+    """Simulate up to ``steps`` steps from ``state`` (modified in place), stopping early
+    after ``max_flips`` flips; ``eff_sum`` is the running Σ_t W_t/W_opt to add to.
 
-    Returns (Σ_t W_t/W_opt, steps at ``target`` (if target.size), flips).  ``occupancy``
-    (size 2ⁿ or 0) accumulates the steps spent in every state.
+    Returns (Σ_t W_t/W_opt, steps at ``target`` (if target.size), flips, steps done).
+    ``occupancy`` (size 2ⁿ or 0) accumulates the steps spent in every state.  The random
+    stream is seeded only when ``reseed``: a run cut into chunks (each continuing the
+    stream, the sum passed on, the rates rebuilt from the state as a fresh start would)
+    is the same run, bit for bit.
     """
-    np.random.seed(seed)
+    if reseed:
+        np.random.seed(seed)
     n = state.size
     size = 1
     while size < n:
@@ -138,7 +143,7 @@ def run_replica(state, steps, beta, p, q, code, sx, sy, s0, s1, st, sd, nseg, ra
     if occupancy.size:
         for i in range(n):
             code_now |= np.int64(state[i]) << i
-    eff_sum, at_target, flips, remaining = 0.0, 0, 0, steps
+    at_target, flips, remaining = 0, 0, steps
     while remaining > 0:
         total = tree[1]
         stay = remaining
@@ -181,4 +186,6 @@ def run_replica(state, steps, beta, p, q, code, sx, sy, s0, s1, st, sd, nseg, ra
         else:
             for j in ((i - 1) % n, i, (i + 1) % n):
                 _tree_set(tree, size, j, _agent_rate(state, j, ox, oy, rand_share, table))
-    return eff_sum, at_target, flips
+        if flips >= max_flips:
+            break
+    return eff_sum, at_target, flips, steps - remaining

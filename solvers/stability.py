@@ -21,7 +21,7 @@ import numpy as np
 
 from .errors import InvalidInput
 from .model import parse_alpha, parse_profile, potential
-from .policies import KINDS, Policy
+from .policies import KINDS, Policy, target_segments
 from .resistance import MAX_DYNAMIC_N, dynamic_stability
 
 __all__ = ["StaticStability", "Validation", "static_stability", "validate", "check_policy"]
@@ -126,7 +126,33 @@ def check_policy(policy: Policy, n: int) -> Policy:
     potential("x" * n, 0, x_adversaries=policy.x_adversaries, y_adversaries=policy.y_adversaries)
     if policy.target is not None:
         parse_profile(policy.target, n=n, field="policy.target")
+    if policy.kind in ("aggressive", "frontier", "aggressive-all-y") and policy.target is None:
+        raise InvalidInput("policy.target", f"a {policy.kind} policy needs its target profile")
+    if policy.kind not in ("static", "random-uninformed") and (policy.x_adversaries or policy.y_adversaries):
+        raise InvalidInput("policy.x_adversaries", f"a {policy.kind} policy places its adversaries itself; "
+                           "give fixed adversaries only with kind static or random-uninformed (y)")
+    if policy.kind == "random-uninformed" and policy.x_adversaries:
+        raise InvalidInput("policy.x_adversaries", "a random-uninformed policy has y-adversaries only")
+    _check_defend(policy)
+    free = n - len(policy.y_adversaries)
+    if policy.kind != "random-uninformed" and policy.random_count:
+        raise InvalidInput("policy.random_count", "only a random-uninformed policy draws random adversaries")
+    if policy.random_count > free:
+        raise InvalidInput("policy.random_count", f"at most {free} (the agents without a fixed adversary), "
+                           f"got {policy.random_count}")
     return policy
+
+
+def _check_defend(policy: Policy) -> None:
+    """``defend`` has one flag per target segment (aggressive), and nothing otherwise."""
+    if policy.kind != "aggressive":
+        if policy.defend:
+            raise InvalidInput("policy.defend", f"only an aggressive policy defends segments, not {policy.kind}")
+        return
+    segments = len(target_segments(policy.target))
+    if len(policy.defend) != segments:
+        raise InvalidInput("policy.defend", f"one flag per segment of the target ({segments} segments, "
+                           f"starting at the first agent whose left neighbour differs), got {len(policy.defend)}")
 
 
 def validate(*, alpha: object, profile: str, policy: Policy, method: str = "exact") -> Validation:

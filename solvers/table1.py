@@ -32,6 +32,9 @@ PAPER = {
 }
 
 
+PAPER_TOLERANCE = 1e-4  # the paper prints 4 decimals (truncated or rounded)
+
+
 @dataclass(frozen=True)
 class Cell:
     model: str
@@ -41,9 +44,20 @@ class Cell:
     exact: Fraction  # η of the realized attack on this ring (= finite worst case for SI, DI)
     bound: Fraction  # n → ∞ worst case
     paper: float | None
+    exact_free: Fraction | None = None  # DI: η with the offensive adversary not counted
+
+    @property
+    def reproduces(self) -> tuple[str, ...]:
+        """The budget conventions whose exact value equals the paper's cell to 4 decimals:
+        "counted" (⌊γn⌋ adversaries in all) and, for DI, "free" (one more, offensive)."""
+        if self.paper is None:
+            return ()
+        out = [name for name, value in (("counted", self.exact), ("free", self.exact_free))
+               if value is not None and abs(float(value) - self.paper) < PAPER_TOLERANCE]
+        return tuple(out)
 
 
-def table1(*, gamma: object = "0.6", reps: int = 30, steps: int = 10**6, beta: float = 25, ties: str = "strict",
+def table1(*, gamma: object = "0.6", replicas: int = 30, steps: int = 10**6, beta: float = 25, ties: str = "strict",
            seed: int = 0, progress: Callable[[int, int, str], None] | None = None) -> list[Cell]:
     """All 36 cells, in the order model, α, n."""
     cells, total = [], len(MODELS) * len(ALPHAS) * len(SIZES)
@@ -56,10 +70,12 @@ def table1(*, gamma: object = "0.6", reps: int = 30, steps: int = 10**6, beta: f
                 if progress:
                     progress(len(cells), total, f"{model} α={alpha} n={n}")
                 attack = realize(model, alpha=alpha, gamma=gamma, n=n, ties=ties)
-                sim = simulate(alpha=alpha, beta=beta, n=n, policy=attack, steps=steps, replicas=reps,
+                sim = simulate(alpha=alpha, beta=beta, n=n, policy=attack, steps=steps, replicas=replicas,
                                seed=seed, initial="random" if model == "DU" else "target")
                 paper = PAPER[model][ni][ai] if paper_gamma else None
-                cells.append(Cell(model, alpha, n, sim, attack.efficiency, bound, paper))
+                free = (worst_case("DI", alpha=alpha, gamma=gamma, n=n, ties=ties, offensive="free",
+                                   method="exact").efficiency if model == "DI" else None)
+                cells.append(Cell(model, alpha, n, sim, attack.efficiency, bound, paper, free))
     if progress:
         progress(total, total, "done")
     return cells
@@ -67,20 +83,22 @@ def table1(*, gamma: object = "0.6", reps: int = 30, steps: int = 10**6, beta: f
 
 def render_table1(cells: list[Cell], args) -> str:
     """Text layout: one block per model, rows n, columns α: simulated ± se | exact [paper]."""
-    lines = [f"Table 1: γ = {args.gamma}, β = {args.beta:g}, {args.reps} × {args.steps} steps, ties = {args.ties}",
-             "cell: simulated mean ± stderr | exact η on the ring [paper]"]
+    lines = [f"Table 1: γ = {args.gamma}, β = {args.beta:g}, {args.replicas} × {args.steps} steps, ties = {args.ties}",
+             "cell: simulated mean ± stderr | exact η on the ring [paper, = the convention that reproduces it:",
+             "      c = offensive adversary counted in ⌊γn⌋, f = not counted (DI); ≠ neither]"]
     for model in MODELS:
-        lines.append(f"\n{model:<4}" + "".join(f"{'α = ' + str(float(a)):^34}" for a in ALPHAS))
+        lines.append(f"\n{model:<4}" + "".join(f"{'α = ' + str(float(a)):^36}" for a in ALPHAS))
         rows = [c for c in cells if c.model == model]
         for n in SIZES:
             row = [c for c in rows if c.n == n]
             lines.append(f"n={n:<3}" + "".join(_cell_text(c) for c in row))
         bounds = [next(c for c in rows if c.alpha == a) for a in ALPHAS]
-        lines.append("bound" + "".join(f"{float(c.bound):^34.4f}" for c in bounds))
+        lines.append("bound" + "".join(f"{float(c.bound):^36.4f}" for c in bounds))
     return "\n".join(lines)
 
 
 def _cell_text(c: Cell) -> str:
     se = c.simulated.stderr or 0.0
-    paper = "" if c.paper is None else f" [{c.paper:.4f}]"
-    return f"{c.simulated.mean_efficiency:.4f}±{se:.4f} | {float(c.exact):.4f}{paper}".center(34)
+    mark = "".join(name[0] for name in c.reproduces) or "≠"
+    paper = "" if c.paper is None else f" [{c.paper:.4f} ={mark}]" if c.reproduces else f" [{c.paper:.4f} ≠]"
+    return f"{c.simulated.mean_efficiency:.4f}±{se:.4f} | {float(c.exact):.4f}{paper}".center(36)

@@ -37,7 +37,7 @@ def test_worst_case_exact_method_has_no_certificate(capsys):
 def test_worst_case_finite_text(capsys):
     code, out, _ = run(capsys, "worst-case", "--model", "DI", "--alpha", "0.5", "--gamma", "0.6", "--n", "10",
                        "--ties", "strict")
-    assert code == 0 and "efficiency = 17/30" in out and "budget 6" in out
+    assert code == 0 and "efficiency = 17/30" in out and "budget ⌊γn⌋ = 6" in out
 
 
 def test_saturation(capsys):
@@ -88,7 +88,7 @@ def test_simulate_bad_beta(capsys):
 
 
 def test_table1_layout_and_exact_columns(capsys):
-    code, out, err = run(capsys, "table1", "--reps", "2", "--steps", "2000", "--json")
+    code, out, err = run(capsys, "table1", "--replicas", "2", "--steps", "2000", "--json")
     cells = json.loads(out)
     assert code == 0 and len(cells) == 36 and "36/36" in err
     for c in cells:
@@ -109,3 +109,55 @@ def test_not_proven_prints_so_and_exits_3(capsys):
 def test_large_denominator_headline_is_the_worst_case(capsys):
     code, out, _ = run(capsys, "worst-case", "--model", "SI", "--alpha", "1/999983", "--gamma", "0.6")
     assert code == 0 and "efficiency = 237496/312495" in out and "certificate: optimal" in out
+
+
+def test_version(capsys):
+    code, out, _ = run(capsys, "--version")
+    assert code == 0 and out.startswith("advcoord ")
+
+
+def test_realize_json_validates_through_the_pipe(capsys, monkeypatch):
+    import io
+
+    code, out, _ = run(capsys, "realize", "--model", "DI", "--alpha", "0.5", "--gamma", "0.6", "--n", "10",
+                       "--ties", "strict", "--json")
+    attack = json.loads(out)
+    assert code == 0 and attack["placement_at_target"]["x_adversaries"] == [0, 1]
+    monkeypatch.setattr("sys.stdin", io.StringIO(out))
+    code, out, _ = run(capsys, "validate", "--alpha", "0.5", "--attack", "-", "--json")
+    v = json.loads(out)
+    assert code == 0 and v["target_unique"] and v["efficiency"]["exact"] == "17/30"
+
+
+def test_validate_static_from_flags(capsys):
+    code, out, _ = run(capsys, "validate", "--alpha", "1/2", "--profile", "xxyyyyyyyy", "--y-adversaries", "2,9")
+    assert code == 0 and out.startswith("xxyyyyyyyy: NOT stable")  # 2 adversaries cannot hold 8 y agents
+    code, _, err = run(capsys, "validate", "--alpha", "1/2", "--profile", "xxyy", "--y-adversaries", "a,b")
+    assert code == 2 and err.startswith("advcoord: error: y-adversaries: ")
+
+
+def test_figure_writes_the_format_of_the_suffix(capsys, tmp_path):
+    out_file = tmp_path / "f.pdf"
+    code, out, _ = run(capsys, "figure", "--alpha", "1/2", "--models", "SI,DI", "--n", "10", "--out", str(out_file))
+    assert code == 0 and out_file.read_bytes().startswith(b"%PDF")
+    code, _, err = run(capsys, "figure", "--alpha", "1/2", "--out", str(tmp_path / "f.gif"))
+    assert code == 2 and err.startswith("advcoord: error: out: ")
+
+
+def test_plain_curve_has_a_header_and_csv_help_names_its_columns(capsys):
+    code, out, _ = run(capsys, "curve", "--model", "SI", "--alpha", "1/2", "--points", "3")
+    assert code == 0 and out.splitlines()[0].split() == ["gamma", "efficiency", "exact"]
+    assert main(["curve", "--help"]) == 0
+    helptext = capsys.readouterr().out
+    assert "gamma_exact" in helptext and "efficiency_exact" in helptext and "(default: 101)" in helptext
+
+
+def test_progress_in_a_log_is_plain_lines(capsys):
+    code, _, err = run(capsys, "simulate", "--model", "SI", "--alpha", "0.5", "--gamma", "0.6", "--n", "10",
+                       "--steps", "1000", "--replicas", "2")
+    assert code == 0 and "\r" not in err and "simulate: 2000/2000 steps (100 %)" in err
+
+
+def test_argparse_errors_use_the_product_format(capsys):
+    code, out, err = run(capsys, "worst-case", "--model", "si", "--alpha", "0.3", "--gamma", "0.5")
+    assert code == 2 and err.startswith("advcoord: error: model: invalid choice: 'si'")

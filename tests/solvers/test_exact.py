@@ -79,7 +79,7 @@ def test_shares_and_budget_are_consistent(alpha, ties):
         for g in GAMMAS[1:]:
             wc = worst_case(model, alpha=alpha, gamma=g, ties=ties)
             assert sum(p.share for p in wc.patterns) == 1
-            assert wc.adversaries_used <= g
+            assert wc.adversaries_per_agent <= g and wc.adversaries_used is None
             assert len(wc.patterns) <= 2
             per_agent = []
             for p in wc.patterns:

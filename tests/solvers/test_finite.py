@@ -48,7 +48,10 @@ def test_finite_patterns_fill_the_ring_within_budget(model, alpha, n, ties):
         assert sum(p.repetitions * (p.lx + p.ly) for p in wc.patterns) == n
         spent = sum(p.repetitions * p.adversaries for p in wc.patterns) + (wc.policy == "aggressive")
         assert spent == wc.adversaries_used
-    assert wc.adversaries_used <= wc.budget
+        assert wc.offensive_adversaries == (wc.policy == "aggressive")
+    else:  # all-x or all-y: one limit pattern, the offensive adversary apart
+        assert wc.patterns[0].adversaries + wc.offensive_adversaries == wc.adversaries_used
+    assert wc.adversaries_used <= wc.budget and wc.adversaries_per_agent == Fraction(wc.adversaries_used, n)
     assert _profile_efficiency(wc) == wc.efficiency
 
 

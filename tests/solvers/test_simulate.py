@@ -1,6 +1,7 @@
 """The simulator (issue 4): Gibbs law for static policies, a plain per-step reference for
 dynamic ones, stability of realized strict attacks at β = 25, determinism, input checks."""
 
+import importlib
 import itertools
 import math
 import random
@@ -106,3 +107,33 @@ def test_bad_input(kwargs, field):
     base = dict(alpha="0.3", beta=1, n=10, policy=Policy("static", 10, target="x" * 10), steps=10)
     with pytest.raises(InvalidInput, match=f"^{field}: "):
         simulate(**{**base, **kwargs})
+
+
+# --- issue 9 item 2: chunked runs, progress, projected time ----------------------------------------
+
+def test_a_run_cut_into_tiny_chunks_is_the_same_run(monkeypatch):
+    sim = importlib.import_module("solvers.simulate")  # the package exports a function of that name
+
+    at = realize("DI", alpha="1/2", gamma="3/5", n=12, ties="strict")
+    kwargs = dict(alpha="1/2", beta=2, n=12, policy=at, steps=200_000, replicas=3, seed=7, initial="random")
+    whole = simulate(**kwargs)
+    monkeypatch.setattr(sim, "_FIRST_CHUNK_FLIPS", 3)
+    monkeypatch.setattr(sim, "_CHUNK_SECONDS", 1e-7)  # every chunk a few flips long
+    cut = simulate(**kwargs)
+    assert cut.replica_means == whole.replica_means and cut.flips == whole.flips
+
+
+def test_progress_reaches_the_total_and_never_goes_back():
+    at = realize("SI", alpha="1/2", gamma="3/5", n=30)
+    seen = []
+    simulate(alpha="1/2", beta=1, n=30, policy=at, steps=300_000, replicas=2, progress=lambda d, t: seen.append((d, t)))
+    done = [d for d, _ in seen]
+    assert done == sorted(done) and seen[-1] == (600_000, 600_000)
+
+
+def test_a_run_projected_past_its_time_limit_stops_early_naming_steps():
+    from solvers.simulate import SimulationTooLong
+
+    at = realize("SI", alpha="1/2", gamma="3/5", n=30)
+    with pytest.raises(SimulationTooLong, match=r"^steps: estimated .* s for .* over the 2 s limit"):
+        simulate(alpha="1/2", beta=1, n=30, policy=at, steps=10**14, time_limit=2)
