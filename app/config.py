@@ -1,24 +1,48 @@
-"""Service settings, read from ADVCOORD_* environment variables (pydantic-settings)."""
+"""Service settings, read from ADVCOORD_* environment variables (pydantic-settings).
+
+Each setting's upper bound is the library's own cap (``solvers``), so the service can
+lower a limit but never promise more than the solvers allow; ``docs/limits.md`` is the one
+table of every limit, its setting and its measured time.
+"""
+
+from importlib.metadata import PackageNotFoundError, version
 
 from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
+
+from solvers.api import MAX_CURVE_POINTS, MAX_TIME_LIMIT
+from solvers.finite import MAX_FINITE_N
+from solvers.model import MAX_ALPHA_DENOMINATOR
+from solvers.simulate import MAX_SIM_N
+
+
+def _package_version() -> str:
+    try:
+        return version("advcoord")
+    except PackageNotFoundError:
+        return "0.0.0"
 
 
 class Settings(BaseSettings):
     model_config = SettingsConfigDict(env_prefix="ADVCOORD_")
 
     title: str = "advcoord"
-    version: str = "0.2.0"
+    version: str = _package_version()
     workers: int = Field(2, ge=1, le=64, description="solver worker processes per app process")
-    request_timeout_s: float = Field(30.0, gt=0, le=600, description="hard limit on one solve; 504 beyond")
+    request_timeout_s: float = Field(30.0, gt=0, le=MAX_TIME_LIMIT,
+                                     description="hard limit on one solve (504 beyond); also the largest "
+                                                 "time_limit a request may ask for")
+    queue_length: int = Field(32, ge=0, le=10_000, description="requests that may wait for a busy worker")
+    queue_wait_s: float = Field(10.0, ge=0, le=600, description="longest wait in the queue before 503")
     retry_after_s: int = Field(1, ge=1, description="Retry-After of a 503 when every worker is busy")
     max_body_bytes: int = Field(1024 * 1024, ge=1024, description="413 beyond")
-    max_alpha_denominator: int = Field(10_000, ge=1, le=10**6)
-    max_curve_points: int = Field(10_001, ge=2, le=10_001)
-    max_curve_points_milp: int = Field(201, ge=2, le=10_001)
-    max_sim_n: int = Field(100_000, ge=3, le=1_000_000)
-    max_sim_work: int = Field(10**9, ge=1, description="steps × replicas of one simulation")
-    max_profile_n: int = Field(20_000, ge=3, description="static validation; dynamic policies stop at 14")
+    max_alpha_denominator: int = Field(MAX_ALPHA_DENOMINATOR, ge=1, le=MAX_ALPHA_DENOMINATOR)
+    max_ring_n: int = Field(MAX_FINITE_N, ge=3, le=MAX_FINITE_N, description="finite rings of worst-case, curve, "
+                                                                            "realize, figure")
+    max_curve_points: int = Field(MAX_CURVE_POINTS, ge=2, le=MAX_CURVE_POINTS)
+    max_sim_n: int = Field(100_000, ge=3, le=MAX_SIM_N)
+    max_profile_n: int = Field(20_000, ge=3, le=1_000_000, description="static validation; dynamic policies "
+                                                                       "stop at 14")
     cache_size: int = Field(4096, ge=0, description="LRU entries of deterministic results")
 
 

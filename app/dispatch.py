@@ -1,15 +1,21 @@
-"""Shared route plumbing: input normalization, the result cache and the worker pool."""
+"""Shared route plumbing: input normalization, time estimates, the cache, merging of
+identical in-flight requests, and the worker pool."""
 
 from __future__ import annotations
+
+import asyncio
 
 from fastapi import Request
 
 from solvers import InvalidInput
+from solvers.cost import check_time
 from solvers.model import parse_alpha, parse_gamma
 
 from .config import Settings
 
-__all__ = ["limits", "alpha_text", "gamma_text", "run_job"]
+__all__ = ["limits", "alpha_text", "gamma_text", "refuse_if_too_long", "run_job"]
+
+_JOB_HINT = "use method exact, fewer points or a smaller input"
 
 
 def limits(request: Request) -> Settings:
@@ -36,15 +42,39 @@ def gamma_text(value, field: str = "gamma") -> str:
         raise InvalidInput(field, err.reason) from None
 
 
-async def run_job(request: Request, job: str, payload: dict, *, cacheable: bool = True, keep=lambda r: True):
-    """The job's result from the cache or a worker; cached when ``keep(result)``."""
+def check_ring(request: Request, n: int | None, field: str = "n") -> None:
+    most = limits(request).max_ring_n
+    if n is not None and n > most:
+        raise InvalidInput(field, f"at most {most} agents in this service, got {n}")
+
+
+def refuse_if_too_long(request: Request, estimate: float, field: str, hint: str = _JOB_HINT) -> None:
+    """422 on ``field`` when the estimated solve time exceeds the request time limit."""
+    check_time(estimate, limits(request).request_timeout_s, field, hint)
+
+
+async def _solve(request: Request, job: str, payload: dict, key: str | None, keep):
     cache = request.app.state.cache
-    key = cache.key(job, payload) if cacheable else None
-    if key is not None:
-        hit = cache.get(key)
-        if hit is not None:
-            return hit
     result = await request.app.state.pool.run(job, dict(payload))
     if key is not None and keep(result):
         cache.put(key, result)
     return result
+
+
+async def run_job(request: Request, job: str, payload: dict, *, cacheable: bool = True, keep=lambda r: True):
+    """The job's result from the cache, from an identical request already in flight (one
+    solve serves all of them), or from a worker; cached when ``keep(result)``."""
+    cache = request.app.state.cache
+    key = cache.key(job, payload) if cacheable else None
+    if key is None:
+        return await _solve(request, job, payload, None, keep)
+    hit = cache.get(key)
+    if hit is not None:
+        return hit
+    inflight: dict = request.app.state.inflight
+    task = inflight.get(key)
+    if task is None:
+        task = asyncio.ensure_future(_solve(request, job, payload, key, keep))
+        inflight[key] = task
+        task.add_done_callback(lambda t: (inflight.pop(key, None), t.cancelled() or t.exception()))
+    return await asyncio.shield(task)

@@ -32,14 +32,46 @@ def problem(status: int, title: str, detail: str, *, headers: dict | None = None
 
 
 def _field_path(error: dict) -> str:
-    if error.get("type") == "json_invalid":
-        return "body"
-    parts = [str(p) for p in error["loc"] if p not in ("body", "query", "path")]
-    return ".".join(parts) or "body"
+    path = ""
+    for part in error["loc"]:
+        if part in ("body", "query", "path"):
+            continue
+        path += f"[{part}]" if isinstance(part, int) else (f".{part}" if path else str(part))
+    return path or "body"
+
+
+def _message(error: dict) -> str:
+    msg = error["msg"]
+    for prefix in ("Value error, ", "Assertion failed, "):
+        msg = msg.removeprefix(prefix)
+    return msg
+
+
+async def _json_position(request: Request, error: dict) -> str:
+    """'line L, column C (character P): reason' of a JSON decode error."""
+    pos = error["loc"][1] if len(error["loc"]) > 1 and isinstance(error["loc"][1], int) else 0
+    body = (await request.body()).decode("utf-8", "replace")
+    line = body.count("\n", 0, pos) + 1
+    column = pos - (body.rfind("\n", 0, pos) + 1) + 1
+    reason = (error.get("ctx") or {}).get("error", "invalid JSON")
+    return f"body: invalid JSON at line {line}, column {column} (character {pos}): {reason}"
+
+
+def _is_json(request: Request) -> bool:
+    kind = request.headers.get("content-type", "").split(";")[0].strip().lower()
+    return kind == "application/json" or kind.endswith("+json")
 
 
 async def _validation(request: Request, exc: RequestValidationError) -> JSONResponse:
-    errors = [{"field": _field_path(e), "message": e["msg"]} for e in exc.errors()]
+    raw = list(exc.errors())
+    if raw and raw[0].get("type") == "json_invalid":
+        detail = await _json_position(request, raw[0])
+        return problem(400, "Malformed request", detail, errors=[{"field": "body", "message": detail[6:]}])
+    body_missing_type = any(tuple(e["loc"]) == ("body",) for e in raw)
+    if request.method in ("POST", "PUT") and body_missing_type and not _is_json(request):
+        detail = "body: send a JSON object with the header content-type: application/json"
+        return problem(415, "Unsupported media type", detail, errors=[{"field": "body", "message": detail[6:]}])
+    errors = [{"field": _field_path(e), "message": _message(e)} for e in raw]
     first = errors[0] if errors else {"field": "body", "message": "invalid request"}
     return problem(422, "Invalid request", f"{first['field']}: {first['message']}", errors=errors)
 
@@ -49,15 +81,15 @@ async def _invalid_input(request: Request, exc: InvalidInput) -> JSONResponse:
 
 
 async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
-    titles = {400: "Malformed request", 404: "Not found", 405: "Method not allowed", 413: "Request body too large"}
+    titles = {400: "Malformed request", 404: "Not found", 405: "Method not allowed", 413: "Request body too large",
+              415: "Unsupported media type"}
     return problem(exc.status_code, titles.get(exc.status_code, "HTTP error"), str(exc.detail),
                    headers=getattr(exc, "headers", None))
 
 
 async def _busy(request: Request, exc: ServiceBusy) -> JSONResponse:
-    from .config import settings
-
-    return problem(503, "Service busy", str(exc), headers={"Retry-After": str(settings.retry_after_s)})
+    retry = request.app.state.settings.retry_after_s
+    return problem(503, "Service busy", str(exc), headers={"Retry-After": str(retry)})
 
 
 async def _timeout(request: Request, exc: SolveTimeout) -> JSONResponse:
@@ -79,9 +111,11 @@ def install_error_handlers(app: FastAPI) -> None:
 
 _PROBLEM_SCHEMA = {"content": {PROBLEM: {"schema": {"$ref": "#/components/schemas/Problem"}}}}
 PROBLEM_RESPONSES = {
-    400: {"description": "The body could not be read (not UTF-8 JSON)", **_PROBLEM_SCHEMA},
+    400: {"description": "The body is not valid JSON; `detail` gives the line, column and character", **_PROBLEM_SCHEMA},
     413: {"description": "Request body too large", **_PROBLEM_SCHEMA},
-    422: {"description": "Invalid input; `errors[].field` names the field", **_PROBLEM_SCHEMA},
+    415: {"description": "The body was not sent as application/json", **_PROBLEM_SCHEMA},
+    422: {"description": "Invalid input, or work estimated to exceed the time limit; `errors[].field` names "
+                         "the field", **_PROBLEM_SCHEMA},
     503: {"description": "Every worker is busy; retry after `Retry-After` seconds", **_PROBLEM_SCHEMA,
           "headers": {"Retry-After": {"schema": {"type": "integer"}}}},
     504: {"description": "The solve ran past the time limit and was stopped", **_PROBLEM_SCHEMA},

@@ -6,8 +6,6 @@ Routes validate and normalize requests, then send (job name, payload) to a worke
 
 from __future__ import annotations
 
-import io
-
 from solvers import Policy, curve, realize, simulate, validate, worst_case
 from solvers.report import curve_json, ring_attack_json, simulation_json, validation_json, worst_case_json
 
@@ -39,37 +37,21 @@ def _simulate(p: dict) -> dict:
     attack = None
     if p.get("attack") is not None:
         spec = p["attack"]
-        attack = realize(spec["model"], alpha=p["alpha"], gamma=spec["gamma"], n=p["n"], ties=spec["ties"])
+        attack = realize(spec["model"], alpha=p["alpha"], gamma=spec["gamma"], n=p["n"], ties=spec["ties"],
+                         offensive=spec["offensive"])
         policy = attack
     else:
         policy = _policy(p["policy"])
     initial = p["initial"] or ("random" if attack is not None and attack.model == "DU" else "target")
     res = simulate(alpha=p["alpha"], beta=p["beta"], n=p["n"], policy=policy, steps=p["steps"],
-                   replicas=p["replicas"], seed=p["seed"], initial=initial)
+                   replicas=p["replicas"], seed=p["seed"], initial=initial, time_limit=p["time_limit"])
     return {"attack": None if attack is None else ring_attack_json(attack), "simulation": simulation_json(res)}
 
 
 def _figure(p: dict) -> dict:
-    import matplotlib
+    from solvers.figure import render_figure
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    dpi = 100
-    fig, ax = plt.subplots(figsize=(p["width"] / dpi, p["height"] / dpi), dpi=dpi)
-    grid = [f"{i}/{p['points'] - 1}" for i in range(p["points"])]
-    for model in p["models"]:
-        c = curve(model, alpha=p["alpha"], gammas=grid, ties=p["ties"])
-        ax.plot([float(g) for g in c.gammas], [float(e) for e in c.efficiencies], label=model)
-    ax.set_xlabel("γ (fraction of agents influenced)")
-    ax.set_ylabel("worst-case efficiency η")
-    ax.set_title(f"Worst-case efficiency, α = {p['alpha']} (n → ∞)")
-    ax.set_ylim(0, 1.02)
-    ax.legend()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi)
-    plt.close(fig)
-    return {"png": buf.getvalue()}
+    return {"data": render_figure(**p)}
 
 
 JOBS = {"worst_case": _worst_case, "curve": _curve, "realize": _realize, "validate": _validate,

@@ -2,9 +2,11 @@
 
 A thread cannot be killed, a process can: each solve runs in a worker process; if it is
 not done within the time limit the worker is killed (SIGKILL), a fresh one is started in
-the background, and the request gets 504.  When every worker is busy a request is refused
-at once with 503 (admission control) instead of queueing behind long solves; the event
-loop only awaits a thread that polls the worker's pipe, so /healthz keeps answering.
+the background, and the request gets 504.  When every worker is busy a request waits in a
+short bounded queue (``queue_length`` waiting requests, each at most ``queue_wait_s``
+seconds); past either bound it is refused with 503 (admission control) instead of
+queueing behind long solves.  The event loop only awaits a thread that polls the worker's
+pipe, so /healthz keeps answering.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ import asyncio
 import logging
 import multiprocessing as mp
 import threading
+import time
 from collections import deque
 
 from solvers import InvalidInput
@@ -66,13 +69,21 @@ class _Worker:
 
 
 class WorkerPool:
-    def __init__(self, size: int, timeout: float, start_timeout: float = 120.0):
+    def __init__(self, size: int, timeout: float, start_timeout: float = 120.0, *, queue_length: int = 0,
+                 queue_wait_s: float = 0.0):
         self.size, self.timeout, self.start_timeout = size, timeout, start_timeout
+        self.queue_length, self.queue_wait_s = queue_length, queue_wait_s
         self._ctx = mp.get_context("spawn")
         self._idle: deque[_Worker] = deque()
         self._live = 0
+        self._waiting = 0
+        self.solves = 0  # jobs sent to a worker (for tests and /readyz)
         self._lock = threading.Lock()
         self._started = False
+
+    @property
+    def waiting(self) -> int:
+        return self._waiting
 
     @property
     def live(self) -> int:
@@ -110,14 +121,37 @@ class WorkerPool:
         for w in workers:
             w.kill()
 
+    def _take(self) -> _Worker | None:
+        with self._lock:
+            return self._idle.popleft() if self._idle else None
+
+    async def _acquire(self) -> _Worker:
+        """An idle worker, after waiting in the bounded queue if need be (else 503)."""
+        w = self._take()
+        if w is not None:
+            return w
+        with self._lock:
+            if self._waiting >= self.queue_length:
+                raise ServiceBusy(f"every solver worker is busy and {self._waiting} requests are waiting "
+                                  f"(at most {self.queue_length}); retry shortly")
+            self._waiting += 1
+        try:
+            deadline = time.monotonic() + self.queue_wait_s
+            while (w := self._take()) is None:
+                if time.monotonic() >= deadline:
+                    raise ServiceBusy(f"no solver worker became free within {self.queue_wait_s:g} s; retry shortly")
+                await asyncio.sleep(0.005)
+            return w
+        finally:
+            with self._lock:
+                self._waiting -= 1
+
     async def run(self, job: str, payload: dict, timeout: float | None = None):
         """The job's result; InvalidInput, ServiceBusy (503) or SolveTimeout (504) otherwise."""
         if not self._started:
             await asyncio.to_thread(self.start)
-        with self._lock:
-            if not self._idle:
-                raise ServiceBusy("every solver worker is busy; retry shortly")
-            w = self._idle.popleft()
+        w = await self._acquire()
+        self.solves += 1
         limit = self.timeout if timeout is None else timeout
         try:
             status, value = await asyncio.to_thread(w.call, job, payload, limit)

@@ -121,13 +121,17 @@ def _candidate_arrays(model: str, alpha: Fraction, ties: str) -> tuple[np.ndarra
     return lx[ok], ly[ok], cx[ok], cy[ok]
 
 
+_HULL_TOLERANCE = 1e-13
+
+
 def _near_lower_hull(cost: np.ndarray, value: np.ndarray) -> np.ndarray:
-    """Indices of the points within 1e-9 of a lower hull computed in floats.
+    """Indices of the points within 1e-13 of a lower hull computed in floats.
 
     The float hull's vertices are input points, so the chain through them lies on or
-    above the exact lower hull up to rounding (below 1e-12 here: coordinates are ≤ 2 and
-    exact to 1e-15); every exact hull vertex therefore passes the test, and the exact
-    hull of the survivors equals the exact hull of all points."""
+    above the exact lower hull up to rounding.  Coordinates are ≤ 2 and each is one
+    correctly rounded quotient of integers below 2^53 (error ≤ 2^-52), and the chain's
+    interpolation adds a few ulps, so the rounding is below 1e-14: every exact hull vertex
+    passes the test, and the exact hull of the survivors equals the exact hull of all."""
     if cost.size < 64:
         return np.arange(cost.size)
     order = np.lexsort((value, cost))
@@ -144,9 +148,25 @@ def _near_lower_hull(cost: np.ndarray, value: np.ndarray) -> np.ndarray:
             chain.pop()
         chain.append(int(i))
     envelope = np.interp(c, c[chain], v[chain])
-    keep = v <= envelope + 1e-9
+    keep = v <= envelope + _HULL_TOLERANCE
     keep[chain] = True
     return np.sort(order[keep])
+
+
+def _sorted_by_cost_then_value(points_h: list[tuple[int, int, int, object]]) -> list[tuple[int, int, int, object]]:
+    """Sorted by (c/l, G/l) exactly.  The float quotient c/l (both below 2^53, correctly
+    rounded) orders distinct costs exactly: two of them differ by at least 1/(l·l') > 1e-14
+    (l < 10^7 here), far above the spacing of doubles below 1; equal costs give equal
+    floats, and those groups (few points) are ordered by exact value."""
+    pts = sorted(points_h, key=lambda t: t[0] / t[2])
+    out, i = [], 0
+    while i < len(pts):
+        j = i + 1
+        while j < len(pts) and pts[j][0] * pts[i][2] == pts[i][0] * pts[j][2]:
+            j += 1
+        out += pts[i:j] if j == i + 1 else sorted(pts[i:j], key=lambda t: Fraction(t[1], t[2]))
+        i = j
+    return out
 
 
 def _homogeneous(points_h: list[tuple[int, int, int, object]]) -> list[tuple[int, int, int, object]]:
@@ -156,7 +176,7 @@ def _homogeneous(points_h: list[tuple[int, int, int, object]]) -> list[tuple[int
         return (o[0] * (a[1] * b[2] - a[2] * b[1]) - o[1] * (a[0] * b[2] - a[2] * b[0])
                 + o[2] * (a[0] * b[1] - a[1] * b[0]))
 
-    pts = sorted(points_h, key=lambda t: (Fraction(t[0], t[2]), Fraction(t[1], t[2])))
+    pts = _sorted_by_cost_then_value(points_h)
     hull: list[tuple[int, int, int, object]] = []
     for pt in pts:
         if hull and hull[-1][0] * pt[2] == pt[0] * hull[-1][2]:
@@ -176,14 +196,13 @@ def asymptotic_envelope(model: str, alpha: Fraction, ties: str) -> Envelope:
     lx, ly, cx, cy = _candidate_arrays(model, alpha, ties)
     adv, length = cx + cy, lx + ly
     g_scaled = (q + p) * lx + q * ly - (2 * q + p)  # q·g
-    for i in _near_lower_hull(adv / length, g_scaled / (q * length)).tolist():
-        pc = PatternCost(int(lx[i]), int(ly[i]), int(cx[i]), int(cy[i]))
-        rows.append((q * pc.adversaries, int(g_scaled[i]), q * pc.length, pc))
+    keep = _near_lower_hull(adv / length, g_scaled / (q * length))
+    rows += zip((q * adv[keep]).tolist(), g_scaled[keep].tolist(), (q * length[keep]).tolist(), keep.tolist())
     hull = _homogeneous(rows)
     vertices = []
     for c, g, l, src in hull:
         kind = src if isinstance(src, str) else "pattern"
-        pattern = None if isinstance(src, str) else src
+        pattern = None if isinstance(src, str) else PatternCost(int(lx[src]), int(ly[src]), int(cx[src]), int(cy[src]))
         vertices.append(HullPoint(kind, Fraction(c, l), Fraction(g, l), pattern))
     # Keep the decreasing part: beyond the minimum, more budget buys nothing.
     best = min(range(len(vertices)), key=lambda i: (vertices[i].value, vertices[i].cost))

@@ -2,25 +2,34 @@
 
 from __future__ import annotations
 
+from fractions import Fraction
+
 from fastapi import APIRouter, Request
 
 from solvers import InvalidInput
+from solvers.cost import worst_case_seconds
 
-from ..dispatch import alpha_text, gamma_text, limits, run_job
+from ..dispatch import alpha_text, check_ring, gamma_text, limits, refuse_if_too_long, run_job
 from ..errors import PROBLEM_RESPONSES
 from ..schemas.requests import PolicyIn, RealizeRequest, SimulateRequest, ValidateRequest
 from ..schemas.responses import RingAttackResponse, SimulateResponse, ValidationResponse
 
 router = APIRouter(prefix="/v1", tags=["attacks"])
 
+_SIM_MARGIN_S = 1.0  # a simulation projected past (request time limit − this) is refused with 422
+
 
 @router.post("/realize", operation_id="realizeAttack", response_model=RingAttackResponse,
-             responses={200: {"description": "The worst-case attack on the n-ring and its exact η"},
+             summary="The worst-case attack on an n-ring, built explicitly",
+             responses={200: {"description": "Target profile, adversary placement or dynamic policy, exact η"},
                         **PROBLEM_RESPONSES})
 async def post_realize(body: RealizeRequest, request: Request) -> dict:
-    """Target profile, adversary placement or dynamic policy, exact efficiency."""
+    """The profile the worst case describes, laid out from agent 0 in the order of its
+    patterns, with the placement (static) or the policy (dynamic) that holds it."""
+    check_ring(request, body.n)
     payload = body.model_dump()
     payload["alpha"], payload["gamma"] = alpha_text(request, body.alpha), gamma_text(body.gamma)
+    refuse_if_too_long(request, 2 * worst_case_seconds(body.model, Fraction(payload["alpha"]), body.n, "auto"), "n")
     return await run_job(request, "realize", payload)
 
 
@@ -29,9 +38,12 @@ def _policy_payload(policy: PolicyIn, n: int) -> dict:
 
 
 @router.post("/validate", operation_id="validateAttack", response_model=ValidationResponse,
-             responses={200: {"description": "Exact stochastic stability of the profile"}, **PROBLEM_RESPONSES})
+             summary="Exact stochastic stability of a profile under a policy",
+             responses={200: {"description": "Whether the profile is stochastically stable (and unique), and η"},
+                        **PROBLEM_RESPONSES})
 async def post_validate(body: ValidateRequest, request: Request) -> dict:
-    """Is `profile` stochastically stable under `policy` (unique?), and what is η."""
+    """Static placements by the potential's dynamic program (any n), dynamic policies by
+    resistance trees (n ≤ 14)."""
     most = limits(request).max_profile_n
     if len(body.profile) > most:
         raise InvalidInput("profile", f"at most {most} agents, got {len(body.profile)}")
@@ -41,22 +53,23 @@ async def post_validate(body: ValidateRequest, request: Request) -> dict:
 
 
 @router.post("/simulate", operation_id="simulateAttack", response_model=SimulateResponse,
-             responses={200: {"description": "Log-linear learning simulated under the attack"},
+             summary="Log-linear learning simulated under an attack",
+             responses={200: {"description": "Mean efficiency over time and replicas, and the speed"},
                         **PROBLEM_RESPONSES})
 async def post_simulate(body: SimulateRequest, request: Request) -> dict:
-    """Simulate a realized worst-case `attack`, or an explicit `policy` (exactly one)."""
+    """Simulate a realized worst-case `attack`, or an explicit `policy` (exactly one).  A
+    run whose measured pace projects past the time limit is stopped within the first
+    twentieth of it and refused with 422 on `steps`, the estimate in the message."""
     if (body.attack is None) == (body.policy is None):
         raise InvalidInput("attack", "give exactly one of 'attack' and 'policy'")
     cfg = limits(request)
     if body.n > cfg.max_sim_n:
         raise InvalidInput("n", f"at most {cfg.max_sim_n} agents in this service, got {body.n}")
-    if body.attack is not None and body.n > 2000:
-        raise InvalidInput("n", f"an attack is realized on rings of at most 2000 agents, got {body.n}")
-    work = body.steps * body.replicas
-    if work > cfg.max_sim_work:
-        raise InvalidInput("steps", f"steps × replicas at most {cfg.max_sim_work}, got {work}")
+    if body.attack is not None:
+        check_ring(request, body.n)
     payload = body.model_dump()
     payload["alpha"] = alpha_text(request, body.alpha)
+    payload["time_limit"] = max(cfg.request_timeout_s - _SIM_MARGIN_S, 0.5 * cfg.request_timeout_s)
     if body.attack is not None:
         payload["attack"]["gamma"] = gamma_text(body.attack.gamma, "attack.gamma")
     else:

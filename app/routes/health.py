@@ -1,31 +1,36 @@
-"""Liveness and readiness: both answer in-process, without waiting for a worker."""
+"""Liveness and readiness: both answer in-process (GET and HEAD), without a worker."""
 
 from fastapi import APIRouter, Request
-from pydantic import BaseModel, ConfigDict
+from fastapi.responses import RedirectResponse
 
 from ..errors import PROBLEM, problem
-from ..schemas.responses import Readiness
+from ..schemas.responses import Health, Readiness
 
 router = APIRouter(tags=["health"])
 
 
-class Health(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-    status: str
-
-
-@router.get("/healthz", operation_id="getHealth", response_model=Health,
+@router.head("/healthz", include_in_schema=False)
+@router.get("/healthz", operation_id="getHealth", response_model=Health, summary="Liveness",
             responses={200: {"description": "The process is up"}})
 def healthz() -> Health:
+    """Answers while every solver worker is busy."""
     return Health(status="ok")
 
 
+@router.head("/readyz", include_in_schema=False)
 @router.get("/readyz", operation_id="getReadiness", response_model=Readiness,
+            summary="Readiness: solver workers are running",
             responses={200: {"description": "Solver workers are running"},
                        503: {"description": "No solver worker is running yet",
                              "content": {PROBLEM: {"schema": {"$ref": "#/components/schemas/Problem"}}}}})
 def readyz(request: Request):
-    live = request.app.state.pool.live
-    if live == 0:
+    """How many solver workers run, and how many requests wait for one."""
+    pool = request.app.state.pool
+    if pool.live == 0:
         return problem(503, "Not ready", "no solver worker is running yet")
-    return Readiness(status="ready", workers=live)
+    return Readiness(status="ready", workers=pool.live, waiting=pool.waiting)
+
+
+@router.get("/", include_in_schema=False)
+def root() -> RedirectResponse:
+    return RedirectResponse("/docs")

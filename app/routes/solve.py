@@ -1,13 +1,16 @@
-"""Worst cases, saturation and curves (thin: validate → worker → response)."""
+"""Worst cases, saturation and curves (thin: validate → estimate → worker → response)."""
 
 from __future__ import annotations
+
+from fractions import Fraction
 
 from fastapi import APIRouter, Query, Request
 
 from solvers import InvalidInput, saturation
+from solvers.cost import curve_seconds, worst_case_seconds
 from solvers.report import saturation_json
 
-from ..dispatch import alpha_text, gamma_text, limits, run_job
+from ..dispatch import alpha_text, check_ring, gamma_text, limits, refuse_if_too_long, run_job
 from ..errors import PROBLEM_RESPONSES
 from ..schemas.requests import CurveRequest, WorstCaseRequest
 from ..schemas.responses import CurveResponse, SaturationResponse, WorstCaseResponse
@@ -16,36 +19,65 @@ router = APIRouter(prefix="/v1", tags=["worst cases"])
 
 
 def _proven(result: dict) -> bool:
-    return result["certificate"] is None or result["certificate"]["status"] == "optimal"
+    return result["proven"]
 
 
 @router.post("/worst-case", operation_id="computeWorstCase", response_model=WorstCaseResponse,
-             responses={200: {"description": "The exact worst case, its patterns and (milp) certificate"},
-                        **PROBLEM_RESPONSES})
+             summary="Worst-case efficiency under attack, with the attack and its proof",
+             responses={200: {"description": "The worst case, its patterns and (MILP) certificate; "
+                                             "`proven` says whether the number is proven"}, **PROBLEM_RESPONSES})
 async def post_worst_case(body: WorstCaseRequest, request: Request) -> dict:
-    """The least efficiency an adversary of `model` can force (n → ∞, or on an n-ring)."""
+    """The least efficiency an adversary of `model` can force (n → ∞, or on an n-ring with
+    budget ⌊γn⌋).  The default method `auto` never returns an unproven number."""
+    cfg = limits(request)
+    if "time_limit" not in body.model_fields_set:
+        body.time_limit = min(body.time_limit, cfg.request_timeout_s)
+    if body.time_limit > cfg.request_timeout_s:
+        raise InvalidInput("time_limit", f"at most {cfg.request_timeout_s:g} s in this service (its request "
+                                         f"time limit), got {body.time_limit:g}")
+    check_ring(request, body.n)
     payload = body.model_dump()
     payload["alpha"], payload["gamma"] = alpha_text(request, body.alpha), gamma_text(body.gamma)
+    estimate = worst_case_seconds(body.model, Fraction(payload["alpha"]), body.n, body.method, body.cross_check)
+    refuse_if_too_long(request, estimate, "cross_check" if body.cross_check else "alpha",
+                       "use a smaller denominator or leave cross_check off")
     return await run_job(request, "worst_case", payload, keep=_proven)
 
 
 @router.get("/saturation", operation_id="getSaturation", response_model=SaturationResponse,
-            responses={200: {"description": "Theorem 3.4"}, **PROBLEM_RESPONSES})
+            summary="Saturation of the informed adversaries (Theorem 3.4)",
+            responses={200: {"description": "ℓ*, the saturation value and γ_sat for SI and DI"},
+                       **PROBLEM_RESPONSES})
 def get_saturation(request: Request,
-                   alpha: str = Query(..., max_length=64, examples=["1/2"], description="α ∈ [0, 1)")) -> dict:
-    """ℓ*, the saturation value and γ_sat for SI and DI (Theorem 3.4); computed in-process."""
+                   alpha: str = Query(..., max_length=64, examples=["1/2"],
+                                      description="payoff bonus α ∈ [0, 1), e.g. 1/2 or 0.5")) -> dict:
+    """ℓ*, the saturation value and γ_sat for SI and DI (Theorem 3.4, with the DI
+    correction at α = 1/2); computed in-process, it takes microseconds."""
     return saturation_json(saturation(alpha_text(request, alpha)))
 
 
+def _curve_gammas(body: CurveRequest) -> list[str]:
+    if (body.gammas is None) == (body.points is None):
+        raise InvalidInput("gammas", "give exactly one of 'gammas' and 'points'")
+    if body.points is not None:
+        return [str(Fraction(i, body.points - 1)) for i in range(body.points)]
+    return [gamma_text(g, f"gammas[{i}]") for i, g in enumerate(body.gammas)]
+
+
 @router.post("/curve", operation_id="computeCurve", response_model=CurveResponse,
-             responses={200: {"description": "Worst-case efficiency at every γ of the grid"}, **PROBLEM_RESPONSES})
+             summary="Worst-case efficiency along γ (Figure 1's data)",
+             responses={200: {"description": "Worst-case efficiency at every γ asked"}, **PROBLEM_RESPONSES})
 async def post_curve(body: CurveRequest, request: Request) -> dict:
-    """Figure 1's data for one model: `worst_case(...).efficiency` along `gammas`."""
+    """`worst_case(...).efficiency` at every γ of `gammas`, or of an even grid of `points`."""
     cfg = limits(request)
-    limit = cfg.max_curve_points if body.method == "exact" else cfg.max_curve_points_milp
-    if len(body.gammas) > limit:
-        raise InvalidInput("gammas", f"at most {limit} points with method={body.method}, got {len(body.gammas)}")
-    payload = body.model_dump()
-    payload["alpha"] = alpha_text(request, body.alpha)
-    payload["gammas"] = [gamma_text(g, f"gammas[{i}]") for i, g in enumerate(body.gammas)]
+    gammas = _curve_gammas(body)
+    if len(gammas) > cfg.max_curve_points:
+        raise InvalidInput("points" if body.points else "gammas",
+                           f"at most {cfg.max_curve_points} points in this service, got {len(gammas)}")
+    check_ring(request, body.n)
+    payload = body.model_dump(exclude={"points"})
+    payload["alpha"], payload["gammas"] = alpha_text(request, body.alpha), gammas
+    estimate = curve_seconds(body.model, Fraction(payload["alpha"]), body.n, body.method, len(gammas))
+    refuse_if_too_long(request, estimate, "points" if body.points else "gammas",
+                       "use method exact or fewer points")
     return await run_job(request, "curve", payload)

@@ -1,5 +1,5 @@
 """Request bodies.  Rationals are JSON numbers (read as the decimal they print as) or
-strings such as "3/10"; booleans, NaN and infinities are refused."""
+strings such as "3/10"; booleans, NaN and infinities are refused; unknown fields too."""
 
 from __future__ import annotations
 
@@ -10,7 +10,6 @@ from pydantic import BaseModel, ConfigDict, Field, PlainValidator, StrictBool, S
 
 __all__ = ["Rational", "WorstCaseRequest", "CurveRequest", "RealizeRequest", "PolicyIn", "ValidateRequest",
            "AttackSpec", "SimulateRequest"]
-
 
 
 def _rational(value):
@@ -34,21 +33,37 @@ def _positive_number(maximum: float):
     return check
 
 
-Rational = Annotated[
-    int | float | str, PlainValidator(_rational),
-    WithJsonSchema({"anyOf": [{"type": "integer"}, {"type": "number"}, {"type": "string", "maxLength": 64}],
-                    "description": 'a rational: "3/10", "0.3", 0.3 or an integer', "examples": ["3/10"]}),
-]
+def _rational_type(description: str, example: str):
+    return Annotated[int | float | str, PlainValidator(_rational), WithJsonSchema({
+        "anyOf": [{"type": "integer"}, {"type": "number"}, {"type": "string", "maxLength": 64}],
+        "description": f'{description}; a rational: "3/10", "0.3", 0.3 or an integer', "examples": [example]})]
 
 
-def _positive(maximum: float, description: str):
+def _positive(maximum: float, description: str, example: float):
     return Annotated[float | int, PlainValidator(_positive_number(maximum)),
                      WithJsonSchema({"type": "number", "exclusiveMinimum": 0, "maximum": maximum,
-                                     "description": description})]
-Model = Literal["SI", "DI", "SU", "DU"]
-Ties = Literal["adversary", "strict"]
-Profile = Annotated[StrictStr, Field(pattern="^[xy]+$", min_length=3, max_length=20_000, examples=["xxyyyyxxyy"])]
-Agent = Annotated[StrictInt, Field(ge=0, le=999_999)]
+                                     "description": description, "examples": [example]})]
+
+
+Rational = _rational_type("a rational number", "3/10")
+Alpha = _rational_type("payoff bonus α ∈ [0, 1) of an x–x link (x–x pays 1+α, y–y pays 1)", "3/10")
+Gamma = _rational_type("budget: the fraction γ ∈ [0, 1] of agents the adversary may influence", "3/5")
+Model = Annotated[Literal["SI", "DI", "SU", "DU"], Field(
+    description="adversary class: static/dynamic × informed/uninformed (SI, DI, SU, DU); upper case",
+    examples=["SI"])]
+Ties = Annotated[Literal["adversary", "strict"], Field(
+    description="adversary: a target tied with another stochastically stable state counts (the paper's η); "
+                "strict: the target must be the unique one", examples=["adversary"])]
+Offensive = Annotated[Literal["counted", "free"], Field(
+    description="DI on a finite ring: count Definition 3's offensive adversary in ⌊γn⌋ (counted) or give it "
+                "for free (free, the reading of the paper's Table 1 cell DI α = 0.3, n = 20)", examples=["counted"])]
+RingN = Annotated[StrictInt, Field(ge=3, le=2000, description="ring size n (finite worst case, budget ⌊γn⌋); "
+                                                              "omit for n → ∞", examples=[30])]
+K = Annotated[StrictInt, Field(ge=1, le=1000, description="ring connectivity k (SU and DU; SI and DI need 1)",
+                               examples=[1])]
+Profile = Annotated[StrictStr, Field(pattern="^[xy]+$", min_length=3, max_length=20_000,
+                                     description="one letter per agent around the ring, x or y", examples=["xxyyyyyyyy"])]
+Agent = Annotated[StrictInt, Field(ge=0, le=999_999, description="agent index, 0-based", examples=[2])]
 
 
 class _Strict(BaseModel):
@@ -56,15 +71,21 @@ class _Strict(BaseModel):
 
 
 class WorstCaseRequest(_Strict):
-    model: Model = Field(examples=["SI"])
-    alpha: Rational
-    gamma: Rational
-    k: Annotated[StrictInt, Field(ge=1, le=1000)] = 1
-    n: Annotated[StrictInt, Field(ge=3, le=2000)] | None = None
+    model: Model
+    alpha: Alpha
+    gamma: Gamma
+    k: K = 1
+    n: RingN | None = None
     ties: Ties = "adversary"
-    method: Literal["milp", "exact"] = "milp"
-    time_limit: _positive(60, "seconds for a MILP solve") = 10.0
-    cross_check: StrictBool = False
+    method: Literal["auto", "milp", "exact"] = Field(
+        "auto", description="auto: the MILP, answered by the exact method if the MILP does not prove optimality "
+                            "(note says why); milp: the MILP as it is (proven=false when not optimal); exact: the "
+                            "envelope / dynamic program only", examples=["auto"])
+    time_limit: _positive(600, "seconds for the MILP; at most the service's request time limit (30 s by default)",
+                          10) = 10.0
+    cross_check: StrictBool = Field(False, description="also run the exact method and record its value in the "
+                                                       "certificate", examples=[False])
+    offensive: Offensive = "counted"
 
     model_config = ConfigDict(extra="forbid", json_schema_extra={
         "examples": [{"model": "SI", "alpha": "3/10", "gamma": "3/5"},
@@ -73,35 +94,59 @@ class WorstCaseRequest(_Strict):
 
 class CurveRequest(_Strict):
     model: Model
-    alpha: Rational
-    gammas: Annotated[list[Rational], Field(min_length=1, max_length=10_001, examples=[["0", "1/4", "1/2"]])]
-    k: Annotated[StrictInt, Field(ge=1, le=1000)] = 1
-    n: Annotated[StrictInt, Field(ge=3, le=2000)] | None = None
+    alpha: Alpha
+    gammas: Annotated[list[Rational], Field(min_length=1, max_length=10_001, description="the budgets γ to solve "
+                                            "(give gammas or points)", examples=[["0", "1/4", "1/2"]])] | None = None
+    points: Annotated[StrictInt, Field(ge=2, le=10_001, description="an even grid γ = 0, 1/(P−1), …, 1 of P "
+                                       "points (give gammas or points)", examples=[11])] | None = None
+    k: K = 1
+    n: RingN | None = None
     ties: Ties = "adversary"
-    method: Literal["milp", "exact"] = "exact"
+    method: Literal["auto", "milp", "exact"] = Field(
+        "exact", description="exact (one envelope or one set of DP tables for every γ), milp or auto "
+                             "(one MILP per point)", examples=["exact"])
+    offensive: Offensive = "counted"
+
+    model_config = ConfigDict(extra="forbid", json_schema_extra={
+        "examples": [{"model": "DI", "alpha": "1/2", "points": 11}, {"model": "SI", "alpha": "3/10",
+                                                                     "gammas": ["0", "1/2", "1"], "n": 20}]})
 
 
 class RealizeRequest(_Strict):
     model: Model
-    alpha: Rational
-    gamma: Rational
-    n: Annotated[StrictInt, Field(ge=3, le=2000)] = Field(examples=[30])
+    alpha: Alpha
+    gamma: Gamma
+    n: RingN
     ties: Ties = "adversary"
+    offensive: Offensive = "counted"
+
+    model_config = ConfigDict(extra="forbid", json_schema_extra={
+        "examples": [{"model": "DI", "alpha": "1/2", "gamma": "3/5", "n": 10, "ties": "strict"}]})
 
 
 class PolicyIn(_Strict):
-    kind: Literal["static", "aggressive", "frontier", "aggressive-all-y", "random-uninformed"]
-    x_adversaries: Annotated[list[Agent], Field(max_length=20_000)] = []
-    y_adversaries: Annotated[list[Agent], Field(max_length=20_000)] = []
-    target: Profile | None = None
-    defend: Annotated[list[StrictBool], Field(max_length=20_000)] = []
-    random_count: Annotated[StrictInt, Field(ge=0, le=1_000_000)] = 0
+    """An adversary policy on the ring of the profile (its n is the profile's length)."""
+
+    kind: Literal["static", "aggressive", "frontier", "aggressive-all-y", "random-uninformed"] = Field(
+        description="static: fixed placement; aggressive: Definition 3 aimed at target; frontier / "
+                    "aggressive-all-y: the dynamic all-y policies; random-uninformed: y_adversaries plus "
+                    "random_count drawn each step", examples=["static"])
+    x_adversaries: Annotated[list[Agent], Field(max_length=20_000, description="agents with an x-adversary "
+                                                "(static only)", examples=[[0, 1]])] = []
+    y_adversaries: Annotated[list[Agent], Field(max_length=20_000, description="agents with a y-adversary "
+                                                "(static; random-uninformed: the fixed set)", examples=[[2, 9]])] = []
+    target: Profile | None = Field(None, description="the profile a dynamic policy aims at")
+    defend: Annotated[list[StrictBool], Field(max_length=20_000, description="aggressive: one flag per target "
+                                              "segment (from the first agent whose left neighbour differs): "
+                                              "defend that x-segment", examples=[[True, False]])] = []
+    random_count: Annotated[StrictInt, Field(ge=0, le=1_000_000, description="random-uninformed: adversaries "
+                                             "drawn uniformly among the other agents each step", examples=[1])] = 0
 
 
 class ValidateRequest(_Strict):
-    alpha: Rational
+    alpha: Alpha
     profile: Profile
-    policy: PolicyIn
+    policy: PolicyIn = Field(description="the policy under which the profile is judged")
 
     model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [
         {"alpha": "1/2", "profile": "xxyyyyyyyy",
@@ -112,20 +157,25 @@ class AttackSpec(_Strict):
     """Realize the worst case of ``model`` at budget ``gamma`` on the ring, then simulate it."""
 
     model: Model
-    gamma: Rational
+    gamma: Gamma
     ties: Ties = "adversary"
+    offensive: Offensive = "counted"
 
 
 class SimulateRequest(_Strict):
-    alpha: Rational
-    beta: _positive(10**6, "log-linear learning parameter β") = 25
-    n: Annotated[StrictInt, Field(ge=3, le=1_000_000)]
-    steps: Annotated[StrictInt, Field(ge=1, le=10**18)] = 1_000_000
-    replicas: Annotated[StrictInt, Field(ge=1, le=1000)] = 1
-    seed: Annotated[StrictInt, Field(ge=0, le=2**31 - 1001)] = 0
-    initial: Annotated[StrictStr, Field(max_length=20_000)] | None = None
-    attack: AttackSpec | None = None
-    policy: PolicyIn | None = None
+    alpha: Alpha
+    beta: _positive(10**6, "log-linear learning parameter β (large: near best response)", 25) = 25
+    n: Annotated[StrictInt, Field(ge=3, le=1_000_000, description="ring size", examples=[30])]
+    steps: Annotated[StrictInt, Field(ge=1, le=10**18, description="revision steps per replica (steps where no "
+                                      "one changes are skipped exactly: the work grows with the flips)",
+                                      examples=[1_000_000])] = 1_000_000
+    replicas: Annotated[StrictInt, Field(ge=1, le=1000, description="independent runs; replica r uses seed+r",
+                                         examples=[30])] = 1
+    seed: Annotated[StrictInt, Field(ge=0, le=2**31 - 1001, description="random seed", examples=[0])] = 0
+    initial: Annotated[StrictStr, Field(max_length=20_000, description="target, random, all-x, all-y or a "
+                                        "profile (default: target; DU: random)", examples=["target"])] | None = None
+    attack: AttackSpec | None = Field(None, description="simulate this worst-case attack (give attack or policy)")
+    policy: PolicyIn | None = Field(None, description="simulate this explicit policy (give attack or policy)")
 
     model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [
         {"alpha": "1/2", "beta": 25, "n": 30, "steps": 1000000, "replicas": 30,

@@ -1,157 +1,215 @@
-"""Response bodies (the shapes of ``solvers.report``, as the CLI's --json prints them)."""
+"""Response bodies: the shapes of ``solvers.report`` (the CLI's --json prints the same),
+every field described, with an example."""
 
 from __future__ import annotations
 
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, ConfigDict, Field
 
 __all__ = ["RationalOut", "Problem", "WorstCaseResponse", "SaturationResponse", "CurveResponse",
-           "RingAttackResponse", "ValidationResponse", "SimulateResponse", "Readiness"]
+           "RingAttackResponse", "ValidationResponse", "SimulateResponse", "Readiness", "Health"]
+
+
+def _f(description: str, example, **kw):
+    return Field(description=description, examples=[example], **kw)
+
+
+def _d(description: str, **kw):
+    """A nested object: described here, its fields carry the examples."""
+    return Field(description=description, **kw)
 
 
 class RationalOut(BaseModel):
-    exact: str = Field(examples=["43/65"], description="p/q, exact")
-    value: float = Field(examples=[0.6615384615384615])
+    """An exact rational with its float value."""
+
+    exact: str = _f("p/q in lowest terms (an integer prints as p)", "43/65")
+    value: float = _f("the nearest double", 0.6615384615384615)
+
+
+class FieldError(BaseModel):
+    field: str = _f("the request field, dotted for nested ones (policy.defend) or indexed (gammas[3])", "alpha")
+    message: str = _f("what is wrong with it", "must satisfy 0 <= alpha < 1, got 1")
 
 
 class Problem(BaseModel):
-    """RFC 9457 problem details."""
+    """RFC 9457 problem details (application/problem+json)."""
 
-    type: str = "about:blank"
-    title: str
-    status: int
-    detail: str
-    errors: list[dict] | None = None
+    type: str = _f("always about:blank: the status and title say it all", "about:blank")
+    title: str = _f("short summary of the status", "Invalid request")
+    status: int = _f("the HTTP status code", 422)
+    detail: str = _f("what went wrong, starting with the field's name", "alpha: must satisfy 0 <= alpha < 1, got 1")
+    errors: list[FieldError] | None = _f("every invalid field (422)", [{"field": "alpha", "message": "must satisfy "
+                                                                       "0 <= alpha < 1, got 1"}], default=None)
 
 
 class PatternOut(BaseModel):
-    kind: str
-    lx: int | None
-    ly: int | None
-    adversaries: int | None
-    x_adversaries: int | None
-    y_adversaries: int | None
-    cost_per_agent: RationalOut
-    share: RationalOut | None
-    repetitions: int | None
+    kind: str = _f('"pattern" (an x-segment of lx agents then a y-segment of ly), or a limit: "long-x" / '
+                   '"long-y" (n → ∞: arbitrarily long segments; finite n: the all-x / all-y ring)', "pattern")
+    lx: int | None = _f("x-segment length (patterns only)", 4)
+    ly: int | None = _f("y-segment length (patterns only)", 9)
+    adversaries: int | None = _f("adversaries one occurrence needs (None for an n → ∞ limit)", 6)
+    x_adversaries: int | None = _f("of which on the x-segment", 1)
+    y_adversaries: int | None = _f("of which on the y-segment", 5)
+    cost_per_agent: RationalOut = _f("adversaries per agent this ingredient spends", {"exact": "6/13",
+                                                                                     "value": 0.4615})
+    share: RationalOut | None = _f("n → ∞: the fraction of agents in this ingredient", {"exact": "13/20",
+                                                                                      "value": 0.65})
+    repetitions: int | None = _f("finite n: how many times it occurs around the ring", 3)
 
 
 class DinkelbachStepOut(BaseModel):
-    lambda_: RationalOut = Field(alias="lambda")
-    F: RationalOut
+    model_config = ConfigDict(populate_by_name=True)
+
+    lambda_: RationalOut = _f("λ_k, the ratio of the last point", {"exact": "1", "value": 1.0}, alias="lambda")
+    F: RationalOut = _f("N − λ_k·D at the point found; 0 ends the loop (proven)", {"exact": "0", "value": 0.0})
+    source: str = _f('who found the point: "highs" (the MILP) or "exact" (the exact rational pricing oracle, '
+                     'which decides every F = 0)', "exact")
 
 
 class RoundOut(BaseModel):
-    mu: RationalOut
-    pi: RationalOut
-    entering: dict | None
-    trace: list[DinkelbachStepOut]
+    mu: RationalOut = _f("dual price μ ≥ 0 of the budget row of the master LP", {"exact": "1/2", "value": 0.5})
+    pi: RationalOut = _f("dual value π of the convexity row", {"exact": "1", "value": 1.0})
+    entering: dict | None = _f("the pattern {lx, ly} added to the master (None in the last round)", {"lx": 4, "ly": 9})
+    trace: list[DinkelbachStepOut] = _f("this round's Dinkelbach iterations", [])
 
 
 class CertificateOut(BaseModel):
-    method: str
-    status: str = Field(description="optimal, infeasible, time_limit or failed")
-    message: str
-    dinkelbach_trace: list[DinkelbachStepOut]
-    rounds: list[RoundOut]
-    mip_gap: float | None
-    nodes: int
-    solves: int
-    build_seconds: float
-    solve_seconds: float
-    cross_check: RationalOut | None
+    method: str = _f("milp", "milp")
+    status: str = _f("optimal, infeasible, time_limit or failed (HiGHS's model status, unknown ones failed)",
+                     "optimal")
+    message: str = _f("why the status is not optimal, or a remark", "")
+    dinkelbach_trace: list[DinkelbachStepOut] = _f("the last round's iterations (the proving one)", [])
+    rounds: list[RoundOut] = _f("every column-generation round (n → ∞)", [])
+    mip_gap: float | None = _f("largest relative MIP gap HiGHS reported (None: not solved)", 0.0)
+    nodes: int = _f("branch-and-bound nodes, all solves", 5)
+    solves: int = _f("HiGHS solves", 8)
+    build_seconds: float = _f("model building time", 0.004)
+    solve_seconds: float = _f("HiGHS time", 0.006)
+    cross_check: RationalOut | None = _f("the exact method's efficiency (cross_check=true)", None)
+    lower_bound: RationalOut | None = _f("a proven lower bound on the efficiency (equal to it when optimal)",
+                                         {"exact": "43/65", "value": 0.6615})
 
 
 class WorstCaseResponse(BaseModel):
-    model: str
-    alpha: RationalOut
-    gamma: RationalOut
-    k: int
-    n: int | None
-    ties: str
-    method: str
-    efficiency: RationalOut
-    policy: str
-    budget: int | None
-    adversaries_used: RationalOut
-    patterns: list[PatternOut]
-    certificate: CertificateOut | None
+    model: str = _f("adversary class", "SI")
+    alpha: RationalOut = _f("α, exact", {"exact": "3/10", "value": 0.3})
+    gamma: RationalOut = _f("γ, exact", {"exact": "3/5", "value": 0.6})
+    k: int = _f("ring connectivity", 1)
+    n: int | None = _f("ring size (None: n → ∞)", None)
+    ties: str = _f("tie convention", "adversary")
+    method: str = _f("the method that gave the answer: milp, exact or closed-form (SU, DU)", "milp")
+    proven: bool = _f("false only when method milp was asked for and did not prove optimality: then efficiency "
+                      "is the best attack found (an upper bound) and lower_bound the proven bound", True)
+    note: str = _f("why the method differs from the one asked for, or why the answer is not proven", "")
+    efficiency: RationalOut = _f("the worst-case efficiency η: the least W/W_opt the adversary can force",
+                                 {"exact": "43/65", "value": 0.6615384615384615})
+    lower_bound: RationalOut | None = _f("a proven lower bound on η (η itself when proven)", {"exact": "43/65",
+                                                                                             "value": 0.6615})
+    policy: str = _f("how the adversary acts: static, aggressive (Definition 3), frontier, su-arrangement, "
+                     "random-uninformed, none", "static")
+    budget: int | None = _f("finite n: ⌊γn⌋ adversaries", None)
+    offensive: str = _f("counted or free (DI on a ring)", "counted")
+    adversaries_per_agent: RationalOut = _f("adversaries spent per agent (finite n: adversaries_used / n)",
+                                            {"exact": "3/5", "value": 0.6})
+    adversaries_used: int | None = _f("finite n: adversaries used, offensive included (None for n → ∞)", None)
+    offensive_adversaries: int = _f("finite DI aggressive: Definition 3's offensive adversary, not in the patterns", 0)
+    patterns: list[PatternOut] = _f("the worst profile's ingredients", [])
+    certificate: CertificateOut | None = _d("the MILP's evidence (whenever the MILP ran)")
 
 
 class SaturationResponse(BaseModel):
-    alpha: RationalOut
-    ell_star: int
-    value: RationalOut
-    gamma_sat_si: RationalOut
-    gamma_sat_di: RationalOut
+    alpha: RationalOut = _f("α, exact", {"exact": "1/2", "value": 0.5})
+    ell_star: int = _f("ℓ* = ⌈(2+α)/(1−α)⌉, the shortest y-segment that can be held", 5)
+    value: RationalOut = _f("the saturation efficiency (ℓ*+α)/((1+α)(ℓ*+2))", {"exact": "11/21", "value": 0.5238})
+    gamma_sat_si: RationalOut = _f("least γ at which SI reaches it", {"exact": "6/7", "value": 0.857})
+    gamma_sat_di: RationalOut = _f("least γ at which DI reaches it (4/7 at α = 1/2: see docs/model.md)",
+                                   {"exact": "4/7", "value": 0.571})
 
 
 class CurvePoint(BaseModel):
-    gamma: RationalOut
-    efficiency: RationalOut
+    gamma: RationalOut = _f("γ, exact", {"exact": "1/2", "value": 0.5})
+    efficiency: RationalOut = _f("worst-case η at γ", {"exact": "2/3", "value": 0.6667})
+    proven: bool = _f("false only for a milp point that did not prove optimality", True)
 
 
 class CurveResponse(BaseModel):
-    model: str
-    alpha: RationalOut
-    k: int
-    n: int | None
-    ties: str
-    points: list[CurvePoint]
+    model: str = _f("adversary class", "SI")
+    alpha: RationalOut = _f("α, exact", {"exact": "1/2", "value": 0.5})
+    k: int = _f("ring connectivity", 1)
+    n: int | None = _f("ring size (None: n → ∞)", None)
+    ties: str = _f("tie convention", "adversary")
+    method: str = _f("method used for every point", "exact")
+    points: list[CurvePoint] = _f("one per γ, in the order asked", [])
 
 
 class PolicyOut(BaseModel):
-    kind: str
-    n: int
-    x_adversaries: list[int]
-    y_adversaries: list[int]
-    target: str | None
-    defend: list[bool]
-    random_count: int
-    budget: int
+    kind: str = _f("static, aggressive, frontier, aggressive-all-y or random-uninformed", "aggressive")
+    n: int = _f("ring size", 10)
+    x_adversaries: list[int] = _f("static: agents with an x-adversary", [])
+    y_adversaries: list[int] = _f("static: agents with a y-adversary; random-uninformed: the fixed set", [])
+    target: str | None = _f("the profile a dynamic policy aims at", "xxyyyyyyyy")
+    defend: list[bool] = _f("aggressive: one flag per target segment", [True, False])
+    random_count: int = _f("random-uninformed: adversaries drawn each step", 0)
+    budget: int = _f("adversaries the policy needs", 5)
+
+
+class PlacementOut(BaseModel):
+    x_adversaries: list[int] = _f("agents with an x-adversary when the ring is at the target", [0, 1])
+    y_adversaries: list[int] = _f("agents with a y-adversary when the ring is at the target", [2, 9])
 
 
 class RingAttackResponse(BaseModel):
-    model: str
-    alpha: RationalOut
-    gamma: RationalOut
-    n: int
-    ties: str
-    profile: str
-    x_adversaries: list[int]
-    y_adversaries: list[int]
-    policy: PolicyOut
-    budget: int
-    adversaries_used: int
-    efficiency: RationalOut
+    model: str = _f("adversary class", "DI")
+    alpha: RationalOut = _f("α, exact", {"exact": "1/2", "value": 0.5})
+    gamma: RationalOut = _f("γ, exact", {"exact": "3/5", "value": 0.6})
+    n: int = _f("ring size", 10)
+    ties: str = _f("tie convention", "strict")
+    offensive: str = _f("counted or free (DI)", "counted")
+    profile: str = _f("the target: the worst case's patterns laid out in their order from agent 0", "xxyyyyyyyy")
+    placement_at_target: PlacementOut = _f("where the policy's adversaries sit when the ring is at the target "
+                                           "(a snapshot for a dynamic policy; validate and simulate take the "
+                                           "policy, not this)", {"x_adversaries": [0, 1], "y_adversaries": [2, 9]})
+    policy: PolicyOut = _d("the policy to pass to /v1/validate or /v1/simulate")
+    budget: int = _f("⌊γn⌋", 6)
+    adversaries_used: int = _f("adversaries the attack uses (DI offensive free: up to budget + 1)", 5)
+    efficiency: RationalOut = _f("exact η of the attack on this ring", {"exact": "17/30", "value": 0.5667})
 
 
 class ValidationResponse(BaseModel):
-    method: str
-    efficiency: RationalOut
-    target_stable: bool
-    target_unique: bool
-    stable_states: int
-    worst_profile: str
+    method: str = _f("potential-dp (static placements, any n) or resistance-trees (dynamic, n ≤ 14)",
+                     "resistance-trees")
+    efficiency: RationalOut = _f("η: least efficiency over the stochastically stable states",
+                                 {"exact": "17/30", "value": 0.5667})
+    target_stable: bool = _f("the profile is stochastically stable", True)
+    target_unique: bool = _f("... and the only stochastically stable state", True)
+    stable_states: int = _f("number of stochastically stable states", 1)
+    worst_profile: str = _f("a stable state of least welfare", "xxyyyyyyyy")
 
 
 class SimulationOut(BaseModel):
-    mean_efficiency: float
-    stderr: float | None
-    time_at_target: float | None
-    updates_per_second: float
-    flips: int
-    steps: int
-    replicas: int
-    beta: float
-    seed: int
-    replica_means: list[float]
+    mean_efficiency: float = _f("mean W/W_opt over time and replicas", 0.5667)
+    stderr: float | None = _f("standard error over replicas (None for one replica)", 0.0001)
+    time_at_target: float | None = _f("fraction of steps spent in the target profile", 0.999)
+    steps_per_second: float = _f("revision steps simulated per second, steps skipped exactly included", 4.1e10)
+    flips_per_second: float = _f("action changes per second (the kernel's real work)", 2.0e7)
+    flips: int = _f("action changes, all replicas", 12)
+    steps: int = _f("steps per replica", 1000000)
+    replicas: int = _f("replicas", 30)
+    beta: float = _f("β", 25.0)
+    seed: int = _f("seed of replica 0", 0)
+    replica_means: list[float] = _f("each replica's mean efficiency", [0.5667])
 
 
 class SimulateResponse(BaseModel):
-    attack: RingAttackResponse | None
-    simulation: SimulationOut
+    attack: RingAttackResponse | None = _d("the realized attack (when asked by attack)")
+    simulation: SimulationOut = _d("the simulation's statistics")
 
 
 class Readiness(BaseModel):
-    status: str
-    workers: int
+    status: str = _f("ready", "ready")
+    workers: int = _f("solver worker processes running", 2)
+    waiting: int = _f("requests waiting for a worker", 0)
+
+
+class Health(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    status: str = _f("ok while the process serves requests", "ok")

@@ -47,13 +47,14 @@ def test_saturation_and_curve(client):
 def test_realize_validate_simulate_round_trip(client):
     at = client.post("/v1/realize", json={"model": "DI", "alpha": "1/2", "gamma": "3/5", "n": 10, "ties": "strict"}).json()
     assert at["efficiency"]["exact"] == "17/30" and at["policy"]["kind"] == "aggressive"
+    assert at["placement_at_target"] == {"x_adversaries": [0, 1], "y_adversaries": [2, 9]}
     pol = {k: at["policy"][k] for k in ("kind", "target", "defend")}
     v = client.post("/v1/validate", json={"alpha": "1/2", "profile": at["profile"], "policy": pol}).json()
     assert v["target_unique"] and v["efficiency"]["exact"] == "17/30"
     s = client.post("/v1/simulate", json={"alpha": "1/2", "n": 10, "steps": 100_000, "replicas": 4,
                                           "attack": {"model": "DI", "gamma": "3/5", "ties": "strict"}}).json()
     assert abs(s["simulation"]["mean_efficiency"] - 17 / 30) < 1e-3 and s["attack"]["profile"] == at["profile"]
-    s = client.post("/v1/simulate", json={"alpha": "1/2", "n": 10, "steps": 1000, "policy": pol | {"kind": "static"},
+    s = client.post("/v1/simulate", json={"alpha": "1/2", "n": 10, "steps": 1000, "policy": {"kind": "static"},
                                           "initial": "all-x"}).json()
     assert s["attack"] is None and s["simulation"]["steps"] == 1000
 
@@ -77,7 +78,8 @@ def test_figure_is_a_png_of_the_requested_size(client):
     ({"model": "SI", "alpha": "0.3", "gamma": "0.5", "n": 10**9}, "n"),
     ({"model": "SI", "alpha": True, "gamma": "0.5"}, "alpha"),
     ({"model": "SI", "alpha": "0.3", "gamma": "0.5", "k": 2}, "k"),
-    ({"model": "SI", "alpha": "1/99999", "gamma": "0.5"}, "alpha"),
+    ({"model": "SI", "alpha": "1/1000003", "gamma": "0.5"}, "alpha"),
+    ({"model": "SI", "alpha": "0.3", "gamma": "0.5", "time_limit": 100}, "time_limit"),
     ({"model": "XX", "alpha": "0.3", "gamma": "0.5"}, "model"),
 ])
 def test_bad_worst_case_input_is_a_422_naming_the_field(client, body, field):
@@ -87,8 +89,9 @@ def test_bad_worst_case_input_is_a_422_naming_the_field(client, body, field):
 def test_nan_malformed_oversized_and_unknown(client):
     raw = b'{"model": "SI", "alpha": NaN, "gamma": 0.5}'
     _problem(client.post("/v1/worst-case", content=raw, headers={"content-type": "application/json"}), 422)
-    bad = client.post("/v1/worst-case", content=b"{oops", headers={"content-type": "application/json"})
-    assert _problem(bad, 422)["errors"][0]["field"] == "body"
+    bad = client.post("/v1/worst-case", content=b'{\n  "model": "SI",\n  oops}', headers={"content-type": "application/json"})
+    body = _problem(bad, 400)
+    assert body["errors"][0]["field"] == "body" and body["detail"].startswith("body: invalid JSON at line 3, column 3")
     big = b'{"model": "SI", "alpha": "0.3", "gamma": "' + b"1" * 2_000_000 + b'"}'
     _problem(client.post("/v1/worst-case", content=big, headers={"content-type": "application/json"}), 413)
     _problem(client.get("/v1/nothing"), 404)
@@ -97,22 +100,41 @@ def test_nan_malformed_oversized_and_unknown(client):
 
 def test_simulation_limits(client):
     base = {"alpha": "1/2", "n": 10, "attack": {"model": "SI", "gamma": "3/5"}}
-    _problem(client.post("/v1/simulate", json=base | {"steps": 10**9, "replicas": 2}), 422, "steps")
     _problem(client.post("/v1/simulate", json=base | {"beta": 0}), 422, "beta")
     _problem(client.post("/v1/simulate", json={"alpha": "1/2", "n": 10}), 422, "attack")
     _problem(client.post("/v1/simulate", json=base | {"n": 6000}), 422, "n")
     _problem(client.post("/v1/simulate", json=base | {"initial": "xyz"}), 422, "initial")
 
 
-def _slow_simulation(client):
-    body = {"alpha": "1/2", "beta": 0.5, "n": 2000, "steps": 10**9, "initial": "random",
+def test_a_simulation_projected_past_the_limit_is_a_422_with_the_estimate_not_a_504(client):
+    body = {"alpha": "1/2", "beta": 0.5, "n": 2000, "steps": 10**15, "initial": "random",
             "policy": {"kind": "static", "y_adversaries": [1, 5, 9]}}
-    return client.post("/v1/simulate", json=body)
-
-
-def test_over_time_is_a_504_within_limit_plus_one_second_then_service_recovers(client):
     start = time.perf_counter()
-    r = _slow_simulation(client)
+    r = client.post("/v1/simulate", json=body)
+    assert time.perf_counter() - start < 3 / 2  # TEST_SETTINGS.request_timeout_s = 3
+    detail = _problem(r, 422, "steps")["detail"]
+    assert detail.startswith("steps: estimated ") and "over the 2 s limit" in detail
+
+
+def _long_curve(client, monkeypatch, alpha="499991/999983"):
+    """A request the estimate would refuse (201 MILPs at q ≈ 10^6), let through."""
+    import app.routes.solve as solve_routes
+
+    monkeypatch.setattr(solve_routes, "curve_seconds", lambda *a, **k: 0.0)
+    return client.post("/v1/curve", json={"model": "DI", "alpha": alpha, "points": 201, "method": "milp"})
+
+
+def test_long_curves_are_refused_up_front(client):
+    r = client.post("/v1/curve", json={"model": "DI", "alpha": "499991/999983", "points": 201, "method": "milp"})
+    detail = _problem(r, 422, "points")["detail"]
+    assert detail.startswith("points: estimated ") and "over the 3 s limit; use method exact" in detail
+    ok = client.post("/v1/curve", json={"model": "DI", "alpha": "499991/999983", "points": 201})
+    assert ok.status_code == 200 and len(ok.json()["points"]) == 201
+
+
+def test_over_time_is_a_504_within_limit_plus_one_second_then_service_recovers(client, monkeypatch):
+    start = time.perf_counter()
+    r = _long_curve(client, monkeypatch)
     elapsed = time.perf_counter() - start
     _problem(r, 504)
     assert elapsed < 3 + 1  # TEST_SETTINGS.request_timeout_s = 3
@@ -120,15 +142,18 @@ def test_over_time_is_a_504_within_limit_plus_one_second_then_service_recovers(c
     assert ok.status_code == 200
 
 
-def test_busy_workers_give_503_while_healthz_answers(client):
+def test_busy_workers_queue_then_give_503_while_healthz_answers(client, monkeypatch):
     _wait_for_workers(client, 2)
-    threads = [threading.Thread(target=_slow_simulation, args=(client,)) for _ in range(2)]
+    alphas = ["499991/999983", "499990/999983"]  # distinct: identical requests would share one solve
+    threads = [threading.Thread(target=_long_curve, args=(client, monkeypatch, a)) for a in alphas]
     for t in threads:
         t.start()
     time.sleep(0.5)
+    start = time.perf_counter()
     r = client.post("/v1/worst-case", json={"model": "SI", "alpha": "2/11", "gamma": "5/13"})
+    waited = time.perf_counter() - start
     body = _problem(r, 503)
-    assert r.headers["retry-after"] == "1" and "busy" in body["detail"]
+    assert r.headers["retry-after"] == "1" and "within 0.5 s" in body["detail"] and waited >= 0.5
     assert client.get("/healthz").json() == {"status": "ok"}
     for t in threads:
         t.join()
@@ -164,3 +189,6 @@ def test_committed_openapi_is_current_and_valid():
     validate(default_app.openapi())
     ops = [op["operationId"] for path in default_app.openapi()["paths"].values() for op in path.values()]
     assert len(ops) == len(set(ops)) == 9
+    for path in default_app.openapi()["paths"].values():
+        for op in path.values():
+            assert op["summary"] and op["summary"] != op["operationId"]

@@ -10,10 +10,11 @@ from schemathesis.config import SchemathesisConfig
 from app.config import Settings
 from app.main import create_app
 
-# Small work limits keep every generated request well inside the time limit (a 504 would
-# count as a server error); they are service settings, not schema changes.
-APP = create_app(Settings(workers=2, request_timeout_s=30, max_sim_work=20_000, max_sim_n=2000,
-                          max_curve_points=400, max_curve_points_milp=20, max_profile_n=2000))
+# Small limits keep every generated request quick: long work is refused up front with 422
+# (estimates; a simulation projected past the limit stops within its first twentieth);
+# they are service settings, not schema changes.
+APP = create_app(Settings(workers=2, request_timeout_s=4, max_sim_n=2000, max_curve_points=400, max_profile_n=2000,
+                          queue_length=8, queue_wait_s=10))
 CONFIG = SchemathesisConfig.from_path(str(Path(__file__).resolve().parents[2] / "schemathesis.toml"))
 schema = schemathesis.openapi.from_asgi("/openapi.json", APP, config=CONFIG)
 
