@@ -6,8 +6,12 @@ DEVSTAMP := $(VENV)/.installed-dev
 
 .PHONY: venv venv-dev serve test test-fast test-slow bench load openapi image check-image lint-docker clean
 
+# advcoord needs CPython 3.11: stop with a clear message before any .venv is made.
 $(PY):
-	$(PYTHON) -m venv $(VENV) || python3 -m venv $(VENV)
+	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info[:2] != (3, 11))' 2>/dev/null || { \
+	  echo "advcoord needs Python 3.11; '$(PYTHON)' is: $$(command -v $(PYTHON) >/dev/null 2>&1 && $(PYTHON) --version 2>&1 || echo 'not found')." >&2; \
+	  echo "Install Python 3.11 or run: make $(MAKECMDGOALS) PYTHON=/path/to/python3.11" >&2; exit 1; }
+	$(PYTHON) -m venv $(VENV) || { rm -rf $(VENV); exit 1; }
 
 $(STAMP): pyproject.toml | $(PY)
 	$(PY) -m pip install --quiet --upgrade pip
@@ -38,6 +42,7 @@ test-slow: $(DEVSTAMP)
 bench: $(STAMP)
 	$(PY) bench/bench_exact.py
 	$(PY) bench/bench_milp.py
+	$(PY) bench/bench_limits.py
 
 load: $(STAMP)
 	bench/load.sh

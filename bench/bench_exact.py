@@ -47,7 +47,7 @@ def time_exact(alpha: Fraction, reps: int) -> tuple[float, Fraction]:
     for _ in range(reps):
         asymptotic_envelope.cache_clear()
         t0 = time.perf_counter()
-        value = worst_case("SI", alpha=alpha, gamma=GAMMA).efficiency
+        value = worst_case("SI", alpha=alpha, gamma=GAMMA, method="exact").efficiency
         samples.append(time.perf_counter() - t0)
     return statistics.median(samples), value
 

@@ -27,7 +27,7 @@ def python_loop(alpha: float, beta: float, attack: Policy, steps: int, seed: int
     rng = random.Random(seed)
     n = attack.n
     state = [0 if c == "x" else 1 for c in attack.target]
-    xs, ys = set(attack.policy.x_adversaries), set(attack.policy.y_adversaries)
+    xs, ys = set(attack.x_adversaries), set(attack.y_adversaries)
     start = time.perf_counter()
     for _ in range(steps):
         i = rng.randrange(n)

@@ -2,14 +2,51 @@
 # Build the Dockerfile with buildah (no Docker engine, no registry) and smoke-test it.
 #  1. a Debian bookworm base (python3.11, venv) made locally with debootstrap;
 #  2. `buildah bud --isolation chroot` of the Dockerfile on that base (pip reaches PyPI);
-#  3. `buildah run`: start uvicorn as the image's user, wait for /healthz, ask one worst case.
-# Needs root, buildah and debootstrap (apt-get install buildah debootstrap).
+#  3. `buildah run`: start uvicorn as the image's user, wait for /readyz, ask one worst case.
+# Needs root, buildah and debootstrap (apt-get install buildah debootstrap) and about
+# 1.5 GB of disk: the base root filesystem (~0.25 GB in $ADVCOORD_BASE_CACHE) and buildah's
+# vfs storage of the base and the image (~1.2 GB under /var/lib/containers).
+#   scripts/check-image.sh          build and check (reuses the base when it is there)
+#   scripts/check-image.sh --clean  remove what earlier runs left: the base cache, both
+#                                   images and this script's working containers
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BASE=localhost/advcoord-base:bookworm
 IMAGE=localhost/advcoord:latest
 CACHE=${ADVCOORD_BASE_CACHE:-/var/tmp/advcoord-base-rootfs}
 export BUILDAH_ISOLATION=chroot STORAGE_DRIVER=${STORAGE_DRIVER:-vfs}
+
+usage() { sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; }
+
+prerequisites() {  # every missing one, with how to get it, before anything is written
+  local missing=()
+  [ "$(id -u)" = 0 ] || missing+=("root (run as root: debootstrap and chroot builds need it)")
+  for tool in buildah debootstrap chroot; do
+    command -v "$tool" >/dev/null 2>&1 || missing+=("$tool (apt-get install ${tool/chroot/coreutils})")
+  done
+  if [ ${#missing[@]} -gt 0 ]; then
+    echo "check-image: missing prerequisites:" >&2
+    printf '  - %s\n' "${missing[@]}" >&2
+    exit 2
+  fi
+}
+
+clean() {
+  prerequisites
+  buildah containers --format '{{.ContainerID}} {{.ImageName}}' 2>/dev/null \
+    | awk -v a="$IMAGE" -v b="$BASE" '$2 == a || $2 == b {print $1}' | xargs -r buildah rm >/dev/null
+  buildah rmi -f "$IMAGE" "$BASE" >/dev/null 2>&1 || true
+  rm -rf "$CACHE"
+  echo "check-image: removed $CACHE, $IMAGE and $BASE"
+}
+
+case "${1:-}" in
+  -h|--help) usage; exit 0 ;;
+  --clean) clean; exit 0 ;;
+  "") ;;
+  *) echo "check-image: unknown option $1 (try --help)" >&2; exit 2 ;;
+esac
+prerequisites
 
 if ! buildah inspect --type image "$BASE" >/dev/null 2>&1; then
   if [ ! -x "$CACHE/usr/bin/python3" ]; then
@@ -19,7 +56,7 @@ if ! buildah inspect --type image "$BASE" >/dev/null 2>&1; then
       bookworm "$CACHE" http://deb.debian.org/debian >/dev/null
     chroot "$CACHE" apt-get clean
   fi
-  # This machine reaches PyPI through an egress proxy with its own CA: give the base the
+  # A machine that reaches PyPI through an egress proxy with its own CA: give the base the
   # host's extra CAs (none on an ordinary network) so pip inside the build can verify it.
   if compgen -G "/usr/local/share/ca-certificates/*.crt" >/dev/null; then
     cp /usr/local/share/ca-certificates/*.crt "$CACHE/usr/local/share/ca-certificates/"
@@ -61,11 +98,14 @@ for _ in range(120):
 else:
     print(open("/tmp/uvicorn.log").read()); sys.exit(1)
 print("healthz:", urllib.request.urlopen(url + "/healthz").read().decode())
+docs = urllib.request.urlopen(url + "/docs").read().decode()
+assert "/static/api-docs/swagger-ui-bundle.js" in docs, "docs page does not use the packaged assets"
+assert urllib.request.urlopen(url + "/static/api-docs/swagger-ui-bundle.js").status == 200
 req = urllib.request.Request(url + "/v1/worst-case", data=json.dumps(
     {"model": "SI", "alpha": "3/10", "gamma": "3/5"}).encode(), headers={"content-type": "application/json"})
 body = json.load(urllib.request.urlopen(req))
-print("worst-case SI 3/10 3/5:", body["efficiency"]["exact"], body["certificate"]["status"])
-sys.exit(0 if body["efficiency"]["exact"] == "43/65" else 1)
+print("worst-case SI 3/10 3/5:", body["efficiency"]["exact"], body["certificate"]["status"], "proven", body["proven"])
+sys.exit(0 if body["efficiency"]["exact"] == "43/65" and body["proven"] else 1)
 PY
 '
-echo "== image OK"
+echo "== image OK (scripts/check-image.sh --clean frees the disk)"

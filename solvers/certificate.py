@@ -1,4 +1,4 @@
-"""Solver statuses and the evidence that comes with a MILP answer (SPEC §6).
+"""Solver statuses and the evidence that comes with a MILP answer (docs/methods.md).
 
 HiGHS reports a ``HighsModelStatus``; :func:`status_from_highs` maps every member of that
 enum to one of four :class:`Status` values, with ``failed`` as the fallback for anything

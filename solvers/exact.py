@@ -3,7 +3,7 @@
 A profile mixing patterns p with agent shares w_p sits, per agent, at the point
 (Σ w_p c_p/ℓ_p, Σ w_p g_p/ℓ_p) (cost, half-welfare), i.e. in the convex hull of the pattern
 points P_p = (c_p/ℓ_p, g_p/ℓ_p).  Arbitrarily long segments add two limit points:
-long-x L_x = (0, 1+α) and long-y L_y = (α, 1) for SI, (0, 1) for DI (SPEC §5).  The exact
+long-x L_x = (0, 1+α) and long-y L_y = (α, 1) for SI, (0, 1) for DI (docs/model.md: what "worst case" means).  The exact
 infimum of the efficiency over all ring sizes at budget γ is
 
     η*(γ) = E(γ)/(1+α),   E(γ) = min{ y : (c, y) ∈ hull, c ≤ γ },

@@ -2,7 +2,7 @@
 generation whose pricing problem is a fractional integer program solved by Dinkelbach.
 
 **Master.**  With pattern points P_p = (c_p/ℓ_p, g_p/ℓ_p) and the limit columns
-L_x = (0, 1+α), L_y = (α, 1) for SI and (0, 1) for DI (SPEC §5),
+L_x = (0, 1+α), L_y = (α, 1) for SI and (0, 1) for DI (docs/model.md: what "worst case" means),
 
     E(γ) = min Σ w_p·g_p/ℓ_p  s.t.  Σ w_p·c_p/ℓ_p ≤ γ,  Σ w_p = 1,  w ≥ 0,
 
@@ -16,7 +16,7 @@ F(λ_k) = min N − λ_k·D, N = g + μ(cx + cy), D = lx + ly, until F(λ_k) = 0
 MILP over integer lengths lx, ly and integer counts cx, cy (α = p/q):
 
   SI  adversary: q·cy ≥ p(ly+1) + 2q,  (q+p)·cx ≥ 2q − p(lx−1);  strict: + 1 on both right
-      sides; cx ≥ 0, cx ≤ lx, cy ≤ ly  (the ceilings/floors of SPEC §4 as integer variables)
+      sides; cx ≥ 0, cx ≤ lx, cy ≤ ly  (the ceilings/floors of docs/model.md as integer variables)
   DI  (q−p)·ly ≥ 2q+p (strict +1), cy = 2, cx = 2d with d binary,
       p(lx−1) ≥ (q−p+1)(1−d), lx ≥ 2 (n → ∞ means many segments: defended at the tie).
 
@@ -56,6 +56,7 @@ from .segments import PatternCost, min_y_length, pattern_cost, pattern_half_welf
 __all__ = ["DEFAULT_TIME_LIMIT", "MilpSolution", "length_bounds", "pricing_model", "solve_asymptotic"]
 
 DEFAULT_TIME_LIMIT = 10.0
+HIGHS_STEP_SECONDS = 0.05  # a pricing MILP HiGHS has not finished by then is decided by the exact oracle
 
 
 @dataclass(frozen=True)
@@ -122,23 +123,27 @@ def _scaled_costs(alpha: Fraction, mu: Fraction, lam: Fraction) -> dict[str, int
 
 class _Stats:
     def __init__(self):
-        self.solves, self.nodes, self.gap, self.seconds, self.exact = 0, 0, 0.0, 0.0, 0
+        self.solves, self.nodes, self.gap, self.seconds, self.exact, self.slow = 0, 0, 0.0, 0.0, 0, 0
 
     def add(self, res) -> None:
         self.solves += 1
         self.nodes += res.nodes
-        self.gap = max(self.gap, res.mip_gap) if res.status is Status.OPTIMAL else float("inf")
+        if res.status is Status.OPTIMAL:
+            self.gap = max(self.gap, res.mip_gap)
         self.seconds += res.seconds
 
 
 def _highs_step(pricer, model, alpha, ties, mu, lam, remaining, stats):
     """(status, message, pattern or None) of HiGHS's minimizer of N − λD; None: use the
-    exact oracle (coefficients beyond 2^53)."""
+    exact oracle (coefficients beyond 2^53, or HiGHS slower than HIGHS_STEP_SECONDS)."""
     costs = _scaled_costs(alpha, mu, lam)
     if costs is None:
         return Status.OPTIMAL, "", None
-    res = pricer.solve(costs, time_limit=remaining)
+    res = pricer.solve(costs, time_limit=min(remaining, HIGHS_STEP_SECONDS))
     stats.add(res)
+    if res.status is Status.TIME_LIMIT and remaining > HIGHS_STEP_SECONDS:
+        stats.slow += 1
+        return Status.OPTIMAL, "", None
     if res.status is not Status.OPTIMAL:
         return res.status, f"HiGHS stopped: {res.status.value}", None
     v = res.values
@@ -219,6 +224,8 @@ def solve_asymptotic(model: str, alpha: Fraction, gamma: Fraction, ties: str, *,
             break
     if status is Status.OPTIMAL and (value != pi - mu * gamma or bound != value):
         status, message = Status.FAILED, "dual bound differs from the primal value"
+    if status is Status.OPTIMAL and stats.slow:
+        message = f"{stats.slow} pricing MILPs took HiGHS over {HIGHS_STEP_SECONDS:g} s and were decided exactly"
     cert = Certificate("milp", status, tuple(rounds), stats.gap, stats.nodes, stats.solves,
                        build, stats.seconds, message, lower_bound=None if bound is None else bound / (1 + alpha))
     return MilpSolution(value, mix, cert)

@@ -7,7 +7,7 @@ the same compiled code, so what is proven is what is simulated.
 Kinds:
 - ``static``: fixed S_x, S_y (SI, SU).
 - ``aggressive``: Definition 3 targeting a profile (DI): defensive y on the longest y run of
-  every target y-segment, defensive x on a target x-segment that needs it (SPEC §4 rule)
+  every target y-segment, defensive x on a target x-segment that needs it (docs/model.md: segment patterns)
   once only two of its agents still play x, and one offensive adversary on the first
   misaligned segment.
 - ``frontier``: one y-adversary on the first x agent next to a y agent (DI all-y, α ≤ 1/2).

@@ -5,7 +5,7 @@ The pricing objective of a Dinkelbach step, F(λ) = min N − λD over the lengt
 
     N − λD = [(1+α−λ)·lx + μ·c_x(lx)] + [(1−λ)·ly + μ·c_y(ly)] − (2+α),
 
-because a pattern's x-count depends on lx only and its y-count on ly only (SPEC §4), and
+because a pattern's x-count depends on lx only and its y-count on ly only (docs/model.md: segment patterns), and
 feasibility is a condition on each length alone (c_x(lx) ≤ lx, c_y(ly) ≤ ly, monotone).
 So F(λ) is the sum of two one-dimensional minima.  On a run of lengths where a count is
 constant the term is linear in the length, so its minimum over the run is at one of the

@@ -1,8 +1,8 @@
-"""Turn a worst case into a concrete attack on an n-ring (SPEC §6).
+"""Turn a worst case into a concrete attack on an n-ring (docs/methods.md).
 
 - SI: the finite-n worst profile (x^lx y^ly blocks in order, starting at agent 0) with the
   W1 ∪ W2 placement of the proof of Step 1 on every y-segment (W1 = {t : ⌊α(t+1)⌋ > ⌊αt⌋},
-  W2 = {first, w, last}, padded to the count SPEC §4 asks) and x-adversaries on the ends
+  W2 = {first, w, last}, padded to the count docs/model.md asks) and x-adversaries on the ends
   of x-segments; all-y: the W1 spread over the ring, padded.
 - DI: the same profile with the aggressive policy of Definition 3 (or the frontier / all-y
   policies, or the static placement, whichever the finite worst case used).

@@ -5,7 +5,7 @@ flipped) has resistance r = [Ũ_i(a_i) − Ũ_i(a'_i)]₊, Ũ including the adve
 (§5).  For a random policy the resistance of a move is the least over the placements with
 positive probability.  On all 2ⁿ states (n ≤ MAX_DYNAMIC_N), exactly (integers scaled by q):
 1. recurrent classes = closed strongly connected components of the zero-resistance graph
-   (all of them: no lemma on their shape is assumed, SPEC §4);
+   (all of them: no lemma on their shape is assumed, docs/model.md);
 2. r(A → B) = least total resistance of a path from A to B (Dijkstra; a path may cross
    other classes);
 3. stochastic potential of A = minimum arborescence into A over the classes (Chu–Liu /

@@ -1,4 +1,4 @@
-"""Segment patterns and the adversaries they need (paper §4 Step 1, Thm 3.2; SPEC §3–4).
+"""Segment patterns and the adversaries they need (paper §4 Step 1, Thm 3.2; docs/model.md: segment patterns).
 
 A ring profile is a cyclic sequence of pairs (x-segment of lx agents, y-segment of ly
 agents).  A pattern p = (lx, ly) has length ℓ = lx + ly and half-welfare
@@ -16,7 +16,7 @@ DI (dynamic informed, aggressive policy, Definition 3):
   y-segment  2, feasible iff ly ≥ (2+α)/(1−α)   | ly > (2+α)/(1−α)
   x-segment  lx ≥ 2 (Lemma 5.2); 2 defenders iff α(lx−1) ≤ 1−α, else 0 (both conventions,
              except a ring's only x-segment with ties allowed: iff α(lx−1) < 1−α, as in
-             SPEC §4; see x_segment_cost)
+             docs/model.md; see x_segment_cost)
   plus one offensive adversary for the whole ring (finite n only).
   At α = 0 x and y are symmetric and, with ``strict``, no segment profile is the unique
   SSS of Definition 3's policy (shifted profiles tie; found by the exact resistance-tree

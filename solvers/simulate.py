@@ -1,4 +1,4 @@
-"""Log-linear learning under attack, simulated (paper §6, SPEC §7): ``simulate``.
+"""Log-linear learning under attack, simulated (paper §6, docs/methods.md: simulation): ``simulate``.
 
 The kernel (:mod:`solvers.simulate_kernel`) is compiled with numba and exact at large β.
 Replica r uses seed ``seed + r``; the same arguments give the same result, run to run.

@@ -1,4 +1,4 @@
-"""The compiled log-linear learning kernel (SPEC §7), exact at any β.
+"""The compiled log-linear learning kernel (docs/methods.md: simulation), exact at any β.
 
 One step: a uniform agent i revises, choosing action c with probability ∝ exp(β Ũ_i(c))
 (Ũ with the adversaries the policy places now).  Let f_i be the probability that a

@@ -1,4 +1,4 @@
-"""Exact stochastic stability of an attack (SPEC §6): static placements on any ring by a
+"""Exact stochastic stability of an attack (docs/methods.md): static placements on any ring by a
 dynamic program, state-dependent policies on small rings by resistance trees
 (:mod:`solvers.resistance`), and ``validate`` over both.
 

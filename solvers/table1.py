@@ -87,13 +87,13 @@ def render_table1(cells: list[Cell], args) -> str:
              "cell: simulated mean ± stderr | exact η on the ring [paper, = the convention that reproduces it:",
              "      c = offensive adversary counted in ⌊γn⌋, f = not counted (DI); ≠ neither]"]
     for model in MODELS:
-        lines.append(f"\n{model:<4}" + "".join(f"{'α = ' + str(float(a)):^36}" for a in ALPHAS))
+        lines.append(f"\n{model:<4}" + "".join(f"{'α = ' + str(float(a)):^38}" for a in ALPHAS))
         rows = [c for c in cells if c.model == model]
         for n in SIZES:
             row = [c for c in rows if c.n == n]
             lines.append(f"n={n:<3}" + "".join(_cell_text(c) for c in row))
         bounds = [next(c for c in rows if c.alpha == a) for a in ALPHAS]
-        lines.append("bound" + "".join(f"{float(c.bound):^36.4f}" for c in bounds))
+        lines.append("bound" + "".join(f"{float(c.bound):^38.4f}" for c in bounds))
     return "\n".join(lines)
 
 
@@ -101,4 +101,4 @@ def _cell_text(c: Cell) -> str:
     se = c.simulated.stderr or 0.0
     mark = "".join(name[0] for name in c.reproduces) or "≠"
     paper = "" if c.paper is None else f" [{c.paper:.4f} ={mark}]" if c.reproduces else f" [{c.paper:.4f} ≠]"
-    return f"{c.simulated.mean_efficiency:.4f}±{se:.4f} | {float(c.exact):.4f}{paper}".center(36)
+    return f"{c.simulated.mean_efficiency:.4f}±{se:.4f} | {float(c.exact):.4f}{paper}".center(38)
