@@ -11,9 +11,9 @@ from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from solvers.api import MAX_CURVE_POINTS, MAX_TIME_LIMIT
-from solvers.finite import MAX_FINITE_N
+from solvers.ring.finite import MAX_FINITE_N
 from solvers.model import MAX_ALPHA_DENOMINATOR
-from solvers.simulate import MAX_SIM_N
+from solvers.ring.simulate import MAX_SIM_N
 
 
 def _package_version() -> str:

@@ -49,7 +49,7 @@ def _simulate(p: dict) -> dict:
 
 
 def _figure(p: dict) -> dict:
-    from solvers.figure import render_figure
+    from solvers.ring.figure import render_figure
 
     return {"data": render_figure(**p)}
 

@@ -15,8 +15,8 @@ import time
 from fractions import Fraction
 
 from solvers import worst_case
-from solvers.exact import asymptotic_envelope
-from solvers.segments import pattern_cost, pattern_half_welfare
+from solvers.ring.exact import asymptotic_envelope
+from solvers.ring.segments import pattern_cost, pattern_half_welfare
 
 ALPHAS = [Fraction(3, 10), Fraction(37, 100), Fraction(1, 100), Fraction(377, 1000),
           Fraction(3777, 10000), Fraction(1, 10000), Fraction(9999, 10000)]

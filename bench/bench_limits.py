@@ -12,12 +12,12 @@ import time
 from fractions import Fraction
 
 from solvers import curve, realize, simulate, validate, worst_case
-from solvers.exact import asymptotic_envelope
+from solvers.ring.exact import asymptotic_envelope
 from solvers.cost import curve_seconds, figure_seconds, worst_case_seconds
-from solvers.figure import render_figure
-from solvers.policies import Policy
-from solvers.simulate import SimulationTooLong
-from solvers.table1 import table1
+from solvers.ring.figure import render_figure
+from solvers.ring.policies import Policy
+from solvers.ring.simulate import SimulationTooLong
+from solvers.ring.table1 import table1
 
 HARD_ALPHAS = ("1/999983", "499991/999983", "999982/999983")
 

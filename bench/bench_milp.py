@@ -17,7 +17,7 @@ import time
 from fractions import Fraction
 
 from solvers import worst_case
-from solvers.exact import asymptotic_envelope
+from solvers.ring.exact import asymptotic_envelope
 
 
 def draw(rng: random.Random, finite: bool) -> dict:

@@ -17,9 +17,9 @@ import subprocess
 import sys
 import time
 
-from solvers.policies import Policy
-from solvers.realize import realize
-from solvers.simulate import simulate
+from solvers.ring.policies import Policy
+from solvers.ring.realize import realize
+from solvers.ring.simulate import simulate
 
 
 def python_loop(alpha: float, beta: float, attack: Policy, steps: int, seed: int = 0) -> float:

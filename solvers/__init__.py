@@ -4,12 +4,12 @@ Pure mathematics: no web framework is imported here.
 """
 
 from .api import Curve, Pattern, WorstCase, curve, worst_case
-from .closed_form import Saturation, saturation
+from .ring.closed_form import Saturation, saturation
 from .errors import AdvcoordError, InvalidInput, SolverFailure
-from .policies import Policy
-from .realize import RingAttack, realize
-from .simulate import SimulationResult, simulate
-from .stability import Validation, validate
+from .ring.policies import Policy
+from .ring.realize import RingAttack, realize
+from .ring.simulate import SimulationResult, simulate
+from .ring.stability import Validation, validate
 
 __all__ = [
     "AdvcoordError",

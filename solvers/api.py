@@ -11,15 +11,15 @@ from dataclasses import dataclass, replace
 from fractions import Fraction
 
 from .certificate import Certificate, Status
-from .closed_form import du_efficiency, su_converted_share, su_efficiency
+from .ring.closed_form import du_efficiency, su_converted_share, su_efficiency
 from .errors import InvalidInput
-from .exact import asymptotic_envelope
-from .finite import MAX_FINITE_N, finite_worst_case, parse_offensive
-from .finite_curve import finite_efficiencies
-from .milp import DEFAULT_TIME_LIMIT, solve_asymptotic
-from .milp_finite import solve_finite
+from .ring.exact import asymptotic_envelope
+from .ring.finite import MAX_FINITE_N, finite_worst_case, parse_offensive
+from .ring.finite_curve import finite_efficiencies
+from .ring.milp import DEFAULT_TIME_LIMIT, solve_asymptotic
+from .ring.milp_finite import solve_finite
 from .model import budget, parse_alpha, parse_gamma, parse_ring_size
-from .segments import INFORMED_MODELS, parse_model, parse_ties
+from .ring.segments import INFORMED_MODELS, parse_model, parse_ties
 
 __all__ = ["METHODS", "MAX_CURVE_POINTS", "MAX_TIME_LIMIT", "Pattern", "WorstCase", "Curve", "worst_case",
            "curve"]
@@ -328,7 +328,7 @@ def curve(model: str, *, alpha: object, gammas: Iterable[object], k: int = 1, n:
 
     The default method is "exact": one envelope per (model, α, ties) serves every γ, and on
     an n-ring one set of dynamic-programming tables serves every budget
-    (:mod:`solvers.finite_curve`); "milp" and "auto" solve one MILP per point.
+    (:mod:`solvers.ring.finite_curve`); "milp" and "auto" solve one MILP per point.
     """
     grid = list(gammas) if not isinstance(gammas, (str, bytes)) else None
     if grid is None or not grid:

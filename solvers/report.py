@@ -10,11 +10,11 @@ from fractions import Fraction
 
 from .api import Curve, Pattern, WorstCase
 from .certificate import Certificate
-from .closed_form import Saturation
-from .policies import Policy
-from .realize import RingAttack
-from .simulate import SimulationResult
-from .stability import Validation
+from .ring.closed_form import Saturation
+from .ring.policies import Policy
+from .ring.realize import RingAttack
+from .ring.simulate import SimulationResult
+from .ring.stability import Validation
 
 __all__ = ["rational_json", "certificate_json", "worst_case_json", "saturation_json", "curve_json",
            "policy_json", "ring_attack_json", "simulation_json", "validation_json", "table1_cell_json"]

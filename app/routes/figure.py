@@ -10,7 +10,7 @@ from fastapi.responses import Response
 
 from solvers import InvalidInput
 from solvers.cost import figure_seconds
-from solvers.figure import FORMATS, MODEL_NAMES
+from solvers.ring.figure import FORMATS, MODEL_NAMES
 
 from ..dispatch import alpha_text, check_ring, refuse_if_too_long, run_job
 from ..errors import PROBLEM_RESPONSES

@@ -4,7 +4,7 @@ import pytest
 
 from solvers import InvalidInput, curve, worst_case
 from solvers.api import MAX_CURVE_POINTS
-from solvers.finite import MAX_FINITE_N
+from solvers.ring.finite import MAX_FINITE_N
 
 
 @pytest.mark.parametrize("kwargs, field", [

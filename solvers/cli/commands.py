@@ -1,0 +1,204 @@
+"""What each ``advcoord`` command does with its parsed arguments (see :mod:`solvers.cli`)."""
+
+from __future__ import annotations
+
+import json
+import sys
+from fractions import Fraction
+from pathlib import Path
+
+from ..api import MAX_CURVE_POINTS, curve, worst_case
+from ..ring.closed_form import saturation
+from ..errors import InvalidInput
+from ..ring.policies import Policy
+from .progress import Progress
+from ..ring.realize import realize
+from ..report import (curve_json, ring_attack_json, saturation_json, simulation_json, table1_cell_json,
+                     validation_json, worst_case_json)
+from ..ring.simulate import simulate
+from ..ring.stability import validate
+from ..ring.table1 import render_table1, table1
+
+__all__ = ["HANDLERS", "EXIT_INVALID", "EXIT_NOT_PROVEN"]
+
+EXIT_INVALID = 2
+EXIT_NOT_PROVEN = 3
+
+
+def _dump(data) -> None:
+    print(json.dumps(data, indent=2))
+
+
+def worst_case_command(args) -> int:
+    wc = worst_case(args.model, alpha=args.alpha, gamma=args.gamma, k=args.k, n=args.n, ties=args.ties,
+                    method=args.method, time_limit=args.time_limit, cross_check=args.cross_check,
+                    offensive=args.offensive)
+    code = 0 if wc.proven else EXIT_NOT_PROVEN
+    if args.json:
+        _dump(worst_case_json(wc))
+        return code
+    if not wc.proven:
+        print("NOT PROVEN: the number below is the best attack found, not the worst case")
+    where = "n → ∞" if wc.n is None else f"n = {wc.n}, budget ⌊γn⌋ = {wc.budget}"
+    print(f"{wc.model}  α = {wc.alpha}  γ = {wc.gamma}  ({where}, ties = {wc.ties})")
+    print(f"efficiency = {wc.efficiency}  ≈ {float(wc.efficiency):.6f}   policy: {wc.policy}   method: {wc.method}")
+    for p in wc.patterns:
+        amount = f"share {p.share}" if p.share is not None else f"× {p.repetitions}"
+        shape = f"x^{p.lx} y^{p.ly}" if p.kind == "pattern" else p.kind
+        need = "" if p.adversaries is None else f", {p.adversaries} adversaries each"
+        print(f"  {shape:<14} {amount}{need}")
+    if wc.offensive_adversaries:
+        print(f"  + {wc.offensive_adversaries} offensive adversary (Definition 3)")
+    used = (f"{wc.adversaries_used} of {wc.budget} adversaries" if wc.adversaries_used is not None
+            else f"{wc.adversaries_per_agent} adversaries per agent")
+    print(f"uses {used}" + (" (offensive one not counted)" if wc.offensive == "free" else ""))
+    cert = wc.certificate
+    if cert is not None:
+        exact_steps = sum(s.source == "exact" for r in cert.rounds for s in r.trace)
+        check = "" if cert.cross_check is None else f", exact method: {cert.cross_check}"
+        print(f"certificate: {cert.status.value} ({cert.solves} HiGHS solves, {exact_steps} exact pricing steps, "
+              f"{len(cert.rounds)} rounds, {cert.nodes} nodes{check}) {cert.message}".rstrip())
+    if wc.note:
+        print(f"note: {wc.note}")
+    return code
+
+
+def saturation_command(args) -> int:
+    s = saturation(args.alpha)
+    if args.json:
+        _dump(saturation_json(s))
+        return 0
+    print(f"α = {s.alpha}: ℓ* = {s.ell_star}, value = {s.value} ≈ {float(s.value):.6f}")
+    print(f"γ_sat SI = {s.gamma_sat_si} ≈ {float(s.gamma_sat_si):.6f}, "
+          f"γ_sat DI = {s.gamma_sat_di} ≈ {float(s.gamma_sat_di):.6f}")
+    return 0
+
+
+def curve_command(args) -> int:
+    if not 2 <= args.points <= MAX_CURVE_POINTS:
+        raise InvalidInput("points", f"must be between 2 and {MAX_CURVE_POINTS}, got {args.points}")
+    grid = [Fraction(i, args.points - 1) for i in range(args.points)]
+    c = curve(args.model, alpha=args.alpha, gammas=grid, k=args.k, n=args.n, ties=args.ties, method=args.method,
+              offensive=args.offensive)
+    code = EXIT_NOT_PROVEN if c.unproven else 0
+    if args.json:
+        _dump(curve_json(c))
+        return code
+    print("gamma,gamma_exact,efficiency,efficiency_exact" if args.csv else f"{'gamma':>10}  {'efficiency':<10}  exact")
+    for g, e in zip(c.gammas, c.efficiencies):
+        print(f"{float(g)},{g},{float(e)},{e}" if args.csv else f"{str(g):>10}  {float(e):<10.6f}  {e}")
+    if c.unproven:
+        print(f"NOT PROVEN: {len(c.unproven)} points (method milp stopped early)", file=sys.stderr)
+    return code
+
+
+def realize_command(args) -> int:
+    at = realize(args.model, alpha=args.alpha, gamma=args.gamma, n=args.n, ties=args.ties, offensive=args.offensive)
+    if args.json:
+        _dump(ring_attack_json(at))
+        return 0
+    print(f"{at.model}  α = {at.alpha}  γ = {at.gamma}  n = {at.n}  ({at.policy.kind} policy, "
+          f"{at.adversaries_used} of {at.budget} adversaries)")
+    print(f"target    {at.profile}")
+    marks = "".join("X" if i in at.x_at_target else "Y" if i in at.y_at_target else "." for i in range(at.n))
+    print(f"at target {marks}   (X/Y: an x/y-adversary on that agent)")
+    print(f"exact η = {at.efficiency} ≈ {float(at.efficiency):.6f}")
+    return 0
+
+
+def _indices(text: str, field: str) -> tuple[int, ...]:
+    try:
+        return tuple(int(t) for t in text.split(",") if t.strip())
+    except ValueError:
+        raise InvalidInput(field, f"expected comma-separated agent indices, got {text!r}") from None
+
+
+def _policy_from_args(args, n: int) -> Policy:
+    defend = tuple(t.strip() == "1" for t in args.defend.split(",") if t.strip())
+    target = args.target or (args.profile if args.kind != "static" else None)
+    return Policy(args.kind, n, _indices(args.x_adversaries, "x-adversaries"),
+                  _indices(args.y_adversaries, "y-adversaries"), target, defend, args.random_count)
+
+
+def _read_attack(source: str) -> tuple[str, Policy]:
+    text = sys.stdin.read() if source == "-" else Path(source).read_text()
+    data = json.loads(text)
+    pol = data.get("policy") if isinstance(data, dict) else None
+    if not isinstance(pol, dict) or "profile" not in data:
+        raise InvalidInput("attack", "expected the JSON printed by `advcoord realize --json`")
+    return data["profile"], Policy(pol["kind"], pol["n"], tuple(pol["x_adversaries"]), tuple(pol["y_adversaries"]),
+                                   pol.get("target"), tuple(pol["defend"]), pol["random_count"], pol.get("budget", 0))
+
+
+def validate_command(args) -> int:
+    if (args.attack is None) == (args.profile is None):
+        raise InvalidInput("attack", "give exactly one of --attack and --profile")
+    if args.attack is not None:
+        profile, policy = _read_attack(args.attack)
+    else:
+        profile, policy = args.profile, _policy_from_args(args, len(args.profile))
+    v = validate(alpha=args.alpha, profile=profile, policy=policy)
+    if args.json:
+        _dump(validation_json(v))
+        return 0
+    verdict = "the unique stable state" if v.target_unique else "stable, tied" if v.target_stable else "NOT stable"
+    print(f"{profile}: {verdict} ({v.stable_states} stochastically stable states, {v.method})")
+    print(f"η = {v.efficiency} ≈ {float(v.efficiency):.6f}; least-welfare stable state {v.worst_profile}")
+    return 0
+
+
+def simulate_command(args) -> int:
+    attack = realize(args.model, alpha=args.alpha, gamma=args.gamma, n=args.n, ties=args.ties,
+                     offensive=args.offensive)
+    initial = args.initial or ("random" if attack.model == "DU" else "target")
+    bar = Progress("simulate")
+    try:
+        res = simulate(alpha=args.alpha, beta=args.beta, n=args.n, policy=attack, steps=args.steps,
+                       replicas=args.replicas, seed=args.seed, initial=initial, time_limit=args.time_limit,
+                       progress=bar.update)
+    finally:
+        bar.close()
+    if args.json:
+        _dump({"attack": ring_attack_json(attack), "simulation": simulation_json(res)})
+        return 0
+    print(f"{attack.model}  α = {attack.alpha}  γ = {attack.gamma}  n = {attack.n}  ({attack.policy.kind}, "
+          f"{attack.adversaries_used} of {attack.budget} adversaries)")
+    print(f"target {attack.profile}   exact η = {attack.efficiency} ≈ {float(attack.efficiency):.4f}")
+    err = "" if res.stderr is None else f" ± {res.stderr:.4f}"
+    at = "" if res.time_at_target is None else f", at target {res.time_at_target:.4f} of the time"
+    print(f"simulated η = {res.mean_efficiency:.4f}{err} (β = {res.beta:g}, {res.replicas} × {res.steps} steps{at})")
+    print(f"speed: {res.steps_per_second:.3g} revision steps/s (skipped steps included), "
+          f"{res.flips_per_second:.3g} flips/s ({res.flips} flips)")
+    return 0
+
+
+def table1_command(args) -> int:
+    bar = Progress("table1", unit="cell")
+    try:
+        cells = table1(gamma=args.gamma, replicas=args.replicas, steps=args.steps, beta=args.beta, ties=args.ties,
+                       seed=args.seed, progress=bar.update)
+    finally:
+        bar.close()
+    if args.json:
+        _dump([table1_cell_json(c) for c in cells])
+        return 0
+    print(render_table1(cells, args))
+    return 0
+
+
+def figure_command(args) -> int:
+    from ..ring.figure import FORMATS, render_figure
+
+    fmt = Path(args.out).suffix.lstrip(".").lower()
+    if fmt not in FORMATS:
+        raise InvalidInput("out", f"the file name must end in {', '.join('.' + f for f in FORMATS)}, got {args.out!r}")
+    data = render_figure(alpha=args.alpha, models=args.models.split(","), n=args.n, k=args.k, ties=args.ties,
+                         points=args.points, width=args.width, height=args.height, fmt=fmt)
+    Path(args.out).write_bytes(data)
+    print(f"wrote {args.out} ({len(data)} bytes, {fmt})")
+    return 0
+
+
+HANDLERS = {"worst-case": worst_case_command, "saturation": saturation_command, "curve": curve_command,
+            "realize": realize_command, "validate": validate_command, "simulate": simulate_command,
+            "table1": table1_command, "figure": figure_command}

@@ -1,0 +1,176 @@
+"""Log-linear learning under attack, simulated (paper §6, docs/methods.md: simulation): ``simulate``.
+
+The kernel (:mod:`solvers.ring.simulate_kernel`) is compiled with numba and exact at large β.
+Replica r uses seed ``seed + r``; the same arguments give the same result, run to run.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numpy as np
+
+from ..errors import InvalidInput
+from ..model import parse_alpha, parse_profile, parse_ring_size, to_rational
+from .policies import Policy, policy_arrays
+from .realize import RingAttack
+from .simulate_kernel import run_replica
+from .stability import check_policy
+
+__all__ = ["MAX_SIM_N", "MAX_STEPS", "MAX_REPLICAS", "MAX_TOTAL_STEPS", "INITIALS", "SimulationResult",
+           "SimulationTooLong", "simulate"]
+
+MAX_SIM_N = 1_000_000
+MAX_STEPS = 10**18  # skipped steps cost nothing; the work grows with the number of flips
+MAX_REPLICAS = 1000
+MAX_TOTAL_STEPS = 10**19  # steps × replicas
+MAX_BETA = 10**6
+INITIALS = ("target", "random", "all-x", "all-y")
+OCCUPANCY_MAX_N = 16
+
+
+@dataclass(frozen=True)
+class SimulationResult:
+    mean_efficiency: float  # over time and replicas
+    stderr: float | None  # standard error over replicas (None for one replica)
+    time_at_target: float | None  # fraction of steps in the target profile
+    steps_per_second: float  # revision steps simulated per wall-clock second, skipped ones included
+    flips_per_second: float  # action changes (the kernel's real work) per wall-clock second
+    replica_means: tuple[float, ...]
+    flips: int  # action changes, all replicas
+    steps: int
+    replicas: int
+    beta: float
+    seed: int
+    occupancy: tuple[float, ...] | None = None  # time share of every state (n ≤ 16, on request)
+
+
+def _check_int(value, field, low, high):
+    if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
+        raise InvalidInput(field, f"must be an integer in [{low}, {high}], got {value!r}")
+    return value
+
+
+def _check_beta(beta) -> float:
+    if isinstance(beta, bool) or not isinstance(beta, (int, float, str, Fraction)):
+        raise InvalidInput("beta", f"expected a positive number, got {beta!r}")
+    b = float(to_rational(beta, field="beta"))
+    if not 0 < b <= MAX_BETA or math.isnan(b):
+        raise InvalidInput("beta", f"must satisfy 0 < beta <= {MAX_BETA}, got {beta!r}")
+    return b
+
+
+def _as_policy(policy, n) -> tuple[Policy, str | None]:
+    if isinstance(policy, RingAttack):
+        return policy.policy, policy.profile
+    if not isinstance(policy, Policy):
+        raise InvalidInput("policy", f"expected a Policy or a RingAttack, got {type(policy).__name__}")
+    return policy, policy.target
+
+
+def _initial_state(initial, target, n, rng) -> np.ndarray:
+    if initial == "random":
+        return rng.integers(0, 2, n).astype(np.uint8)
+    if initial in ("all-x", "all-y"):
+        return np.full(n, 0 if initial == "all-x" else 1, np.uint8)
+    if initial == "target":
+        if target is None:
+            raise InvalidInput("initial", "'target' needs a policy with a target profile")
+        profile = target
+    else:
+        if not isinstance(initial, str) or set(initial) - {"x", "y"}:
+            raise InvalidInput("initial", f"must be one of {', '.join(INITIALS)} or a profile, got {initial!r}")
+        profile = parse_profile(initial, n=n, field="initial")
+    return np.array([0 if c == "x" else 1 for c in profile], np.uint8)
+
+
+class SimulationTooLong(InvalidInput):
+    """The projected run time exceeds ``time_limit`` (raised early, naming ``steps``)."""
+
+
+_FIRST_CHUNK_FLIPS = 1 << 12
+_CHUNK_SECONDS = 0.25
+
+
+class _Clock:
+    """Progress and the projected time of a run, checked between kernel chunks."""
+
+    def __init__(self, total_steps: int, time_limit: float | None, progress):
+        self.total, self.limit, self.progress = total_steps, time_limit, progress
+        self.start = time.perf_counter()
+        self.done = 0
+
+    def advance(self, steps: int) -> None:
+        self.done += steps
+        elapsed = time.perf_counter() - self.start
+        if self.progress is not None:
+            self.progress(self.done, self.total)
+        if self.limit is None or self.done >= self.total or elapsed < 0.05 * self.limit:
+            return
+        projected = elapsed * self.total / max(self.done, 1)
+        if projected > self.limit:
+            raise SimulationTooLong("steps", f"estimated {projected:.3g} s for {self.total} steps × replicas "
+                                    f"(measured {self.done / elapsed:.3g} steps/s), over the {self.limit:g} s "
+                                    "limit; lower steps or replicas, or submit it as a long job")
+
+
+def _run(state, steps, b, a, arrays, share, tgt, seed, occ, clock):
+    """One replica, cut into chunks of about _CHUNK_SECONDS (the same run, bit for bit)."""
+    eff, hits, flips, remaining, chunk, first = 0.0, 0, 0, steps, _FIRST_CHUNK_FLIPS, True
+    while remaining:
+        t0 = time.perf_counter()
+        eff, h, k, done = run_replica(state, remaining, b, a.numerator, a.denominator, *arrays, share, tgt,
+                                      seed, occ, chunk, eff, first)
+        first, remaining, hits, flips = False, remaining - done, hits + h, flips + k
+        clock.advance(done)
+        spent = time.perf_counter() - t0
+        chunk = int(min(max(chunk * _CHUNK_SECONDS / max(spent, 1e-6), 1 << 10), 1 << 30))
+    return eff, hits, flips
+
+
+def simulate(*, alpha: object, beta: object, n: int, policy: Policy | RingAttack, steps: int,
+             replicas: int = 1, seed: int = 0, initial: str = "target", occupancy: bool = False,
+             time_limit: float | None = None, progress=None) -> SimulationResult:
+    """Mean efficiency of log-linear learning at ``beta`` under ``policy`` (see module doc).
+
+    ``progress(done, total)`` is called between chunks with the steps simulated so far
+    (all replicas); with ``time_limit`` (seconds) a run whose measured pace projects past
+    the limit stops early with :class:`SimulationTooLong` (an ``InvalidInput`` on ``steps``).
+    """
+    a = parse_alpha(alpha)
+    b = _check_beta(beta)
+    n = parse_ring_size(n, maximum=MAX_SIM_N)
+    steps = _check_int(steps, "steps", 1, MAX_STEPS)
+    replicas = _check_int(replicas, "replicas", 1, MAX_REPLICAS)
+    seed = _check_int(seed, "seed", 0, 2**31 - 1 - MAX_REPLICAS)
+    if steps * replicas > MAX_TOTAL_STEPS:
+        raise InvalidInput("steps", f"steps × replicas must be at most {MAX_TOTAL_STEPS}, got {steps * replicas}")
+    if occupancy and n > OCCUPANCY_MAX_N:
+        raise InvalidInput("occupancy", f"state occupancy is recorded for n <= {OCCUPANCY_MAX_N}, got n = {n}")
+    pol, target = _as_policy(policy, n)
+    check_policy(pol, n)
+    arrays = policy_arrays(pol)
+    share = np.zeros(n)
+    if pol.kind == "random-uninformed" and pol.random_count:
+        free = n - len(pol.y_adversaries)
+        share[:] = min(1.0, pol.random_count / free) if free else 0.0
+        share[list(pol.y_adversaries)] = 0.0
+    tgt = np.array([0 if c == "x" else 1 for c in target], np.uint8) if target else np.zeros(0, np.uint8)
+    occ = np.zeros(1 << n if occupancy else 0)
+    means, at_target, flips = [], 0, 0
+    clock = _Clock(steps * replicas, time_limit, progress)
+    for r in range(replicas):
+        state = _initial_state(initial, target, n, np.random.default_rng(seed + r))
+        eff_sum, hits, k = _run(state, steps, b, a, arrays, share, tgt, seed + r, occ, clock)
+        means.append(eff_sum / steps)
+        at_target += hits
+        flips += k
+    wall = max(time.perf_counter() - clock.start, 1e-9)
+    mean = float(np.mean(means))
+    stderr = float(np.std(means, ddof=1) / math.sqrt(replicas)) if replicas > 1 else None
+    return SimulationResult(mean, stderr, at_target / (steps * replicas) if target else None,
+                            steps * replicas / wall, flips / wall, tuple(means), flips, steps, replicas, b, seed,
+                            tuple(occ / occ.sum()) if occupancy else None)
