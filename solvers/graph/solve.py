@@ -1,0 +1,146 @@
+"""Solve the graph MILP of :mod:`solvers.graph.bilevel` with HiGHS and prove the answer.
+
+The attack HiGHS returns is re-validated by a minimum cut: its efficiency is the
+placement's own η (the least welfare over its maximizers; with ``strict`` the maximizer
+must be unique), an upper bound on the worst case in any event.  HiGHS's dual bound,
+rounded up to the integer lattice of the scaled objective, is the proven lower bound;
+``optimal`` means the two are equal.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from fractions import Fraction
+
+import highspy
+import numpy as np
+
+from ..certificate import Certificate, Status, status_from_highs
+from ..highs_model import silence_highs_banner
+from .bilevel import build_model
+from .graphs import Graph
+from .mincut import graph_static_stability
+from .symmetry import is_vertex_transitive
+
+__all__ = ["GraphAttack", "GraphSolution", "solve_graph"]
+
+_OPTIONS = {"output_flag": False, "threads": 1, "mip_rel_gap": 0.0, "mip_abs_gap": 0.5, "random_seed": 0}
+
+
+@dataclass(frozen=True)
+class GraphAttack:
+    """A static attack on a graph: who plays what at the target, and who is influenced."""
+
+    profile: tuple[str, ...]  # "x" / "y" per agent, in agent order
+    x_adversaries: tuple[int, ...]  # agent indices
+    y_adversaries: tuple[int, ...]
+    efficiency: Fraction  # η of this placement (min-cut), ≥ the worst case
+    unique: bool  # the target is the unique maximizer
+
+
+@dataclass(frozen=True)
+class GraphSolution:
+    attack: GraphAttack
+    certificate: Certificate
+
+
+def _attack_from(graph: Graph, alpha: Fraction, sx: np.ndarray, sy: np.ndarray, ties: str) -> GraphAttack | None:
+    st = graph_static_stability(graph, alpha, sx, sy)
+    if ties == "strict" and not st.unique:
+        return None
+    profile = tuple("x" if v else "y" for v in st.worst_profile.tolist())
+    return GraphAttack(profile, tuple(np.flatnonzero(sx).tolist()), tuple(np.flatnonzero(sy).tolist()),
+                       st.efficiency, st.unique)
+
+
+def no_attack(graph: Graph, alpha: Fraction, ties: str) -> GraphAttack:
+    """The empty placement; under ``strict`` without a unique maximizer it counts as η = 1."""
+    zero = np.zeros(graph.n, dtype=np.int64)
+    att = _attack_from(graph, alpha, zero, zero, "adversary")
+    if ties == "strict" and not att.unique:
+        return GraphAttack(att.profile, (), (), Fraction(1), False)
+    return att
+
+
+def _efficiency_of_objective(obj_scaled: int, graph: Graph, alpha: Fraction) -> Fraction:
+    q = alpha.denominator
+    return Fraction(obj_scaled + q * graph.m, q) / ((1 + alpha) * graph.m)
+
+
+def _highs(model, time_limit: float, warm: GraphAttack | None):
+    silence_highs_banner()
+    b = model.builder
+    lb, ub, _, integer = b.arrays()
+    h = highspy.Highs()
+    for key, val in _OPTIONS.items():
+        h.setOptionValue(key, val)
+    h.setOptionValue("time_limit", max(float(time_limit), 1e-3))
+    h.addVars(b.size, lb, ub)
+    ints = np.flatnonzero(integer).astype(np.int32)
+    h.changeColsIntegrality(ints.size, ints, np.array([highspy.HighsVarType.kInteger] * ints.size))
+    h.changeColsCost(b.size, np.arange(b.size, dtype=np.int32), b.cost_vector)
+    starts, idx, vals, lo, hi = [], [], [], [], []
+    count = 0
+    for r_idx, r_coef, r_lo, r_hi in b.rows:
+        starts.append(count)
+        idx.append(r_idx)
+        vals.append(r_coef)
+        lo.append(r_lo)
+        hi.append(r_hi)
+        count += r_idx.size
+    inf = highspy.kHighsInf
+    h.addRows(len(b.rows), np.clip(lo, -inf, inf), np.clip(hi, -inf, inf), count,
+              np.array(starts, dtype=np.int32), np.concatenate(idx).astype(np.int32), np.concatenate(vals))
+    return h
+
+
+def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_limit: float = 10.0,
+                warm: GraphAttack | None = None) -> GraphSolution:
+    """The worst-case static informed attack on ``graph`` (arguments checked)."""
+    t0 = time.perf_counter()
+    base = no_attack(graph, alpha, ties)
+    if budget == 0:
+        cert = Certificate("milp", Status.OPTIMAL, (), 0.0, 0, 0, 0.0, 0.0, "budget 0: the empty placement",
+                           lower_bound=base.efficiency)
+        return GraphSolution(base, cert)
+    transitive = is_vertex_transitive(graph)
+    model = build_model(graph, alpha, budget, ties, vertex_transitive=transitive)
+    h = _highs(model, time_limit - (time.perf_counter() - t0), warm)
+    build = time.perf_counter() - t0
+    start = time.perf_counter()
+    h.run()
+    seconds = time.perf_counter() - start
+    status = status_from_highs(h.getModelStatus())
+    info = h.getInfo()
+    best = base if warm is None or warm.efficiency >= base.efficiency else warm
+    message = ""
+    found = None
+    if info.primal_solution_status == 2 or status is Status.OPTIMAL:  # a feasible point exists
+        col = np.rint(np.array(h.getSolution().col_value)).astype(np.int64)
+        found = _attack_from(graph, alpha, col[model.sx], col[model.sy], ties)
+        if found is None:
+            status, message = Status.FAILED, "the MILP's placement does not hold a unique maximizer"
+        elif found.efficiency < best.efficiency:
+            best = found
+    q = alpha.denominator
+    if status is Status.INFEASIBLE:  # no attack beyond all-x (strict with nothing unique, or symmetry)
+        bound, status = best.efficiency, Status.OPTIMAL
+    elif status is Status.OPTIMAL:
+        bound = min(base.efficiency, _efficiency_of_objective(int(round(info.objective_function_value)), graph, alpha))
+        if found is not None and found.efficiency != _efficiency_of_objective(
+                int(round(info.objective_function_value)), graph, alpha) and found.efficiency > bound:
+            status, message = Status.FAILED, f"min-cut η {found.efficiency} differs from the MILP's"
+    else:
+        dual = info.mip_dual_bound
+        bound = None
+        if math.isfinite(dual):
+            bound = min(base.efficiency, _efficiency_of_objective(math.ceil(dual - 1e-6), graph, alpha))
+        message = f"HiGHS stopped: {status.value}"
+    if status is Status.OPTIMAL and bound != best.efficiency:
+        status, message = Status.FAILED, f"bound {bound} differs from the attack's η {best.efficiency}"
+    gap = float(info.mip_gap) if math.isfinite(info.mip_gap) else float("inf")
+    cert = Certificate("milp", status, (), gap, int(info.mip_node_count), 1, build, seconds, message,
+                       lower_bound=bound)
+    return GraphSolution(best, cert)

@@ -1,0 +1,48 @@
+"""Ground truth on small graphs: every placement (3ⁿ) × every profile (2ⁿ), exact integers."""
+
+from __future__ import annotations
+
+import itertools
+from fractions import Fraction
+
+import numpy as np
+
+
+def profiles(n: int) -> np.ndarray:
+    """All 2ⁿ profiles as rows (1 = x)."""
+    return ((np.arange(1 << n)[:, None] >> np.arange(n)) & 1).astype(np.int64)
+
+
+def scaled_potentials(graph, alpha: Fraction, sx, sy, P=None):
+    """q·φ(b;S) and q·(half-welfare) for every profile b (rows of P)."""
+    p, q = alpha.numerator, alpha.denominator
+    P = profiles(graph.n) if P is None else P
+    bi, bj = P[:, graph.edges[:, 0]], P[:, graph.edges[:, 1]]
+    welfare = (q + p) * np.sum(bi & bj, axis=1) + q * np.sum((1 - bi) & (1 - bj), axis=1)
+    phi = welfare + (q + p) * (P @ np.asarray(sx)) + q * ((1 - P) @ np.asarray(sy))
+    return phi, welfare
+
+
+def placement_values(graph, alpha: Fraction):
+    """For every placement (x/y/none per agent): (size, least η over maximizers, unique?)."""
+    P = profiles(graph.n)
+    out = []
+    for assign in itertools.product((0, 1, 2), repeat=graph.n):  # 0 none, 1 x-adversary, 2 y-adversary
+        sx = np.array([a == 1 for a in assign], dtype=np.int64)
+        sy = np.array([a == 2 for a in assign], dtype=np.int64)
+        phi, welfare = scaled_potentials(graph, alpha, sx, sy, P)
+        best = phi.max()
+        top = np.flatnonzero(phi == best)
+        least = Fraction(int(welfare[top].min()), alpha.denominator) / ((1 + alpha) * graph.m)
+        out.append((int(sx.sum() + sy.sum()), least, top.size == 1))
+    return out
+
+
+def worst_cases(graph, alpha: Fraction) -> dict[str, list[Fraction]]:
+    """Worst-case η for every budget 0..n, both conventions (strict: unique maximizer)."""
+    vals = placement_values(graph, alpha)
+    res = {"adversary": [], "strict": []}
+    for b in range(graph.n + 1):
+        res["adversary"].append(min(v for s, v, _ in vals if s <= b))
+        res["strict"].append(min([Fraction(1)] + [v for s, v, u in vals if s <= b and u]))
+    return res
