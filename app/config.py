@@ -43,6 +43,9 @@ class Settings(BaseSettings):
     max_sim_n: int = Field(100_000, ge=3, le=MAX_SIM_N)
     max_profile_n: int = Field(20_000, ge=3, le=1_000_000, description="static validation; dynamic policies "
                                                                        "stop at 14")
+    max_graph_agents: int = Field(100_000, ge=2, le=1_000_000, description="agents of a graph to validate or draw")
+    max_graph_edges: int = Field(300_000, ge=1, le=5_000_000, description="edges of any graph")
+    max_graph_milp_agents: int = Field(2_000, ge=2, le=100_000, description="agents of a graph worst case (MILP)")
     cache_size: int = Field(4096, ge=0, description="LRU entries of deterministic results")
 
 

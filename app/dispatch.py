@@ -48,6 +48,25 @@ def check_ring(request: Request, n: int | None, field: str = "n") -> None:
         raise InvalidInput(field, f"at most {most} agents in this service, got {n}")
 
 
+def graph_spec(request: Request, graph, *, agents_limit: str = "max_graph_agents") -> dict:
+    """The solver's specification of a request's graph, refused (422 on graph) over the
+    service's agents and edges limits before any work."""
+    from solvers.graph.families import size_bound
+
+    spec = graph.spec()
+    if ("family" in spec) == ("edges" in spec):
+        raise InvalidInput("graph", "give either edges (and nodes) or a family with its parameters")
+    cfg = limits(request)
+    agents, edges = size_bound(spec)
+    most_agents = getattr(cfg, agents_limit)
+    if agents > most_agents:
+        raise InvalidInput("graph", f"at most {most_agents} agents for this operation in this service, got up to "
+                                    f"{agents}")
+    if edges > cfg.max_graph_edges:
+        raise InvalidInput("graph", f"at most {cfg.max_graph_edges} edges in this service, got up to {edges}")
+    return spec
+
+
 def refuse_if_too_long(request: Request, estimate: float, field: str, hint: str = _JOB_HINT) -> None:
     """422 on ``field`` when the estimated solve time exceeds the request time limit."""
     check_time(estimate, limits(request).request_timeout_s, field, hint)

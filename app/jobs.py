@@ -29,6 +29,25 @@ def _policy(p: dict) -> Policy:
                   tuple(p["defend"]), p["random_count"], p.get("budget", 0))
 
 
+def _validate_graph(p: dict) -> dict:
+    return validation_json(validate(alpha=p["alpha"], profile=p["profile"], policy=p["policy"], graph=p["graph"]))
+
+
+def _attack_figure(p: dict) -> dict:
+    from solvers.graph.draw import render_attack
+    from solvers.graph.graphs import parse_graph
+
+    g = parse_graph(p["graph"])
+    if len(p["profile"]) != g.n:
+        from solvers import InvalidInput
+
+        raise InvalidInput("profile", f"expected {g.n} letters x or y (one per agent), got {len(p['profile'])}")
+    xs = [g.index(a) for a in p["x_adversaries"]]
+    ys = [g.index(a) for a in p["y_adversaries"]]
+    return {"data": render_attack(g, p["profile"], xs, ys, title=p["title"], fmt=p["fmt"], width=p["width"],
+                                  height=p["height"])}
+
+
 def _validate(p: dict) -> dict:
     return validation_json(validate(alpha=p["alpha"], profile=p["profile"], policy=_policy(p["policy"])))
 
@@ -55,7 +74,7 @@ def _figure(p: dict) -> dict:
 
 
 JOBS = {"worst_case": _worst_case, "curve": _curve, "realize": _realize, "validate": _validate,
-        "simulate": _simulate, "figure": _figure}
+        "validate_graph": _validate_graph, "simulate": _simulate, "figure": _figure, "attack_figure": _attack_figure}
 
 
 def warm_up() -> None:

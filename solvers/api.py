@@ -72,6 +72,8 @@ class WorstCase:
     proven: bool = True  # False only for an explicit method="milp" that did not prove optimality
     offensive: str = "counted"  # DI on a ring: "free" when the offensive adversary is not counted
     offensive_adversaries: int = 0  # finite DI aggressive: Definition 3's offensive one (not in patterns)
+    graph: object | None = None  # on a graph: its GraphInfo (name, agents, edges)
+    attack: object | None = None  # on a graph: the LabelledAttack (target, adversaries by label)
     note: str = ""  # why the method differs from the one asked for, or why it is not proven
 
     @property
@@ -118,9 +120,10 @@ def _check(model, alpha, gamma, k, n, ties, method):
     return model, alpha, gamma, _check_k(k, model, n), n, parse_ties(ties), _check_method(method)
 
 
-def worst_case(model: str, *, alpha: object, gamma: object, k: int = 1, n: int | None = None,
+def worst_case(model: str, *, alpha: object, gamma: object = None, k: int = 1, n: int | None = None,
                ties: str = "adversary", method: str = "auto", time_limit: float = DEFAULT_TIME_LIMIT,
-               cross_check: bool = False, offensive: str = "counted") -> WorstCase:
+               cross_check: bool = False, offensive: str = "counted", graph: object = None,
+               budget: int | None = None) -> WorstCase:
     """The exact worst-case efficiency of log-linear learning under attack.
 
     ``model`` ∈ {SI, DI, SU, DU}; ``n=None`` gives the n → ∞ bound (Theorems 2.1, 2.2, 3.1,
@@ -133,7 +136,17 @@ def worst_case(model: str, *, alpha: object, gamma: object, k: int = 1, n: int |
     solve; ``cross_check=True`` also runs the exact method and records its value.
     ``offensive="free"`` (DI on an n-ring only) does not count Definition 3's offensive
     adversary in ⌊γn⌋ (see ``finite.dynamic_budget``).
+
+    ``graph=`` (a networkx graph, an edge list or a family, see ``solvers.graph``) solves
+    SI on that graph by its bilevel MILP, with ``gamma`` or an integer ``budget``; the
+    result's ``attack`` gives the target and the adversaries by the agents' labels.
     """
+    if graph is not None:
+        return _on_graph(model, alpha, gamma, budget, k, n, ties, method, time_limit, cross_check, offensive, graph)
+    if budget is not None:
+        raise InvalidInput("budget", "an integer budget is for graphs; on rings give gamma (and n)")
+    if gamma is None:
+        raise InvalidInput("gamma", "required: the fraction of agents the adversary may influence")
     model, alpha, gamma, k, n, ties, method = _check(model, alpha, gamma, k, n, ties, method)
     time_limit, cross_check = _check_solver_options(time_limit, cross_check)
     offensive = parse_offensive(offensive, model, n)
@@ -175,6 +188,26 @@ def _worst_case_free(args: dict, method: str, time_limit: float, cross_check: bo
                                                                  note=f"NOT PROVEN: MILP status {cert.status.value}")
     return WorstCase(**args, method="exact", **_finite_result(exact, args["n"], b, cert), offensive="free",
                      note=f"the MILP stopped with status {cert.status.value}; answered by the exact method instead")
+
+
+def _on_graph(model, alpha, gamma, budget, k, n, ties, method, time_limit, cross_check, offensive, graph):
+    from .graph.api import graph_worst_case
+
+    model = parse_model(model)
+    if model != "SI":
+        raise InvalidInput("model", f"on a graph only SI is solved so far; {model} on graphs is not available yet")
+    for field, value, default in (("n", n, None), ("k", k, 1), ("offensive", offensive, "counted"),
+                                  ("cross_check", cross_check, False)):
+        if value != default:
+            raise InvalidInput(field, "does not apply to a graph (it gives the agents and their links)")
+    method = _check_method(method)
+    if method == "exact":
+        raise InvalidInput("method", "on a general graph the MILP is the exact method: use auto or milp")
+    alpha, ties = parse_alpha(alpha), parse_ties(ties)
+    time_limit, _ = _check_solver_options(time_limit, False)
+    fields = graph_worst_case(alpha, gamma, budget, graph, ties, method, time_limit)
+    return WorstCase(model="SI", alpha=alpha, k=1, n=None, ties=ties, method="milp", patterns=(), policy="static",
+                     **fields)
 
 
 def _limit(kind: str, cost: Fraction, share: Fraction) -> Pattern:

@@ -86,7 +86,18 @@ def worst_case_json(wc: WorstCase) -> dict:
         "offensive_adversaries": wc.offensive_adversaries,
         "patterns": [_pattern_json(p) for p in wc.patterns],
         "certificate": None if wc.certificate is None else certificate_json(wc.certificate),
+        "graph": None if wc.graph is None else graph_info_json(wc.graph),
+        "attack": None if wc.attack is None else graph_attack_json(wc.attack),
     }
+
+
+def graph_info_json(info) -> dict:
+    return {"name": info.name, "agents": info.agents, "edges": info.edges, "labels": list(info.labels)}
+
+
+def graph_attack_json(att) -> dict:
+    return {"profile": att.profile, "x_adversaries": list(att.x_adversaries), "y_adversaries": list(att.y_adversaries),
+            "efficiency": rational_json(att.efficiency), "unique": att.unique}
 
 
 def saturation_json(s: Saturation) -> dict:

@@ -9,7 +9,7 @@ from fastapi import APIRouter, Request
 from solvers import InvalidInput
 from solvers.cost import worst_case_seconds
 
-from ..dispatch import alpha_text, check_ring, gamma_text, limits, refuse_if_too_long, run_job
+from ..dispatch import alpha_text, check_ring, gamma_text, graph_spec, limits, refuse_if_too_long, run_job
 from ..errors import PROBLEM_RESPONSES
 from ..schemas.requests import PolicyIn, RealizeRequest, SimulateRequest, ValidateRequest
 from ..schemas.responses import RingAttackResponse, SimulateResponse, ValidationResponse
@@ -44,9 +44,19 @@ def _policy_payload(policy: PolicyIn, n: int) -> dict:
 async def post_validate(body: ValidateRequest, request: Request) -> dict:
     """Static placements by the potential's dynamic program (any n), dynamic policies by
     resistance trees (n ≤ 14)."""
+    if body.graph is not None:
+        if body.policy.kind != "static":
+            raise InvalidInput("policy.kind", "on a graph only static placements are validated")
+        payload = {"alpha": alpha_text(request, body.alpha), "profile": body.profile,
+                   "graph": graph_spec(request, body.graph),
+                   "policy": {"x_adversaries": body.policy.x_adversaries, "y_adversaries": body.policy.y_adversaries}}
+        return await run_job(request, "validate_graph", payload)
     most = limits(request).max_profile_n
     if len(body.profile) > most:
         raise InvalidInput("profile", f"at most {most} agents, got {len(body.profile)}")
+    for field in ("x_adversaries", "y_adversaries"):
+        if any(not isinstance(a, int) for a in getattr(body.policy, field)):
+            raise InvalidInput(f"policy.{field}", "on a ring agents are indices 0..n−1 (labels are for graphs)")
     payload = {"alpha": alpha_text(request, body.alpha), "profile": body.profile,
                "policy": _policy_payload(body.policy, len(body.profile))}
     return await run_job(request, "validate", payload)

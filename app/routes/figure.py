@@ -12,8 +12,9 @@ from solvers import InvalidInput
 from solvers.cost import figure_seconds
 from solvers.ring.figure import FORMATS, MODEL_NAMES
 
-from ..dispatch import alpha_text, check_ring, refuse_if_too_long, run_job
+from ..dispatch import alpha_text, check_ring, graph_spec, refuse_if_too_long, run_job
 from ..errors import PROBLEM_RESPONSES
+from ..schemas.requests import AttackFigureRequest
 
 router = APIRouter(prefix="/v1", tags=["figures"])
 _PARAMS = {"alpha", "models", "n", "k", "width", "height", "ties", "points"}
@@ -55,4 +56,21 @@ async def get_figure(request: Request,
     payload = {"alpha": a, "models": chosen, "n": n, "k": k, "width": width, "height": height, "ties": ties,
                "points": points, "fmt": fmt}
     result = await run_job(request, "figure", payload)
+    return Response(result["data"], media_type=FORMATS[fmt])
+
+
+@router.post("/attack-figure.{fmt}", operation_id="drawAttack", response_class=Response,
+             summary="A picture of a static attack on a graph",
+             responses={200: {"content": {media: {"schema": {"type": "string", "format": "binary"}}
+                                          for media in FORMATS.values()},
+                              "description": "Agents coloured by action, adversaries drawn beside the agents they "
+                                             "influence"}, **PROBLEM_RESPONSES})
+async def post_attack_figure(body: AttackFigureRequest, request: Request,
+                             fmt: Literal["png", "svg", "pdf"] = Path(description="file format: png, svg or pdf",
+                                                                      examples=["png"])) -> Response:
+    """Draw `profile` with its adversaries on `graph` (a networkx layout, seeded)."""
+    payload = body.model_dump(exclude={"graph"})
+    payload["graph"] = graph_spec(request, body.graph)
+    payload["fmt"] = fmt
+    result = await run_job(request, "attack_figure", payload)
     return Response(result["data"], media_type=FORMATS[fmt])

@@ -10,7 +10,7 @@ from solvers import InvalidInput, saturation
 from solvers.cost import curve_seconds, worst_case_seconds
 from solvers.report import saturation_json
 
-from ..dispatch import alpha_text, check_ring, gamma_text, limits, refuse_if_too_long, run_job
+from ..dispatch import alpha_text, check_ring, gamma_text, graph_spec, limits, refuse_if_too_long, run_job
 from ..errors import PROBLEM_RESPONSES
 from ..schemas.requests import CurveRequest, WorstCaseRequest
 from ..schemas.responses import CurveResponse, SaturationResponse, WorstCaseResponse
@@ -37,7 +37,13 @@ async def post_worst_case(body: WorstCaseRequest, request: Request) -> dict:
                                          f"time limit), got {body.time_limit:g}")
     check_ring(request, body.n)
     payload = body.model_dump()
-    payload["alpha"], payload["gamma"] = alpha_text(request, body.alpha), gamma_text(body.gamma)
+    payload["alpha"] = alpha_text(request, body.alpha)
+    payload["gamma"] = None if body.gamma is None else gamma_text(body.gamma)
+    if body.graph is not None:  # the MILP stops at time_limit: no estimate needed
+        payload["graph"] = graph_spec(request, body.graph, agents_limit="max_graph_milp_agents")
+        return await run_job(request, "worst_case", payload, keep=_proven)
+    if body.gamma is None:
+        raise InvalidInput("gamma", "required on a ring (budget is for graphs)")
     estimate = worst_case_seconds(body.model, Fraction(payload["alpha"]), body.n, body.method, body.cross_check)
     refuse_if_too_long(request, estimate, "cross_check" if body.cross_check else "alpha",
                        "use a smaller denominator or leave cross_check off")

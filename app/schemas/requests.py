@@ -8,7 +8,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, PlainValidator, StrictBool, StrictInt, StrictStr, WithJsonSchema
 
-__all__ = ["Rational", "WorstCaseRequest", "CurveRequest", "RealizeRequest", "PolicyIn", "ValidateRequest",
+__all__ = ["Rational", "GraphIn", "AttackFigureRequest", "WorstCaseRequest", "CurveRequest", "RealizeRequest", "PolicyIn", "ValidateRequest",
            "AttackSpec", "SimulateRequest"]
 
 
@@ -64,6 +64,40 @@ K = Annotated[StrictInt, Field(ge=1, le=1000, description="ring connectivity k (
 Profile = Annotated[StrictStr, Field(pattern="^[xy]+$", min_length=3, max_length=20_000,
                                      description="one letter per agent around the ring, x or y", examples=["xxyyyyyyyy"])]
 Agent = Annotated[StrictInt, Field(ge=0, le=999_999, description="agent index, 0-based", examples=[2])]
+Label = Annotated[StrictInt | Annotated[StrictStr, Field(min_length=1, max_length=200)], Field(
+    description="an agent: its index on a ring, its label on a graph", examples=[2])]
+_FAMILIES = ("ring", "k-ring", "path", "grid", "torus", "random-regular", "erdos-renyi", "watts-strogatz",
+             "barabasi-albert", "karate", "florentine", "davis", "les-miserables", "tutte")
+
+
+class GraphIn(BaseModel):
+    """A graph: an edge list (labels kept), or a named family with its parameters."""
+
+    model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [
+        {"family": "karate"}, {"family": "ring", "n": 20}, {"edges": [["a", "b"], ["b", "c"], ["c", "a"]]}]})
+
+    edges: Annotated[list[Annotated[list[Label], Field(min_length=2, max_length=2)]], Field(
+        max_length=300_000, description="the edges as [u, v] pairs of agent labels (no self-loops, no repeats)",
+        examples=[[["a", "b"], ["b", "c"]]])] | None = None
+    nodes: Annotated[list[Label], Field(max_length=100_000, description="agents, first in agent order (isolated "
+                                        "ones included); the edges add the others as they name them",
+                                        examples=[["a", "b", "c"]])] | None = None
+    family: Literal[_FAMILIES] | None = Field(None, description="a named graph instead of edges", examples=["karate"])
+    n: StrictInt | None = Field(None, description="family size (ring, k-ring, path, random-regular, erdos-renyi, "
+                                                  "watts-strogatz, barabasi-albert)", examples=[30])
+    k: StrictInt | None = Field(None, description="k-ring: neighbours on each side; watts-strogatz: nearest "
+                                                  "neighbours", examples=[2])
+    d: StrictInt | None = Field(None, description="random-regular: degree", examples=[3])
+    m: StrictInt | None = Field(None, description="barabasi-albert: edges per new agent", examples=[2])
+    p: _rational_type("erdos-renyi: edge probability; watts-strogatz: rewiring probability", "1/10") | None = None
+    rows: StrictInt | None = Field(None, description="grid, torus: rows", examples=[6])
+    cols: StrictInt | None = Field(None, description="grid, torus: columns", examples=[6])
+    seed: StrictInt | None = Field(None, description="random families: the seed (a graph is reproducible)",
+                                   examples=[1])
+
+    def spec(self) -> dict:
+        """The solver's graph specification (None fields dropped)."""
+        return self.model_dump(exclude_none=True)
 
 
 class _Strict(BaseModel):
@@ -73,7 +107,11 @@ class _Strict(BaseModel):
 class WorstCaseRequest(_Strict):
     model: Model
     alpha: Alpha
-    gamma: Gamma
+    gamma: Gamma | None = Field(None, description="the budget as a fraction of the agents (give gamma, or budget "
+                                                  "on a graph)")
+    budget: Annotated[StrictInt, Field(ge=0, le=1_000_000, description="on a graph: the number of adversaries "
+                                       "(instead of gamma)", examples=[5])] | None = None
+    graph: GraphIn | None = Field(None, description="solve SI on this graph instead of a ring")
     k: K = 1
     n: RingN | None = None
     ties: Ties = "adversary"
@@ -125,15 +163,16 @@ class RealizeRequest(_Strict):
 
 
 class PolicyIn(_Strict):
-    """An adversary policy on the ring of the profile (its n is the profile's length)."""
+    """An adversary policy on the ring of the profile (its n is the profile's length), or a
+    static placement on the request's graph (agents by label)."""
 
     kind: Literal["static", "aggressive", "frontier", "aggressive-all-y", "random-uninformed"] = Field(
         description="static: fixed placement; aggressive: Definition 3 aimed at target; frontier / "
                     "aggressive-all-y: the dynamic all-y policies; random-uninformed: y_adversaries plus "
                     "random_count drawn each step", examples=["static"])
-    x_adversaries: Annotated[list[Agent], Field(max_length=20_000, description="agents with an x-adversary "
+    x_adversaries: Annotated[list[Label], Field(max_length=100_000, description="agents with an x-adversary "
                                                 "(static only)", examples=[[0, 1]])] = []
-    y_adversaries: Annotated[list[Agent], Field(max_length=20_000, description="agents with a y-adversary "
+    y_adversaries: Annotated[list[Label], Field(max_length=100_000, description="agents with a y-adversary "
                                                 "(static; random-uninformed: the fixed set)", examples=[[2, 9]])] = []
     target: Profile | None = Field(None, description="the profile a dynamic policy aims at")
     defend: Annotated[list[StrictBool], Field(max_length=20_000, description="aggressive: one flag per target "
@@ -145,8 +184,11 @@ class PolicyIn(_Strict):
 
 class ValidateRequest(_Strict):
     alpha: Alpha
-    profile: Profile
+    profile: Annotated[StrictStr, Field(pattern="^[xy]+$", min_length=2, max_length=100_000,
+                                        description="one letter x or y per agent, in agent order (a ring's agents "
+                                                    "0..n−1, or the graph's)", examples=["xxyyyyyyyy"])]
     policy: PolicyIn = Field(description="the policy under which the profile is judged")
+    graph: GraphIn | None = Field(None, description="judge the profile on this graph (static policies only)")
 
     model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [
         {"alpha": "1/2", "profile": "xxyyyyyyyy",
@@ -180,3 +222,18 @@ class SimulateRequest(_Strict):
     model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [
         {"alpha": "1/2", "beta": 25, "n": 30, "steps": 1000000, "replicas": 30,
          "attack": {"model": "DI", "gamma": "3/5", "ties": "strict"}}]})
+
+
+class AttackFigureRequest(_Strict):
+    """Draw a static attack on a graph."""
+
+    graph: GraphIn = Field(description="the graph")
+    profile: Annotated[StrictStr, Field(pattern="^[xy]+$", min_length=2, max_length=100_000,
+                                        description="x or y per agent, in agent order", examples=["xxyy"])]
+    x_adversaries: Annotated[list[Label], Field(max_length=100_000, description="agents with an x-adversary",
+                                                examples=[["a"]])] = []
+    y_adversaries: Annotated[list[Label], Field(max_length=100_000, description="agents with a y-adversary",
+                                                examples=[["c"]])] = []
+    title: Annotated[StrictStr, Field(max_length=200, description="the picture's title", examples=["my attack"])] = ""
+    width: Annotated[StrictInt, Field(ge=200, le=4000, description="pixels at 100 dpi", examples=[800])] = 800
+    height: Annotated[StrictInt, Field(ge=150, le=4000, description="pixels at 100 dpi", examples=[800])] = 800

@@ -89,6 +89,21 @@ class CertificateOut(BaseModel):
                                          {"exact": "43/65", "value": 0.6615})
 
 
+class GraphInfoOut(BaseModel):
+    name: str = _f("the graph's name (family and parameters, or the file's)", "karate")
+    agents: int = _f("number of agents", 34)
+    edges: int = _f("number of edges", 78)
+    labels: list[int | str] = _f("the agents' labels in agent order (profiles are written in this order)", [0, 1, 2])
+
+
+class GraphAttackOut(BaseModel):
+    profile: str = _f("the target (the least-welfare stable state): x or y per agent, in agent order", "xxyy")
+    x_adversaries: list[int | str] = _f("agents (labels) with an x-adversary", [])
+    y_adversaries: list[int | str] = _f("agents (labels) with a y-adversary", ["c", "d"])
+    efficiency: RationalOut = _f("η of this placement, proven by a minimum cut", {"exact": "2/3", "value": 0.6667})
+    unique: bool = _f("the target is the unique stochastically stable state", True)
+
+
 class WorstCaseResponse(BaseModel):
     model: str = _f("adversary class", "SI")
     alpha: RationalOut = _f("α, exact", {"exact": "3/10", "value": 0.3})
@@ -114,6 +129,8 @@ class WorstCaseResponse(BaseModel):
     offensive_adversaries: int = _f("finite DI aggressive: Definition 3's offensive adversary, not in the patterns", 0)
     patterns: list[PatternOut] = _f("the worst profile's ingredients", [])
     certificate: CertificateOut | None = _d("the MILP's evidence (whenever the MILP ran)")
+    graph: GraphInfoOut | None = _d("on a graph: its name, size and agent labels")
+    attack: GraphAttackOut | None = _d("on a graph: the attack (target profile and adversaries by label)")
 
 
 class SaturationResponse(BaseModel):
@@ -181,7 +198,7 @@ class ValidationResponse(BaseModel):
                                  {"exact": "17/30", "value": 0.5667})
     target_stable: bool = _f("the profile is stochastically stable", True)
     target_unique: bool = _f("... and the only stochastically stable state", True)
-    stable_states: int = _f("number of stochastically stable states", 1)
+    stable_states: int | None = _f("number of stochastically stable states (null: too many to count)", 1)
     worst_profile: str = _f("a stable state of least welfare", "xxyyyyyyyy")
 
 

@@ -70,10 +70,22 @@ def _ring(p, *, n_required: bool = False, k: bool = True) -> None:
                    help="DI on a ring: count Definition 3's offensive adversary in ⌊γn⌋, or not")
 
 
+def _graph_options(p) -> None:
+    g = p.add_argument_group("any graph (instead of a ring)")
+    g.add_argument("--graph", help="a graph file: edge list (.txt/.edges/.edgelist), GraphML (.graphml) or GML (.gml)")
+    g.add_argument("--family", help="a named graph: ring, k-ring, path, grid, torus, random-regular, erdos-renyi, "
+                                    "watts-strogatz, barabasi-albert, karate, florentine, davis, les-miserables, tutte")
+    g.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
+                   help="a parameter of --family, e.g. --param n=30 --param seed=1 (repeat)")
+
+
 def _worst_case_parser(sub) -> None:
     p = _parser(sub, "worst-case", "least efficiency an adversary can force, with the attack and its proof")
     _ring(p)
-    p.add_argument("--gamma", required=True, help="budget: fraction γ ∈ [0,1] of the agents, e.g. 3/5")
+    p.add_argument("--gamma", help="budget: fraction γ ∈ [0,1] of the agents, e.g. 3/5")
+    p.add_argument("--budget", type=int, help="on a graph: the number of adversaries (instead of --gamma)")
+    _graph_options(p)
+    p.add_argument("--picture", help="on a graph: write a picture of the attack (.png, .svg or .pdf)")
     p.add_argument("--method", default="auto", choices=["auto", "milp", "exact"],
                    help="auto: MILP, exact method if the MILP does not prove its answer")
     p.add_argument("--time-limit", type=float, default=DEFAULT_TIME_LIMIT, help="seconds for a MILP solve")
@@ -100,8 +112,8 @@ def _attack_parsers(sub) -> None:
 
     v = _parser(sub, "validate", "exact stochastic stability of a profile under a policy")
     v.add_argument("--alpha", required=True, help="payoff bonus α ∈ [0,1)")
-    v.add_argument("--attack", help="a `realize --json` output file ('-': standard input): validate its "
-                                    "target under its policy")
+    v.add_argument("--attack", help="a `realize --json` (ring) or `worst-case --json` (graph) output file "
+                                    "('-': standard input): validate its target under its placement or policy")
     v.add_argument("--profile", help="the profile, e.g. xxyyyyyyyy (with --kind)")
     v.add_argument("--kind", default="static", choices=["static", "aggressive", "frontier", "aggressive-all-y",
                                                         "random-uninformed"], help="policy kind (with --profile)")
@@ -111,6 +123,7 @@ def _attack_parsers(sub) -> None:
     v.add_argument("--target", help="target profile of a dynamic policy (default: --profile)")
     v.add_argument("--defend", default="", help="aggressive: 1/0 per target segment, comma-separated")
     v.add_argument("--random-count", type=int, default=0, help="random-uninformed: adversaries drawn each step")
+    _graph_options(v)
     v.add_argument("--json", action="store_true", help="print the verdict as JSON")
 
 

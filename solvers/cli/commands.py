@@ -29,16 +29,42 @@ def _dump(data) -> None:
     print(json.dumps(data, indent=2))
 
 
+def graph_from_args(args):
+    """The graph of --graph FILE or --family NAME --param k=v, or None for a ring."""
+    from ..graph.graphs import parse_graph, read_graph_file
+
+    if args.graph and args.family:
+        raise InvalidInput("graph", "give --graph FILE or --family NAME, not both")
+    if args.param and not args.family:
+        raise InvalidInput("param", "--param goes with --family")
+    if args.graph:
+        return read_graph_file(args.graph)
+    if args.family:
+        params = {}
+        for item in args.param:
+            key, sep, value = item.partition("=")
+            if not sep or not key:
+                raise InvalidInput("param", f"expected KEY=VALUE, got {item!r}")
+            params[key] = int(value) if value.lstrip("-").isdigit() else value
+        return parse_graph({"family": args.family, **params})
+    return None
+
+
 def worst_case_command(args) -> int:
+    graph = graph_from_args(args)
     wc = worst_case(args.model, alpha=args.alpha, gamma=args.gamma, k=args.k, n=args.n, ties=args.ties,
                     method=args.method, time_limit=args.time_limit, cross_check=args.cross_check,
-                    offensive=args.offensive)
+                    offensive=args.offensive, graph=graph, budget=args.budget)
     code = 0 if wc.proven else EXIT_NOT_PROVEN
+    if args.picture:
+        _picture(args.picture, graph, wc)
     if args.json:
         _dump(worst_case_json(wc))
         return code
     if not wc.proven:
         print("NOT PROVEN: the number below is the best attack found, not the worst case")
+    if graph is not None:
+        return _print_graph_worst_case(wc, code)
     where = "n → ∞" if wc.n is None else f"n = {wc.n}, budget ⌊γn⌋ = {wc.budget}"
     print(f"{wc.model}  α = {wc.alpha}  γ = {wc.gamma}  ({where}, ties = {wc.ties})")
     print(f"efficiency = {wc.efficiency}  ≈ {float(wc.efficiency):.6f}   policy: {wc.policy}   method: {wc.method}")
@@ -58,6 +84,37 @@ def worst_case_command(args) -> int:
         check = "" if cert.cross_check is None else f", exact method: {cert.cross_check}"
         print(f"certificate: {cert.status.value} ({cert.solves} HiGHS solves, {exact_steps} exact pricing steps, "
               f"{len(cert.rounds)} rounds, {cert.nodes} nodes{check}) {cert.message}".rstrip())
+    if wc.note:
+        print(f"note: {wc.note}")
+    return code
+
+
+def _picture(path: str, graph, wc) -> None:
+    from ..graph.draw import render_attack
+
+    if graph is None:
+        raise InvalidInput("picture", "pictures of an attack are drawn on graphs (give --graph or --family); "
+                                      "for rings use `advcoord figure`")
+    fmt = Path(path).suffix.lstrip(".").lower()
+    att = wc.attack
+    data = render_attack(graph, att.profile, [graph.index(x) for x in att.x_adversaries],
+                         [graph.index(y) for y in att.y_adversaries], fmt=fmt,
+                         title=f"{graph.name}: SI, α = {wc.alpha}, {wc.budget} adversaries: η = {wc.efficiency}"
+                               + ("" if wc.proven else " (NOT PROVEN)"))
+    Path(path).write_bytes(data)
+
+
+def _print_graph_worst_case(wc, code: int) -> int:
+    g, att, cert = wc.graph, wc.attack, wc.certificate
+    print(f"SI on {g.name} ({g.agents} agents, {g.edges} edges)  α = {wc.alpha}  budget {wc.budget}  ties = {wc.ties}")
+    print(f"efficiency = {wc.efficiency}  ≈ {float(wc.efficiency):.6f}   method: {wc.method}")
+    print(f"x-adversaries ({len(att.x_adversaries)}): {', '.join(map(str, att.x_adversaries)) or '-'}")
+    print(f"y-adversaries ({len(att.y_adversaries)}): {', '.join(map(str, att.y_adversaries)) or '-'}")
+    ys = [str(g.labels[i]) for i, c in enumerate(att.profile) if c == "y"]
+    print(f"agents at y in the target ({len(ys)}): {', '.join(ys) or '-'}")
+    bound = "-" if cert.lower_bound is None else f"{cert.lower_bound} ≈ {float(cert.lower_bound):.6f}"
+    print(f"certificate: {cert.status.value}, proven lower bound {bound}, {cert.nodes} nodes, "
+          f"{cert.solve_seconds:.2f} s {cert.message}".rstrip())
     if wc.note:
         print(f"note: {wc.note}")
     return code
@@ -113,6 +170,20 @@ def _indices(text: str, field: str) -> tuple[int, ...]:
         raise InvalidInput(field, f"expected comma-separated agent indices, got {text!r}") from None
 
 
+def _labels(graph, text: str, field: str) -> tuple:
+    """Agent labels from "a,b,3": as written when the graph has that label, else as integers."""
+    known = set(graph.labels)
+    out = []
+    for token in (t.strip() for t in text.split(",") if t.strip()):
+        if token in known:
+            out.append(token)
+        elif token.lstrip("-").isdigit() and int(token) in known:
+            out.append(int(token))
+        else:
+            raise InvalidInput(field, f"no agent labelled {token!r} in the graph")
+    return tuple(out)
+
+
 def _policy_from_args(args, n: int) -> Policy:
     defend = tuple(t.strip() == "1" for t in args.defend.split(",") if t.strip())
     target = args.target or (args.profile if args.kind != "static" else None)
@@ -123,6 +194,10 @@ def _policy_from_args(args, n: int) -> Policy:
 def _read_attack(source: str) -> tuple[str, Policy]:
     text = sys.stdin.read() if source == "-" else Path(source).read_text()
     data = json.loads(text)
+    if isinstance(data, dict) and isinstance(data.get("attack"), dict):  # worst-case --json on a graph
+        att = data["attack"]
+        return att["profile"], Policy("static", len(att["profile"]), tuple(att["x_adversaries"]),
+                                      tuple(att["y_adversaries"]))
     pol = data.get("policy") if isinstance(data, dict) else None
     if not isinstance(pol, dict) or "profile" not in data:
         raise InvalidInput("attack", "expected the JSON printed by `advcoord realize --json`")
@@ -133,11 +208,16 @@ def _read_attack(source: str) -> tuple[str, Policy]:
 def validate_command(args) -> int:
     if (args.attack is None) == (args.profile is None):
         raise InvalidInput("attack", "give exactly one of --attack and --profile")
+    graph = graph_from_args(args)
     if args.attack is not None:
         profile, policy = _read_attack(args.attack)
+    elif graph is not None:
+        profile = args.profile
+        policy = Policy("static", graph.n, _labels(graph, args.x_adversaries, "x-adversaries"),
+                        _labels(graph, args.y_adversaries, "y-adversaries"))
     else:
         profile, policy = args.profile, _policy_from_args(args, len(args.profile))
-    v = validate(alpha=args.alpha, profile=profile, policy=policy)
+    v = validate(alpha=args.alpha, profile=profile, policy=policy, graph=graph)
     if args.json:
         _dump(validation_json(v))
         return 0

@@ -23,19 +23,22 @@ s^y_i ≤ 1 − a_i and φ(a;S) = Σ_E w(a) + (1+α)Σs^x + Σs^y is linear once
 X_e = a_i a_j are linearized (X_e ≤ a_i, a_j; X_e ≥ a_i + a_j − 1; exact for binaries):
 Σ_E w(a) = Σ_e [(2+α)X_e + 1 − a_i − a_j].  No big-M is needed.
 
-**Strict.**  a is the unique maximizer iff for every agent k the maximum of φ over b with
-b_k = 1 − a_k is below φ(a), i.e. at most φ(a) − 1/q (values are multiples of 1/q).  Fixing
-b_k changes the dual only in agent k's term: forced to 1, k contributes ρ_k (free sign);
-forced to 0, it contributes 0.  With a_k a variable that is c_k ≥ ρ_k − M_k a_k,
-c_k ≥ −M_k(1 − a_k) (M_k = (1+α)(deg_k + 1) + 1 bounds |ρ_k| at the leader's choice), one
-dual system per agent.
+**Strict.**  a is the unique maximizer of φ(·;S) iff it maximizes the perturbed potential
+ψ(b;S) = φ(b;S) + ε·d(b, a), d the Hamming distance, ε = 1/(q(n+1)).  (Unique ⇒ φ(b) ≤
+φ(a) − 1/q for b ≠ a, since φ takes values in (1/q)ℤ, and ε·d ≤ εn < 1/q; conversely ψ(b)
+≤ ψ(a) = φ(a) with d(b, a) ≥ 1 gives φ(b) < φ(a).)  The perturbation is a unary term,
+ε·(b_i(1 − a_i) + (1 − b_i)a_i), so ψ is still a min-cut and the same duality applies with
+c_i + ε(1 − 2a_i) for c_i and ε·Σa_i added to the constant — linear in the leader's a.
+One dual system serves both conventions; everything is scaled by q(n+1).
 
 **Valid inequalities.**  No agent gains by flipping: for a_i = 1, (1+α)·#x-neighbours +
 (1+α)s^x_i ≥ #y-neighbours; for a_i = 0, #y-neighbours + s^y_i ≥ (1+α)·#x-neighbours
 (strict: with 1/q to spare).  Implied by the dual rows, they tighten the relaxation.
 
-**Symmetry.**  On a vertex-transitive graph any attack that leaves some agent at y can be
-moved so that agent 0 plays y: a_0 = 0 is fixed and all-x (η = 1) is compared apart.
+**Symmetry.**  On a connected vertex-transitive graph a profile with both actions has a
+y-agent next to an x-agent, and an automorphism moves it to agent 0: a_0 = 0 with an
+x-neighbour is fixed, and the two uniform profiles are solved apart (all-x: η = 1; all-y:
+the same MILP with every a_i = 0).
 
 Everything is scaled by q (α = p/q) to integer coefficients; the objective is integral, so
 HiGHS's absolute gap ½ proves the exact optimum, and the attack found is re-validated by a
@@ -72,7 +75,12 @@ class _Builder:
         return idx
 
     def add_row(self, idx, coef, lo: float, hi: float) -> None:
-        self.rows.append((np.asarray(idx, dtype=np.int64), np.asarray(coef, dtype=float), lo, hi))
+        """lo ≤ Σ coef·x[idx] ≤ hi; a variable named twice has its coefficients summed."""
+        idx, coef = np.asarray(idx, dtype=np.int64), np.asarray(coef, dtype=float)
+        if np.unique(idx).size != idx.size:
+            idx, inverse = np.unique(idx, return_inverse=True)
+            coef = np.bincount(inverse, weights=coef)
+        self.rows.append((idx, coef, lo, hi))
 
     def arrays(self):
         return (np.concatenate(self.lb), np.concatenate(self.ub), np.concatenate(self.cost),
@@ -91,27 +99,9 @@ class BilevelModel:
     fixed_y: int | None  # agent fixed at y by symmetry, if any
 
 
-def _dual_system(b: _Builder, graph: Graph, q: int, p: int, sx, sy, skip: int | None):
-    """Variables (u, v, r) of one dual system and the index lists of its ρ_i expressions:
-    ρ_i = (q+p)s^x_i − q s^y_i + Σ_{e0=i}(u_e − v_e) + Σ_{e1=i}(p − u_e + v_e) (scaled)."""
-    m, n = graph.m, graph.n
-    u = b.add_vars(m, 0.0, float(q + p))
-    v = b.add_vars(m, 0.0, float(q))
-    e0, e1 = graph.edges[:, 0], graph.edges[:, 1]
-    terms = [[[sx[i], sy[i]], [float(q + p), float(-q)], 0.0] for i in range(n)]
-    for e in range(m):
-        i, j = int(e0[e]), int(e1[e])
-        terms[i][0] += [u[e], v[e]]
-        terms[i][1] += [1.0, -1.0]
-        terms[j][0] += [u[e], v[e]]
-        terms[j][1] += [-1.0, 1.0]
-        terms[j][2] += p
-    return u, v, terms
-
-
 def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex_transitive: bool = False,
-                flip_cuts: bool = True) -> BilevelModel:
-    """The single-level MILP of the module docstring (scaled by q)."""
+                flip_cuts: bool = True, profile: str = "mixed") -> BilevelModel:
+    """The single-level MILP of the module docstring; ``profile="all-y"`` fixes every a_i = 0."""
     p, q = alpha.numerator, alpha.denominator
     n, m = graph.n, graph.m
     strict = 1 if ties == "strict" else 0
@@ -133,50 +123,56 @@ def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex
         b.add_row([sx[i], z[i]], [1, -1], -np.inf, 0)
         b.add_row([sy[i], z[i]], [1, 1], -np.inf, 1)
     b.add_row(np.concatenate([sx, sy]), np.ones(2 * n), -np.inf, budget)
-    # q·(φ(a;S) − |E| − Σ s^y) = Σ_e [(2q+p)X_e − q a_i − q a_j] + (q+p)Σ s^x: the left side of
-    # every optimality row
+    # q·(φ(a;S) − |E| − Σ s^y) = Σ_e [(2q+p)X_e − q a_i − q a_j] + (q+p)Σ s^x
     phi_idx = np.concatenate([X, z, sx])
     phi_coef = np.concatenate([np.full(m, 2.0 * q + p), -q * graph.degrees.astype(float), np.full(n, float(q + p))])
-    if strict:
-        _strict_rows(b, graph, p, q, z, sx, sy, phi_idx, phi_coef)
-    else:
-        _max_rows(b, graph, p, q, sx, sy, phi_idx, phi_coef)
+    scale = q * (n + 1) if strict else q
+    _dual_rows(b, graph, scale, p, q, z, sx, sy, phi_idx, phi_coef, 1 if strict else 0)
     if flip_cuts:
         _flip_rows(b, graph, p, q, z, sx, sy, strict)
+        _rounded_flip_rows(b, graph, alpha, z, sx, sy, strict)
     fixed = None
-    if vertex_transitive:
+    if profile == "all-y":
+        b.ub[0][:] = 0.0
+    elif vertex_transitive:  # a mixed profile moved so that agent 0 is a y next to an x
         fixed = 0
         b.ub[0][0] = 0.0  # a_0 = 0 (z is the first block)
+        indptr, nbrs = graph.csr
+        nb = nbrs[indptr[0]:indptr[1]]
+        b.add_row(z[nb], np.ones(nb.size), 1.0, np.inf)
     b.cost_vector = np.concatenate([cost, np.zeros(b.size - cost.size)])
     return BilevelModel(b, z, sx, sy, X, fixed)
 
 
-def _max_rows(b, graph, p, q, sx, sy, phi_idx, phi_coef):
-    """One dual system: a maximizes φ."""
-    u, v, terms = _dual_system(b, graph, q, p, sx, sy, None)
-    r = b.add_vars(graph.n, 0.0, np.inf)
-    for i, (idx, coef, const) in enumerate(terms):  # r_i − ρ_i ≥ 0
-        b.add_row([r[i]] + idx, [1.0] + [-c for c in coef], const, np.inf)
-    b.add_row(np.concatenate([phi_idx, r]), np.concatenate([phi_coef, -np.ones(graph.n)]), 0.0, np.inf)
+def _dual_rows(b: _Builder, graph: Graph, scale: int, p: int, q: int, z, sx, sy, phi_idx, phi_coef, eps: int):
+    """The dual system of max_b ψ(b;S) and the optimality row ψ(a;S) ≥ its objective.
 
-
-def _strict_rows(b, graph, p, q, z, sx, sy, phi_idx, phi_coef):
-    """One dual system per agent k with b_k forced to 1 − a_k: its maximum ≤ φ(a) − 1/q."""
-    n = graph.n
-    for k in range(n):
-        u, v, terms = _dual_system(b, graph, q, p, sx, sy, k)
-        r = b.add_vars(n, 0.0, np.inf)
-        big = float((q + p) * (graph.degrees[k] + 1) + q + 1)
-        c = b.add_vars(1, -big, np.inf)[0]
-        for i, (idx, coef, const) in enumerate(terms):
-            if i == k:  # c_k − ρ_k + M a_k ≥ 0 and c_k − M a_k ≥ −M
-                b.add_row([c, z[k]] + idx, [1.0, big] + [-x for x in coef], const, np.inf)
-                b.add_row([c, z[k]], [1.0, -big], -big, np.inf)
-            else:
-                b.add_row([r[i]] + idx, [1.0] + [-x for x in coef], const, np.inf)
-        others = np.array([r[i] for i in range(n) if i != k], dtype=np.int64)
-        b.add_row(np.concatenate([phi_idx, others, [c]]),
-                  np.concatenate([phi_coef, -np.ones(others.size), [-1.0]]), 1.0, np.inf)
+    Scaled by ``scale`` (q, or q(n+1) for strict where ``eps`` = 1 is ε·q(n+1)):
+    u_e = u_{e,i} ∈ [0, (1+α)], v_e = v_{e,i} ∈ [0, 1] (the j-ends take the rest),
+    r_i ≥ 0, r_i ≥ ρ_i = (1+α)s^x_i − s^y_i + ε(1 − 2a_i) + Σ_{e0=i}(u_e − v_e)
+    + Σ_{e1=i}(α − u_e + v_e)."""
+    m, n = graph.m, graph.n
+    f = scale // q
+    u = b.add_vars(m, 0.0, float(f * (q + p)))
+    v = b.add_vars(m, 0.0, float(f * q))
+    r = b.add_vars(n, 0.0, np.inf)
+    e0, e1 = graph.edges[:, 0], graph.edges[:, 1]
+    rows: list[list] = [[[r[i], sx[i], sy[i]] + ([z[i]] if eps else []),
+                         [1.0, -float(f * (q + p)), float(f * q)] + ([2.0 * eps] if eps else []), float(eps)]
+                        for i in range(n)]
+    for e in range(m):
+        i, j = int(e0[e]), int(e1[e])
+        rows[i][0] += [u[e], v[e]]
+        rows[i][1] += [-1.0, 1.0]
+        rows[j][0] += [u[e], v[e]]
+        rows[j][1] += [1.0, -1.0]
+        rows[j][2] += f * p
+    for idx, coef, const in rows:  # r_i − ρ_i ≥ 0, constants moved right
+        b.add_row(idx, coef, const, np.inf)
+    # ψ(a) − |E| − Σ s^y ≥ Σ r_i + ε Σ a_i
+    idx = np.concatenate([phi_idx, r, z]) if eps else np.concatenate([phi_idx, r])
+    coef = np.concatenate([f * phi_coef, -np.ones(n)] + ([np.full(n, -float(eps))] if eps else []))
+    b.add_row(idx, coef, 0.0, np.inf)
 
 
 def _flip_rows(b, graph, p, q, z, sx, sy, strict):
@@ -193,3 +189,38 @@ def _flip_rows(b, graph, p, q, z, sx, sy, strict):
         big = float((q + p) * deg + 1)
         b.add_row(np.concatenate([z[nb], [sy[i], z[i]]]), np.concatenate([np.full(deg, 2.0 * q + p),
                   [-float(q), -big]]), -np.inf, q * deg - strict)
+
+
+def _largest(ok, d: int) -> int:
+    """The largest k in 0..d with ok(k), or −1."""
+    return max((k for k in range(d + 1) if ok(k)), default=-1)
+
+
+def _rounded_flip_rows(b, graph, alpha, z, sx, sy, strict):
+    """The flip conditions rounded to integers (k_x = x-neighbours of agent i, degree d).
+
+    A y-agent is stable iff (2+α)k_x − d − s^y_i ≤ 0 (strict: < 0): with T_y (T_y1) the most
+    x-neighbours it tolerates without (with) its y-adversary, k_x > T_y forces s^y_i = 1 and
+    k_x ≤ T_y1.  An x-agent is stable iff d − (2+α)k_x − (1+α)s^x_i ≤ 0 (strict: < 0): with
+    U_x (U_x1) the fewest x-neighbours it needs, k_x < U_x forces s^x_i = 1 and k_x ≥ U_x1.
+    Each implication is one linear row, relaxed when a_i says the other action."""
+    indptr, nbrs = graph.csr
+    for i in range(graph.n):
+        nb = nbrs[indptr[i]:indptr[i + 1]]
+        d = int(nb.size)
+        if d == 0:
+            continue
+        fine = (lambda v: v < 0) if strict else (lambda v: v <= 0)
+        t_y = _largest(lambda k: fine((2 + alpha) * k - d), d)
+        t_y1 = _largest(lambda k: fine((2 + alpha) * k - d - 1), d)
+        u_x = d - _largest(lambda k: fine(d - (2 + alpha) * (d - k)), d)  # least k with the condition
+        u_x1 = d - _largest(lambda k: fine(d - (2 + alpha) * (d - k) - (1 + alpha)), d)
+        ones = np.ones(d)
+        if 0 <= t_y < d:  # (d − T_y)s^y_i ≥ k_x − T_y − d·a_i
+            b.add_row(np.concatenate([z[nb], [sy[i], z[i]]]), np.concatenate([ones, [-(d - t_y), -d]]), -np.inf, t_y)
+        if t_y1 < d:  # k_x ≤ T_y1 + d·a_i (T_y1 = −1: no y-agent can stay here)
+            b.add_row(np.concatenate([z[nb], [z[i]]]), np.concatenate([ones, [-d]]), -np.inf, t_y1)
+        if 0 < u_x <= d:  # U_x s^x_i ≥ U_x − k_x − U_x(1 − a_i)
+            b.add_row(np.concatenate([z[nb], [sx[i], z[i]]]), np.concatenate([ones, [u_x, -u_x]]), 0.0, np.inf)
+        if u_x1 > 0:  # k_x ≥ U_x1 − d(1 − a_i)
+            b.add_row(np.concatenate([z[nb], [z[i]]]), np.concatenate([ones, [-d]]), u_x1 - d, np.inf)

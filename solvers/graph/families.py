@@ -111,3 +111,32 @@ def family_graph(family, params: dict, field: str = "graph") -> tuple[nx.Graph, 
     g = nx.Graph(build(params))  # the data sets carry edge weights: the game ignores them
     name = family + "".join(f" {k}={params[k]}" for k in sorted(params))
     return g, name
+
+
+_DATA_SETS = {"karate": (34, 78), "florentine": (15, 20), "davis": (32, 89), "les-miserables": (77, 254),
+              "tutte": (46, 69)}
+
+
+def size_bound(spec: dict) -> tuple[int, int]:
+    """Upper bounds on (agents, edges) of a graph specification, without building it (so
+    that a service can refuse a graph over its limits before any work)."""
+    if "family" not in spec:
+        edges = spec.get("edges") or []
+        return len(spec.get("nodes") or []) + 2 * len(edges), len(edges)
+    fam = spec["family"]
+    if fam in _DATA_SETS:
+        return _DATA_SETS[fam]
+
+    def num(key, default=0):
+        v = spec.get(key, default)
+        return v if isinstance(v, int) and not isinstance(v, bool) else default
+
+    n = num("n")
+    if fam in ("grid", "torus"):
+        n = num("rows") * num("cols")
+        return n, 2 * n
+    per_agent = {"ring": 1, "path": 1, "k-ring": num("k", 1), "random-regular": max(num("d", 1), 1) / 2,
+                 "watts-strogatz": max(num("k", 2), 2) / 2, "barabasi-albert": max(num("m", 1), 1)}
+    if fam == "erdos-renyi":
+        return n, n * (n - 1) // 2
+    return n, int(n * per_agent.get(fam, n))

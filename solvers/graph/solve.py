@@ -18,6 +18,7 @@ import highspy
 import numpy as np
 
 from ..certificate import Certificate, Status, status_from_highs
+from ..errors import SolverFailure
 from ..highs_model import silence_highs_banner
 from .bilevel import build_model
 from .graphs import Graph
@@ -91,9 +92,28 @@ def _highs(model, time_limit: float, warm: GraphAttack | None):
         hi.append(r_hi)
         count += r_idx.size
     inf = highspy.kHighsInf
-    h.addRows(len(b.rows), np.clip(lo, -inf, inf), np.clip(hi, -inf, inf), count,
-              np.array(starts, dtype=np.int32), np.concatenate(idx).astype(np.int32), np.concatenate(vals))
+    status = h.addRows(len(b.rows), np.clip(lo, -inf, inf), np.clip(hi, -inf, inf), count,
+                       np.array(starts, dtype=np.int32), np.concatenate(idx).astype(np.int32), np.concatenate(vals))
+    if status != highspy.HighsStatus.kOk:
+        raise SolverFailure(f"HiGHS refused the graph MILP's rows ({status})")
     return h
+
+
+def _better(a: GraphAttack | None, b: GraphAttack | None) -> GraphAttack | None:
+    if a is None or (b is not None and b.efficiency < a.efficiency):
+        return b
+    return a
+
+
+def _all_y(graph, alpha, budget, ties, time_limit) -> GraphAttack | None:
+    """The cheapest placement holding all-y (the MILP with every a_i = 0), or None."""
+    h = _highs(build_model(graph, alpha, budget, ties, profile="all-y"), time_limit, None)
+    h.run()
+    if status_from_highs(h.getModelStatus()) is not Status.OPTIMAL:
+        return None
+    col = np.rint(np.array(h.getSolution().col_value)).astype(np.int64)
+    model_sizes = graph.n
+    return _attack_from(graph, alpha, col[model_sizes:2 * model_sizes], col[2 * model_sizes:3 * model_sizes], ties)
 
 
 def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_limit: float = 10.0,
@@ -106,6 +126,8 @@ def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_l
                            lower_bound=base.efficiency)
         return GraphSolution(base, cert)
     transitive = is_vertex_transitive(graph)
+    if transitive:
+        warm = _better(warm, _all_y(graph, alpha, budget, ties, time_limit))
     model = build_model(graph, alpha, budget, ties, vertex_transitive=transitive)
     h = _highs(model, time_limit - (time.perf_counter() - t0), warm)
     build = time.perf_counter() - t0

@@ -155,12 +155,17 @@ def _check_defend(policy: Policy) -> None:
                            f"starting at the first agent whose left neighbour differs), got {len(policy.defend)}")
 
 
-def validate(*, alpha: object, profile: str, policy: Policy, method: str = "exact") -> Validation:
+def validate(*, alpha: object, profile, policy: Policy, method: str = "exact", graph=None):
     """Is ``profile`` stochastically stable under ``policy``, and what is η?  Exact.
 
     Static policies: the potential DP (any n ≥ 3).  State-dependent ones: recurrent classes,
-    least resistances and stochastic potentials (Lemma 5.1), n ≤ MAX_DYNAMIC_N.
+    least resistances and stochastic potentials (Lemma 5.1), n ≤ MAX_DYNAMIC_N.  With
+    ``graph=`` (static policies only; adversaries and ``profile`` by the agents' labels,
+    or ``profile`` as x/y letters in agent order): one minimum cut
+    (:func:`solvers.graph.api.validate_on_graph`).
     """
+    if graph is not None:
+        return _validate_graph(alpha, profile, policy, method, graph)
     a = parse_alpha(alpha)
     prof = parse_profile(profile)
     if method != "exact":
@@ -177,3 +182,19 @@ def validate(*, alpha: object, profile: str, policy: Policy, method: str = "exac
                            f"{MAX_DYNAMIC_N} agents, got {len(prof)}")
     return dynamic_stability(a, prof, pol)
 
+
+
+def _validate_graph(alpha, profile, policy, method, graph):
+    from ..graph.api import validate_on_graph
+
+    if method != "exact":
+        raise InvalidInput("method", f"only 'exact' is available, got {method!r}")
+    if isinstance(policy, Policy):
+        if policy.kind != "static":
+            raise InvalidInput("policy", f"on a graph only static policies are validated, got {policy.kind}")
+        xs, ys = policy.x_adversaries, policy.y_adversaries
+    elif isinstance(policy, dict):
+        xs, ys = policy.get("x_adversaries", ()), policy.get("y_adversaries", ())
+    else:
+        raise InvalidInput("policy", "expected a static Policy or {'x_adversaries': [...], 'y_adversaries': [...]}")
+    return validate_on_graph(alpha=alpha, profile=profile, x_adversaries=xs, y_adversaries=ys, graph=graph)

@@ -1,0 +1,131 @@
+"""Entry points on any graph: the worst case of the informed static adversary (SI) and the
+exact validation of a static attack, with their input checks (fields named)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numpy as np
+
+from ..certificate import Status
+from ..errors import InvalidInput
+from ..model import parse_alpha, parse_gamma
+from .graphs import Graph, parse_graph
+from .heuristic import heuristic_attack
+from .mincut import graph_static_stability
+from .solve import solve_graph
+
+__all__ = ["GraphInfo", "LabelledAttack", "GraphValidation", "graph_budget", "graph_worst_case", "validate_on_graph"]
+
+
+@dataclass(frozen=True)
+class GraphInfo:
+    name: str
+    agents: int
+    edges: int
+    labels: tuple  # the agents' labels in agent order (given nodes first, then as edges name them)
+
+
+@dataclass(frozen=True)
+class LabelledAttack:
+    """An attack on a graph with the agents' own labels."""
+
+    profile: str  # the target (the least-welfare stable state): x/y per agent, in agent order
+    x_adversaries: tuple  # labels
+    y_adversaries: tuple
+    efficiency: Fraction  # η of this placement, proven by a minimum cut
+    unique: bool  # the target is the unique stochastically stable state
+
+
+@dataclass(frozen=True)
+class GraphValidation:
+    method: str  # "min-cut"
+    efficiency: Fraction  # least efficiency over the stochastically stable states
+    target_stable: bool
+    target_unique: bool
+    stable_states: int | None  # None: more than could be counted
+    worst_profile: str  # x/y per agent, in agent order
+
+
+def graph_budget(gamma: object, budget: object, graph: Graph) -> tuple[Fraction, int]:
+    """(γ, B): exactly one of them given; B = ⌊γ|N|⌋ from γ, γ = B/|N| from B."""
+    if (gamma is None) == (budget is None):
+        raise InvalidInput("budget", "give exactly one of gamma and budget")
+    if budget is not None:
+        if isinstance(budget, bool) or not isinstance(budget, int) or not 0 <= budget <= graph.n:
+            raise InvalidInput("budget", f"must be an integer in [0, {graph.n}] (the number of agents), got {budget!r}")
+        return Fraction(budget, graph.n), budget
+    g = parse_gamma(gamma)
+    return g, int(g * graph.n)
+
+
+def _labelled(graph: Graph, att) -> LabelledAttack:
+    labels = graph.labels
+    return LabelledAttack("".join(att.profile), tuple(labels[i] for i in att.x_adversaries),
+                          tuple(labels[i] for i in att.y_adversaries), att.efficiency, att.unique)
+
+
+def graph_worst_case(alpha: Fraction, gamma, budget, graph, ties: str, method: str, time_limit: float) -> dict:
+    """The fields of a WorstCase for SI on ``graph`` (model and options already checked)."""
+    g = parse_graph(graph)
+    gam, b = graph_budget(gamma, budget, g)
+    warm = heuristic_attack(g, alpha, b, ties, time_limit=min(0.2 * time_limit, 2.0))
+    sol = solve_graph(g, alpha, b, ties, time_limit=time_limit * 0.8, warm=warm)
+    cert, att = sol.certificate, sol.attack
+    proven = cert.status is Status.OPTIMAL
+    used = len(att.x_adversaries) + len(att.y_adversaries)
+    note = ""
+    if not proven:
+        bound = "none" if cert.lower_bound is None else f"{cert.lower_bound} ≈ {float(cert.lower_bound):.6f}"
+        note = (f"NOT PROVEN: the MILP stopped with status {cert.status.value}; the attack shown is the best found "
+                f"(validated by a minimum cut), its efficiency an upper bound on the worst case; proven lower "
+                f"bound: {bound}")
+    return dict(gamma=gam, efficiency=att.efficiency, budget=b, adversaries_used=used,
+                adversaries_per_agent=Fraction(used, g.n), certificate=cert, proven=proven, note=note,
+                graph=GraphInfo(g.name, g.n, g.m, g.labels), attack=_labelled(g, att))
+
+
+def _placement(graph: Graph, labels, field: str) -> np.ndarray:
+    out = np.zeros(graph.n, dtype=np.int64)
+    for k, lab in enumerate(labels):
+        try:
+            out[graph.index(lab)] = 1
+        except InvalidInput:
+            raise InvalidInput(f"{field}[{k}]", f"no agent labelled {lab!r} in the graph") from None
+    return out
+
+
+def _profile(graph: Graph, profile) -> np.ndarray:
+    if isinstance(profile, str):
+        if len(profile) != graph.n or set(profile) - {"x", "y"}:
+            raise InvalidInput("profile", f"expected {graph.n} letters x or y (one per agent, in agent order)")
+        return np.array([1 if c == "x" else 0 for c in profile], dtype=np.int64)
+    if not isinstance(profile, dict):
+        raise InvalidInput("profile", "expected a string of x/y or a mapping label → 'x' | 'y'")
+    out = np.full(graph.n, -1, dtype=np.int64)
+    for lab, act in profile.items():
+        if act not in ("x", "y"):
+            raise InvalidInput(f"profile.{lab}", f"must be 'x' or 'y', got {act!r}")
+        out[graph.index(lab)] = 1 if act == "x" else 0
+    if (out < 0).any():
+        missing = graph.labels[int(np.flatnonzero(out < 0)[0])]
+        raise InvalidInput("profile", f"every agent needs an action; {missing!r} has none")
+    return out
+
+
+def validate_on_graph(*, alpha: object, profile, x_adversaries=(), y_adversaries=(), graph) -> GraphValidation:
+    """Exact stochastic stability of ``profile`` under a static placement on ``graph``."""
+    a = parse_alpha(alpha)
+    g = parse_graph(graph)
+    prof = _profile(g, profile)
+    sx, sy = _placement(g, x_adversaries, "x_adversaries"), _placement(g, y_adversaries, "y_adversaries")
+    if (sx & sy).any():
+        both = g.labels[int(np.flatnonzero(sx & sy)[0])]
+        raise InvalidInput("y_adversaries", f"agent {both!r} has an x- and a y-adversary (one per agent)")
+    st = graph_static_stability(g, a, sx, sy)
+    from .mincut import potential_scaled
+
+    stable = Fraction(potential_scaled(g, prof, a, sx, sy), a.denominator) == st.maximum
+    worst = "".join("x" if v else "y" for v in st.worst_profile.tolist())
+    return GraphValidation("min-cut", st.efficiency, stable, stable and st.unique, st.maximizers, worst)
