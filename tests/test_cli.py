@@ -161,3 +161,27 @@ def test_progress_in_a_log_is_plain_lines(capsys):
 def test_argparse_errors_use_the_product_format(capsys):
     code, out, err = run(capsys, "worst-case", "--model", "si", "--alpha", "0.3", "--gamma", "0.5")
     assert code == 2 and err.startswith("advcoord: error: model: invalid choice: 'si'")
+
+
+def test_graph_worst_case_picture_and_validation(capsys, tmp_path):
+    pic = tmp_path / "attack.png"
+    code, out, _ = run(capsys, "worst-case", "--model", "SI", "--alpha", "3/10", "--budget", "12", "--family", "ring",
+                       "--param", "n=20", "--picture", str(pic), "--json")
+    data = json.loads(out)
+    assert code == 0 and data["efficiency"]["exact"] == "43/65" and pic.read_bytes().startswith(b"\x89PNG")
+    (tmp_path / "wc.json").write_text(out)
+    code, out, _ = run(capsys, "validate", "--alpha", "3/10", "--family", "ring", "--param", "n=20",
+                       "--attack", str(tmp_path / "wc.json"), "--json")
+    assert code == 0 and json.loads(out)["efficiency"]["exact"] == "43/65"
+
+
+def test_graph_files_and_bad_graph_options(capsys, tmp_path):
+    (tmp_path / "sq.txt").write_text("a b\nb c\nc d\nd a\na c\n")
+    code, out, _ = run(capsys, "worst-case", "--model", "SI", "--alpha", "1/2", "--budget", "3", "--graph",
+                       str(tmp_path / "sq.txt"))
+    assert code == 0 and "efficiency = 2/3" in out and "y-adversaries (3)" in out
+    code, _, err = run(capsys, "worst-case", "--model", "SI", "--alpha", "1/2", "--budget", "3", "--family", "nope")
+    assert code == 2 and err.startswith("advcoord: error: graph.family: ")
+    code, _, err = run(capsys, "worst-case", "--model", "SI", "--alpha", "1/2", "--budget", "3", "--family", "ring",
+                       "--param", "n")
+    assert code == 2 and err.startswith("advcoord: error: param: ")

@@ -100,7 +100,7 @@ class BilevelModel:
 
 
 def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex_transitive: bool = False,
-                flip_cuts: bool = True, profile: str = "mixed") -> BilevelModel:
+                flip_cuts: bool = True, rounded_cuts: bool = True, profile: str = "mixed") -> BilevelModel:
     """The single-level MILP of the module docstring; ``profile="all-y"`` fixes every a_i = 0."""
     p, q = alpha.numerator, alpha.denominator
     n, m = graph.n, graph.m
@@ -130,7 +130,8 @@ def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex
     _dual_rows(b, graph, scale, p, q, z, sx, sy, phi_idx, phi_coef, 1 if strict else 0)
     if flip_cuts:
         _flip_rows(b, graph, p, q, z, sx, sy, strict)
-        _rounded_flip_rows(b, graph, alpha, z, sx, sy, strict)
+        if rounded_cuts:
+            _rounded_flip_rows(b, graph, alpha, z, sx, sy, strict)
     fixed = None
     if profile == "all-y":
         b.ub[0][:] = 0.0

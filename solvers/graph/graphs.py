@@ -30,6 +30,7 @@ class Graph:
     labels: tuple
     edges: np.ndarray  # (m, 2) int64, each row i < j, no repeats
     name: str = "graph"
+    transitive: bool = False  # vertex-transitive by construction (ring, k-ring, torus families)
 
     @property
     def n(self) -> int:
@@ -157,8 +158,11 @@ def parse_graph(graph, *, field: str = "graph") -> Graph:
         if "family" in graph:
             from .families import family_graph
 
+            from dataclasses import replace
+
             params = {k: v for k, v in graph.items() if k != "family"}
-            return _from_networkx(*family_graph(graph["family"], params, field), field=field)
+            built = _from_networkx(*family_graph(graph["family"], params, field), field=field)
+            return replace(built, transitive=graph["family"] in ("ring", "k-ring", "torus"))
         return _from_edge_list(graph, field)
     raise InvalidInput(field, "expected a networkx Graph, {'edges': [...]} or {'family': ..., ...}")
 

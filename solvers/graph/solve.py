@@ -105,30 +105,39 @@ def _better(a: GraphAttack | None, b: GraphAttack | None) -> GraphAttack | None:
     return a
 
 
-def _all_y(graph, alpha, budget, ties, time_limit) -> GraphAttack | None:
-    """The cheapest placement holding all-y (the MILP with every a_i = 0), or None."""
+def _all_y(graph, alpha, budget, ties, time_limit) -> tuple[GraphAttack | None, Fraction | None]:
+    """(a placement holding all-y within the budget or None, a lower bound on the all-y
+    branch: 1/(1+α) unless the MILP with every a_i = 0 proves all-y cannot be held)."""
     h = _highs(build_model(graph, alpha, budget, ties, profile="all-y"), time_limit, None)
     h.run()
-    if status_from_highs(h.getModelStatus()) is not Status.OPTIMAL:
-        return None
+    status = status_from_highs(h.getModelStatus())
+    if status is Status.INFEASIBLE:
+        return None, None
+    if status is not Status.OPTIMAL:
+        return None, 1 / (1 + alpha)
     col = np.rint(np.array(h.getSolution().col_value)).astype(np.int64)
-    model_sizes = graph.n
-    return _attack_from(graph, alpha, col[model_sizes:2 * model_sizes], col[2 * model_sizes:3 * model_sizes], ties)
+    n = graph.n
+    return _attack_from(graph, alpha, col[n:2 * n], col[2 * n:3 * n], ties), 1 / (1 + alpha)
 
 
 def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_limit: float = 10.0,
-                warm: GraphAttack | None = None) -> GraphSolution:
-    """The worst-case static informed attack on ``graph`` (arguments checked)."""
+                warm: GraphAttack | None = None, strengthen: bool = True) -> GraphSolution:
+    """The worst-case static informed attack on ``graph`` (arguments checked).
+
+    ``strengthen=False`` is the plain formulation (no symmetry, no rounded flip rows), kept
+    as the benchmark's baseline."""
     t0 = time.perf_counter()
     base = no_attack(graph, alpha, ties)
     if budget == 0:
         cert = Certificate("milp", Status.OPTIMAL, (), 0.0, 0, 0, 0.0, 0.0, "budget 0: the empty placement",
                            lower_bound=base.efficiency)
         return GraphSolution(base, cert)
-    transitive = is_vertex_transitive(graph)
+    transitive = strengthen and is_vertex_transitive(graph)
+    branch_bound = None  # the all-y branch's lower bound when all-y is solved apart
     if transitive:
-        warm = _better(warm, _all_y(graph, alpha, budget, ties, time_limit))
-    model = build_model(graph, alpha, budget, ties, vertex_transitive=transitive)
+        held, branch_bound = _all_y(graph, alpha, budget, ties, time_limit)
+        warm = _better(warm, held)
+    model = build_model(graph, alpha, budget, ties, vertex_transitive=transitive, rounded_cuts=strengthen)
     h = _highs(model, time_limit - (time.perf_counter() - t0), warm)
     build = time.perf_counter() - t0
     start = time.perf_counter()
@@ -147,8 +156,8 @@ def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_l
         elif found.efficiency < best.efficiency:
             best = found
     q = alpha.denominator
-    if status is Status.INFEASIBLE:  # no attack beyond all-x (strict with nothing unique, or symmetry)
-        bound, status = best.efficiency, Status.OPTIMAL
+    if status is Status.INFEASIBLE:  # no mixed attack: all-x, or all-y when solved apart
+        bound, status = base.efficiency, Status.OPTIMAL
     elif status is Status.OPTIMAL:
         bound = min(base.efficiency, _efficiency_of_objective(int(round(info.objective_function_value)), graph, alpha))
         if found is not None and found.efficiency != _efficiency_of_objective(
@@ -160,6 +169,8 @@ def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_l
         if math.isfinite(dual):
             bound = min(base.efficiency, _efficiency_of_objective(math.ceil(dual - 1e-6), graph, alpha))
         message = f"HiGHS stopped: {status.value}"
+    if bound is not None and branch_bound is not None:
+        bound = min(bound, branch_bound)
     if status is Status.OPTIMAL and bound != best.efficiency:
         status, message = Status.FAILED, f"bound {bound} differs from the attack's η {best.efficiency}"
     gap = float(info.mip_gap) if math.isfinite(info.mip_gap) else float("inf")

@@ -1,37 +1,25 @@
 """Is a graph vertex-transitive (every agent mapped to every other by an automorphism)?
 
-Used by the graph MILP to fix agent 0 at y (any attack leaving an agent at y can be moved
-there).  Checked exactly with VF2 for graphs of at most ``MAX_CHECK`` agents: for each v,
-is there an automorphism sending agent 0 to v (agent 0 and v marked alike)?  Larger
-graphs are treated as not transitive (no symmetry is used: always correct, maybe slower).
+Used by the graph MILP to fix agent 0 at y next to an x (any mixed attack can be moved
+there).  Known exactly without a search: the families ring, k-ring (circulant) and torus
+are vertex-transitive by construction, and so is any connected 2-regular graph (a cycle).
+Anything else is treated as not transitive: no symmetry is used, which is always correct
+and at worst slower.
 """
 
 from __future__ import annotations
 
 import networkx as nx
-from networkx.algorithms.isomorphism import GraphMatcher
 
 from .graphs import Graph
 
-__all__ = ["MAX_CHECK", "is_vertex_transitive"]
+__all__ = ["TRANSITIVE_FAMILIES", "is_vertex_transitive"]
 
-MAX_CHECK = 200
+TRANSITIVE_FAMILIES = ("ring", "k-ring", "torus")
 
 
 def is_vertex_transitive(graph: Graph) -> bool:
-    if graph.n > MAX_CHECK:
-        return False
+    if graph.transitive:
+        return True
     deg = graph.degrees
-    if deg.min() != deg.max():
-        return False
-    g = graph.to_networkx()
-    if not nx.is_connected(g):
-        return False
-    for v in range(1, graph.n):
-        a, b = g.copy(), g.copy()
-        nx.set_node_attributes(a, {0: 1}, "mark")
-        nx.set_node_attributes(b, {v: 1}, "mark")
-        matcher = GraphMatcher(a, b, node_match=lambda x, y: x.get("mark") == y.get("mark"))
-        if not matcher.is_isomorphic():
-            return False
-    return True
+    return bool(graph.m == graph.n and (deg == 2).all() and nx.is_connected(graph.to_networkx()))

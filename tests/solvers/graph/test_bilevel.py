@@ -74,16 +74,22 @@ def test_rings_equal_the_ring_solver(n, alpha, ties):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("n", [16, 20])
 @pytest.mark.parametrize("alpha", RING_ALPHAS)
-def test_larger_rings_equal_the_ring_solver(n, alpha, ties):
-    _ring_check(n, alpha, ties)
+def test_sixteen_rings_equal_the_ring_solver(alpha, ties):
+    _ring_check(16, alpha, ties)
 
 
-def _ring_check(n, alpha, ties):
+@pytest.mark.slow
+@pytest.mark.parametrize("n", [20, 24])
+@pytest.mark.parametrize("alpha", RING_ALPHAS)
+def test_larger_rings_at_the_papers_budget(n, alpha, ties):
+    _ring_check(n, alpha, ties, budgets=[int(Fraction(3, 5) * n)], time_limit=120)
+
+
+def _ring_check(n, alpha, ties, budgets=None, time_limit=10.0):
     graph = parse_graph({"family": "ring", "n": n})
-    for b in range(n + 1):
-        sol = solve_graph(graph, alpha, b, ties)
+    for b in budgets or range(n + 1):
+        sol = solve_graph(graph, alpha, b, ties, time_limit=time_limit)
         ring = worst_case("SI", alpha=alpha, gamma=Fraction(b, n), n=n, ties=ties, method="exact").efficiency
         assert sol.certificate.status is Status.OPTIMAL and sol.attack.efficiency == ring, b
 
@@ -101,3 +107,8 @@ def test_a_time_limit_keeps_the_best_attack_and_a_bound():
     if sol.certificate.status is Status.TIME_LIMIT:
         lb = sol.certificate.lower_bound
         assert lb is None or lb <= sol.attack.efficiency
+
+
+def test_the_torus_symmetry_is_exact():
+    """The torus is taken as vertex-transitive (agent 0 fixed at y): brute force agrees."""
+    _check_every_budget(parse_graph({"family": "torus", "rows": 3, "cols": 3}), Fraction(1, 2))

@@ -1,0 +1,83 @@
+"""The graph MILP (issue 10): time to a proven optimum, beside the plain formulation.
+
+Run: .venv/bin/python bench/bench_graph.py [--limit S] [--baseline]   (a Markdown table).
+Each case is solved with ties = adversary and a time limit (default 60 s); "proven" means
+status optimal (the attack re-validated by a minimum cut equals the MILP's bound).  With
+--baseline the plain formulation (no symmetry, no rounded flip rows) runs beside it.
+Also: min-cut validation of a 10⁵-agent graph and the heuristic on 10⁴ agents.
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import statistics
+import time
+from fractions import Fraction
+
+import numpy as np
+
+from solvers.certificate import Status
+from solvers.graph.graphs import parse_graph
+from solvers.graph.heuristic import heuristic_attack
+from solvers.graph.mincut import graph_static_stability
+from solvers.graph.solve import solve_graph
+
+RINGS = [({"family": "ring", "n": n}, Fraction(a), Fraction(3, 5)) for n in (20, 30, 40)
+         for a in ("3/10", "1/2", "7/10")]
+GRAPHS = [
+    (spec, Fraction(1, 2), Fraction(g)) for spec in (
+        {"family": "karate"}, {"family": "florentine"}, {"family": "davis"}, {"family": "grid", "rows": 6, "cols": 6},
+        {"family": "random-regular", "n": 40, "d": 3, "seed": 1},
+        {"family": "watts-strogatz", "n": 40, "k": 4, "p": "1/10", "seed": 1})
+    for g in ("1/10", "1/5", "2/5", "3/5")]
+
+
+def run(spec, alpha, gamma, limit, strengthen):
+    g = parse_graph(spec)
+    b = int(gamma * g.n)
+    start = time.perf_counter()
+    warm = heuristic_attack(g, alpha, b, "adversary", time_limit=min(2.0, 0.2 * limit)) if strengthen else None
+    sol = solve_graph(g, alpha, b, "adversary", time_limit=limit, warm=warm, strengthen=strengthen)
+    return g, b, sol, time.perf_counter() - start
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--limit", type=float, default=60.0)
+    ap.add_argument("--baseline", action="store_true")
+    args = ap.parse_args()
+    print(f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, HiGHS threads = 1, "
+          f"limit {args.limit:g} s")
+    head = "| graph | α | γ | budget | η | proven | s |" + (" plain s | plain proven | ratio |" if args.baseline else "")
+    print(head)
+    print("|---|---|---|---:|---|---|---:|" + ("---:|---|---:|" if args.baseline else ""))
+    times = []
+    for spec, alpha, gamma in RINGS + GRAPHS:
+        g, b, sol, secs = run(spec, alpha, gamma, args.limit, True)
+        ok = sol.certificate.status is Status.OPTIMAL
+        times.append(secs if ok else float("inf"))
+        row = f"| {g.name} | {alpha} | {gamma} | {b} | {sol.attack.efficiency} | {'yes' if ok else 'NO'} | {secs:.2f} |"
+        if args.baseline:
+            _, _, plain, psecs = run(spec, alpha, gamma, args.limit, False)
+            pok = plain.certificate.status is Status.OPTIMAL
+            row += f" {psecs:.2f} | {'yes' if pok else 'NO'} | {psecs / secs:.1f}× |"
+        print(row, flush=True)
+    finite = [t for t in times if t != float("inf")]
+    print(f"\nproven {len(finite)}/{len(times)}; median {statistics.median(times):.2f} s; max "
+          f"{max(times):.2f} s")
+    big = parse_graph({"family": "random-regular", "n": 100_000, "d": 6, "seed": 1})
+    rng = np.random.default_rng(0)
+    a = rng.integers(0, 3, big.n)
+    start = time.perf_counter()
+    graph_static_stability(big, Fraction(3, 10), (a == 1).astype(np.int64), (a == 2).astype(np.int64))
+    print(f"min-cut validation, {big.n} agents, {big.m} edges: {time.perf_counter() - start:.2f} s")
+    mid = parse_graph({"family": "watts-strogatz", "n": 10_000, "k": 4, "p": "1/10", "seed": 1})
+    start = time.perf_counter()
+    att = heuristic_attack(mid, Fraction(1, 2), 6000, "adversary", time_limit=10)
+    print(f"heuristic attack, {mid.n} agents, budget 6000: η = {float(att.efficiency):.4f} in "
+          f"{time.perf_counter() - start:.2f} s")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,44 @@
+"""Graphs over HTTP (issue 10 item 6): worst-case, validate, attack pictures, limits."""
+
+import pytest
+
+SQUARE = {"edges": [["a", "b"], ["b", "c"], ["c", "d"], ["d", "a"], ["a", "c"]]}
+
+
+def test_worst_case_then_validate_then_draw(client):
+    wc = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "budget": 3, "graph": SQUARE}).json()
+    att = wc["attack"]
+    assert wc["proven"] and wc["graph"]["labels"] == ["a", "b", "c", "d"] and wc["efficiency"]["exact"] == "2/3"
+    v = client.post("/v1/validate", json={"alpha": "1/2", "profile": att["profile"], "graph": SQUARE, "policy": {
+        "kind": "static", "x_adversaries": att["x_adversaries"], "y_adversaries": att["y_adversaries"]}}).json()
+    assert v["method"] == "min-cut" and v["target_stable"] and v["efficiency"] == wc["efficiency"]
+    pic = client.post("/v1/attack-figure.svg", json={"graph": SQUARE, "profile": att["profile"],
+                                                     "y_adversaries": att["y_adversaries"]})
+    assert pic.status_code == 200 and pic.content.startswith(b"<?xml")
+
+
+def test_a_family_graph_equals_the_ring_solver(client):
+    r = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "gamma": "3/5",
+                                            "graph": {"family": "ring", "n": 15}}).json()
+    ring = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "gamma": "3/5", "n": 15}).json()
+    assert r["efficiency"] == ring["efficiency"] and r["budget"] == 9 and r["certificate"]["status"] == "optimal"
+
+
+@pytest.mark.parametrize("body, field", [
+    ({"model": "DI", "alpha": "1/2", "gamma": "1/2", "graph": SQUARE}, "model"),
+    ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {"family": "ring", "n": 10**6}}, "graph"),
+    ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {"edges": [[1, 1]]}}, "graph.edges[0]"),
+    ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {"family": "ring"}}, "graph.n"),
+    ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {}}, "graph"),
+    ({"model": "SI", "alpha": "1/2", "graph": SQUARE}, "budget"),
+    ({"model": "SI", "alpha": "1/2", "budget": 3}, "gamma"),
+])
+def test_bad_graph_requests_name_the_field(client, body, field):
+    r = client.post("/v1/worst-case", json=body)
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == field, r.text
+
+
+def test_ring_validation_refuses_labels(client):
+    r = client.post("/v1/validate", json={"alpha": "1/2", "profile": "xxyy", "policy": {"kind": "static",
+                                                                                        "y_adversaries": ["a"]}})
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == "policy.y_adversaries"
