@@ -48,6 +48,22 @@ def _attack_figure(p: dict) -> dict:
                                   height=p["height"])}
 
 
+def _simulate_graph(p: dict) -> dict:
+    """SI worst case on the graph (half the time) then its simulation, or a given placement."""
+    wc = None
+    limit = p["time_limit"]
+    if "attack" in p:
+        wc = worst_case("SI", alpha=p["alpha"], gamma=p["attack"]["gamma"], ties=p["attack"]["ties"],
+                        graph=p["graph"], time_limit=max(limit / 2, 0.5))
+        policy, limit = wc, limit / 2
+    else:
+        policy = p["policy"]
+    res = simulate(alpha=p["alpha"], beta=p["beta"], graph=p["graph"], policy=policy, steps=p["steps"],
+                   replicas=p["replicas"], seed=p["seed"], initial=p["initial"] or "target", time_limit=limit)
+    return {"attack": None, "graph_attack": None if wc is None else worst_case_json(wc),
+            "simulation": simulation_json(res)}
+
+
 def _validate(p: dict) -> dict:
     return validation_json(validate(alpha=p["alpha"], profile=p["profile"], policy=_policy(p["policy"])))
 
@@ -64,7 +80,8 @@ def _simulate(p: dict) -> dict:
     initial = p["initial"] or ("random" if attack is not None and attack.model == "DU" else "target")
     res = simulate(alpha=p["alpha"], beta=p["beta"], n=p["n"], policy=policy, steps=p["steps"],
                    replicas=p["replicas"], seed=p["seed"], initial=initial, time_limit=p["time_limit"])
-    return {"attack": None if attack is None else ring_attack_json(attack), "simulation": simulation_json(res)}
+    return {"attack": None if attack is None else ring_attack_json(attack), "graph_attack": None,
+            "simulation": simulation_json(res)}
 
 
 def _figure(p: dict) -> dict:
@@ -74,7 +91,7 @@ def _figure(p: dict) -> dict:
 
 
 JOBS = {"worst_case": _worst_case, "curve": _curve, "realize": _realize, "validate": _validate,
-        "validate_graph": _validate_graph, "simulate": _simulate, "figure": _figure, "attack_figure": _attack_figure}
+        "validate_graph": _validate_graph, "simulate": _simulate, "simulate_graph": _simulate_graph, "figure": _figure, "attack_figure": _attack_figure}
 
 
 def warm_up() -> None:

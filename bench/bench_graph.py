@@ -37,8 +37,7 @@ def run(spec, alpha, gamma, limit, strengthen):
     g = parse_graph(spec)
     b = int(gamma * g.n)
     start = time.perf_counter()
-    warm = heuristic_attack(g, alpha, b, "adversary", time_limit=min(2.0, 0.2 * limit)) if strengthen else None
-    sol = solve_graph(g, alpha, b, "adversary", time_limit=limit, warm=warm, strengthen=strengthen)
+    sol = solve_graph(g, alpha, b, "adversary", time_limit=limit, strengthen=strengthen)
     return g, b, sol, time.perf_counter() - start
 
 

@@ -60,6 +60,7 @@ def main() -> None:
             py = python_loop(0.5, beta, attack, 200_000)
             print(f"| {n} | {beta:g} | {steps:.0e} | {res.steps_per_second:.3g} | {res.flips} | {py:.3g} | "
                   f"{res.steps_per_second / py:.0f}× |")
+    graph_rows()
     start = time.perf_counter()
     subprocess.run([sys.executable, "-m", "solvers.cli", "table1"], check=True, capture_output=True)
     print(f"\n`advcoord table1` (30 reps × 10^6 steps, 36 cells): {time.perf_counter() - start:.1f} s wall")
@@ -67,3 +68,37 @@ def main() -> None:
 
 if __name__ == "__main__":
     main()
+
+
+def python_loop_graph(graph, alpha: float, beta: float, ys: set, steps: int) -> float:
+    """Per-step log-linear learning on a graph in plain Python (the baseline)."""
+    rng = random.Random(0)
+    indptr, indices = graph.csr
+    nbrs = [indices[indptr[i]:indptr[i + 1]].tolist() for i in range(graph.n)]
+    state = [rng.randrange(2) for _ in range(graph.n)]  # 1 = x
+    start = time.perf_counter()
+    for _ in range(steps):
+        i = rng.randrange(graph.n)
+        kx = sum(state[j] for j in nbrs[i])
+        u_x = (1 + alpha) * kx
+        u_y = (len(nbrs[i]) - kx) + (i in ys)
+        state[i] = 1 if rng.random() < 1.0 / (1.0 + math.exp(beta * (u_y - u_x))) else 0
+    return steps / (time.perf_counter() - start)
+
+
+def graph_rows() -> None:
+    from solvers.graph.graphs import parse_graph
+
+    print("\nGraphs, per-step regime (β = 1), static y-adversaries on every third agent, from a random profile:")
+    print("| graph | agents | kernel steps | kernel steps/s | flips/step | Python loop steps/s | speed-up |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
+    for spec in ({"family": "ring", "n": 1000}, {"family": "torus", "rows": 100, "cols": 100},
+                 {"family": "random-regular", "n": 100_000, "d": 3, "seed": 1}):
+        g = parse_graph(spec)
+        ys = list(range(0, g.n, 3))
+        simulate(alpha="1/2", beta=1, graph=g, policy={"y_adversaries": ys}, steps=10**5, initial="random")  # JIT
+        steps = 10**8
+        res = simulate(alpha="1/2", beta=1, graph=g, policy={"y_adversaries": ys}, steps=steps, initial="random")
+        py = python_loop_graph(g, 0.5, 1.0, set(ys), 200_000)
+        print(f"| {g.name} | {g.n} | {steps:.0e} | {res.steps_per_second:.3g} | {res.flips / steps:.3f} | "
+              f"{py:.3g} | {res.steps_per_second / py:.0f}× |", flush=True)

@@ -185,3 +185,10 @@ def test_graph_files_and_bad_graph_options(capsys, tmp_path):
     code, _, err = run(capsys, "worst-case", "--model", "SI", "--alpha", "1/2", "--budget", "3", "--family", "ring",
                        "--param", "n")
     assert code == 2 and err.startswith("advcoord: error: param: ")
+
+
+def test_simulate_on_a_graph(capsys):
+    code, out, _ = run(capsys, "simulate", "--model", "SI", "--alpha", "1/2", "--gamma", "3/5", "--family", "ring",
+                       "--param", "n=15", "--ties", "strict", "--steps", "100000", "--json")
+    data = json.loads(out)
+    assert code == 0 and abs(data["simulation"]["mean_efficiency"] - data["graph_attack"]["efficiency"]["value"]) < 1e-3

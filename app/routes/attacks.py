@@ -73,6 +73,10 @@ async def post_simulate(body: SimulateRequest, request: Request) -> dict:
     if (body.attack is None) == (body.policy is None):
         raise InvalidInput("attack", "give exactly one of 'attack' and 'policy'")
     cfg = limits(request)
+    if body.graph is not None:
+        return await _simulate_graph(body, request, cfg)
+    if body.n is None:
+        raise InvalidInput("n", "required on a ring (omit it only with graph)")
     if body.n > cfg.max_sim_n:
         raise InvalidInput("n", f"at most {cfg.max_sim_n} agents in this service, got {body.n}")
     if body.attack is not None:
@@ -85,3 +89,22 @@ async def post_simulate(body: SimulateRequest, request: Request) -> dict:
     else:
         payload["policy"] = _policy_payload(body.policy, body.n)
     return await run_job(request, "simulate", payload, cacheable=False)
+
+
+async def _simulate_graph(body: SimulateRequest, request: Request, cfg) -> dict:
+    if body.n is not None:
+        raise InvalidInput("n", "does not apply to a graph (the graph gives the agents)")
+    payload = {"alpha": alpha_text(request, body.alpha), "beta": body.beta, "steps": body.steps,
+               "replicas": body.replicas, "seed": body.seed, "initial": body.initial,
+               "graph": graph_spec(request, body.graph, agents_limit="max_sim_n"),
+               "time_limit": max(cfg.request_timeout_s - _SIM_MARGIN_S, 0.5 * cfg.request_timeout_s)}
+    if body.attack is not None:
+        if body.attack.model != "SI":
+            raise InvalidInput("attack.model", "on a graph only SI attacks are solved so far")
+        graph_spec(request, body.graph, agents_limit="max_graph_milp_agents")
+        payload["attack"] = {"gamma": gamma_text(body.attack.gamma, "attack.gamma"), "ties": body.attack.ties}
+    else:
+        if body.policy.kind != "static":
+            raise InvalidInput("policy.kind", "on a graph only static placements are simulated")
+        payload["policy"] = {"x_adversaries": body.policy.x_adversaries, "y_adversaries": body.policy.y_adversaries}
+    return await run_job(request, "simulate_graph", payload, cacheable=False)

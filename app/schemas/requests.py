@@ -207,7 +207,10 @@ class AttackSpec(_Strict):
 class SimulateRequest(_Strict):
     alpha: Alpha
     beta: _positive(10**6, "log-linear learning parameter β (large: near best response)", 25) = 25
-    n: Annotated[StrictInt, Field(ge=3, le=1_000_000, description="ring size", examples=[30])]
+    n: Annotated[StrictInt, Field(ge=3, le=1_000_000, description="ring size (omit with graph)",
+                                  examples=[30])] | None = None
+    graph: GraphIn | None = Field(None, description="simulate on this graph (static attacks: policy with labels, or "
+                                                    "attack with model SI) instead of a ring")
     steps: Annotated[StrictInt, Field(ge=1, le=10**18, description="revision steps per replica (steps where no "
                                       "one changes are skipped exactly: the work grows with the flips)",
                                       examples=[1_000_000])] = 1_000_000

@@ -217,8 +217,12 @@ class SimulationOut(BaseModel):
 
 
 class SimulateResponse(BaseModel):
-    attack: RingAttackResponse | None = _d("the realized attack (when asked by attack)")
+    attack: RingAttackResponse | None = _d("the realized attack (when asked by attack, on a ring)")
+    graph_attack: "WorstCaseResponse | None" = _d("on a graph with attack: the SI worst case simulated")
     simulation: SimulationOut = _d("the simulation's statistics")
+
+
+SimulateResponse.model_rebuild()
 
 
 class Readiness(BaseModel):

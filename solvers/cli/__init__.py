@@ -135,9 +135,12 @@ def _simulation_options(p, *, replicas: int) -> None:
 
 
 def _simulation_parsers(sub) -> None:
-    p = _parser(sub, "simulate", "realize the worst-case attack on an n-ring and simulate log-linear learning")
-    _ring(p, n_required=True, k=False)
-    p.add_argument("--gamma", required=True, help="budget: fraction γ ∈ [0,1] of the agents")
+    p = _parser(sub, "simulate", "realize the worst-case attack (on an n-ring, or SI on a graph) and simulate "
+                                 "log-linear learning")
+    _ring(p, k=False)
+    p.add_argument("--gamma", help="budget: fraction γ ∈ [0,1] of the agents")
+    p.add_argument("--budget", type=int, help="on a graph: the number of adversaries (instead of --gamma)")
+    _graph_options(p)
     _simulation_options(p, replicas=1)
     p.add_argument("--initial", default=None,
                    help="target, random, all-x, all-y or a profile (default: target; DU: random)")

@@ -227,7 +227,33 @@ def validate_command(args) -> int:
     return 0
 
 
+def _simulate_graph_command(args, graph) -> int:
+    wc = worst_case(args.model, alpha=args.alpha, gamma=args.gamma, budget=args.budget, ties=args.ties, graph=graph)
+    bar = Progress("simulate")
+    try:
+        res = simulate(alpha=args.alpha, beta=args.beta, graph=graph, policy=wc, steps=args.steps,
+                       replicas=args.replicas, seed=args.seed, initial=args.initial or "target",
+                       time_limit=args.time_limit, progress=bar.update)
+    finally:
+        bar.close()
+    if args.json:
+        _dump({"graph_attack": worst_case_json(wc), "simulation": simulation_json(res)})
+        return 0
+    print(f"SI on {wc.graph.name}  α = {wc.alpha}  budget {wc.budget}: exact η = {wc.efficiency} ≈ "
+          f"{float(wc.efficiency):.4f}" + ("" if wc.proven else " (NOT PROVEN)"))
+    err = "" if res.stderr is None else f" ± {res.stderr:.4f}"
+    at = "" if res.time_at_target is None else f", at target {res.time_at_target:.4f} of the time"
+    print(f"simulated η = {res.mean_efficiency:.4f}{err} (β = {res.beta:g}, {res.replicas} × {res.steps} steps{at})")
+    print(f"speed: {res.steps_per_second:.3g} revision steps/s, {res.flips_per_second:.3g} flips/s ({res.flips} flips)")
+    return 0
+
+
 def simulate_command(args) -> int:
+    graph = graph_from_args(args)
+    if graph is not None:
+        return _simulate_graph_command(args, graph)
+    if args.n is None or args.gamma is None:
+        raise InvalidInput("n" if args.n is None else "gamma", "required on a ring (or give --graph/--family)")
     attack = realize(args.model, alpha=args.alpha, gamma=args.gamma, n=args.n, ties=args.ties,
                      offensive=args.offensive)
     initial = args.initial or ("random" if attack.model == "DU" else "target")

@@ -12,7 +12,6 @@ from ..certificate import Status
 from ..errors import InvalidInput
 from ..model import parse_alpha, parse_gamma
 from .graphs import Graph, parse_graph
-from .heuristic import heuristic_attack
 from .mincut import graph_static_stability
 from .solve import solve_graph
 
@@ -70,8 +69,7 @@ def graph_worst_case(alpha: Fraction, gamma, budget, graph, ties: str, method: s
     """The fields of a WorstCase for SI on ``graph`` (model and options already checked)."""
     g = parse_graph(graph)
     gam, b = graph_budget(gamma, budget, g)
-    warm = heuristic_attack(g, alpha, b, ties, time_limit=min(0.2 * time_limit, 2.0))
-    sol = solve_graph(g, alpha, b, ties, time_limit=time_limit * 0.8, warm=warm)
+    sol = solve_graph(g, alpha, b, ties, time_limit=time_limit)
     cert, att = sol.certificate, sol.attack
     proven = cert.status is Status.OPTIMAL
     used = len(att.x_adversaries) + len(att.y_adversaries)

@@ -7,7 +7,10 @@ x-neighbours first), within the budget.  Redundant adversaries are then dropped 
 when the efficiency does not rise.  The candidate sets T are balls around agents (every
 agent on small graphs, a sample on large ones) and the communities of a Louvain partition.
 Every returned attack is validated by :mod:`solvers.graph.mincut`, so its efficiency is an
-upper bound on the worst case; it is also the MILP's warm start.
+upper bound on the worst case.  It is weak (on the 30-ring at α = 3/10 it finds 10/13
+where the optimum is 87/130) and, tried as the MILP's warm start, cost more time than it
+saved (bench/RESULTS.md), so the MILP runs without it; it is kept for graphs too large for
+the MILP, where any validated attack is an upper bound.
 """
 
 from __future__ import annotations

@@ -131,15 +131,23 @@ def _run(state, steps, b, a, arrays, share, tgt, seed, occ, clock):
     return eff, hits, flips
 
 
-def simulate(*, alpha: object, beta: object, n: int, policy: Policy | RingAttack, steps: int,
+def simulate(*, alpha: object, beta: object, n: int | None = None, policy, steps: int,
              replicas: int = 1, seed: int = 0, initial: str = "target", occupancy: bool = False,
-             time_limit: float | None = None, progress=None) -> SimulationResult:
+             time_limit: float | None = None, progress=None, graph=None) -> SimulationResult:
     """Mean efficiency of log-linear learning at ``beta`` under ``policy`` (see module doc).
 
     ``progress(done, total)`` is called between chunks with the steps simulated so far
     (all replicas); with ``time_limit`` (seconds) a run whose measured pace projects past
     the limit stops early with :class:`SimulationTooLong` (an ``InvalidInput`` on ``steps``).
+
+    ``graph=`` simulates on that graph (:mod:`solvers.graph.simulate`): ``policy`` is a
+    graph worst case (its attack, aimed at its target), or a static placement
+    ``{"x_adversaries": [...], "y_adversaries": [...]}`` by label (``initial`` then
+    random, all-x, all-y or a profile).
     """
+    if graph is not None:
+        return _simulate_graph(alpha, beta, n, policy, steps, replicas, seed, initial, occupancy, time_limit,
+                               progress, graph)
     a = parse_alpha(alpha)
     b = _check_beta(beta)
     n = parse_ring_size(n, maximum=MAX_SIM_N)
@@ -174,3 +182,28 @@ def simulate(*, alpha: object, beta: object, n: int, policy: Policy | RingAttack
     return SimulationResult(mean, stderr, at_target / (steps * replicas) if target else None,
                             steps * replicas / wall, flips / wall, tuple(means), flips, steps, replicas, b, seed,
                             tuple(occ / occ.sum()) if occupancy else None)
+
+
+def _simulate_graph(alpha, beta, n, policy, steps, replicas, seed, initial, occupancy, time_limit, progress, graph):
+    from ..graph.simulate import simulate_on_graph
+
+    if n is not None:
+        raise InvalidInput("n", "does not apply to a graph (the graph gives the agents)")
+    if occupancy:
+        raise InvalidInput("occupancy", "state occupancy is recorded on rings only")
+    attack = getattr(policy, "attack", policy)  # a graph WorstCase carries its attack
+    if hasattr(attack, "profile") and hasattr(attack, "y_adversaries"):
+        xs, ys, target = attack.x_adversaries, attack.y_adversaries, attack.profile
+    elif isinstance(policy, dict):
+        unknown = set(policy) - {"x_adversaries", "y_adversaries"}
+        if unknown:
+            raise InvalidInput(f"policy.{sorted(unknown)[0]}", "on a graph a policy is a static placement")
+        xs, ys, target = policy.get("x_adversaries", ()), policy.get("y_adversaries", ()), None
+    else:
+        raise InvalidInput("policy", "on a graph: a graph worst case, or {'x_adversaries': [...], "
+                                     "'y_adversaries': [...]}")
+    if target is None and initial == "target":
+        initial = "random"
+    return simulate_on_graph(alpha=alpha, beta=beta, graph=graph, x_adversaries=xs, y_adversaries=ys, steps=steps,
+                             replicas=replicas, seed=seed, initial=initial, target=target, time_limit=time_limit,
+                             progress=progress)

@@ -42,3 +42,15 @@ def test_ring_validation_refuses_labels(client):
     r = client.post("/v1/validate", json={"alpha": "1/2", "profile": "xxyy", "policy": {"kind": "static",
                                                                                         "y_adversaries": ["a"]}})
     assert r.status_code == 422 and r.json()["errors"][0]["field"] == "policy.y_adversaries"
+
+
+def test_simulate_on_a_graph(client):
+    r = client.post("/v1/simulate", json={"alpha": "1/2", "beta": 25, "steps": 10**6, "graph": {"family": "ring", "n": 15},
+                                          "attack": {"model": "SI", "gamma": "3/5", "ties": "strict"}}).json()
+    assert abs(r["simulation"]["mean_efficiency"] - r["graph_attack"]["efficiency"]["value"]) < 1e-3
+    r = client.post("/v1/simulate", json={"alpha": "1/2", "beta": 1, "steps": 10**5, "graph": SQUARE,
+                                          "policy": {"kind": "static", "y_adversaries": ["a"]}})
+    assert r.status_code == 200 and r.json()["attack"] is None and 0 < r.json()["simulation"]["mean_efficiency"] <= 1
+    bad = client.post("/v1/simulate", json={"alpha": "1/2", "steps": 10, "graph": SQUARE, "n": 4,
+                                            "policy": {"kind": "static"}})
+    assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "n"

@@ -1,0 +1,122 @@
+"""Log-linear learning on any graph under a static attack: ``simulate(graph=...)``.
+
+Each chunk of a replica runs the per-step kernel when a good share of revisions flip
+(the mean flip probability at the chunk's start is at least ``PER_STEP_RATE``) and the
+jump chain otherwise (:mod:`solvers.graph.kernel`); chunk boundaries depend only on the
+state, so the same arguments give the same result.  Replica r uses seed ``seed + r``.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from ..errors import InvalidInput
+from ..model import parse_alpha
+from ..ring.simulate import MAX_REPLICAS, MAX_STEPS, MAX_TOTAL_STEPS, SimulationResult, _check_beta, _check_int, _Clock
+from .graphs import parse_graph
+from .kernel import SMALL_DEGREE, jump, per_step, per_step_small, prob_tables, seed_state
+
+__all__ = ["PER_STEP_RATE", "simulate_on_graph"]
+
+PER_STEP_RATE = 0.01
+_CHUNK_STEPS = 1 << 24
+_CHUNK_FLIPS = 1 << 18
+
+
+def _indices(graph, labels, field):
+    out = np.zeros(graph.n, dtype=np.int64)
+    for k, lab in enumerate(labels):
+        try:
+            out[graph.index(lab)] = 1
+        except InvalidInput:
+            raise InvalidInput(f"{field}[{k}]", f"no agent labelled {lab!r} in the graph") from None
+    return out
+
+
+def _initial(graph, initial, target, rng):
+    if initial == "random":
+        return rng.integers(0, 2, graph.n).astype(np.uint8)
+    if initial in ("all-x", "all-y"):
+        return np.full(graph.n, 1 if initial == "all-x" else 0, np.uint8)
+    prof = target if initial == "target" else initial
+    if prof is None:
+        raise InvalidInput("initial", "'target' needs a target profile")
+    if not isinstance(prof, str) or len(prof) != graph.n or set(prof) - {"x", "y"}:
+        raise InvalidInput("initial", f"expected target, random, all-x, all-y or {graph.n} letters x/y")
+    return np.array([1 if c == "x" else 0 for c in prof], np.uint8)
+
+
+def _counts(graph, state, target_arr):
+    e = graph.edges
+    si, sj = state[e[:, 0]], state[e[:, 1]]
+    mismatch = int(np.sum(state != target_arr)) if target_arr.size else 0
+    return np.array([int(np.sum((si == 1) & (sj == 1))), int(np.sum((si == 0) & (sj == 0))), mismatch], np.int64)
+
+
+def _replica(graph, state, adv, tables, p, q, steps, seed, target_arr, clock):
+    indptr, indices = graph.csr
+    offset, prob, thr = tables
+    kx = np.zeros(graph.n, np.int64)
+    np.add.at(kx, graph.edges[:, 0], state[graph.edges[:, 1]])
+    np.add.at(kx, graph.edges[:, 1], state[graph.edges[:, 0]])
+    counts = _counts(graph, state, target_arr)
+    sums = np.zeros(2)
+    rng = seed_state(seed)
+    remaining, flips, first_jump = steps, 0, True
+    small = int(graph.degrees.max(initial=0)) <= SMALL_DEGREE
+    chunk = max(1, min(_CHUNK_STEPS, (1 << 62) // max((q + p) * graph.m, 1)))  # integer sums cannot overflow
+    while remaining:
+        px = prob[offset + 3 * kx + adv]
+        rate = float(np.mean(np.where(state == 1, 1.0 - px, px)))
+        if rate >= PER_STEP_RATE:
+            kernel = per_step_small if small else per_step
+            k, done = kernel(state, kx, indptr, indices, adv, offset, thr, min(remaining, chunk),
+                               _CHUNK_FLIPS, rng, counts, target_arr, p, q, sums)
+        else:
+            k, done = jump(state, kx, indptr, indices, adv, offset, prob, remaining, _CHUNK_FLIPS, seed, first_jump,
+                           counts, target_arr, p, q, sums)
+            first_jump = False
+        remaining -= done
+        flips += k
+        clock.advance(done)
+    return sums, flips
+
+
+def simulate_on_graph(*, alpha, beta, graph, x_adversaries=(), y_adversaries=(), steps: int, replicas: int = 1,
+                      seed: int = 0, initial: str = "target", target: str | None = None,
+                      time_limit: float | None = None, progress=None) -> SimulationResult:
+    """Mean efficiency of log-linear learning on ``graph`` under a static placement."""
+    a = parse_alpha(alpha)
+    b = _check_beta(beta)
+    g = parse_graph(graph)
+    steps = _check_int(steps, "steps", 1, MAX_STEPS)
+    replicas = _check_int(replicas, "replicas", 1, MAX_REPLICAS)
+    seed = _check_int(seed, "seed", 0, 2**31 - 1 - MAX_REPLICAS)
+    if steps * replicas > MAX_TOTAL_STEPS:
+        raise InvalidInput("steps", f"steps × replicas must be at most {MAX_TOTAL_STEPS}, got {steps * replicas}")
+    sx, sy = _indices(g, x_adversaries, "x_adversaries"), _indices(g, y_adversaries, "y_adversaries")
+    if (sx & sy).any():
+        raise InvalidInput("y_adversaries", "an agent has an x- and a y-adversary (one per agent)")
+    adv = (sx + 2 * sy).astype(np.int64)
+    if target is not None and (len(target) != g.n or set(target) - {"x", "y"}):
+        raise InvalidInput("target", f"expected {g.n} letters x/y (one per agent, in agent order)")
+    target_arr = (np.array([1 if c == "x" else 0 for c in target], np.uint8) if target else np.zeros(0, np.uint8))
+    p, q = a.numerator, a.denominator
+    tables = prob_tables(g.degrees, p, q, b)
+    clock = _Clock(steps * replicas, time_limit, progress)
+    means, hits_total, flips_total = [], 0, 0
+    for r in range(replicas):
+        state = _initial(g, initial, target, np.random.default_rng(seed + r))
+        sums, flips = _replica(g, state, adv, tables, p, q, steps, seed + r, target_arr, clock)
+        means.append(sums[0] / steps / ((q + p) * g.m))
+        hits_total += int(sums[1])
+        flips_total += flips
+    wall = max(time.perf_counter() - clock.start, 1e-9)
+    mean = float(np.mean(means))
+    stderr = float(np.std(means, ddof=1) / math.sqrt(replicas)) if replicas > 1 else None
+    return SimulationResult(mean, stderr, hits_total / (steps * replicas) if target else None,
+                            steps * replicas / wall, flips_total / wall, tuple(means), flips_total, steps, replicas,
+                            b, seed)
