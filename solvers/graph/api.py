@@ -84,16 +84,6 @@ def graph_worst_case(alpha: Fraction, gamma, budget, graph, ties: str, method: s
                 graph=GraphInfo(g.name, g.n, g.m, g.labels), attack=_labelled(g, att))
 
 
-def _placement(graph: Graph, labels, field: str) -> np.ndarray:
-    out = np.zeros(graph.n, dtype=np.int64)
-    for k, lab in enumerate(labels):
-        try:
-            out[graph.index(lab)] = 1
-        except InvalidInput:
-            raise InvalidInput(f"{field}[{k}]", f"no agent labelled {lab!r} in the graph") from None
-    return out
-
-
 def _profile(graph: Graph, profile) -> np.ndarray:
     if isinstance(profile, str):
         if len(profile) != graph.n or set(profile) - {"x", "y"}:
@@ -117,7 +107,7 @@ def validate_on_graph(*, alpha: object, profile, x_adversaries=(), y_adversaries
     a = parse_alpha(alpha)
     g = parse_graph(graph)
     prof = _profile(g, profile)
-    sx, sy = _placement(g, x_adversaries, "x_adversaries"), _placement(g, y_adversaries, "y_adversaries")
+    sx, sy = g.indicator(x_adversaries, "x_adversaries"), g.indicator(y_adversaries, "y_adversaries")
     if (sx & sy).any():
         both = g.labels[int(np.flatnonzero(sx & sy)[0])]
         raise InvalidInput("y_adversaries", f"agent {both!r} has an x- and a y-adversary (one per agent)")

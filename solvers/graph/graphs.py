@@ -64,6 +64,16 @@ class Graph:
     def _index(self) -> dict:
         return {lab: i for i, lab in enumerate(self.labels)}
 
+    def indicator(self, labels, field: str) -> np.ndarray:
+        """A 0/1 array marking the agents of ``labels`` (for placements); ``field[k]``
+        names a label the graph does not have."""
+        out = np.zeros(self.n, dtype=np.int64)
+        for k, lab in enumerate(labels):
+            if lab not in self._index:
+                raise InvalidInput(f"{field}[{k}]", f"no agent labelled {lab!r} in the graph")
+            out[self._index[lab]] = 1
+        return out
+
     def to_networkx(self) -> nx.Graph:
         g = nx.Graph()
         g.add_nodes_from(range(self.n))

@@ -24,6 +24,8 @@ import math
 import numba as nb
 import numpy as np
 
+from ..ring.simulate_kernel import _tree_pick, _tree_set, steps_to_flip
+
 __all__ = ["SMALL_DEGREE", "prob_tables", "per_step", "per_step_small", "jump", "seed_state"]
 
 SMALL_DEGREE = 8  # per_step_small below this maximum degree
@@ -58,16 +60,32 @@ def _rotl(x, k):
 
 
 @nb.njit(cache=True, inline="always")
-def _next(s):
-    result = _rotl(s[1] * np.uint64(5), 7) * np.uint64(9)
-    t = s[1] << np.uint64(17)
-    s[2] ^= s[0]
-    s[3] ^= s[1]
-    s[1] ^= s[2]
-    s[0] ^= s[3]
-    s[2] ^= t
-    s[3] = _rotl(s[3], 45)
-    return result
+def _one_draw(s0, s1, s2, s3):
+    result = _rotl(s1 * np.uint64(5), 7) * np.uint64(9)
+    t = s1 << np.uint64(17)
+    s2 ^= s0
+    s3 ^= s1
+    s1 ^= s2
+    s0 ^= s3
+    s2 ^= t
+    return result, s0, s1, s2, _rotl(s3, 45)
+
+
+@nb.njit(cache=True, inline="always")
+def _two_draws(s0, s1, s2, s3):
+    """Two xoshiro256** outputs, the state kept in registers."""
+    r, s0, s1, s2, s3 = _one_draw(s0, s1, s2, s3)
+    u, s0, s1, s2, s3 = _one_draw(s0, s1, s2, s3)
+    return r, u, s0, s1, s2, s3
+
+
+@nb.njit(cache=True, inline="always")
+def _store(counts, xx, yy, mism, rng, s0, s1, s2, s3, sums, acc, hits):
+    """Write a per-step kernel's locals back (the chunk's successor continues from them)."""
+    counts[0], counts[1], counts[2] = xx, yy, mism
+    rng[0], rng[1], rng[2], rng[3] = s0, s1, s2, s3
+    sums[0] += acc
+    sums[1] += hits
 
 
 def seed_state(seed: int) -> np.ndarray:
@@ -123,23 +141,7 @@ def per_step(state, kx, indptr, indices, adv, offset, thr, steps, max_flips, rng
     xx, yy, mism = counts[0], counts[1], counts[2]
     s0, s1, s2, s3 = rng[0], rng[1], rng[2], rng[3]
     while done < steps:
-        # two xoshiro256** draws, inlined (state in locals)
-        r = _rotl(s1 * np.uint64(5), 7) * np.uint64(9)
-        t = s1 << np.uint64(17)
-        s2 ^= s0
-        s3 ^= s1
-        s1 ^= s2
-        s0 ^= s3
-        s2 ^= t
-        s3 = _rotl(s3, 45)
-        u = _rotl(s1 * np.uint64(5), 7) * np.uint64(9)
-        t = s1 << np.uint64(17)
-        s2 ^= s0
-        s3 ^= s1
-        s1 ^= s2
-        s0 ^= s3
-        s2 ^= t
-        s3 = _rotl(s3, 45)
+        r, u, s0, s1, s2, s3 = _two_draws(s0, s1, s2, s3)
         i = np.int64(((r >> np.uint64(32)) * nn) >> np.uint64(32))
         done += 1
         to_x = u < thr[base[i] + 3 * kx[i]]
@@ -174,10 +176,7 @@ def per_step(state, kx, indptr, indices, adv, offset, thr, steps, max_flips, rng
     acc += w * (done - last)
     if track and mism == 0:
         hits += done - last
-    counts[0], counts[1], counts[2] = xx, yy, mism
-    rng[0], rng[1], rng[2], rng[3] = s0, s1, s2, s3
-    sums[0] += acc
-    sums[1] += hits
+    _store(counts, xx, yy, mism, rng, s0, s1, s2, s3, sums, acc, hits)
     return flips, done
 
 
@@ -197,22 +196,7 @@ def per_step_small(state, kx, indptr, indices, adv, offset, thr, steps, max_flip
     track = target.size > 0
     s0, s1, s2, s3 = rng[0], rng[1], rng[2], rng[3]
     while done < steps:
-        r = _rotl(s1 * np.uint64(5), 7) * np.uint64(9)
-        t = s1 << np.uint64(17)
-        s2 ^= s0
-        s3 ^= s1
-        s1 ^= s2
-        s0 ^= s3
-        s2 ^= t
-        s3 = _rotl(s3, 45)
-        u = _rotl(s1 * np.uint64(5), 7) * np.uint64(9)
-        t = s1 << np.uint64(17)
-        s2 ^= s0
-        s3 ^= s1
-        s1 ^= s2
-        s0 ^= s3
-        s2 ^= t
-        s3 = _rotl(s3, 45)
+        r, u, s0, s1, s2, s3 = _two_draws(s0, s1, s2, s3)
         i = np.int64(((r >> np.uint64(32)) * nn) >> np.uint64(32))
         done += 1
         to_x = np.int64(u < thr[base[i] + 3 * kx[i]])
@@ -234,33 +218,8 @@ def per_step_small(state, kx, indptr, indices, adv, offset, thr, steps, max_flip
         flips += f
         if flips >= max_flips:
             break
-    counts[0], counts[1], counts[2] = xx, yy, mism
-    rng[0], rng[1], rng[2], rng[3] = s0, s1, s2, s3
-    sums[0] += acc
-    sums[1] += hits
+    _store(counts, xx, yy, mism, rng, s0, s1, s2, s3, sums, acc, hits)
     return flips, done
-
-
-@nb.njit(cache=True)
-def _tree_set(tree, size, i, value):
-    k = size + i
-    tree[k] = value
-    k //= 2
-    while k >= 1:
-        tree[k] = tree[2 * k] + tree[2 * k + 1]
-        k //= 2
-
-
-@nb.njit(cache=True)
-def _tree_pick(tree, size, r):
-    k = 1
-    while k < size:
-        if r < tree[2 * k]:
-            k = 2 * k
-        else:
-            r -= tree[2 * k]
-            k = 2 * k + 1
-    return k - size
 
 
 @nb.njit(cache=True)
@@ -285,12 +244,7 @@ def jump(state, kx, indptr, indices, adv, offset, prob, steps, max_flips, seed, 
     acc, hits = 0.0, 0
     while remaining > 0:
         total = tree[1]
-        stay = remaining
-        if total > 0.0:
-            rate = total / n
-            u = 1.0 - np.random.random()
-            k = 1.0 if rate >= 1.0 else 1.0 + math.floor(math.log(u) / math.log1p(-rate))
-            stay = min(remaining, np.int64(min(k - 1.0, 9.0e18)))
+        stay = steps_to_flip(total, n, remaining)
         w = (q + p) * counts[0] + q * counts[1]
         acc += stay * w
         if target.size and counts[2] == 0:

@@ -26,16 +26,6 @@ _CHUNK_STEPS = 1 << 24
 _CHUNK_FLIPS = 1 << 18
 
 
-def _indices(graph, labels, field):
-    out = np.zeros(graph.n, dtype=np.int64)
-    for k, lab in enumerate(labels):
-        try:
-            out[graph.index(lab)] = 1
-        except InvalidInput:
-            raise InvalidInput(f"{field}[{k}]", f"no agent labelled {lab!r} in the graph") from None
-    return out
-
-
 def _initial(graph, initial, target, rng):
     if initial == "random":
         return rng.integers(0, 2, graph.n).astype(np.uint8)
@@ -97,7 +87,7 @@ def simulate_on_graph(*, alpha, beta, graph, x_adversaries=(), y_adversaries=(),
     seed = _check_int(seed, "seed", 0, 2**31 - 1 - MAX_REPLICAS)
     if steps * replicas > MAX_TOTAL_STEPS:
         raise InvalidInput("steps", f"steps × replicas must be at most {MAX_TOTAL_STEPS}, got {steps * replicas}")
-    sx, sy = _indices(g, x_adversaries, "x_adversaries"), _indices(g, y_adversaries, "y_adversaries")
+    sx, sy = g.indicator(x_adversaries, "x_adversaries"), g.indicator(y_adversaries, "y_adversaries")
     if (sx & sy).any():
         raise InvalidInput("y_adversaries", "an agent has an x- and a y-adversary (one per agent)")
     adv = (sx + 2 * sy).astype(np.int64)

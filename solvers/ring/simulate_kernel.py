@@ -101,6 +101,18 @@ def _tree_pick(tree, size, r):
 
 
 @nb.njit(cache=True)
+def steps_to_flip(total, n, remaining):
+    """Steps that pass before the next flip (at most ``remaining``): geometric with the
+    per-step flip probability total/n, drawn exactly (the idle steps are skipped)."""
+    if total <= 0.0:
+        return remaining
+    rate = total / n
+    u = 1.0 - np.random.random()
+    k = 1.0 if rate >= 1.0 else 1.0 + math.floor(math.log(u) / math.log1p(-rate))
+    return min(remaining, np.int64(min(k - 1.0, 9.0e18)))
+
+
+@nb.njit(cache=True)
 def _half_welfare(state, p, q):
     n, w = state.size, 0
     for i in range(n):
@@ -146,12 +158,7 @@ def run_replica(state, steps, beta, p, q, code, sx, sy, s0, s1, st, sd, nseg, ra
     at_target, flips, remaining = 0, 0, steps
     while remaining > 0:
         total = tree[1]
-        stay = remaining
-        if total > 0.0:
-            rate = total / n
-            u = 1.0 - np.random.random()
-            k = 1.0 if rate >= 1.0 else 1.0 + math.floor(math.log(u) / math.log1p(-rate))
-            stay = min(remaining, np.int64(min(k - 1.0, 9.0e18)))
+        stay = steps_to_flip(total, n, remaining)
         eff_sum += stay * (w / w_opt)
         if target.size and mismatch == 0:
             at_target += stay
