@@ -66,9 +66,6 @@ def main() -> None:
     print(f"\n`advcoord table1` (30 reps × 10^6 steps, 36 cells): {time.perf_counter() - start:.1f} s wall")
 
 
-if __name__ == "__main__":
-    main()
-
 
 def python_loop_graph(graph, alpha: float, beta: float, ys: set, steps: int) -> float:
     """Per-step log-linear learning on a graph in plain Python (the baseline)."""
@@ -95,10 +92,14 @@ def graph_rows() -> None:
     for spec in ({"family": "ring", "n": 1000}, {"family": "torus", "rows": 100, "cols": 100},
                  {"family": "random-regular", "n": 100_000, "d": 3, "seed": 1}):
         g = parse_graph(spec)
-        ys = list(range(0, g.n, 3))
+        ys = [g.labels[i] for i in range(0, g.n, 3)]
         simulate(alpha="1/2", beta=1, graph=g, policy={"y_adversaries": ys}, steps=10**5, initial="random")  # JIT
         steps = 10**8
         res = simulate(alpha="1/2", beta=1, graph=g, policy={"y_adversaries": ys}, steps=steps, initial="random")
-        py = python_loop_graph(g, 0.5, 1.0, set(ys), 200_000)
+        py = python_loop_graph(g, 0.5, 1.0, set(range(0, g.n, 3)), 200_000)
         print(f"| {g.name} | {g.n} | {steps:.0e} | {res.steps_per_second:.3g} | {res.flips / steps:.3f} | "
               f"{py:.3g} | {res.steps_per_second / py:.0f}× |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
