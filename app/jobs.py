@@ -84,6 +84,28 @@ def _simulate(p: dict) -> dict:
             "simulation": simulation_json(res)}
 
 
+def _protect(p: dict) -> dict:
+    from solvers import protect
+    from solvers.report import protection_json
+
+    return protection_json(protect(**p))
+
+
+def _protection_curve(p: dict) -> dict:
+    from solvers import protection_curve
+    from solvers.report import protection_curve_json
+
+    return protection_curve_json(protection_curve(**p))
+
+
+def _protection_figure(p: dict) -> dict:
+    from solvers import protection_curve
+    from solvers.graph.draw import render_protection_curve
+
+    fmt = p.pop("fmt")
+    return {"data": render_protection_curve(protection_curve(**p), fmt=fmt)}
+
+
 def _figure(p: dict) -> dict:
     from solvers.ring.figure import render_figure
 
@@ -91,7 +113,8 @@ def _figure(p: dict) -> dict:
 
 
 JOBS = {"worst_case": _worst_case, "curve": _curve, "realize": _realize, "validate": _validate,
-        "validate_graph": _validate_graph, "simulate": _simulate, "simulate_graph": _simulate_graph, "figure": _figure, "attack_figure": _attack_figure}
+        "validate_graph": _validate_graph, "simulate": _simulate, "simulate_graph": _simulate_graph, "figure": _figure, "attack_figure": _attack_figure,
+        "protect": _protect, "protection_curve": _protection_curve, "protection_figure": _protection_figure}
 
 
 def warm_up() -> None:

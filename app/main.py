@@ -17,7 +17,7 @@ from .config import Settings, settings
 from .errors import install_error_handlers
 from .middleware import BodySizeLimit
 from .pool import WorkerPool
-from .routes import attacks, figure, health, solve
+from .routes import attacks, figure, health, protect, solve
 from .schemas.responses import Problem
 
 DESCRIPTION = """Exact worst cases of adversarial influence on log-linear learning in graphical
@@ -69,7 +69,7 @@ def create_app(config: Settings = settings, *, start_workers: bool = True) -> Fa
     app.state.cache = ResultCache(config.cache_size)
     app.state.inflight = {}
     app.state.settings = config
-    for module in (health, solve, attacks, figure):
+    for module in (health, solve, attacks, figure, protect):
         app.include_router(module.router)
     _docs_routes(app)
     install_error_handlers(app)

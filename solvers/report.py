@@ -17,7 +17,8 @@ from .ring.simulate import SimulationResult
 from .ring.stability import Validation
 
 __all__ = ["rational_json", "certificate_json", "worst_case_json", "saturation_json", "curve_json",
-           "policy_json", "ring_attack_json", "simulation_json", "validation_json", "table1_cell_json"]
+           "policy_json", "ring_attack_json", "simulation_json", "validation_json", "table1_cell_json",
+           "protection_json", "protection_curve_json"]
 
 
 def rational_json(value: Fraction) -> dict:
@@ -142,3 +143,27 @@ def table1_cell_json(c) -> dict:
     return {"model": c.model, "alpha": rational_json(c.alpha), "n": c.n, "simulated": simulation_json(c.simulated),
             "exact": rational_json(c.exact), "exact_offensive_free": _optional(c.exact_free),
             "bound": rational_json(c.bound), "paper": c.paper, "reproduces_paper": list(c.reproduces)}
+
+
+def _protection_step_json(r) -> dict:
+    return {"protected": list(r.protected), "upper_bound": rational_json(r.upper_bound),
+            "response": _optional(r.response), "lower_bound": rational_json(r.lower_bound),
+            "attacks": r.attacks, "seconds": r.seconds}
+
+
+def protection_json(p) -> dict:
+    """A :class:`~solvers.graph.protect_api.Protection` as JSON."""
+    return {
+        "graph": graph_info_json(p.graph), "alpha": rational_json(p.alpha), "gamma": rational_json(p.gamma),
+        "budget": p.budget, "protect": p.protect, "ties": p.ties, "protected": list(p.protected),
+        "efficiency": rational_json(p.efficiency), "upper_bound": rational_json(p.upper_bound),
+        "gap": rational_json(p.gap), "proven": p.proven, "status": p.status.value,
+        "unprotected": rational_json(p.unprotected), "unprotected_proven": p.unprotected_proven,
+        "attack": graph_attack_json(p.attack), "rounds": [_protection_step_json(r) for r in p.rounds],
+        "seconds": p.seconds, "note": p.note,
+    }
+
+
+def protection_curve_json(c) -> dict:
+    """A :class:`~solvers.graph.protect_api.ProtectionCurve` as JSON: one entry per K."""
+    return {"steps": [protection_json(s) for s in c.steps], "csv": c.csv()}

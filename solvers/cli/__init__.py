@@ -1,7 +1,7 @@
 """``advcoord`` command line: the HTTP API's operations from a shell.
 
 Exit status: 0 done, 2 bad input (the message names the argument), 3 a MILP asked for
-explicitly did not prove its answer (NOT PROVEN).
+explicitly (or a protection search) did not prove its answer (NOT PROVEN).
 """
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ import sys
 from importlib.metadata import PackageNotFoundError, version
 
 from . import commands
+from .protect import add_protect_parser, protect_command
 from ..api import MAX_CURVE_POINTS
 from ..errors import InvalidInput
 from ..ring.milp import DEFAULT_TIME_LIMIT
@@ -181,6 +182,7 @@ def build_parser() -> argparse.ArgumentParser:
     _attack_parsers(sub)
     _simulation_parsers(sub)
     _figure_parser(sub)
+    add_protect_parser(sub, _parser, _graph_options)
     return parser
 
 
@@ -190,7 +192,7 @@ def main(argv: list[str] | None = None) -> int:
     except SystemExit as stop:  # --help, --version (0) or a parse error (2, already printed)
         return int(stop.code or 0)
     try:
-        return commands.HANDLERS[args.command](args) or 0
+        return {**commands.HANDLERS, "protect": protect_command}[args.command](args) or 0
     except InvalidInput as err:
         print(f"advcoord: error: {err}", file=sys.stderr)
         return EXIT_INVALID

@@ -100,8 +100,10 @@ class BilevelModel:
 
 
 def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex_transitive: bool = False,
-                flip_cuts: bool = True, rounded_cuts: bool = True, profile: str = "mixed") -> BilevelModel:
-    """The single-level MILP of the module docstring; ``profile="all-y"`` fixes every a_i = 0."""
+                flip_cuts: bool = True, rounded_cuts: bool = True, profile: str = "mixed",
+                protected: np.ndarray | None = None) -> BilevelModel:
+    """The single-level MILP of the module docstring; ``profile="all-y"`` fixes every a_i = 0;
+    ``protected`` (a 0/1 vector) forbids adversaries there (s^x_i = s^y_i = 0)."""
     p, q = alpha.numerator, alpha.denominator
     n, m = graph.n, graph.m
     strict = 1 if ties == "strict" else 0
@@ -141,6 +143,9 @@ def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex
         indptr, nbrs = graph.csr
         nb = nbrs[indptr[0]:indptr[1]]
         b.add_row(z[nb], np.ones(nb.size), 1.0, np.inf)
+    if protected is not None:
+        for block in (1, 2):  # the s^x and s^y blocks
+            b.ub[block][np.asarray(protected, dtype=bool)] = 0.0
     b.cost_vector = np.concatenate([cost, np.zeros(b.size - cost.size)])
     return BilevelModel(b, z, sx, sy, X, fixed)
 

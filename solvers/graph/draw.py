@@ -17,10 +17,10 @@ from ..errors import InvalidInput  # noqa: E402
 from ..ring.figure import FORMATS  # noqa: E402
 from .graphs import Graph  # noqa: E402
 
-__all__ = ["MAX_DRAW_AGENTS", "render_attack"]
+__all__ = ["MAX_DRAW_AGENTS", "render_attack", "render_protection_curve"]
 
 MAX_DRAW_AGENTS = 5000
-_X, _Y = "#1f77b4", "#ff7f0e"
+_X, _Y, _PROTECTED = "#1f77b4", "#ff7f0e", "#2ca02c"
 
 
 def _layout(graph: Graph) -> np.ndarray:
@@ -33,8 +33,9 @@ def _layout(graph: Graph) -> np.ndarray:
 
 
 def render_attack(graph: Graph, profile: str, x_adversaries, y_adversaries, *, title: str = "", fmt: str = "png",
-                  width: int = 800, height: int = 800) -> bytes:
-    """The attack as ``fmt`` bytes; adversaries by agent index, ``profile`` in agent order."""
+                  width: int = 800, height: int = 800, protected=()) -> bytes:
+    """The attack as ``fmt`` bytes; adversaries and ``protected`` agents by agent index (the
+    protected ones ringed in green), ``profile`` in agent order."""
     if graph.n > MAX_DRAW_AGENTS:
         raise InvalidInput("graph", f"pictures are drawn for at most {MAX_DRAW_AGENTS} agents, got {graph.n}")
     if fmt not in FORMATS:
@@ -54,6 +55,12 @@ def render_attack(graph: Graph, profile: str, x_adversaries, y_adversaries, *, t
                    plt.Line2D([], [], marker="o", ls="", color=_Y, label="agent playing y"),
                    plt.Line2D([], [], marker="D", ls="", color=_X, markeredgecolor="black", label="x-adversary"),
                    plt.Line2D([], [], marker="D", ls="", color=_Y, markeredgecolor="black", label="y-adversary")]
+        if len(protected):
+            pts = pos[list(protected)]
+            ax.scatter(pts[:, 0], pts[:, 1], s=size * 3.2, facecolors="none", edgecolors=_PROTECTED, linewidths=2.2,
+                       zorder=2)
+            handles.append(plt.Line2D([], [], marker="o", ls="", markerfacecolor="none", markeredgecolor=_PROTECTED,
+                                      markeredgewidth=2, label="protected agent"))
         ax.legend(handles=handles, loc="lower left", fontsize=8)
         ax.set_title(title, fontsize=10)
         ax.set_aspect("equal")
@@ -77,3 +84,42 @@ def _adversaries(ax, pos, agents, color, size):
     for a, b in zip(pos[agents], tip):
         ax.plot([a[0], b[0]], [a[1], b[1]], color="black", linewidth=0.8, zorder=2)
     ax.scatter(tip[:, 0], tip[:, 1], s=size * 0.6, marker="D", c=color, edgecolors="black", linewidths=0.8, zorder=4)
+
+
+def render_protection_curve(curve, *, fmt: str = "png", width: int = 800, height: int = 500) -> bytes:
+    """V(K) against K (a :class:`~solvers.graph.protect_api.ProtectionCurve`), with V(0) and
+    1 marked; an unproven K is drawn as its interval [lower, upper] bound."""
+    if fmt not in FORMATS:
+        raise InvalidInput("format", f"must be one of {', '.join(FORMATS)}, got {fmt!r}")
+    steps = curve.steps
+    ks = [s.protect for s in steps]
+    dpi = 100
+    fig, ax = plt.subplots(figsize=(width / dpi, height / dpi), dpi=dpi)
+    try:
+        ax.axhline(1.0, color="#999999", ls="--", lw=1, label="η = 1 (no attack succeeds)")
+        ax.axhline(float(steps[0].unprotected), color=_Y, ls=":", lw=1.2,
+                   label=f"V(0) = {steps[0].unprotected} (nobody protected)")
+        ax.step(ks, [float(s.efficiency) for s in steps], where="post", color=_X, lw=1.5)
+        proven = [s for s in steps if s.proven]
+        ax.plot([s.protect for s in proven], [float(s.efficiency) for s in proven], "o", color=_X, label="V(K), proven")
+        for s in steps:
+            if not s.proven:
+                ax.vlines(s.protect, float(s.efficiency), float(s.upper_bound), color="red", lw=2)
+                ax.plot([s.protect], [float(s.efficiency)], "v", color="red")
+        if any(not s.proven for s in steps):
+            ax.plot([], [], "v", color="red", label="not proven: [lower, upper] bound")
+        first = steps[0]
+        ax.set_title(f"{first.graph.name}: α = {first.alpha}, {first.budget} adversaries, ties = {first.ties}",
+                     fontsize=10)
+        ax.set_xlabel("K, agents protected")
+        ax.set_ylabel("worst-case efficiency V(K)")
+        ax.set_xticks(ks)
+        low = min(float(s.efficiency) for s in steps)
+        ax.set_ylim(low - 0.25 * (1.0 - low) - 0.01, 1.0 + 0.05 * (1.0 - low) + 0.005)
+        ax.legend(loc="center right", fontsize=8)
+        ax.grid(alpha=0.3)
+        buf = io.BytesIO()
+        fig.savefig(buf, format=fmt, dpi=dpi)
+    finally:
+        plt.close(fig)
+    return buf.getvalue()

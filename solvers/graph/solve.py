@@ -45,6 +45,7 @@ class GraphAttack:
 class GraphSolution:
     attack: GraphAttack
     certificate: Certificate
+    others: tuple[GraphAttack, ...] = ()  # further attacks met on the way (with ``collect``)
 
 
 def _attack_from(graph: Graph, alpha: Fraction, sx: np.ndarray, sy: np.ndarray, ties: str) -> GraphAttack | None:
@@ -120,60 +121,104 @@ def _all_y(graph, alpha, budget, ties, time_limit) -> tuple[GraphAttack | None, 
     return _attack_from(graph, alpha, col[n:2 * n], col[2 * n:3 * n], ties), 1 / (1 + alpha)
 
 
+def _objective_of_efficiency(eta: Fraction, graph: Graph, alpha: Fraction) -> Fraction:
+    """The scaled MILP objective q·W − q·|E| of an efficiency η = W/((1+α)|E|)."""
+    q = alpha.denominator
+    return eta * (1 + alpha) * graph.m * q - q * graph.m
+
+
 def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_limit: float = 10.0,
-                warm: GraphAttack | None = None, strengthen: bool = True) -> GraphSolution:
+                warm: GraphAttack | None = None, strengthen: bool = True, protected: np.ndarray | None = None,
+                cutoff: Fraction | None = None, target: Fraction | None = None,
+                collect: bool = False) -> GraphSolution:
     """The worst-case static informed attack on ``graph`` (arguments checked).
 
+    ``protected`` (0/1 per agent) forbids adversaries on those agents.  ``cutoff`` asks only
+    for attacks with η < cutoff: when there is none the status is ``infeasible`` and the
+    lower bound is min(cutoff, η of the empty placement) — the worst case is at least that.
+    ``target`` stops the search at the first attack with η ≤ target (status ``time_limit``,
+    with HiGHS's bound); ``collect`` returns the other improving attacks HiGHS met, each
+    re-validated by a minimum cut, in ``others``.
     ``strengthen=False`` is the plain formulation (no symmetry, no rounded flip rows), kept
     as the benchmark's baseline."""
     t0 = time.perf_counter()
     base = no_attack(graph, alpha, ties)
-    if budget == 0:
-        cert = Certificate("milp", Status.OPTIMAL, (), 0.0, 0, 0, 0.0, 0.0, "budget 0: the empty placement",
+    if budget == 0 or (protected is not None and np.all(protected)):
+        cert = Certificate("milp", Status.OPTIMAL, (), 0.0, 0, 0, 0.0, 0.0, "no adversary can be placed",
                            lower_bound=base.efficiency)
         return GraphSolution(base, cert)
-    transitive = strengthen and is_vertex_transitive(graph)
+    transitive = strengthen and is_vertex_transitive(graph) and (protected is None or not np.any(protected))
     branch_bound = None  # the all-y branch's lower bound when all-y is solved apart
     if transitive:
         held, branch_bound = _all_y(graph, alpha, budget, ties, time_limit)
         warm = _better(warm, held)
-    model = build_model(graph, alpha, budget, ties, vertex_transitive=transitive, rounded_cuts=strengthen)
+    model = build_model(graph, alpha, budget, ties, vertex_transitive=transitive, rounded_cuts=strengthen,
+                        protected=protected)
     h = _highs(model, time_limit - (time.perf_counter() - t0), warm)
+    if cutoff is not None:
+        h.setOptionValue("objective_bound", float(_objective_of_efficiency(cutoff, graph, alpha)) - 0.5)
+    if target is not None:
+        h.setOptionValue("objective_target", float(_objective_of_efficiency(target, graph, alpha)) + 0.5)
+    if collect:
+        h.setOptionValue("mip_improving_solution_save", True)
     build = time.perf_counter() - t0
     start = time.perf_counter()
     h.run()
     seconds = time.perf_counter() - start
-    status = status_from_highs(h.getModelStatus())
-    info = h.getInfo()
     best = base if warm is None or warm.efficiency >= base.efficiency else warm
-    message = ""
-    found = None
-    if info.primal_solution_status == 2 or status is Status.OPTIMAL:  # a feasible point exists
-        col = np.rint(np.array(h.getSolution().col_value)).astype(np.int64)
-        found = _attack_from(graph, alpha, col[model.sx], col[model.sy], ties)
-        if found is None:
-            status, message = Status.FAILED, "the MILP's placement does not hold a unique maximizer"
-        elif found.efficiency < best.efficiency:
-            best = found
-    q = alpha.denominator
-    if status is Status.INFEASIBLE:  # no mixed attack: all-x, or all-y when solved apart
-        bound, status = base.efficiency, Status.OPTIMAL
-    elif status is Status.OPTIMAL:
-        bound = min(base.efficiency, _efficiency_of_objective(int(round(info.objective_function_value)), graph, alpha))
-        if found is not None and found.efficiency != _efficiency_of_objective(
-                int(round(info.objective_function_value)), graph, alpha) and found.efficiency > bound:
-            status, message = Status.FAILED, f"min-cut η {found.efficiency} differs from the MILP's"
-    else:
-        dual = info.mip_dual_bound
-        bound = None
-        if math.isfinite(dual):
-            bound = min(base.efficiency, _efficiency_of_objective(math.ceil(dual - 1e-6), graph, alpha))
-        message = f"HiGHS stopped: {status.value}"
+    status, bound, best, message = _conclude(h, model, graph, alpha, ties, best, base, cutoff)
     if bound is not None and branch_bound is not None:
         bound = min(bound, branch_bound)
     if status is Status.OPTIMAL and bound != best.efficiency:
         status, message = Status.FAILED, f"bound {bound} differs from the attack's η {best.efficiency}"
+    info = h.getInfo()
     gap = float(info.mip_gap) if math.isfinite(info.mip_gap) else float("inf")
     cert = Certificate("milp", status, (), gap, int(info.mip_node_count), 1, build, seconds, message,
                        lower_bound=bound)
-    return GraphSolution(best, cert)
+    return GraphSolution(best, cert, _saved_attacks(h, model, graph, alpha, ties, best) if collect else ())
+
+
+def _saved_attacks(h, model, graph, alpha, ties, best) -> tuple[GraphAttack, ...]:
+    """The improving solutions HiGHS saved, as validated attacks other than ``best``."""
+    out, seen = [], {(best.x_adversaries, best.y_adversaries)}
+    for sol in h.getSavedMipSolutions():
+        col = np.rint(np.array(sol.col_value)).astype(np.int64)
+        att = _attack_from(graph, alpha, col[model.sx], col[model.sy], ties)
+        if att is not None and (att.x_adversaries, att.y_adversaries) not in seen:
+            seen.add((att.x_adversaries, att.y_adversaries))
+            out.append(att)
+    return tuple(out)
+
+
+def _conclude(h, model, graph, alpha, ties, best, base, cutoff):
+    """(status, proven lower bound, best attack, message) from a finished HiGHS run."""
+    status = status_from_highs(h.getModelStatus())
+    name = str(getattr(h.getModelStatus(), "name", ""))
+    if name == "kObjectiveBound":
+        status = Status.INFEASIBLE  # every attack the cutoff leaves is pruned
+    elif name == "kObjectiveTarget":
+        status = Status.TIME_LIMIT  # stopped at the target: an attack and a bound, no proof
+    info = h.getInfo()
+    message, found = "", None
+    if status is not Status.INFEASIBLE and (info.primal_solution_status == 2 or status is Status.OPTIMAL):
+        col = np.rint(np.array(h.getSolution().col_value)).astype(np.int64)
+        found = _attack_from(graph, alpha, col[model.sx], col[model.sy], ties)
+        if found is None:
+            return Status.FAILED, None, best, "the MILP's placement does not hold a unique maximizer"
+        if found.efficiency < best.efficiency:
+            best = found
+    if status is Status.INFEASIBLE:  # no mixed attack (below the cutoff): all-x, or all-y when solved apart
+        bound = base.efficiency if cutoff is None else min(base.efficiency, cutoff)
+        return (Status.OPTIMAL if best.efficiency == bound else Status.INFEASIBLE), bound, best, \
+            ("" if cutoff is None else f"no attack below the cutoff {cutoff}")
+    if status is Status.OPTIMAL:
+        value = _efficiency_of_objective(int(round(info.objective_function_value)), graph, alpha)
+        bound = min(base.efficiency, value)
+        if found is not None and found.efficiency != value and found.efficiency > bound:
+            return Status.FAILED, bound, best, f"min-cut η {found.efficiency} differs from the MILP's"
+        return status, bound, best, message
+    dual = info.mip_dual_bound
+    bound = None
+    if math.isfinite(dual):
+        bound = min(base.efficiency, _efficiency_of_objective(math.ceil(dual - 1e-6), graph, alpha))
+    return status, bound, best, f"HiGHS stopped: {status.value}"

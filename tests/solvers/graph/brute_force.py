@@ -46,3 +46,26 @@ def worst_cases(graph, alpha: Fraction) -> dict[str, list[Fraction]]:
         res["adversary"].append(min(v for s, v, _ in vals if s <= b))
         res["strict"].append(min([Fraction(1)] + [v for s, v, u in vals if s <= b and u]))
     return res
+
+
+def protection_values(graph, alpha: Fraction, budget: int, ties: str) -> list[Fraction]:
+    """V(K) for K = 0..n: max over protected sets P (|P| ≤ K) of the least η over every
+    placement within ``budget`` that avoids P (strict: a placement without a unique
+    maximizer counts as η = 1)."""
+    n = graph.n
+    sites, etas = [], []
+    for assign, (size, least, unique) in zip(itertools.product((0, 1, 2), repeat=n), placement_values(graph, alpha)):
+        if size <= budget:
+            sites.append(sum(1 << i for i, a in enumerate(assign) if a))
+            etas.append(least if ties == "adversary" or unique else Fraction(1))
+    masks = np.array(sites)
+    order = np.argsort(np.array([float(e) for e in etas]), kind="stable")
+    best = [Fraction(-1)] * (n + 1)
+    for pm in range(1 << n):
+        hit = [i for i in order if not masks[i] & pm]
+        value = min(etas[i] for i in hit)  # the empty placement always avoids P
+        size = bin(pm).count("1")
+        best[size] = max(best[size], value)
+    for k in range(1, n + 1):  # |P| ≤ K
+        best[k] = max(best[k], best[k - 1])
+    return best

@@ -1,0 +1,70 @@
+"""The defender's question: which agents to protect, V(K) and the price of protection."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from fastapi import APIRouter, Path, Request, Response
+
+from solvers import InvalidInput
+from solvers.ring.figure import FORMATS
+
+from ..dispatch import alpha_text, gamma_text, graph_spec, limits, run_job
+from ..errors import PROBLEM_RESPONSES
+from ..schemas.protect import ProtectionCurveRequest, ProtectionCurveResponse, ProtectionResponse, ProtectRequest
+
+router = APIRouter(prefix="/v1", tags=["protection"])
+
+_MARGIN_S = 1.0  # the search stops this long before the request time limit, so its answer comes back
+
+
+def _payload(body, request: Request) -> dict:
+    cfg = limits(request)
+    if "time_limit" not in body.model_fields_set:
+        body.time_limit = min(body.time_limit, cfg.request_timeout_s)
+    if body.time_limit > cfg.request_timeout_s:
+        raise InvalidInput("time_limit", f"at most {cfg.request_timeout_s:g} s in this service (its request "
+                                         f"time limit), got {body.time_limit:g}")
+    payload = body.model_dump(exclude={"graph"})
+    payload["alpha"] = alpha_text(request, body.alpha)
+    payload["gamma"] = None if body.gamma is None else gamma_text(body.gamma)
+    payload["graph"] = graph_spec(request, body.graph, agents_limit="max_graph_milp_agents")
+    payload["time_limit"] = max(min(body.time_limit, cfg.request_timeout_s - _MARGIN_S), 0.5 * body.time_limit)
+    return payload
+
+
+@router.post("/protect", operation_id="protectAgents", response_model=ProtectionResponse,
+             summary="Which K agents to protect, and the worst case left",
+             responses={200: {"description": "The protected agents, V(K) with its bounds, V(0), the attack left "
+                                             "and the search's rounds"}, **PROBLEM_RESPONSES})
+async def post_protect(body: ProtectRequest, request: Request) -> dict:
+    """The defender protects at most `protect` agents (no adversary can take them); the
+    informed static adversary then attacks.  Solved exactly by column-and-constraint
+    generation; on the time limit the best set found comes with both bounds."""
+    return await run_job(request, "protect", _payload(body, request), keep=lambda r: r["proven"])
+
+
+@router.post("/protection-curve", operation_id="protectionCurve", response_model=ProtectionCurveResponse,
+             summary="The price of protection: V(K) for K = 0..max_protect",
+             responses={200: {"description": "One result per K, and the same as CSV"}, **PROBLEM_RESPONSES})
+async def post_protection_curve(body: ProtectionCurveRequest, request: Request) -> dict:
+    """V(K) for every K up to `max_protect` in one search (attacks found for one K are
+    kept for the next)."""
+    return await run_job(request, "protection_curve", _payload(body, request),
+                         keep=lambda r: all(s["proven"] for s in r["steps"]))
+
+
+@router.post("/protection-figure.{fmt}", operation_id="drawProtectionCurve", response_class=Response,
+             summary="V(K) against K, drawn",
+             responses={200: {"content": {media: {"schema": {"type": "string", "format": "binary"}}
+                                          for media in FORMATS.values()},
+                              "description": "The price of protection with V(0) and 1 marked; an unproven K as "
+                                             "its interval"}, **PROBLEM_RESPONSES})
+async def post_protection_figure(body: ProtectionCurveRequest, request: Request,
+                                 fmt: Literal["png", "svg", "pdf"] = Path(description="file format: png, svg or pdf",
+                                                                          examples=["png"])) -> Response:
+    """The figure of `/v1/protection-curve` for the same request body."""
+    payload = _payload(body, request)
+    payload["fmt"] = fmt
+    result = await run_job(request, "protection_figure", payload)
+    return Response(result["data"], media_type=FORMATS[fmt])

@@ -1,0 +1,97 @@
+"""``advcoord protect``: the defender's question on a graph (see :mod:`solvers.graph.protect`)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..errors import InvalidInput
+from ..graph.protect_api import protect, protection_curve
+from ..report import protection_curve_json, protection_json
+from .commands import EXIT_NOT_PROVEN, _dump, graph_from_args
+
+__all__ = ["add_protect_parser", "protect_command"]
+
+
+def add_protect_parser(sub, make_parser, graph_options) -> None:
+    p = make_parser(sub, "protect", "which K agents to protect (no adversary can take them) so that the informed "
+                                    "static adversary's worst case is best, proven")
+    p.add_argument("--alpha", required=True, help="payoff bonus α ∈ [0,1), e.g. 3/10")
+    p.add_argument("--gamma", help="adversary budget: fraction γ ∈ [0,1] of the agents, e.g. 2/5")
+    p.add_argument("--budget", type=int, help="adversary budget as a number of agents (instead of --gamma)")
+    p.add_argument("--protect", type=int, default=1, help="K, the number of agents the defender may protect")
+    p.add_argument("--up-to", action="store_true", help="solve every K = 0..--protect: the price of protection")
+    p.add_argument("--ties", default="adversary", choices=["adversary", "strict"],
+                   help="adversary: a target tied with another stable state counts; strict: it must be unique")
+    p.add_argument("--time-limit", type=float, default=60.0, help="seconds for the whole call")
+    graph_options(p)
+    p.add_argument("--picture", help="write the graph with the protected agents and the attack left (.png/.svg/.pdf)")
+    p.add_argument("--figure", help="with --up-to: write V(K) against K (.png/.svg/.pdf)")
+    p.add_argument("--csv", help="with --up-to: write one row per K to this file")
+    p.add_argument("--json", action="store_true", help="print the result as JSON (the HTTP API's shape)")
+
+
+def _fmt(path: str, field: str) -> str:
+    from ..ring.figure import FORMATS
+
+    fmt = Path(path).suffix.lstrip(".").lower()
+    if fmt not in FORMATS:
+        raise InvalidInput(field, f"the file name must end in {', '.join('.' + f for f in FORMATS)}, got {path!r}")
+    return fmt
+
+
+def _print(p) -> None:
+    status = "proven" if p.proven else f"NOT PROVEN ({p.status.value}), at most {p.upper_bound}"
+    who = ", ".join(map(str, p.protected)) or "nobody"
+    print(f"K = {p.protect}: V = {p.efficiency} ≈ {float(p.efficiency):.6f} ({status}); protect: {who}; "
+          f"{len(p.rounds)} rounds, {p.seconds:.2f} s")
+
+
+def protect_command(args) -> int:
+    graph = graph_from_args(args)
+    if graph is None:
+        raise InvalidInput("graph", "give --graph FILE or --family NAME (a ring is --family ring --param n=30)")
+    if (args.figure or args.csv) and not args.up_to:
+        raise InvalidInput("figure" if args.figure else "csv", "goes with --up-to (it shows every K)")
+    kwargs = dict(alpha=args.alpha, gamma=args.gamma, budget=args.budget, graph=graph, ties=args.ties,
+                  time_limit=args.time_limit)
+    if args.up_to:
+        curve = protection_curve(max_protect=args.protect, **kwargs)
+        steps = curve.steps
+        if args.csv:
+            Path(args.csv).write_text(curve.csv())
+        if args.figure:
+            from ..graph.draw import render_protection_curve
+
+            Path(args.figure).write_bytes(render_protection_curve(curve, fmt=_fmt(args.figure, "figure")))
+    else:
+        steps = (protect(protect=args.protect, **kwargs),)
+    last = steps[-1]
+    if args.picture:
+        _picture(args.picture, graph, last)
+    if args.json:
+        _dump(protection_curve_json(curve) if args.up_to else protection_json(last))
+    else:
+        first = steps[0]
+        print(f"SI on {first.graph.name} ({first.graph.agents} agents, {first.graph.edges} edges)  α = {first.alpha}  "
+              f"{first.budget} adversaries  ties = {first.ties}")
+        print(f"unprotected: V(0) = {first.unprotected} ≈ {float(first.unprotected):.6f}")
+        for p in steps:
+            _print(p)
+        att = last.attack
+        print(f"attack left: y-adversaries {', '.join(map(str, att.y_adversaries)) or '-'}; "
+              f"x-adversaries {', '.join(map(str, att.x_adversaries)) or '-'}; η = {att.efficiency}")
+        if last.note:
+            print(f"note: {last.note}")
+    return 0 if all(p.proven for p in steps) else EXIT_NOT_PROVEN
+
+
+def _picture(path: str, graph, p) -> None:
+    from ..graph.draw import render_attack
+
+    att = p.attack
+    data = render_attack(graph, att.profile, [graph.index(x) for x in att.x_adversaries],
+                         [graph.index(y) for y in att.y_adversaries], fmt=_fmt(path, "picture"),
+                         protected=[graph.index(v) for v in p.protected],
+                         title=f"{graph.name}: {len(p.protected)} protected (K = {p.protect}), {p.budget} adversaries, α = {p.alpha}: "
+                               f"V = {p.efficiency}" + ("" if p.proven else " (NOT PROVEN)"))
+    Path(path).write_bytes(data)
