@@ -15,7 +15,7 @@ from ..schemas.protect import ProtectionCurveRequest, ProtectionCurveResponse, P
 
 router = APIRouter(prefix="/v1", tags=["protection"])
 
-_MARGIN_S = 1.0  # the search stops this long before the request time limit, so its answer comes back
+_MARGIN = 0.25  # the search stops this share of the request time limit early (at least 1 s), so its answer comes back
 
 
 def _payload(body, request: Request) -> dict:
@@ -29,7 +29,8 @@ def _payload(body, request: Request) -> dict:
     payload["alpha"] = alpha_text(request, body.alpha)
     payload["gamma"] = None if body.gamma is None else gamma_text(body.gamma)
     payload["graph"] = graph_spec(request, body.graph, agents_limit="max_graph_milp_agents")
-    payload["time_limit"] = max(min(body.time_limit, cfg.request_timeout_s - _MARGIN_S), 0.5 * body.time_limit)
+    margin = max(1.0, _MARGIN * cfg.request_timeout_s)
+    payload["time_limit"] = max(min(body.time_limit, cfg.request_timeout_s - margin), 0.5 * body.time_limit)
     return payload
 
 

@@ -108,8 +108,9 @@ def _scaled(eta: Fraction, graph: Graph, alpha: Fraction) -> int:
     return int(w)
 
 
-def _master(pool: AttackPool, graph: Graph, alpha: Fraction, k: int, fix_zero: bool) -> tuple[int, frozenset]:
-    """The master MILP's optimum: (scaled θ*, P)."""
+def _master(pool: AttackPool, graph: Graph, alpha: Fraction, k: int, fix_zero: bool,
+            time_limit: float) -> tuple[int, frozenset] | None:
+    """The master MILP's optimum (scaled θ*, P), or None if it was not proven in time."""
     silence_highs_banner()
     n = graph.n
     w_max = (alpha.denominator + alpha.numerator) * graph.m
@@ -118,6 +119,7 @@ def _master(pool: AttackPool, graph: Graph, alpha: Fraction, k: int, fix_zero: b
     h.setOptionValue("threads", 1)
     h.setOptionValue("mip_abs_gap", 0.5)
     h.setOptionValue("mip_rel_gap", 0.0)
+    h.setOptionValue("time_limit", max(time_limit, 1e-3))
     lb = np.zeros(n + 1)
     ub = np.concatenate([np.ones(n), [w_max]])
     if fix_zero:
@@ -132,6 +134,8 @@ def _master(pool: AttackPool, graph: Graph, alpha: Fraction, k: int, fix_zero: b
         idx = np.array(sorted(sites) + [n], dtype=np.int32)
         h.addRow(-np.inf, float(w), idx.size, idx, np.concatenate([np.full(len(sites), -float(w_max - w)), [1.0]]))
     h.run()
+    if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
+        return None
     col = np.array(h.getSolution().col_value)
     theta = int(round(col[n]))
     return theta, frozenset(int(i) for i in np.flatnonzero(col[:n] > 0.5))
@@ -151,9 +155,12 @@ def solve_protection(graph: Graph, alpha: Fraction, budget: int, k: int, ties: s
     rounds: list[ProtectionRound] = []
     status = Status.TIME_LIMIT
     upper = Fraction(1)
-    while True:
+    while time.perf_counter() - t0 < time_limit:
         r0 = time.perf_counter()
-        theta, P = _master(pool, graph, alpha, k, fix_zero)
+        master = _master(pool, graph, alpha, k, fix_zero, time_limit - (r0 - t0))
+        if master is None:
+            break
+        theta, P = master
         upper = min(upper, Fraction(theta) / scale)
         if lower >= upper:
             status = Status.OPTIMAL
