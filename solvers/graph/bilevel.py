@@ -33,7 +33,10 @@ One dual system serves both conventions; everything is scaled by q(n+1).
 
 **Valid inequalities.**  No agent gains by flipping: for a_i = 1, (1+α)·#x-neighbours +
 (1+α)s^x_i ≥ #y-neighbours; for a_i = 0, #y-neighbours + s^y_i ≥ (1+α)·#x-neighbours
-(strict: with 1/q to spare).  Implied by the dual rows, they tighten the relaxation.
+(strict: with 1/q to spare).  Implied by the dual rows, they tighten the relaxation; so do
+their roundings to integers and the same for connected groups of agents flipping together
+(:mod:`solvers.graph.set_rows`: on a ring, a y-run of length L needs ⌈α(L−1) + 2(1+α)⌉
+y-adversaries).
 
 **Symmetry.**  On a connected vertex-transitive graph a profile with both actions has a
 y-agent next to an x-agent, and an automorphism moves it to agent 0: a_0 = 0 with an
@@ -53,6 +56,7 @@ from fractions import Fraction
 import numpy as np
 
 from .graphs import Graph
+from .set_rows import add_set_rows
 
 __all__ = ["BilevelModel", "build_model"]
 
@@ -134,6 +138,7 @@ def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex
         _flip_rows(b, graph, p, q, z, sx, sy, strict)
         if rounded_cuts:
             _rounded_flip_rows(b, graph, alpha, z, sx, sy, strict)
+            add_set_rows(b, graph, alpha, z, sx, sy, bool(strict), max_sets=max_set_rows(graph))
     fixed = None
     if profile == "all-y":
         b.ub[0][:] = 0.0
@@ -142,12 +147,20 @@ def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex
         b.ub[0][0] = 0.0  # a_0 = 0 (z is the first block)
         indptr, nbrs = graph.csr
         nb = nbrs[indptr[0]:indptr[1]]
-        b.add_row(z[nb], np.ones(nb.size), 1.0, np.inf)
+        if nb.size == 2 and graph.m == graph.n:  # a cycle: a reflection through 0 swaps its neighbours
+            b.lb[0][nb[0]] = 1.0
+        else:
+            b.add_row(z[nb], np.ones(nb.size), 1.0, np.inf)
     if protected is not None:
         for block in (1, 2):  # the s^x and s^y blocks
             b.ub[block][np.asarray(protected, dtype=bool)] = 0.0
     b.cost_vector = np.concatenate([cost, np.zeros(b.size - cost.size)])
     return BilevelModel(b, z, sx, sy, X, fixed)
+
+
+def max_set_rows(graph: Graph) -> int:
+    """How many connected sets get group flip rows (:mod:`solvers.graph.set_rows`)."""
+    return min(30 * graph.n, 20_000)
 
 
 def _dual_rows(b: _Builder, graph: Graph, scale: int, p: int, q: int, z, sx, sy, phi_idx, phi_coef, eps: int):

@@ -166,9 +166,7 @@ def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_l
     h.run()
     seconds = time.perf_counter() - start
     best = base if warm is None or warm.efficiency >= base.efficiency else warm
-    status, bound, best, message = _conclude(h, model, graph, alpha, ties, best, base, cutoff)
-    if bound is not None and branch_bound is not None:
-        bound = min(bound, branch_bound)
+    status, bound, best, message = _conclude(h, model, graph, alpha, ties, best, base, cutoff, branch_bound)
     if status is Status.OPTIMAL and bound != best.efficiency:
         status, message = Status.FAILED, f"bound {bound} differs from the attack's η {best.efficiency}"
     info = h.getInfo()
@@ -190,8 +188,20 @@ def _saved_attacks(h, model, graph, alpha, ties, best) -> tuple[GraphAttack, ...
     return tuple(out)
 
 
-def _conclude(h, model, graph, alpha, ties, best, base, cutoff):
-    """(status, proven lower bound, best attack, message) from a finished HiGHS run."""
+def _conclude(h, model, graph, alpha, ties, best, base, cutoff, branch_bound):
+    """(status, proven lower bound, best attack, message) from a finished HiGHS run; the
+    bound is capped by ``branch_bound``, the all-y branch's, when that was solved apart."""
+    status, bound, best, message = _conclude_mixed(h, model, graph, alpha, ties, best, base, cutoff)
+    if bound is not None and branch_bound is not None and branch_bound < bound:
+        bound = branch_bound
+        if status is Status.INFEASIBLE and best.efficiency == bound:
+            status, message = Status.OPTIMAL, ""
+        elif status is Status.OPTIMAL and best.efficiency != bound:
+            status, message = Status.TIME_LIMIT, "the all-y branch was not decided in time"
+    return status, bound, best, message
+
+
+def _conclude_mixed(h, model, graph, alpha, ties, best, base, cutoff):
     status = status_from_highs(h.getModelStatus())
     name = str(getattr(h.getModelStatus(), "name", ""))
     if name == "kObjectiveBound":
