@@ -237,6 +237,8 @@ class AttackFigureRequest(_Strict):
                                                 examples=[["a"]])] = []
     y_adversaries: Annotated[list[Label], Field(max_length=100_000, description="agents with a y-adversary",
                                                 examples=[["c"]])] = []
+    protected: Annotated[list[Label], Field(max_length=100_000, description="agents the defender protects (ringed "
+                                            "in green), e.g. a /v1/protect answer's protected", examples=[["b"]])] = []
     title: Annotated[StrictStr, Field(max_length=200, description="the picture's title", examples=["my attack"])] = ""
     width: Annotated[StrictInt, Field(ge=200, le=4000, description="pixels at 100 dpi", examples=[800])] = 800
     height: Annotated[StrictInt, Field(ge=150, le=4000, description="pixels at 100 dpi", examples=[800])] = 800

@@ -56,15 +56,20 @@ def _need(value: Fraction, strict: bool) -> int:
     return math.floor(value) + 1 if strict else math.ceil(value)
 
 
-def add_set_rows(b, graph: Graph, alpha: Fraction, z, sx, sy, strict: bool, *, max_sets: int) -> int:
-    """The rows of the module docstring for every set of :func:`connected_sets`; their count."""
+def add_set_rows(b, graph: Graph, alpha: Fraction, z, sx, sy, strict: bool, *, max_sets: int,
+                 max_boundary: int = 2) -> int:
+    """The rows of the module docstring for the sets of :func:`connected_sets` with at most
+    ``max_boundary`` outside neighbours (the runs of a ring, the chains of a sparse graph:
+    the rows that can bind; measured, the others cost more LP time than they save); their count."""
     indptr, nbrs = graph.csr
     count = 0
     for t in connected_sets(graph, max_sets=max_sets):
         inside = set(t)
         outer = [int(j) for i in t for j in nbrs[indptr[i]:indptr[i + 1]].tolist() if j not in inside]
-        e_in = (sum(indptr[i + 1] - indptr[i] for i in t) - len(outer)) // 2
         bdry = sorted(set(outer))
+        if len(bdry) > max_boundary:
+            continue
+        e_in = (sum(indptr[i + 1] - indptr[i] for i in t) - len(outer)) // 2
         T = np.array(t)
         B = np.array(bdry, dtype=np.int64)
         need_y = _need(alpha * e_in + (1 + alpha) * len(outer), strict)

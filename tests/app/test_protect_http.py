@@ -11,6 +11,9 @@ def test_protect(client):
     assert r.status_code == 200, r.text
     assert body["efficiency"]["exact"] == "1" and body["unprotected"]["exact"] == "13/18" and body["proven"]
     assert len(body["protected"]) == 3 and body["rounds"] and body["attack"]["efficiency"]["exact"] == "1"
+    pic = client.post("/v1/attack-figure.svg", json={"graph": RING12["graph"], "profile": body["attack"]["profile"],
+                                                     "protected": body["protected"]})
+    assert pic.status_code == 200 and b"protected agent" in pic.content
 
 
 def test_protection_curve_and_figure(client):

@@ -127,3 +127,11 @@ def test_automorphisms_preserve_the_edges(spec, count):
     assert len(perms) == count and (perms[0] == np.arange(g.n)).all()
     for perm in perms:
         assert {frozenset((int(perm[u]), int(perm[v]))) for u, v in g.edges.tolist()} == edges
+
+
+def test_the_karate_club_is_robust_without_help():
+    """Issue 11's claim, checked: at α = 3/10 the karate club keeps η = 1 up to 23
+    adversaries; 24 of its 34 agents hold it all at y (η = 1/(1+α) = 10/13)."""
+    at = {b: worst_case("SI", alpha="3/10", budget=b, graph={"family": "karate"}) for b in (23, 24)}
+    assert at[23].proven and at[23].efficiency == 1
+    assert at[24].proven and at[24].efficiency == Fraction(10, 13) and set(at[24].attack.profile) == {"y"}
