@@ -42,7 +42,7 @@ from ..certificate import Status
 from ..highs_model import silence_highs_banner
 from .automorphisms import automorphisms
 from .graphs import Graph
-from .solve import GraphAttack, no_attack, solve_graph
+from .solve import GraphAttack, _attack_from, no_attack, solve_graph
 from .symmetry import is_vertex_transitive
 
 __all__ = ["ProtectionRound", "ProtectionSolution", "solve_protection", "AttackPool"]
@@ -88,6 +88,11 @@ class AttackPool:
             if old is None or att.efficiency < old.efficiency:
                 self.best[sites] = _image(att, perm)
 
+    def touched(self, protected: frozenset, below: Fraction, most: int) -> list[GraphAttack]:
+        """Up to ``most`` of the least-efficiency attacks below ``below`` that ``protected`` blocks."""
+        hit = [a for s, a in self.best.items() if s & protected and a.efficiency < below]
+        return sorted(hit, key=lambda a: a.efficiency)[:most]
+
     def available(self, protected: frozenset) -> GraphAttack | None:
         """The least-efficiency attack in the pool that misses ``protected``."""
         ok = [a for s, a in self.best.items() if not (s & protected)]
@@ -100,6 +105,33 @@ def _image(att: GraphAttack, perm: np.ndarray) -> GraphAttack:
         profile[int(perm[i])] = c
     return GraphAttack(tuple(profile), tuple(sorted(int(perm[i]) for i in att.x_adversaries)),
                        tuple(sorted(int(perm[i]) for i in att.y_adversaries)), att.efficiency, att.unique)
+
+
+def repaired_attacks(graph: Graph, alpha: Fraction, ties: str, pool: AttackPool, protected: frozenset,
+                     below: Fraction, *, most: int = 20) -> list[GraphAttack]:
+    """Cheap answers to P before the MILP: blocked attacks of the pool with their blocked
+    adversaries dropped, or moved to a free neighbour, each validated by a minimum cut;
+    those below ``below`` (each cuts P off the master, no proof needed)."""
+    indptr, nbrs = graph.csr
+    out = []
+    for att in pool.touched(protected, below, most):
+        sx = np.zeros(graph.n, dtype=np.int64)
+        sy = np.zeros(graph.n, dtype=np.int64)
+        sx[list(att.x_adversaries)], sy[list(att.y_adversaries)] = 1, 1
+        blocked = [i for i in att.x_adversaries + att.y_adversaries if i in protected]
+        dropped_x, dropped_y = sx.copy(), sy.copy()
+        dropped_x[blocked], dropped_y[blocked] = 0, 0
+        moved_x, moved_y = dropped_x.copy(), dropped_y.copy()
+        for i in blocked:
+            free = [j for j in nbrs[indptr[i]:indptr[i + 1]].tolist()
+                    if j not in protected and not moved_x[j] and not moved_y[j]]
+            if free:
+                (moved_x if sx[i] else moved_y)[free[0]] = 1
+        for cx, cy in ((dropped_x, dropped_y), (moved_x, moved_y)):
+            cand = _attack_from(graph, alpha, cx, cy, ties)
+            if cand is not None and cand.efficiency < below:
+                out.append(cand)
+    return out
 
 
 def _scaled(eta: Fraction, graph: Graph, alpha: Fraction) -> int:
@@ -168,6 +200,13 @@ def solve_protection(graph: Graph, alpha: Fraction, budget: int, k: int, ties: s
         left = time_limit - (time.perf_counter() - t0)
         if left <= 0:
             break
+        cheap = repaired_attacks(graph, alpha, ties, pool, P, upper)
+        if cheap:
+            for att in cheap:
+                pool.add(att)
+            rounds.append(ProtectionRound(tuple(sorted(P)), upper, min(a.efficiency for a in cheap), max(lower, 0),
+                                          len(pool.best), time.perf_counter() - r0))
+            continue
         mask = np.zeros(graph.n, dtype=np.int64)
         mask[list(P)] = 1
         sol = solve_graph(graph, alpha, budget, ties, time_limit=left, protected=mask, cutoff=upper,
