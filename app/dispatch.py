@@ -42,6 +42,17 @@ def gamma_text(value, field: str = "gamma") -> str:
         raise InvalidInput(field, err.reason) from None
 
 
+def cap_time_limit(body, request: Request) -> None:
+    """A body's ``time_limit``: left out, the service's request time limit caps the default;
+    given above that limit, 422 on ``time_limit``."""
+    cfg = limits(request)
+    if "time_limit" not in body.model_fields_set:
+        body.time_limit = min(body.time_limit, cfg.request_timeout_s)
+    if body.time_limit > cfg.request_timeout_s:
+        raise InvalidInput("time_limit", f"at most {cfg.request_timeout_s:g} s in this service (its request "
+                                         f"time limit), got {body.time_limit:g}")
+
+
 def check_ring(request: Request, n: int | None, field: str = "n") -> None:
     most = limits(request).max_ring_n
     if n is not None and n > most:

@@ -9,7 +9,7 @@ from fastapi import APIRouter, Path, Request, Response
 from solvers import InvalidInput
 from solvers.ring.figure import FORMATS
 
-from ..dispatch import alpha_text, gamma_text, graph_spec, limits, run_job
+from ..dispatch import alpha_text, cap_time_limit, gamma_text, graph_spec, limits, run_job
 from ..errors import PROBLEM_RESPONSES
 from ..schemas.protect import ProtectionCurveRequest, ProtectionCurveResponse, ProtectionResponse, ProtectRequest
 
@@ -20,11 +20,7 @@ _MARGIN = 0.25  # the search stops this share of the request time limit early (a
 
 def _payload(body, request: Request) -> dict:
     cfg = limits(request)
-    if "time_limit" not in body.model_fields_set:
-        body.time_limit = min(body.time_limit, cfg.request_timeout_s)
-    if body.time_limit > cfg.request_timeout_s:
-        raise InvalidInput("time_limit", f"at most {cfg.request_timeout_s:g} s in this service (its request "
-                                         f"time limit), got {body.time_limit:g}")
+    cap_time_limit(body, request)
     payload = body.model_dump(exclude={"graph"})
     payload["alpha"] = alpha_text(request, body.alpha)
     payload["gamma"] = None if body.gamma is None else gamma_text(body.gamma)

@@ -10,7 +10,7 @@ from solvers import InvalidInput, saturation
 from solvers.cost import curve_seconds, worst_case_seconds
 from solvers.report import saturation_json
 
-from ..dispatch import alpha_text, check_ring, gamma_text, graph_spec, limits, refuse_if_too_long, run_job
+from ..dispatch import alpha_text, cap_time_limit, check_ring, gamma_text, graph_spec, limits, refuse_if_too_long, run_job
 from ..errors import PROBLEM_RESPONSES
 from ..schemas.requests import CurveRequest, WorstCaseRequest
 from ..schemas.responses import CurveResponse, SaturationResponse, WorstCaseResponse
@@ -29,12 +29,7 @@ def _proven(result: dict) -> bool:
 async def post_worst_case(body: WorstCaseRequest, request: Request) -> dict:
     """The least efficiency an adversary of `model` can force (n → ∞, or on an n-ring with
     budget ⌊γn⌋).  The default method `auto` never returns an unproven number."""
-    cfg = limits(request)
-    if "time_limit" not in body.model_fields_set:
-        body.time_limit = min(body.time_limit, cfg.request_timeout_s)
-    if body.time_limit > cfg.request_timeout_s:
-        raise InvalidInput("time_limit", f"at most {cfg.request_timeout_s:g} s in this service (its request "
-                                         f"time limit), got {body.time_limit:g}")
+    cap_time_limit(body, request)
     check_ring(request, body.n)
     payload = body.model_dump()
     payload["alpha"] = alpha_text(request, body.alpha)
