@@ -1,11 +1,15 @@
 """A heuristic informed static attack for graphs the MILP cannot prove in time.
 
-Hold a set T of agents at y: put y-adversaries on T's boundary (its agents with an
+**Tilings** (first, any size; :mod:`solvers.graph.tiling`): periodic y- and x-blocks along
+a breadth-first order with their adversaries, the shape of the ring's exact worst case.
+
+**Regions** (small graphs): hold a set T of agents at y: put y-adversaries on T's boundary (its agents with an
 x-neighbour), evaluate the placement by a minimum cut, and while part of T still turns to
 x in the least-welfare stable state, add y-adversaries where it turns (those with the most
 x-neighbours first), within the budget.  Redundant adversaries are then dropped one by one
 when the efficiency does not rise.  The candidate sets T are balls around agents (every
-agent on small graphs, a sample on large ones) and the communities of a Louvain partition.
+agent on small graphs, a sample on large ones) and, up to 2000 agents, the communities of a
+Louvain partition (which takes minutes on a 10⁴-ring).
 Every returned attack is validated by :mod:`solvers.graph.mincut`, so its efficiency is an
 upper bound on the worst case.  It is weak (on the 30-ring at α = 3/10 it finds 10/13
 where the optimum is 87/130) and, tried as the MILP's warm start, cost more time than it
@@ -24,6 +28,7 @@ from scipy.sparse.csgraph import breadth_first_order
 
 from .graphs import Graph
 from .mincut import graph_static_stability
+from .tiling import tiling_attack
 
 __all__ = ["heuristic_attack"]
 
@@ -106,11 +111,11 @@ def heuristic_attack(graph: Graph, alpha: Fraction, budget: int, ties: str, *, t
     adj = _adjacency(graph)
     indptr, nbrs = graph.csr
     rng = np.random.default_rng(seed)
+    best_s = tiling_attack(graph, alpha, budget, ties, deadline=time.perf_counter() + time_limit / 2)
     centers = np.arange(graph.n) if graph.n <= 60 else rng.choice(graph.n, size=30, replace=False)
     candidates = _balls(graph, adj, budget, centers)
-    if graph.n <= 20_000:
+    if graph.n <= 2000:
         candidates += _communities(graph, seed)
-    best_s = None
     for target in candidates:
         if time.perf_counter() > deadline:
             break
@@ -119,6 +124,6 @@ def heuristic_attack(graph: Graph, alpha: Fraction, budget: int, ties: str, *, t
             best_s = (eff, sx.copy(), sy.copy())
     if best_s is None:
         return best
-    eff, sx, sy = _prune(graph, alpha, ties, *best_s, deadline)
+    eff, sx, sy = _prune(graph, alpha, ties, *best_s, deadline) if graph.n <= 2000 else best_s
     found = _attack_from(graph, alpha, sx, sy, ties)
     return found if found is not None and found.efficiency < best.efficiency else best
