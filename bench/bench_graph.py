@@ -4,7 +4,8 @@ Run: .venv/bin/python bench/bench_graph.py [--limit S] [--baseline]   (a Markdow
 Each case is solved with ties = adversary and a time limit (default 60 s); "proven" means
 status optimal (the attack re-validated by a minimum cut equals the MILP's bound).  With
 --baseline the plain formulation (no symmetry, no rounded flip rows) runs beside it.
-Also: min-cut validation of a 10⁵-agent graph and the heuristic on 10⁴ agents.
+Also: min-cut validation of a 10⁵-agent graph and the heuristic on 10⁴ agents
+(`--heuristic-only` runs just those rows).
 """
 
 from __future__ import annotations
@@ -45,7 +46,11 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--limit", type=float, default=60.0)
     ap.add_argument("--baseline", action="store_true")
+    ap.add_argument("--heuristic-only", action="store_true")
     args = ap.parse_args()
+    if args.heuristic_only:
+        heuristic_rows()
+        return
     print(f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, HiGHS threads = 1, "
           f"limit {args.limit:g} s")
     head = "| graph | α | γ | budget | η | proven | s |" + (" plain s | plain proven | ratio |" if args.baseline else "")
@@ -71,11 +76,29 @@ def main() -> None:
     start = time.perf_counter()
     graph_static_stability(big, Fraction(3, 10), (a == 1).astype(np.int64), (a == 2).astype(np.int64))
     print(f"min-cut validation, {big.n} agents, {big.m} edges: {time.perf_counter() - start:.2f} s")
-    mid = parse_graph({"family": "watts-strogatz", "n": 10_000, "k": 4, "p": "1/10", "seed": 1})
-    start = time.perf_counter()
-    att = heuristic_attack(mid, Fraction(1, 2), 6000, "adversary", time_limit=10)
-    print(f"heuristic attack, {mid.n} agents, budget 6000: η = {float(att.efficiency):.4f} in "
-          f"{time.perf_counter() - start:.2f} s")
+    heuristic_rows()
+
+
+def heuristic_rows() -> None:
+    """The heuristic on 10⁴ agents, γ = 3/5, 10 s each, beside all-y (1/(1+α)) and, on the
+    ring, the exact n → ∞ worst case (the finite ring's is within 1/n of it)."""
+    from solvers import worst_case
+
+    print("
+| graph (10⁴ agents) | α | heuristic η | s | all-y η | ring n → ∞ exact |")
+    print("|---|---|---:|---:|---:|---:|")
+    for spec in ({"family": "ring", "n": 10_000}, {"family": "torus", "rows": 100, "cols": 100},
+                 {"family": "watts-strogatz", "n": 10_000, "k": 4, "p": "1/10", "seed": 1},
+                 {"family": "random-regular", "n": 10_000, "d": 3, "seed": 1}):
+        g = parse_graph(spec)
+        for alpha in (Fraction(3, 10), Fraction(1, 2)):
+            start = time.perf_counter()
+            att = heuristic_attack(g, alpha, int(Fraction(3, 5) * g.n), "adversary", time_limit=10)
+            secs = time.perf_counter() - start
+            ring = (f"{float(worst_case('SI', alpha=alpha, gamma='3/5').efficiency):.4f}"
+                    if spec["family"] == "ring" else "-")
+            print(f"| {g.name} | {alpha} | {float(att.efficiency):.4f} | {secs:.1f} | {float(1 / (1 + alpha)):.4f} | "
+                  f"{ring} |", flush=True)
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
 """A heuristic informed static attack for graphs the MILP cannot prove in time.
 
 **Tilings** (first, any size; :mod:`solvers.graph.tiling`): periodic y- and x-blocks along
-a breadth-first order with their adversaries, the shape of the ring's exact worst case.
+a depth-first order with their adversaries, the shape of the ring's exact worst case.
 
 **Regions** (small graphs): hold a set T of agents at y: put y-adversaries on T's boundary (its agents with an
 x-neighbour), evaluate the placement by a minimum cut, and while part of T still turns to

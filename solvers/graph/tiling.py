@@ -1,12 +1,12 @@
 """Tilings: periodic attacks for large graphs, the shape of the ring's exact worst case.
 
-Order the agents along a breadth-first search from a peripheral agent (on a ring: around
-it) and cut the order into y-blocks of s agents and x-blocks of g agents, repeated.  The
+Order the agents along a depth-first search from a peripheral agent (on a ring: around it,
+so that consecutive agents are neighbours; a breadth-first order would alternate sides) and cut the order into y-blocks of s agents and x-blocks of g agents, repeated.  The
 adversaries: a y-adversary on each y-block agent with an x-neighbour and on every k_y-th
 of the other y-block agents (k_y = 0: none of them); x-adversaries on no x-block agent,
 on those with a y-neighbour, or on all of them (short x-blocks need them); as many whole
 periods as the budget pays for.  The target is not imposed: each tiling is judged by the
-minimum cut of its placement (:mod:`solvers.graph.mincut`), so the efficiency reported is
+minimum cut of its placement (:mod:`solvers.graph.mincut`); g = 0 is the all-y attack, so the efficiency reported is
 exactly that placement's.
 
 Every (s, g, k_y, x-mode) is tried first on a proxy — the graph induced by the first
@@ -20,7 +20,7 @@ import time
 from fractions import Fraction
 
 import numpy as np
-from scipy.sparse.csgraph import breadth_first_order
+from scipy.sparse.csgraph import breadth_first_order, depth_first_order
 
 from .graphs import Graph, parse_graph
 from .mincut import graph_static_stability
@@ -28,14 +28,16 @@ from .mincut import graph_static_stability
 __all__ = ["tiling_attack"]
 
 SIZES = (1, 2, 3, 4, 5, 6, 8, 10, 12)
+X_SIZES = (0,) + SIZES  # g = 0: everyone at y
 Y_STEPS = (0, 1, 2, 3, 4)
 X_MODES = (0, 1, 2)  # x-adversaries on no x-block agent, on its boundary, on all
 PROXY_AGENTS = 400
 FINALISTS = 8
 
 
-def bfs_order(graph: Graph) -> np.ndarray:
-    """Every agent, component by component, each from the far end of a search from its first agent."""
+def search_order(graph: Graph) -> np.ndarray:
+    """Every agent, component by component: a depth-first order from the far end of a
+    breadth-first search from the component's first agent."""
     import scipy.sparse as sp
 
     e = graph.edges
@@ -46,7 +48,7 @@ def bfs_order(graph: Graph) -> np.ndarray:
     for start in range(graph.n):
         if not seen[start]:
             first = breadth_first_order(adj, start, directed=False, return_predecessors=False)
-            order = breadth_first_order(adj, int(first[-1]), directed=False, return_predecessors=False)
+            order = depth_first_order(adj, int(first[-1]), directed=False, return_predecessors=False)
             seen[order] = True
             parts.append(order)
     return np.concatenate(parts)
@@ -91,8 +93,8 @@ def _proxy(graph: Graph, order: np.ndarray) -> tuple[Graph, np.ndarray]:
 
 def tiling_attack(graph: Graph, alpha: Fraction, budget: int, ties: str, *, deadline: float):
     """The best tiling found before ``deadline``: (η, sx, sy), or None."""
-    order = bfs_order(graph)
-    configs = list(itertools.product(SIZES, SIZES, Y_STEPS, X_MODES))
+    order = search_order(graph)
+    configs = list(itertools.product(SIZES, X_SIZES, Y_STEPS, X_MODES))
     if graph.n > 2 * PROXY_AGENTS:
         sub, sub_order = _proxy(graph, order)
         sub_budget = round(budget * sub.n / graph.n)
