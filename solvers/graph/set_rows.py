@@ -8,7 +8,10 @@ edges go from y–y to x–x, the boundary ones from mismatched to x–x, T's y-
 lose their bonus; x-adversaries sit on x-agents only).  A maximizer needs this ≤ 0
 (``strict``: < 0), so s^y(T) ≥ R_y = ⌈α·e(T) + (1+α)·e(T, ∂T)⌉ (strict: ⌊·⌋ + 1).
 Likewise T all at x with ∂T all at y needs (1+α)·s^x(T) ≥ e(T, ∂T) − α·e(T), so
-s^x(T) ≥ R_x.  Each is one linear row, void unless the profile condition holds:
+s^x(T) ≥ R_x.  Each is one linear row, void unless the profile condition holds; it is added only where
+rounding gains something (R > the unrounded value: on a 0/1 profile the dual rows already
+give that value, and measured, such rows only slow the LP — on the 30-ring at α = 1/2 with
+agents protected, 2–5× — while at α = 3/10 the rows make it 2–4× faster):
 
     s^y(T) ≥ R_y·(1 − Σ_T a_i − Σ_∂T (1 − a_j)),     s^x(T) ≥ R_x·(1 − Σ_T (1 − a_i) − Σ_∂T a_j).
 
@@ -72,15 +75,16 @@ def add_set_rows(b, graph: Graph, alpha: Fraction, z, sx, sy, strict: bool, *, m
         e_in = (sum(indptr[i + 1] - indptr[i] for i in t) - len(outer)) // 2
         T = np.array(t)
         B = np.array(bdry, dtype=np.int64)
-        need_y = _need(alpha * e_in + (1 + alpha) * len(outer), strict)
-        if need_y > 0:  # Σ_T s^y + R Σ_T a − R Σ_∂T a ≥ R(1 − |∂T|)
+        value_y = alpha * e_in + (1 + alpha) * len(outer)
+        need_y = _need(value_y, strict)
+        if need_y > value_y:  # where rounding gains nothing the row only weighs the LP down  # Σ_T s^y + R Σ_T a − R Σ_∂T a ≥ R(1 − |∂T|)
             b.add_row(np.concatenate([sy[T], z[T], z[B]]), np.concatenate(
                 [np.ones(T.size), np.full(T.size, float(need_y)), np.full(B.size, -float(need_y))]),
                 float(need_y * (1 - B.size)), np.inf)
             count += 1
         push = (len(outer) - alpha * e_in) / (1 + alpha)
         need_x = _need(push, strict) if push > 0 or (strict and push == 0) else 0
-        if need_x > 0:  # Σ_T s^x − R Σ_T a + R Σ_∂T a ≥ R(1 − |T|)
+        if need_x > max(push, 0):  # Σ_T s^x − R Σ_T a + R Σ_∂T a ≥ R(1 − |T|)
             b.add_row(np.concatenate([sx[T], z[T], z[B]]), np.concatenate(
                 [np.ones(T.size), np.full(T.size, -float(need_x)), np.full(B.size, float(need_x))]),
                 float(need_x * (1 - T.size)), np.inf)
