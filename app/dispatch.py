@@ -53,6 +53,15 @@ def cap_time_limit(body, request: Request) -> None:
                                          f"time limit), got {body.time_limit:g}")
 
 
+def search_seconds(request: Request, time_limit: float) -> float:
+    """The time a graph search (MILP, protection) is given: the request's limit, ended
+    max(1 s, a quarter of the service's request time limit) early so that its answer comes
+    back before the worker is stopped (never below half the limit asked)."""
+    timeout = limits(request).request_timeout_s
+    margin = max(1.0, 0.25 * timeout)
+    return max(min(time_limit, timeout - margin), 0.5 * time_limit)
+
+
 def check_ring(request: Request, n: int | None, field: str = "n") -> None:
     most = limits(request).max_ring_n
     if n is not None and n > most:

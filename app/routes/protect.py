@@ -9,24 +9,20 @@ from fastapi import APIRouter, Path, Request, Response
 from solvers import InvalidInput
 from solvers.ring.figure import FORMATS
 
-from ..dispatch import alpha_text, cap_time_limit, gamma_text, graph_spec, limits, run_job
+from ..dispatch import alpha_text, cap_time_limit, gamma_text, graph_spec, run_job, search_seconds
 from ..errors import PROBLEM_RESPONSES
 from ..schemas.protect import ProtectionCurveRequest, ProtectionCurveResponse, ProtectionResponse, ProtectRequest
 
 router = APIRouter(prefix="/v1", tags=["protection"])
 
-_MARGIN = 0.25  # the search stops this share of the request time limit early (at least 1 s), so its answer comes back
-
 
 def _payload(body, request: Request) -> dict:
-    cfg = limits(request)
     cap_time_limit(body, request)
     payload = body.model_dump(exclude={"graph"})
     payload["alpha"] = alpha_text(request, body.alpha)
     payload["gamma"] = None if body.gamma is None else gamma_text(body.gamma)
     payload["graph"] = graph_spec(request, body.graph, agents_limit="max_graph_milp_agents")
-    margin = max(1.0, _MARGIN * cfg.request_timeout_s)
-    payload["time_limit"] = max(min(body.time_limit, cfg.request_timeout_s - margin), 0.5 * body.time_limit)
+    payload["time_limit"] = search_seconds(request, body.time_limit)
     return payload
 
 

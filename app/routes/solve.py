@@ -10,7 +10,8 @@ from solvers import InvalidInput, saturation
 from solvers.cost import curve_seconds, worst_case_seconds
 from solvers.report import saturation_json
 
-from ..dispatch import alpha_text, cap_time_limit, check_ring, gamma_text, graph_spec, limits, refuse_if_too_long, run_job
+from ..dispatch import (alpha_text, cap_time_limit, check_ring, gamma_text, graph_spec, limits, refuse_if_too_long,
+                        run_job, search_seconds)
 from ..errors import PROBLEM_RESPONSES
 from ..schemas.requests import CurveRequest, WorstCaseRequest
 from ..schemas.responses import CurveResponse, SaturationResponse, WorstCaseResponse
@@ -36,6 +37,7 @@ async def post_worst_case(body: WorstCaseRequest, request: Request) -> dict:
     payload["gamma"] = None if body.gamma is None else gamma_text(body.gamma)
     if body.graph is not None:  # the MILP stops at time_limit: no estimate needed
         payload["graph"] = graph_spec(request, body.graph, agents_limit="max_graph_milp_agents")
+        payload["time_limit"] = search_seconds(request, body.time_limit)
         return await run_job(request, "worst_case", payload, keep=_proven)
     if body.gamma is None:
         raise InvalidInput("gamma", "required on a ring (budget is for graphs)")

@@ -111,7 +111,7 @@ def heuristic_attack(graph: Graph, alpha: Fraction, budget: int, ties: str, *, t
     adj = _adjacency(graph)
     indptr, nbrs = graph.csr
     rng = np.random.default_rng(seed)
-    best_s = tiling_attack(graph, alpha, budget, ties, deadline=time.perf_counter() + time_limit / 2)
+    best_s = tiling_attack(graph, alpha, budget, ties, deadline=time.perf_counter() + 0.8 * time_limit)
     centers = np.arange(graph.n) if graph.n <= 60 else rng.choice(graph.n, size=30, replace=False)
     candidates = _balls(graph, adj, budget, centers)
     if graph.n <= 2000:

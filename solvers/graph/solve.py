@@ -27,6 +27,9 @@ from .symmetry import is_vertex_transitive
 
 __all__ = ["GraphAttack", "GraphSolution", "solve_graph"]
 
+HEURISTIC_AGENTS = 500  # from this size on, the heuristic runs first (its attack is an upper bound)
+HEURISTIC_SHARE = 0.2  # of the time limit (at least 2 s, at most half of it)
+
 _OPTIONS = {"output_flag": False, "threads": 1, "mip_rel_gap": 0.0, "mip_abs_gap": 0.5, "random_seed": 0}
 
 
@@ -139,6 +142,9 @@ def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_l
     ``target`` stops the search at the first attack with η ≤ target (status ``time_limit``,
     with HiGHS's bound); ``collect`` returns the other improving attacks HiGHS met, each
     re-validated by a minimum cut, in ``others``.
+    From ``HEURISTIC_AGENTS`` agents on (no protection, no cutoff) the heuristic of
+    :mod:`solvers.graph.heuristic` runs first with ``HEURISTIC_SHARE`` of the time: its
+    validated attack is kept when the MILP finds nothing better.
     ``strengthen=False`` is the plain formulation (no symmetry, no rounded flip rows), kept
     as the benchmark's baseline."""
     t0 = time.perf_counter()
@@ -152,6 +158,13 @@ def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_l
     if transitive:
         held, branch_bound = _all_y(graph, alpha, budget, ties, time_limit)
         warm = _better(warm, held)
+    guessed = None
+    if strengthen and protected is None and cutoff is None and graph.n >= HEURISTIC_AGENTS:
+        from .heuristic import heuristic_attack
+
+        share = max(HEURISTIC_SHARE * time_limit, min(2.0, time_limit / 2))
+        guessed = heuristic_attack(graph, alpha, budget, ties, time_limit=share)
+        warm = _better(warm, guessed)
     model = build_model(graph, alpha, budget, ties, vertex_transitive=transitive, rounded_cuts=strengthen,
                         protected=protected)
     h = _highs(model, time_limit - (time.perf_counter() - t0), warm)
@@ -169,6 +182,8 @@ def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_l
     status, bound, best, message = _conclude(h, model, graph, alpha, ties, best, base, cutoff, branch_bound)
     if status is Status.OPTIMAL and bound != best.efficiency:
         status, message = Status.FAILED, f"bound {bound} differs from the attack's η {best.efficiency}"
+    if guessed is not None and best is guessed and status is not Status.OPTIMAL:
+        message = f"{message}; the attack shown is the heuristic's (a tiling or region, validated by a minimum cut)"
     info = h.getInfo()
     gap = float(info.mip_gap) if math.isfinite(info.mip_gap) else float("inf")
     cert = Certificate("milp", status, (), gap, int(info.mip_node_count), 1, build, seconds, message,
@@ -230,5 +245,5 @@ def _conclude_mixed(h, model, graph, alpha, ties, best, base, cutoff):
     dual = info.mip_dual_bound
     bound = None
     if math.isfinite(dual):
-        bound = min(base.efficiency, _efficiency_of_objective(math.ceil(dual - 1e-6), graph, alpha))
+        bound = max(Fraction(0), min(base.efficiency, _efficiency_of_objective(math.ceil(dual - 1e-6), graph, alpha)))
     return status, bound, best, f"HiGHS stopped: {status.value}"

@@ -29,8 +29,8 @@ __all__ = ["tiling_attack"]
 
 SIZES = (1, 2, 3, 4, 5, 6, 8, 10, 12)
 X_SIZES = (0,) + SIZES  # g = 0: everyone at y
-Y_STEPS = (0, 1, 2, 3, 4)
-X_MODES = (0, 1, 2)  # x-adversaries on no x-block agent, on its boundary, on all
+Y_STEPS = (0, 2, 3, 1)
+X_MODES = (2, 0, 1)  # x-adversaries on all x-block agents, on none, on its boundary
 PROXY_AGENTS = 400
 FINALISTS = 8
 
@@ -95,7 +95,7 @@ def tiling_attack(graph: Graph, alpha: Fraction, budget: int, ties: str, *, dead
     """The best tiling found before ``deadline``: (η, sx, sy), or None."""
     order = search_order(graph)
     configs = list(itertools.product(SIZES, X_SIZES, Y_STEPS, X_MODES))
-    if graph.n > 2 * PROXY_AGENTS:
+    if graph.n > PROXY_AGENTS:
         sub, sub_order = _proxy(graph, order)
         sub_budget = round(budget * sub.n / graph.n)
         scored = []

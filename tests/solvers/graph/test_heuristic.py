@@ -35,3 +35,12 @@ def test_a_tiling_pays_whole_periods_only():
     g = parse_graph({"family": "ring", "n": 12})
     sx, sy = tiling_placement(g, search_order(g), 7, 3, 1, 0, 2)  # y³x¹: 2 y-ends + 1 x a period
     assert int(sy.sum()) == 4 and int(sx.sum()) == 2  # two periods (6 adversaries), not a third's part
+
+
+def test_a_large_graph_keeps_the_heuristic_attack_with_the_milp_bound():
+    from solvers import worst_case
+
+    wc = worst_case("SI", alpha="3/10", gamma="3/5", graph={"family": "ring", "n": 600}, time_limit=5)
+    assert wc.attack.efficiency == wc.efficiency < Fraction(10, 13)  # better than holding all at y
+    assert not wc.proven or wc.efficiency == wc.certificate.lower_bound
+    assert wc.certificate.lower_bound is None or wc.certificate.lower_bound <= wc.efficiency
