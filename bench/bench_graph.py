@@ -84,7 +84,7 @@ def heuristic_rows() -> None:
     ring, the exact n → ∞ worst case (the finite ring's is within 1/n of it)."""
     from solvers import worst_case
 
-    print("\n| graph (10⁴ agents) | α | heuristic η | s | all-y η | ring n → ∞ exact |")
+    print("\n| graph (10⁴ agents) | α | heuristic η | s | all-y η (1/(1+α), where it can be held) | ring n → ∞ exact |")
     print("|---|---|---:|---:|---:|---:|")
     for spec in ({"family": "ring", "n": 10_000}, {"family": "torus", "rows": 100, "cols": 100},
                  {"family": "watts-strogatz", "n": 10_000, "k": 4, "p": "1/10", "seed": 1},
