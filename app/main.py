@@ -21,8 +21,10 @@ from .routes import attacks, figure, health, protect, solve
 from .schemas.responses import Problem
 
 DESCRIPTION = """Exact worst cases of adversarial influence on log-linear learning in graphical
-coordination games on rings: worst-case efficiency (MILP with certificate, or exact
-enumeration), concrete attacks, exact stability checks and simulation.  Rationals travel as
+coordination games: on rings, worst-case efficiency for four adversary classes (MILP with
+certificate, or exact enumeration), concrete attacks, exact stability checks and
+simulation; on any graph, the informed static adversary's worst case (bilevel MILP,
+min-cut validation) and the defender's answer — which agents to protect.  Rationals travel as
 strings "p/q" (or JSON numbers, read as the decimal they print as) and come back as
 {"exact": "p/q", "value": float}.  Every error is application/problem+json (RFC 9457) whose
 `detail` starts with the field's name.  The model, the results and the limits are explained
