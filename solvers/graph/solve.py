@@ -223,6 +223,9 @@ def _conclude_mixed(h, model, graph, alpha, ties, best, base, cutoff):
         status = Status.INFEASIBLE  # every attack the cutoff leaves is pruned
     elif name == "kObjectiveTarget":
         status = Status.TIME_LIMIT  # stopped at the target: an attack and a bound, no proof
+    elif status is Status.OPTIMAL and cutoff is not None and _efficiency_of_objective(
+            int(round(h.getInfo().objective_function_value)), graph, alpha) >= cutoff:
+        status = Status.INFEASIBLE  # a finished search returns its start point when the cutoff prunes all
     info = h.getInfo()
     message, found = "", None
     if status is not Status.INFEASIBLE and (info.primal_solution_status == 2 or status is Status.OPTIMAL):

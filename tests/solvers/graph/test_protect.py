@@ -135,3 +135,16 @@ def test_the_karate_club_is_robust_without_help():
     at = {b: worst_case("SI", alpha="3/10", budget=b, graph={"family": "karate"}) for b in (23, 24)}
     assert at[23].proven and at[23].efficiency == 1
     assert at[24].proven and at[24].efficiency == Fraction(10, 13) and set(at[24].attack.profile) == {"y"}
+
+
+@pytest.mark.parametrize("cutoff, status, bound", [(Fraction(2, 3), "infeasible", Fraction(2, 3)),
+                                                   (Fraction(5, 6), "optimal", Fraction(2, 3)),
+                                                   (Fraction(1, 2), "infeasible", Fraction(1, 2))])
+def test_a_cutoff_at_or_below_the_worst_case_proves_only_the_cutoff(cutoff, status, bound):
+    """HiGHS ends a search whose cutoff prunes everything as 'optimal' at its start point
+    (η = 1 here); that must read as 'nothing below the cutoff', never as η = 1 proven."""
+    g = parse_graph({"edges": [[0, 2], [0, 3], [1, 3], [1, 4], [3, 4]], "nodes": [0, 1, 2, 3, 4]})
+    mask = np.array([0, 0, 0, 0, 1])
+    assert solve_graph(g, Fraction(1, 2), 5, "adversary", protected=mask).attack.efficiency == Fraction(2, 3)
+    sol = solve_graph(g, Fraction(1, 2), 5, "adversary", protected=mask, cutoff=cutoff)
+    assert sol.certificate.status.value == status and sol.certificate.lower_bound == bound
