@@ -6,7 +6,6 @@ from typing import Literal
 
 from fastapi import APIRouter, Path, Request, Response
 
-from solvers import InvalidInput
 from solvers.ring.figure import FORMATS
 
 from ..dispatch import alpha_text, cap_time_limit, gamma_text, graph_spec, run_job, search_seconds

@@ -84,6 +84,10 @@ def worst_case_command(args) -> int:
         check = "" if cert.cross_check is None else f", exact method: {cert.cross_check}"
         print(f"certificate: {cert.status.value} ({cert.solves} HiGHS solves, {exact_steps} exact pricing steps, "
               f"{len(cert.rounds)} rounds, {cert.nodes} nodes{check}) {cert.message}".rstrip())
+    return _with_note(wc, code)
+
+
+def _with_note(wc, code: int) -> int:
     if wc.note:
         print(f"note: {wc.note}")
     return code
@@ -115,9 +119,7 @@ def _print_graph_worst_case(wc, code: int) -> int:
     bound = "-" if cert.lower_bound is None else f"{cert.lower_bound} ≈ {float(cert.lower_bound):.6f}"
     print(f"certificate: {cert.status.value}, proven lower bound {bound}, {cert.nodes} nodes, "
           f"{cert.solve_seconds:.2f} s {cert.message}".rstrip())
-    if wc.note:
-        print(f"note: {wc.note}")
-    return code
+    return _with_note(wc, code)
 
 
 def saturation_command(args) -> int:

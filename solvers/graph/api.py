@@ -15,7 +15,7 @@ from .graphs import Graph, parse_graph
 from .mincut import graph_static_stability
 from .solve import solve_graph
 
-__all__ = ["GraphInfo", "LabelledAttack", "GraphValidation", "graph_budget", "graph_worst_case", "validate_on_graph"]
+__all__ = ["GraphInfo", "LabelledAttack", "GraphValidation", "graph_budget", "labelled_attack", "graph_worst_case", "validate_on_graph"]
 
 
 @dataclass(frozen=True)
@@ -59,7 +59,7 @@ def graph_budget(gamma: object, budget: object, graph: Graph) -> tuple[Fraction,
     return g, int(g * graph.n)
 
 
-def _labelled(graph: Graph, att) -> LabelledAttack:
+def labelled_attack(graph: Graph, att) -> LabelledAttack:
     labels = graph.labels
     return LabelledAttack("".join(att.profile), tuple(labels[i] for i in att.x_adversaries),
                           tuple(labels[i] for i in att.y_adversaries), att.efficiency, att.unique)
@@ -81,7 +81,7 @@ def graph_worst_case(alpha: Fraction, gamma, budget, graph, ties: str, method: s
                 f"bound: {bound}")
     return dict(gamma=gam, efficiency=att.efficiency, budget=b, adversaries_used=used,
                 adversaries_per_agent=Fraction(used, g.n), certificate=cert, proven=proven, note=note,
-                graph=GraphInfo(g.name, g.n, g.m, g.labels), attack=_labelled(g, att))
+                graph=GraphInfo(g.name, g.n, g.m, g.labels), attack=labelled_attack(g, att))
 
 
 def _profile(graph: Graph, profile) -> np.ndarray:

@@ -54,6 +54,14 @@ class Graph:
         np.cumsum(np.bincount(both[:, 0], minlength=self.n), out=indptr[1:])
         return indptr, both[:, 1].astype(np.int64)
 
+    @cached_property
+    def adjacency(self):
+        """The symmetric 0/1 adjacency matrix (a scipy CSR array), for graph searches."""
+        import scipy.sparse as sp
+
+        indptr, nbrs = self.csr
+        return sp.csr_array((np.ones(nbrs.size), nbrs, indptr), shape=(self.n, self.n))
+
     def index(self, label) -> int:
         try:
             return self._index[label]

@@ -33,15 +33,6 @@ from .tiling import tiling_attack
 __all__ = ["heuristic_attack"]
 
 
-def _adjacency(graph: Graph):
-    import scipy.sparse as sp
-
-    e = graph.edges
-    data = np.ones(2 * e.shape[0])
-    return sp.csr_array((data, (np.concatenate([e[:, 0], e[:, 1]]), np.concatenate([e[:, 1], e[:, 0]]))),
-                        shape=(graph.n, graph.n))
-
-
 def _balls(graph: Graph, adj, budget: int, centers) -> list[np.ndarray]:
     """BFS balls around ``centers``, of every size up to about 3·budget agents."""
     out = []
@@ -108,7 +99,7 @@ def heuristic_attack(graph: Graph, alpha: Fraction, budget: int, ties: str, *, t
     best = no_attack(graph, alpha, ties)
     if budget == 0:
         return best
-    adj = _adjacency(graph)
+    adj = graph.adjacency
     indptr, nbrs = graph.csr
     rng = np.random.default_rng(seed)
     best_s = tiling_attack(graph, alpha, budget, ties, deadline=time.perf_counter() + 0.8 * time_limit)

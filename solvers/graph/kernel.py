@@ -24,7 +24,7 @@ import math
 import numba as nb
 import numpy as np
 
-from ..ring.simulate_kernel import _tree_pick, _tree_set, steps_to_flip
+from ..ring.simulate_kernel import _new_tree, _tree_pick, _tree_set, steps_to_flip
 
 __all__ = ["SMALL_DEGREE", "prob_tables", "per_step", "per_step_small", "jump", "seed_state"]
 
@@ -234,10 +234,7 @@ def jump(state, kx, indptr, indices, adv, offset, prob, steps, max_flips, seed, 
     if reseed:
         np.random.seed(seed)
     n = state.size
-    size = 1
-    while size < n:
-        size *= 2
-    tree = np.zeros(2 * size)
+    tree, size = _new_tree(n)
     for i in range(n):
         _tree_set(tree, size, i, _flip_prob(i, state, kx, adv, offset, prob))
     remaining, flips = steps, 0

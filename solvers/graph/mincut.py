@@ -151,7 +151,6 @@ def _least_welfare(graph, alpha, residual, base, free, limit):
     """(least-welfare maximizer, number of maximizers or None) over the closed sets of the
     residual graph restricted to the free agents (closed: an x agent's residual
     successors are x)."""
-    n = graph.n
     idx = np.flatnonzero(free)
     sub = residual[idx][:, idx]
     ncomp, comp = connected_components(sub, directed=True, connection="strong")

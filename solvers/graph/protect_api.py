@@ -15,7 +15,7 @@ from ..certificate import Status
 from ..errors import InvalidInput
 from ..model import parse_alpha
 from ..ring.segments import parse_ties
-from .api import GraphInfo, LabelledAttack, _labelled, graph_budget
+from .api import GraphInfo, LabelledAttack, labelled_attack, graph_budget
 from .graphs import Graph, parse_graph
 from .protect import AttackPool, solve_protection
 
@@ -116,7 +116,7 @@ def _result(g, a, gam, b, ties, sol, unprotected) -> Protection:
                 f"case {sol.value}")
     return Protection(GraphInfo(g.name, g.n, g.m, g.labels), a, gam, b, sol.k, ties,
                       tuple(g.labels[i] for i in sol.protected), sol.value, sol.upper_bound, unprotected.value,
-                      unprotected.status is Status.OPTIMAL, _labelled(g, sol.attack), sol.status, _steps(g, sol),
+                      unprotected.status is Status.OPTIMAL, labelled_attack(g, sol.attack), sol.status, _steps(g, sol),
                       sol.seconds, note)
 
 

@@ -38,11 +38,7 @@ FINALISTS = 8
 def search_order(graph: Graph) -> np.ndarray:
     """Every agent, component by component: a depth-first order from the far end of a
     breadth-first search from the component's first agent."""
-    import scipy.sparse as sp
-
-    e = graph.edges
-    adj = sp.csr_array((np.ones(2 * len(e)), (np.concatenate([e[:, 0], e[:, 1]]), np.concatenate([e[:, 1], e[:, 0]]))),
-                       shape=(graph.n, graph.n))
+    adj = graph.adjacency
     seen = np.zeros(graph.n, dtype=bool)
     parts = []
     for start in range(graph.n):

@@ -79,6 +79,15 @@ def _agent_rate(state, i, ox, oy, rand_share, table):
 
 
 @nb.njit(cache=True)
+def _new_tree(n):
+    """An empty sum tree over n leaves: (tree, size), size the power of two ≥ n."""
+    size = 1
+    while size < n:
+        size *= 2
+    return np.zeros(2 * size), size
+
+
+@nb.njit(cache=True)
 def _tree_set(tree, size, i, value):
     k = size + i
     tree[k] = value
@@ -136,10 +145,7 @@ def run_replica(state, steps, beta, p, q, code, sx, sy, s0, s1, st, sd, nseg, ra
     if reseed:
         np.random.seed(seed)
     n = state.size
-    size = 1
-    while size < n:
-        size *= 2
-    tree = np.zeros(2 * size)
+    tree, size = _new_tree(n)
     table = _rate_table(p, q, beta)
     ox, oy = np.zeros(n, np.uint8), np.zeros(n, np.uint8)
     dynamic = code == 1 or code == 2 or code == 3
