@@ -5,7 +5,9 @@ lower a limit but never promise more than the solvers allow; ``docs/limits.md`` 
 table of every limit, its setting and its measured time.
 """
 
+import os
 from importlib.metadata import PackageNotFoundError, version
+from pathlib import Path
 
 from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
@@ -21,6 +23,12 @@ def _package_version() -> str:
         return version("advcoord")
     except PackageNotFoundError:
         return "0.0.0"
+
+
+def default_job_store() -> str:
+    """$XDG_DATA_HOME/advcoord/jobs.sqlite3 (~/.local/share/advcoord/jobs.sqlite3 by default)."""
+    data = os.environ.get("XDG_DATA_HOME") or str(Path.home() / ".local" / "share")
+    return str(Path(data) / "advcoord" / "jobs.sqlite3")
 
 
 class Settings(BaseSettings):
@@ -47,6 +55,14 @@ class Settings(BaseSettings):
     max_graph_edges: int = Field(300_000, ge=1, le=5_000_000, description="edges of any graph")
     max_graph_milp_agents: int = Field(2_000, ge=2, le=100_000, description="agents of a graph worst case (MILP)")
     cache_size: int = Field(4096, ge=0, description="LRU entries of deterministic results")
+    job_store: str = Field(default_factory=default_job_store, description="the SQLite file of durable jobs")
+    dask_scheduler: str | None = Field(None, description="run jobs on this Dask scheduler (tcp://host:8786) "
+                                                         "instead of a local cluster")
+    dask_workers: int = Field(2, ge=1, le=256, description="worker processes of the local Dask cluster")
+    job_batch_s: float = Field(1.0, gt=0, le=60, description="estimated seconds of work per Dask task")
+    job_case_time_limit_s: float = Field(MAX_TIME_LIMIT, gt=0, le=MAX_TIME_LIMIT,
+                                         description="the longest time_limit one case of a job may ask for")
+    max_job_cases: int = Field(100_000, ge=1, le=1_000_000, description="cases of one job")
 
 
 settings = Settings()

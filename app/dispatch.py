@@ -4,6 +4,8 @@ identical in-flight requests, and the worker pool."""
 from __future__ import annotations
 
 import asyncio
+from dataclasses import dataclass, field
+from typing import Callable
 
 from fastapi import Request
 
@@ -13,9 +15,34 @@ from solvers.model import parse_alpha, parse_gamma
 
 from .config import Settings
 
-__all__ = ["limits", "alpha_text", "gamma_text", "refuse_if_too_long", "run_job"]
+__all__ = ["Limits", "Prepared", "limits", "sync_limits", "alpha_text", "gamma_text", "refuse_if_too_long",
+           "run_job", "run_prepared"]
 
 _JOB_HINT = "use method exact, fewer points or a smaller input"
+_AS_JOB = "; or submit it as a job (POST /v1/jobs), which has no request time limit"
+
+
+@dataclass(frozen=True)
+class Limits:
+    """What one solve may take: the service's settings, the hard limit on one solve
+    (the request time limit, or a job case's limit) and whether graph searches end early
+    so that their answer beats the worker's kill (synchronous requests)."""
+
+    settings: Settings
+    timeout_s: float
+    early_stop: bool = True
+    what: str = "the service's request time limit"
+
+
+@dataclass(frozen=True)
+class Prepared:
+    """A request checked and normalized: the worker job, its payload, the estimated seconds."""
+
+    job: str
+    payload: dict
+    estimate_s: float
+    cacheable: bool = True
+    keep: Callable[[dict], bool] = field(default=lambda r: True)
 
 
 def limits(request: Request) -> Settings:
@@ -23,13 +50,19 @@ def limits(request: Request) -> Settings:
     return request.app.state.settings
 
 
-def alpha_text(request: Request, value, field: str = "alpha") -> str:
+def sync_limits(request: Request) -> Limits:
+    """The limits of a synchronous request."""
+    cfg = limits(request)
+    return Limits(cfg, cfg.request_timeout_s)
+
+
+def alpha_text(lim: Limits, value, field: str = "alpha") -> str:
     """α checked (also against the service's denominator limit) and written exactly."""
     try:
         a = parse_alpha(value)
     except InvalidInput as err:
         raise InvalidInput(field, err.reason) from None
-    limit = limits(request).max_alpha_denominator
+    limit = lim.settings.max_alpha_denominator
     if a.denominator > limit:
         raise InvalidInput(field, f"denominator at most {limit} in this service, got {a}")
     return str(a)
@@ -42,33 +75,34 @@ def gamma_text(value, field: str = "gamma") -> str:
         raise InvalidInput(field, err.reason) from None
 
 
-def cap_time_limit(body, request: Request) -> None:
-    """A body's ``time_limit``: left out, the service's request time limit caps the default;
-    given above that limit, 422 on ``time_limit``."""
-    cfg = limits(request)
+def cap_time_limit(body, lim: Limits) -> None:
+    """A body's ``time_limit``: left out, the limit on one solve caps the default; given
+    above that limit, 422 on ``time_limit``."""
     if "time_limit" not in body.model_fields_set:
-        body.time_limit = min(body.time_limit, cfg.request_timeout_s)
-    if body.time_limit > cfg.request_timeout_s:
-        raise InvalidInput("time_limit", f"at most {cfg.request_timeout_s:g} s in this service (its request "
-                                         f"time limit), got {body.time_limit:g}")
+        body.time_limit = min(body.time_limit, lim.timeout_s)
+    if body.time_limit > lim.timeout_s:
+        raise InvalidInput("time_limit", f"at most {lim.timeout_s:g} s in this service ({lim.what}), got "
+                                         f"{body.time_limit:g}")
 
 
-def search_seconds(request: Request, time_limit: float) -> float:
+def search_seconds(lim: Limits, time_limit: float) -> float:
     """The time a graph search (MILP, protection) is given: the request's limit, ended
     max(1 s, a quarter of the service's request time limit) early so that its answer comes
-    back before the worker is stopped (never below half the limit asked)."""
-    timeout = limits(request).request_timeout_s
-    margin = max(1.0, 0.25 * timeout)
-    return max(min(time_limit, timeout - margin), 0.5 * time_limit)
+    back before the worker is stopped (never below half the limit asked); a job's case
+    keeps its own limit."""
+    if not lim.early_stop:
+        return time_limit
+    margin = max(1.0, 0.25 * lim.timeout_s)
+    return max(min(time_limit, lim.timeout_s - margin), 0.5 * time_limit)
 
 
-def check_ring(request: Request, n: int | None, field: str = "n") -> None:
-    most = limits(request).max_ring_n
+def check_ring(lim: Limits, n: int | None, field: str = "n") -> None:
+    most = lim.settings.max_ring_n
     if n is not None and n > most:
         raise InvalidInput(field, f"at most {most} agents in this service, got {n}")
 
 
-def graph_spec(request: Request, graph, *, agents_limit: str = "max_graph_agents") -> dict:
+def graph_spec(lim: Limits, graph, *, agents_limit: str = "max_graph_agents") -> dict:
     """The solver's specification of a request's graph, refused (422 on graph) over the
     service's agents and edges limits before any work."""
     from solvers.graph.families import size_bound
@@ -76,7 +110,7 @@ def graph_spec(request: Request, graph, *, agents_limit: str = "max_graph_agents
     spec = graph.spec()
     if ("family" in spec) == ("edges" in spec):
         raise InvalidInput("graph", "give either edges (and nodes) or a family with its parameters")
-    cfg = limits(request)
+    cfg = lim.settings
     agents, edges = size_bound(spec)
     most_agents = getattr(cfg, agents_limit)
     if agents > most_agents:
@@ -87,9 +121,9 @@ def graph_spec(request: Request, graph, *, agents_limit: str = "max_graph_agents
     return spec
 
 
-def refuse_if_too_long(request: Request, estimate: float, field: str, hint: str = _JOB_HINT) -> None:
-    """422 on ``field`` when the estimated solve time exceeds the request time limit."""
-    check_time(estimate, limits(request).request_timeout_s, field, hint)
+def refuse_if_too_long(lim: Limits, estimate: float, field: str, hint: str = _JOB_HINT) -> None:
+    """422 on ``field`` when the estimated solve time exceeds the limit on one solve."""
+    check_time(estimate, lim.timeout_s, field, hint + _AS_JOB if lim.early_stop else "use a smaller input")
 
 
 async def _solve(request: Request, job: str, payload: dict, key: str | None, keep):
@@ -117,3 +151,8 @@ async def run_job(request: Request, job: str, payload: dict, *, cacheable: bool 
         inflight[key] = task
         task.add_done_callback(lambda t: (inflight.pop(key, None), t.cancelled() or t.exception()))
     return await asyncio.shield(task)
+
+
+async def run_prepared(request: Request, prepared: Prepared):
+    """The result of a prepared request (cache, merging, worker: see :func:`run_job`)."""
+    return await run_job(request, prepared.job, prepared.payload, cacheable=prepared.cacheable, keep=prepared.keep)

@@ -81,7 +81,7 @@ async def _invalid_input(request: Request, exc: InvalidInput) -> JSONResponse:
 
 
 async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
-    titles = {400: "Malformed request", 404: "Not found", 405: "Method not allowed", 413: "Request body too large",
+    titles = {400: "Malformed request", 404: "Not found", 405: "Method not allowed", 409: "Conflict", 413: "Request body too large",
               415: "Unsupported media type"}
     return problem(exc.status_code, titles.get(exc.status_code, "HTTP error"), str(exc.detail),
                    headers=getattr(exc, "headers", None))

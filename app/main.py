@@ -12,19 +12,23 @@ from fastapi.openapi.docs import get_redoc_html, get_swagger_ui_html
 from fastapi.openapi.utils import get_openapi
 from fastapi.staticfiles import StaticFiles
 
+from solvers.sweep.runner import SweepRunner
+from solvers.sweep.store import JobStore
+
 from .cache import ResultCache
 from .config import Settings, settings
 from .errors import install_error_handlers
 from .middleware import BodySizeLimit
 from .pool import WorkerPool
-from .routes import attacks, figure, health, protect, solve
+from .routes import attacks, figure, health, jobs, protect, solve
 from .schemas.responses import Problem
 
 DESCRIPTION = """Exact worst cases of adversarial influence on log-linear learning in graphical
 coordination games: on rings, worst-case efficiency for four adversary classes (MILP with
 certificate, or exact enumeration), concrete attacks, exact stability checks and
 simulation; on any graph, the informed static adversary's worst case (bilevel MILP,
-min-cut validation) and the defender's answer — which agents to protect.  Rationals travel as
+min-cut validation) and the defender's answer — which agents to protect.  Long work (sweeps
+of many cases, long MILPs) goes to /v1/jobs: durable jobs run on Dask, kept in SQLite.  Rationals travel as
 strings "p/q" (or JSON numbers, read as the decimal they print as) and come back as
 {"exact": "p/q", "value": float}.  Every error is application/problem+json (RFC 9457) whose
 `detail` starts with the field's name.  The model, the results and the limits are explained
@@ -60,9 +64,15 @@ def create_app(config: Settings = settings, *, start_workers: bool = True) -> Fa
 
     @asynccontextmanager
     async def lifespan(app: FastAPI):
+        app.state.store = store = JobStore(config.job_store)
+        app.state.runner = runner = SweepRunner(store, scheduler=config.dask_scheduler, workers=config.dask_workers,
+                                                batch_seconds=config.job_batch_s)
         if start_workers:
             await asyncio.to_thread(pool.start)
+        runner.resume()
         yield
+        await asyncio.to_thread(runner.close)
+        store.close()
         pool.stop()
 
     app = FastAPI(title=config.title, version=config.version, description=DESCRIPTION, lifespan=lifespan,
@@ -71,7 +81,7 @@ def create_app(config: Settings = settings, *, start_workers: bool = True) -> Fa
     app.state.cache = ResultCache(config.cache_size)
     app.state.inflight = {}
     app.state.settings = config
-    for module in (health, solve, attacks, figure, protect):
+    for module in (health, solve, attacks, figure, protect, jobs):
         app.include_router(module.router)
     _docs_routes(app)
     install_error_handlers(app)

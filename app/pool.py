@@ -29,7 +29,7 @@ log = logging.getLogger("advcoord.pool")
 
 def worker_main(conn) -> None:
     """Entry point of a worker process: run jobs until the pipe closes."""
-    from .jobs import JOBS, warm_up
+    from solvers.sweep.operations import JOBS, warm_up
 
     warm_up()
     conn.send(("ready", None))
@@ -157,7 +157,8 @@ class WorkerPool:
             status, value = await asyncio.to_thread(w.call, job, payload, limit)
         except TimeoutError:
             self._replace(w)
-            raise SolveTimeout(f"the solve took longer than {limit:g} s and was stopped") from None
+            raise SolveTimeout(f"the solve took longer than {limit:g} s and was stopped; submit long work as a job "
+                               f"(POST /v1/jobs)") from None
         except (EOFError, OSError, BrokenPipeError):
             self._replace(w)
             raise RuntimeError("a solver worker died") from None

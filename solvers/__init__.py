@@ -11,8 +11,9 @@ from .ring.policies import Policy
 from .ring.realize import RingAttack, realize
 from .ring.simulate import SimulationResult, simulate
 from .ring.stability import Validation, validate
+from .sweep import SweepOutcome, run_sweep
 
-__all__ = [
+__all__ = ["SweepOutcome", "run_sweep", 
     "AdvcoordError",
     "InvalidInput",
     "SolverFailure",

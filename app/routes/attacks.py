@@ -1,4 +1,4 @@
-"""Attacks on a ring: realize, validate (exact), simulate."""
+"""Attacks on a ring or a graph: realize, validate (exact), simulate."""
 
 from __future__ import annotations
 
@@ -9,14 +9,27 @@ from fastapi import APIRouter, Request
 from solvers import InvalidInput
 from solvers.cost import worst_case_seconds
 
-from ..dispatch import alpha_text, check_ring, gamma_text, graph_spec, limits, refuse_if_too_long, run_job
+from ..dispatch import (Limits, Prepared, alpha_text, check_ring, gamma_text, graph_spec, refuse_if_too_long,
+                        run_prepared, sync_limits)
 from ..errors import PROBLEM_RESPONSES
 from ..schemas.requests import PolicyIn, RealizeRequest, SimulateRequest, ValidateRequest
 from ..schemas.responses import RingAttackResponse, SimulateResponse, ValidationResponse
 
 router = APIRouter(prefix="/v1", tags=["attacks"])
 
+__all__ = ["router", "prepare_realize", "prepare_validate", "prepare_simulate"]
+
 _SIM_MARGIN_S = 1.0  # a simulation projected past (request time limit − this) is refused with 422
+_STEP_SECONDS = 1e-8  # a job's rough estimate per simulated step (bench_simulate: ~10⁸ steps/s)
+
+
+def prepare_realize(body: RealizeRequest, lim: Limits) -> Prepared:
+    check_ring(lim, body.n)
+    payload = body.model_dump()
+    payload["alpha"], payload["gamma"] = alpha_text(lim, body.alpha), gamma_text(body.gamma)
+    estimate = 2 * worst_case_seconds(body.model, Fraction(payload["alpha"]), body.n, "auto")
+    refuse_if_too_long(lim, estimate, "n")
+    return Prepared("realize", payload, estimate)
 
 
 @router.post("/realize", operation_id="realizeAttack", response_model=RingAttackResponse,
@@ -26,15 +39,30 @@ _SIM_MARGIN_S = 1.0  # a simulation projected past (request time limit − this)
 async def post_realize(body: RealizeRequest, request: Request) -> dict:
     """The profile the worst case describes, laid out from agent 0 in the order of its
     patterns, with the placement (static) or the policy (dynamic) that holds it."""
-    check_ring(request, body.n)
-    payload = body.model_dump()
-    payload["alpha"], payload["gamma"] = alpha_text(request, body.alpha), gamma_text(body.gamma)
-    refuse_if_too_long(request, 2 * worst_case_seconds(body.model, Fraction(payload["alpha"]), body.n, "auto"), "n")
-    return await run_job(request, "realize", payload)
+    return await run_prepared(request, prepare_realize(body, sync_limits(request)))
 
 
 def _policy_payload(policy: PolicyIn, n: int) -> dict:
     return {**policy.model_dump(), "n": n}
+
+
+def prepare_validate(body: ValidateRequest, lim: Limits) -> Prepared:
+    estimate = 1e-6 * len(body.profile) + 0.01
+    if body.graph is not None:
+        if body.policy.kind != "static":
+            raise InvalidInput("policy.kind", "on a graph only static placements are validated")
+        payload = {"alpha": alpha_text(lim, body.alpha), "profile": body.profile, "graph": graph_spec(lim, body.graph),
+                   "policy": {"x_adversaries": body.policy.x_adversaries, "y_adversaries": body.policy.y_adversaries}}
+        return Prepared("validate_graph", payload, estimate)
+    most = lim.settings.max_profile_n
+    if len(body.profile) > most:
+        raise InvalidInput("profile", f"at most {most} agents, got {len(body.profile)}")
+    for field in ("x_adversaries", "y_adversaries"):
+        if any(not isinstance(a, int) for a in getattr(body.policy, field)):
+            raise InvalidInput(f"policy.{field}", "on a ring agents are indices 0..n−1 (labels are for graphs)")
+    payload = {"alpha": alpha_text(lim, body.alpha), "profile": body.profile,
+               "policy": _policy_payload(body.policy, len(body.profile))}
+    return Prepared("validate", payload, estimate)
 
 
 @router.post("/validate", operation_id="validateAttack", response_model=ValidationResponse,
@@ -44,22 +72,36 @@ def _policy_payload(policy: PolicyIn, n: int) -> dict:
 async def post_validate(body: ValidateRequest, request: Request) -> dict:
     """Static placements by the potential's dynamic program (any n), dynamic policies by
     resistance trees (n ≤ 14)."""
+    return await run_prepared(request, prepare_validate(body, sync_limits(request)))
+
+
+def _sim_time_limit(lim: Limits) -> float:
+    if not lim.early_stop:
+        return lim.timeout_s
+    return max(lim.timeout_s - _SIM_MARGIN_S, 0.5 * lim.timeout_s)
+
+
+def prepare_simulate(body: SimulateRequest, lim: Limits) -> Prepared:
+    if (body.attack is None) == (body.policy is None):
+        raise InvalidInput("attack", "give exactly one of 'attack' and 'policy'")
+    estimate = min(_STEP_SECONDS * body.steps * body.replicas + 0.01, lim.timeout_s)
     if body.graph is not None:
-        if body.policy.kind != "static":
-            raise InvalidInput("policy.kind", "on a graph only static placements are validated")
-        payload = {"alpha": alpha_text(request, body.alpha), "profile": body.profile,
-                   "graph": graph_spec(request, body.graph),
-                   "policy": {"x_adversaries": body.policy.x_adversaries, "y_adversaries": body.policy.y_adversaries}}
-        return await run_job(request, "validate_graph", payload)
-    most = limits(request).max_profile_n
-    if len(body.profile) > most:
-        raise InvalidInput("profile", f"at most {most} agents, got {len(body.profile)}")
-    for field in ("x_adversaries", "y_adversaries"):
-        if any(not isinstance(a, int) for a in getattr(body.policy, field)):
-            raise InvalidInput(f"policy.{field}", "on a ring agents are indices 0..n−1 (labels are for graphs)")
-    payload = {"alpha": alpha_text(request, body.alpha), "profile": body.profile,
-               "policy": _policy_payload(body.policy, len(body.profile))}
-    return await run_job(request, "validate", payload)
+        return Prepared("simulate_graph", _simulate_graph(body, lim), estimate, cacheable=False)
+    cfg = lim.settings
+    if body.n is None:
+        raise InvalidInput("n", "required on a ring (omit it only with graph)")
+    if body.n > cfg.max_sim_n:
+        raise InvalidInput("n", f"at most {cfg.max_sim_n} agents in this service, got {body.n}")
+    if body.attack is not None:
+        check_ring(lim, body.n)
+    payload = body.model_dump()
+    payload["alpha"] = alpha_text(lim, body.alpha)
+    payload["time_limit"] = _sim_time_limit(lim)
+    if body.attack is not None:
+        payload["attack"]["gamma"] = gamma_text(body.attack.gamma, "attack.gamma")
+    else:
+        payload["policy"] = _policy_payload(body.policy, body.n)
+    return Prepared("simulate", payload, estimate, cacheable=False)
 
 
 @router.post("/simulate", operation_id="simulateAttack", response_model=SimulateResponse,
@@ -70,41 +112,22 @@ async def post_simulate(body: SimulateRequest, request: Request) -> dict:
     """Simulate a realized worst-case `attack`, or an explicit `policy` (exactly one).  A
     run whose measured pace projects past the time limit is stopped within the first
     twentieth of it and refused with 422 on `steps`, the estimate in the message."""
-    if (body.attack is None) == (body.policy is None):
-        raise InvalidInput("attack", "give exactly one of 'attack' and 'policy'")
-    cfg = limits(request)
-    if body.graph is not None:
-        return await _simulate_graph(body, request, cfg)
-    if body.n is None:
-        raise InvalidInput("n", "required on a ring (omit it only with graph)")
-    if body.n > cfg.max_sim_n:
-        raise InvalidInput("n", f"at most {cfg.max_sim_n} agents in this service, got {body.n}")
-    if body.attack is not None:
-        check_ring(request, body.n)
-    payload = body.model_dump()
-    payload["alpha"] = alpha_text(request, body.alpha)
-    payload["time_limit"] = max(cfg.request_timeout_s - _SIM_MARGIN_S, 0.5 * cfg.request_timeout_s)
-    if body.attack is not None:
-        payload["attack"]["gamma"] = gamma_text(body.attack.gamma, "attack.gamma")
-    else:
-        payload["policy"] = _policy_payload(body.policy, body.n)
-    return await run_job(request, "simulate", payload, cacheable=False)
+    return await run_prepared(request, prepare_simulate(body, sync_limits(request)))
 
 
-async def _simulate_graph(body: SimulateRequest, request: Request, cfg) -> dict:
+def _simulate_graph(body: SimulateRequest, lim: Limits) -> dict:
     if body.n is not None:
         raise InvalidInput("n", "does not apply to a graph (the graph gives the agents)")
-    payload = {"alpha": alpha_text(request, body.alpha), "beta": body.beta, "steps": body.steps,
+    payload = {"alpha": alpha_text(lim, body.alpha), "beta": body.beta, "steps": body.steps,
                "replicas": body.replicas, "seed": body.seed, "initial": body.initial,
-               "graph": graph_spec(request, body.graph, agents_limit="max_sim_n"),
-               "time_limit": max(cfg.request_timeout_s - _SIM_MARGIN_S, 0.5 * cfg.request_timeout_s)}
+               "graph": graph_spec(lim, body.graph, agents_limit="max_sim_n"), "time_limit": _sim_time_limit(lim)}
     if body.attack is not None:
         if body.attack.model != "SI":
             raise InvalidInput("attack.model", "on a graph only SI attacks are solved so far")
-        graph_spec(request, body.graph, agents_limit="max_graph_milp_agents")
+        graph_spec(lim, body.graph, agents_limit="max_graph_milp_agents")
         payload["attack"] = {"gamma": gamma_text(body.attack.gamma, "attack.gamma"), "ties": body.attack.ties}
     else:
         if body.policy.kind != "static":
             raise InvalidInput("policy.kind", "on a graph only static placements are simulated")
         payload["policy"] = {"x_adversaries": body.policy.x_adversaries, "y_adversaries": body.policy.y_adversaries}
-    return await run_job(request, "simulate_graph", payload, cacheable=False)
+    return payload

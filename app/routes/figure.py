@@ -12,7 +12,7 @@ from solvers import InvalidInput
 from solvers.cost import figure_seconds
 from solvers.ring.figure import FORMATS, MODEL_NAMES
 
-from ..dispatch import alpha_text, check_ring, graph_spec, refuse_if_too_long, run_job
+from ..dispatch import alpha_text, check_ring, graph_spec, refuse_if_too_long, run_job, sync_limits
 from ..errors import PROBLEM_RESPONSES
 from ..schemas.requests import AttackFigureRequest
 
@@ -50,9 +50,10 @@ async def get_figure(request: Request,
     if not chosen or any(m not in MODEL_NAMES for m in chosen) or len(set(chosen)) != len(chosen):
         raise InvalidInput("models", f"a comma-separated subset of {', '.join(MODEL_NAMES)} without repeats, "
                                      f"got {models!r}")
-    check_ring(request, n)
-    a = alpha_text(request, alpha)
-    refuse_if_too_long(request, figure_seconds(chosen, Fraction(a), n, points), "points")
+    lim = sync_limits(request)
+    check_ring(lim, n)
+    a = alpha_text(lim, alpha)
+    refuse_if_too_long(lim, figure_seconds(chosen, Fraction(a), n, points), "points")
     payload = {"alpha": a, "models": chosen, "n": n, "k": k, "width": width, "height": height, "ties": ties,
                "points": points, "fmt": fmt}
     result = await run_job(request, "figure", payload)
@@ -70,7 +71,7 @@ async def post_attack_figure(body: AttackFigureRequest, request: Request,
                                                                       examples=["png"])) -> Response:
     """Draw `profile` with its adversaries on `graph` (a networkx layout, seeded)."""
     payload = body.model_dump(exclude={"graph"})
-    payload["graph"] = graph_spec(request, body.graph)
+    payload["graph"] = graph_spec(sync_limits(request), body.graph)
     payload["fmt"] = fmt
     result = await run_job(request, "attack_figure", payload)
     return Response(result["data"], media_type=FORMATS[fmt])

@@ -8,21 +8,35 @@ from fastapi import APIRouter, Path, Request, Response
 
 from solvers.ring.figure import FORMATS
 
-from ..dispatch import alpha_text, cap_time_limit, gamma_text, graph_spec, run_job, search_seconds
+from ..dispatch import (Limits, Prepared, alpha_text, cap_time_limit, gamma_text, graph_spec, run_job, run_prepared,
+                        search_seconds, sync_limits)
 from ..errors import PROBLEM_RESPONSES
 from ..schemas.protect import ProtectionCurveRequest, ProtectionCurveResponse, ProtectionResponse, ProtectRequest
 
 router = APIRouter(prefix="/v1", tags=["protection"])
 
+__all__ = ["router", "prepare_protect", "prepare_protection_curve"]
 
-def _payload(body, request: Request) -> dict:
-    cap_time_limit(body, request)
+
+def _payload(body, lim: Limits) -> dict:
+    cap_time_limit(body, lim)
     payload = body.model_dump(exclude={"graph"})
-    payload["alpha"] = alpha_text(request, body.alpha)
+    payload["alpha"] = alpha_text(lim, body.alpha)
     payload["gamma"] = None if body.gamma is None else gamma_text(body.gamma)
-    payload["graph"] = graph_spec(request, body.graph, agents_limit="max_graph_milp_agents")
-    payload["time_limit"] = search_seconds(request, body.time_limit)
+    payload["graph"] = graph_spec(lim, body.graph, agents_limit="max_graph_milp_agents")
+    payload["time_limit"] = search_seconds(lim, body.time_limit)
     return payload
+
+
+def prepare_protect(body: ProtectRequest, lim: Limits) -> Prepared:
+    payload = _payload(body, lim)
+    return Prepared("protect", payload, payload["time_limit"], keep=lambda r: r["proven"])
+
+
+def prepare_protection_curve(body: ProtectionCurveRequest, lim: Limits) -> Prepared:
+    payload = _payload(body, lim)
+    return Prepared("protection_curve", payload, payload["time_limit"],
+                    keep=lambda r: all(s["proven"] for s in r["steps"]))
 
 
 @router.post("/protect", operation_id="protectAgents", response_model=ProtectionResponse,
@@ -33,7 +47,7 @@ async def post_protect(body: ProtectRequest, request: Request) -> dict:
     """The defender protects at most `protect` agents (no adversary can take them); the
     informed static adversary then attacks.  Solved exactly by column-and-constraint
     generation; on the time limit the best set found comes with both bounds."""
-    return await run_job(request, "protect", _payload(body, request), keep=lambda r: r["proven"])
+    return await run_prepared(request, prepare_protect(body, sync_limits(request)))
 
 
 @router.post("/protection-curve", operation_id="protectionCurve", response_model=ProtectionCurveResponse,
@@ -42,8 +56,7 @@ async def post_protect(body: ProtectRequest, request: Request) -> dict:
 async def post_protection_curve(body: ProtectionCurveRequest, request: Request) -> dict:
     """V(K) for every K up to `max_protect` in one search (attacks found for one K are
     kept for the next)."""
-    return await run_job(request, "protection_curve", _payload(body, request),
-                         keep=lambda r: all(s["proven"] for s in r["steps"]))
+    return await run_prepared(request, prepare_protection_curve(body, sync_limits(request)))
 
 
 @router.post("/protection-figure.{fmt}", operation_id="drawProtectionCurve", response_class=Response,
@@ -56,7 +69,7 @@ async def post_protection_figure(body: ProtectionCurveRequest, request: Request,
                                  fmt: Literal["png", "svg", "pdf"] = Path(description="file format: png, svg or pdf",
                                                                           examples=["png"])) -> Response:
     """The figure of `/v1/protection-curve` for the same request body."""
-    payload = _payload(body, request)
+    payload = _payload(body, sync_limits(request))
     payload["fmt"] = fmt
     result = await run_job(request, "protection_figure", payload)
     return Response(result["data"], media_type=FORMATS[fmt])

@@ -1,7 +1,8 @@
 """``advcoord`` command line: the HTTP API's operations from a shell.
 
 Exit status: 0 done, 2 bad input (the message names the argument), 3 a MILP asked for
-explicitly (or a protection search) did not prove its answer (NOT PROVEN).
+explicitly (or a protection search) did not prove its answer (NOT PROVEN), 1 a sweep or
+job that did not finish (failed or cancelled).
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ from importlib.metadata import PackageNotFoundError, version
 
 from . import commands
 from .protect import add_protect_parser, protect_command
+from .sweep import add_sweep_parsers, jobs_command, sweep_command
 from ..api import MAX_CURVE_POINTS
 from ..errors import InvalidInput
 from ..ring.milp import DEFAULT_TIME_LIMIT
@@ -171,7 +173,8 @@ def _figure_parser(sub) -> None:
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="advcoord", description="Exact worst cases of adversarial influence "
                                      "on log-linear learning in ring coordination games.",
-                                     epilog="Exit status: 0 done, 2 bad input, 3 NOT PROVEN (method milp).")
+                                     epilog="Exit status: 0 done, 1 a sweep or job not finished, 2 bad input, "
+                                            "3 NOT PROVEN (method milp).")
     parser.add_argument("--version", action="version", version=f"advcoord {_version()}")
     sub = parser.add_subparsers(dest="command", required=True)
     _worst_case_parser(sub)
@@ -183,6 +186,7 @@ def build_parser() -> argparse.ArgumentParser:
     _simulation_parsers(sub)
     _figure_parser(sub)
     add_protect_parser(sub, _parser, _graph_options)
+    add_sweep_parsers(sub, _parser)
     return parser
 
 
@@ -192,7 +196,8 @@ def main(argv: list[str] | None = None) -> int:
     except SystemExit as stop:  # --help, --version (0) or a parse error (2, already printed)
         return int(stop.code or 0)
     try:
-        return {**commands.HANDLERS, "protect": protect_command}[args.command](args) or 0
+        handlers = {**commands.HANDLERS, "protect": protect_command, "sweep": sweep_command, "jobs": jobs_command}
+        return handlers[args.command](args) or 0
     except InvalidInput as err:
         print(f"advcoord: error: {err}", file=sys.stderr)
         return EXIT_INVALID

@@ -1,15 +1,23 @@
-"""The work a solver worker process does: validated primitives in, JSON-ready dicts out.
+"""The work a solver worker does: normalized payloads in, JSON-ready dicts out.
 
-Routes validate and normalize requests, then send (job name, payload) to a worker
-(:mod:`app.pool`); nothing here touches HTTP.
+The service's worker pool and the Dask workers of a sweep both run ``JOBS[name](payload)``;
+the dict is what the HTTP endpoint of that operation answers.  :func:`run_batch` runs a
+batch of a sweep's cases, each caught on its own.
 """
 
 from __future__ import annotations
 
-from solvers import Policy, curve, realize, simulate, validate, worst_case
-from solvers.report import curve_json, ring_attack_json, simulation_json, validation_json, worst_case_json
+import time
 
-__all__ = ["JOBS", "warm_up"]
+from ..api import curve, worst_case
+from ..errors import InvalidInput
+from ..ring.policies import Policy
+from ..ring.realize import realize
+from ..ring.simulate import simulate
+from ..ring.stability import validate
+from ..report import curve_json, ring_attack_json, simulation_json, validation_json, worst_case_json
+
+__all__ = ["JOBS", "warm_up", "run_case", "run_batch"]
 
 
 def _worst_case(p: dict) -> dict:
@@ -34,13 +42,11 @@ def _validate_graph(p: dict) -> dict:
 
 
 def _attack_figure(p: dict) -> dict:
-    from solvers.graph.draw import render_attack
-    from solvers.graph.graphs import parse_graph
+    from ..graph.draw import render_attack
+    from ..graph.graphs import parse_graph
 
     g = parse_graph(p["graph"])
     if len(p["profile"]) != g.n:
-        from solvers import InvalidInput
-
         raise InvalidInput("profile", f"expected {g.n} letters x or y (one per agent), got {len(p['profile'])}")
     xs = [g.index(a) for a in p["x_adversaries"]]
     ys = [g.index(a) for a in p["y_adversaries"]]
@@ -85,29 +91,29 @@ def _simulate(p: dict) -> dict:
 
 
 def _protect(p: dict) -> dict:
-    from solvers import protect
-    from solvers.report import protection_json
+    from ..graph.protect_api import protect
+    from ..report import protection_json
 
     return protection_json(protect(**p))
 
 
 def _protection_curve(p: dict) -> dict:
-    from solvers import protection_curve
-    from solvers.report import protection_curve_json
+    from ..graph.protect_api import protection_curve
+    from ..report import protection_curve_json
 
     return protection_curve_json(protection_curve(**p))
 
 
 def _protection_figure(p: dict) -> dict:
-    from solvers import protection_curve
-    from solvers.graph.draw import render_protection_curve
+    from ..graph.protect_api import protection_curve
+    from ..graph.draw import render_protection_curve
 
     fmt = p.pop("fmt")
     return {"data": render_protection_curve(protection_curve(**p), fmt=fmt)}
 
 
 def _figure(p: dict) -> dict:
-    from solvers.ring.figure import render_figure
+    from ..ring.figure import render_figure
 
     return {"data": render_figure(**p)}
 
@@ -124,3 +130,20 @@ def warm_up() -> None:
     at = realize("DI", alpha="1/2", gamma="3/5", n=6, ties="strict")
     validate(alpha="1/2", profile=at.profile, policy=at.policy)
     simulate(alpha="1/2", beta=1, n=6, policy=at, steps=100)
+
+
+def run_case(job: str, payload: dict) -> tuple[bool, dict | None, str, float]:
+    """(ok, result, error, seconds) of one case; bad input and solver errors are the case's
+    error ("field: reason" for bad input), never an exception."""
+    start = time.perf_counter()
+    try:
+        return True, JOBS[job](dict(payload)), "", time.perf_counter() - start
+    except InvalidInput as err:
+        return False, None, str(err), time.perf_counter() - start
+    except Exception as err:  # noqa: BLE001 - recorded as that case's error
+        return False, None, f"{type(err).__name__}: {err}", time.perf_counter() - start
+
+
+def run_batch(cases: list[tuple[int, str, dict]]) -> list[tuple[int, bool, dict | None, str, float]]:
+    """A sweep task: every (index, job, payload) of the batch, in order."""
+    return [(i, *run_case(job, payload)) for i, job, payload in cases]

@@ -1,0 +1,201 @@
+"""Running a store's jobs on Dask distributed.
+
+A job's unfinished cases are cut into batches of about ``batch_seconds`` of estimated work
+(Dask spends about a millisecond per task, so thousands of millisecond cases must not be
+thousands of tasks), each batch one Dask task (:func:`~.operations.run_batch`).  One thread
+per job waits on its tasks and writes each batch's results to the store as it finishes, so
+progress is durable batch by batch.  A job is resumed by running its cases that have no
+result; the store keeps a result at most once, so a batch that finished just before a
+crash and runs again adds nothing.
+
+Cancelling marks the job, cancels its tasks and restarts (through their nannies) the
+workers that were running them: a thread running HiGHS cannot be interrupted, a process
+can be killed, and that is what stops a long MILP within the 2 s the service promises.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import uuid
+from concurrent.futures import CancelledError
+
+from .operations import run_batch
+from .store import JobStore
+
+__all__ = ["SweepRunner", "make_batches"]
+
+log = logging.getLogger("advcoord.sweep")
+
+_KEY_PREFIX = "advcoord-"
+
+
+def make_batches(cases: list[tuple[int, str, dict, float]], *, batch_seconds: float, workers: int,
+                 max_cases: int = 1000) -> list[list[tuple[int, str, dict, float]]]:
+    """Consecutive cases grouped into tasks of about ``batch_seconds`` of estimated work,
+    smaller when the job is small (at least about four tasks per worker, so that every
+    worker has work), never more than ``max_cases`` cases."""
+    total = sum(c[3] for c in cases)
+    target = max(min(batch_seconds, total / (4 * max(workers, 1))), 0.02)
+    batches, current, work = [], [], 0.0
+    for case in cases:
+        if current and (work + case[3] > target or len(current) >= max_cases):
+            batches.append(current)
+            current, work = [], 0.0
+        current.append(case)
+        work += case[3]
+    if current:
+        batches.append(current)
+    return batches
+
+
+class SweepRunner:
+    """Runs the jobs of ``store`` on a Dask cluster: a ``LocalCluster`` of ``workers``
+    processes (one thread each) started on first use, or the scheduler at ``scheduler``."""
+
+    def __init__(self, store: JobStore, *, scheduler: str | None = None, workers: int = 2,
+                 batch_seconds: float = 1.0):
+        self.store, self.scheduler, self.workers, self.batch_seconds = store, scheduler, workers, batch_seconds
+        self._cluster = None
+        self._client = None
+        self._lock = threading.Lock()
+        self._threads: dict[str, threading.Thread] = {}
+        self._futures: dict[str, list] = {}
+        self._cancelled: set[str] = set()
+        self._closed = False
+
+    @property
+    def client(self):
+        """The Dask client, connected on first use."""
+        with self._lock:
+            if self._client is None:
+                self._client = self._connect()
+            return self._client
+
+    def _connect(self):
+        from distributed import Client, LocalCluster
+
+        if self.scheduler:
+            return Client(self.scheduler, timeout=30)
+        self._cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
+                                     dashboard_address=None, silence_logs=logging.ERROR, scheduler_port=0)
+        return Client(self._cluster)
+
+    @property
+    def started(self) -> bool:
+        return self._client is not None
+
+    def worker_count(self) -> int:
+        return len(self.client.scheduler_info(n_workers=-1)["workers"])
+
+    def submit(self, job_id: str) -> None:
+        """Run ``job_id`` (queued or running) in the background."""
+        with self._lock:
+            if self._closed or job_id in self._threads:
+                return
+            thread = threading.Thread(target=self._run, args=(job_id,), name=f"job-{job_id}", daemon=True)
+            self._threads[job_id] = thread
+        thread.start()
+
+    def resume(self) -> list[str]:
+        """Run every job the store has queued or running (after a restart); their ids."""
+        jobs = self.store.unfinished()
+        for job_id in jobs:
+            self.submit(job_id)
+        return jobs
+
+    def wait(self, job_id: str, timeout: float | None = None) -> bool:
+        """Wait for the job's thread; whether it ended."""
+        thread = self._threads.get(job_id)
+        if thread is None:
+            return True
+        thread.join(timeout)
+        return not thread.is_alive()
+
+    def _run(self, job_id: str) -> None:
+        try:
+            self._run_job(job_id)
+        except CancelledError:
+            pass  # cancelled, or the runner closed: the store says which
+        except Exception as err:  # noqa: BLE001 - the job fails, the service goes on
+            if self._closed or job_id in self._cancelled:
+                return
+            log.exception("job %s failed", job_id)
+            self.store.set_state(job_id, "failed", error=f"{type(err).__name__}: {err}",
+                                 only_from=("queued", "running"))
+        finally:
+            with self._lock:
+                self._threads.pop(job_id, None)
+                self._futures.pop(job_id, None)
+
+    def _run_job(self, job_id: str) -> None:
+        from distributed import as_completed
+
+        if not self.store.set_state(job_id, "running", only_from=("queued", "running")):
+            return
+        pending = self.store.pending_cases(job_id)
+        client = self.client
+        batches = make_batches(pending, batch_seconds=self.batch_seconds, workers=max(self.worker_count(), 1))
+        futures = {}
+        for batch in batches:
+            key = f"{_KEY_PREFIX}{job_id}-{batch[0][0]}-{uuid.uuid4().hex[:8]}"
+            fut = client.submit(run_batch, [(i, kind, p) for i, kind, p, _ in batch], key=key, pure=False)
+            futures[fut] = batch
+        with self._lock:
+            self._futures[job_id] = list(futures)
+        if job_id in self._cancelled:
+            client.cancel(list(futures))
+            return
+        for fut in as_completed(list(futures)):
+            if job_id in self._cancelled or self._closed:
+                return
+            self.store.add_results(job_id, self._rows(fut, futures[fut]))
+        self.store.set_state(job_id, "done", only_from=("running",))
+
+    @staticmethod
+    def _rows(fut, batch) -> list:
+        try:
+            return fut.result()
+        except CancelledError:
+            raise
+        except Exception as err:  # noqa: BLE001 - a lost worker fails its batch's cases, not the job
+            return [(i, False, None, f"task failed: {type(err).__name__}: {err}", 0.0) for i, *_ in batch]
+
+    def cancel(self, job_id: str) -> bool:
+        """Cancel a queued or running job: its tasks are cancelled and the workers running
+        them restarted (a running solve stops at once).  Whether the job was cancelled."""
+        if not self.store.set_state(job_id, "cancelled", only_from=("queued", "running")):
+            return False
+        self._cancelled.add(job_id)
+        with self._lock:
+            futures = list(self._futures.get(job_id, ()))
+        if futures and self._client is not None:
+            self._stop(futures)
+        return True
+
+    def _stop(self, futures: list) -> None:
+        keys = {f.key for f in futures}
+        busy = [addr for addr, running in self._client.processing().items() if keys & set(running)]
+        self._client.cancel(futures)
+        if busy:
+            threading.Thread(target=self._restart, args=(busy,), daemon=True).start()
+
+    def _restart(self, workers: list[str]) -> None:
+        try:
+            self._client.restart_workers(workers, timeout=60, raise_for_error=False)
+        except Exception:  # noqa: BLE001 - a cluster without nannies cannot restart workers
+            log.warning("could not restart workers %s after a cancel", workers, exc_info=True)
+
+    def close(self) -> None:
+        """Stop waiting on jobs (they stay queued or running in the store) and the cluster."""
+        self._closed = True
+        with self._lock:
+            futures = [f for fs in self._futures.values() for f in fs]
+            client, cluster = self._client, self._cluster
+            self._client = self._cluster = None
+        if client is not None:
+            if futures:
+                client.cancel(futures)
+            client.close()
+        if cluster is not None:
+            cluster.close()
