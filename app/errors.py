@@ -80,11 +80,25 @@ async def _invalid_input(request: Request, exc: InvalidInput) -> JSONResponse:
     return problem(422, "Invalid request", str(exc), errors=[{"field": exc.field, "message": exc.reason}])
 
 
+def _allowed(request: Request) -> str:
+    """Every method of every route at the request's path (Starlette names only the first
+    route's when several routes share a path)."""
+    from starlette.routing import Match
+
+    methods: set[str] = set()
+    for route in request.app.routes:
+        if getattr(route, "methods", None) and route.matches(request.scope)[0] != Match.NONE:
+            methods |= set(route.methods)
+    return ", ".join(sorted(methods))
+
+
 async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
     titles = {400: "Malformed request", 404: "Not found", 405: "Method not allowed", 409: "Conflict", 413: "Request body too large",
               415: "Unsupported media type"}
-    return problem(exc.status_code, titles.get(exc.status_code, "HTTP error"), str(exc.detail),
-                   headers=getattr(exc, "headers", None))
+    headers = getattr(exc, "headers", None)
+    if exc.status_code == 405:
+        headers = {**(headers or {}), "Allow": _allowed(request)}
+    return problem(exc.status_code, titles.get(exc.status_code, "HTTP error"), str(exc.detail), headers=headers)
 
 
 async def _busy(request: Request, exc: ServiceBusy) -> JSONResponse:

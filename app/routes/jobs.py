@@ -118,7 +118,7 @@ async def post_job(body: JobRequest, request: Request, response: Response) -> di
 
 @router.get("/jobs", operation_id="listJobs", response_model=JobList, summary="The jobs, newest first",
             responses={200: {"description": "A page of jobs"}, **PROBLEM_RESPONSES})
-def list_jobs(request: Request, offset: int = Query(0, ge=0, description="jobs to skip"),
+def list_jobs(request: Request, offset: int = Query(0, ge=0, le=2**62, description="jobs to skip"),
               limit: int = Query(50, ge=1, le=500, description="page size")) -> dict:
     store = request.app.state.store
     return {"jobs": [_job_json(r, store) for r in store.list(limit=limit, offset=offset)], "total": store.count(),
@@ -152,7 +152,7 @@ async def cancel_job(request: Request, job_id: str = _JobId) -> dict:
 async def get_results(request: Request, job_id: str = _JobId,
                       format: Literal["json", "jsonl", "csv"] = Query("json", description="json (paginated), "
                                                                           "jsonl or csv"),
-                      offset: int = Query(0, ge=0, description="results to skip"),
+                      offset: int = Query(0, ge=0, le=2**62, description="results to skip"),
                       limit: int = Query(1000, ge=1, le=100_000, description="page size")):
     rec = _record(request, job_id)
     store = request.app.state.store

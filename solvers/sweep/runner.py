@@ -8,14 +8,18 @@ progress is durable batch by batch.  A job is resumed by running its cases that 
 result; the store keeps a result at most once, so a batch that finished just before a
 crash and runs again adds nothing.
 
-Cancelling marks the job, cancels its tasks and restarts (through their nannies) the
-workers that were running them: a thread running HiGHS cannot be interrupted, a process
-can be killed, and that is what stops a long MILP within the 2 s the service promises.
+Cancelling marks the job, cancels its tasks and has the nannies of the workers running
+them kill those worker processes (each nanny starts a fresh one): a thread running HiGHS
+cannot be interrupted, a process can be killed, and that is what stops a long MILP
+within the 2 s the service promises.  A task of another job that shared such a worker is
+re-run elsewhere by Dask.
 """
 
 from __future__ import annotations
 
 import logging
+import os
+import signal
 import threading
 import uuid
 from concurrent.futures import CancelledError
@@ -47,6 +51,14 @@ def make_batches(cases: list[tuple[int, str, dict, float]], *, batch_seconds: fl
     if current:
         batches.append(current)
     return batches
+
+
+def _kill_worker_process(dask_worker) -> int:
+    """Run in a nanny: SIGKILL its worker process (a thread in HiGHS holds it; a graceful
+    close would wait for the solve), which the nanny then restarts.  The worker's pid."""
+    pid = dask_worker.process.process.pid
+    os.kill(pid, signal.SIGKILL)
+    return pid
 
 
 class SweepRunner:
@@ -178,13 +190,11 @@ class SweepRunner:
         busy = [addr for addr, running in self._client.processing().items() if keys & set(running)]
         self._client.cancel(futures)
         if busy:
-            threading.Thread(target=self._restart, args=(busy,), daemon=True).start()
-
-    def _restart(self, workers: list[str]) -> None:
-        try:
-            self._client.restart_workers(workers, timeout=60, raise_for_error=False)
-        except Exception:  # noqa: BLE001 - a cluster without nannies cannot restart workers
-            log.warning("could not restart workers %s after a cancel", workers, exc_info=True)
+            try:  # the nanny kills its worker process and starts a fresh one
+                self._client.run(_kill_worker_process, workers=busy, nanny=True)
+            except Exception:  # noqa: BLE001 - a worker without a nanny cannot be stopped this way
+                log.warning("could not stop workers %s after a cancel; their tasks run to the end", busy,
+                            exc_info=True)
 
     def close(self) -> None:
         """Stop waiting on jobs (they stay queued or running in the store) and the cluster."""

@@ -102,8 +102,8 @@ class JobStore:
         return conn
 
     def _migrate(self) -> None:
-        db = self._db()
         try:
+            db = self._db()
             found = db.execute("PRAGMA user_version").fetchone()[0]
         except sqlite3.DatabaseError as err:
             raise StoreError(f"{self.path} is not a job store: {err}") from None

@@ -1,6 +1,7 @@
 """Schemathesis against the live app, in-process: every check, every operation."""
 
 import os
+import tempfile
 from pathlib import Path
 
 import schemathesis
@@ -14,7 +15,8 @@ from app.main import create_app
 # (estimates; a simulation projected past the limit stops within its first twentieth);
 # they are service settings, not schema changes.
 APP = create_app(Settings(workers=2, request_timeout_s=4, max_sim_n=2000, max_curve_points=400, max_profile_n=2000,
-                          queue_length=8, queue_wait_s=10))
+                          queue_length=8, queue_wait_s=10,
+                          job_store=str(Path(tempfile.mkdtemp(prefix="advcoord-st-")) / "jobs.sqlite3")))
 CONFIG = SchemathesisConfig.from_path(str(Path(__file__).resolve().parents[2] / "schemathesis.toml"))
 schema = schemathesis.openapi.from_asgi("/openapi.json", APP, config=CONFIG)
 
