@@ -24,7 +24,7 @@ import threading
 import uuid
 from concurrent.futures import CancelledError
 
-from .operations import run_batch
+from .operations import run_batch, warm_up
 from .store import JobStore
 
 __all__ = ["SweepRunner", "make_batches"]
@@ -32,6 +32,9 @@ __all__ = ["SweepRunner", "make_batches"]
 log = logging.getLogger("advcoord.sweep")
 
 _KEY_PREFIX = "advcoord-"
+# Dask's statistical profiler samples each running task's stack every 10 ms: measured, it
+# slows millisecond solves by about a tenth; the local cluster's workers run without it.
+_WORKER_CONFIG = {"distributed.worker.profile.enabled": False}
 
 
 def make_batches(cases: list[tuple[int, str, dict, float]], *, batch_seconds: float, workers: int,
@@ -61,6 +64,32 @@ def _kill_worker_process(dask_worker) -> int:
     return pid
 
 
+class _Feed:
+    """A job's pending cases, handed out in batches of about ``batch_seconds`` of work.
+    The estimates err long (they are reasons to refuse), so the batches are sized by the
+    estimates scaled by the measured ratio of seconds taken to seconds estimated."""
+
+    def __init__(self, cases, batch_seconds: float, workers: int):
+        self.cases, self.at, self.workers, self.batch_seconds = cases, 0, workers, batch_seconds
+        self.ratio, self.spent, self.estimated = 1.0, 0.0, 0.0
+
+    def next(self) -> list:
+        rest = self.cases[self.at:]
+        if not rest:
+            return []
+        left = self.ratio * sum(c[3] for c in rest[:5000])
+        batch = make_batches(rest[:5000], batch_seconds=self.batch_seconds / self.ratio,
+                             workers=self.workers, max_cases=1000)[0] if left > 0 else rest[:1]
+        self.at += len(batch)
+        return batch
+
+    def learn(self, batch, rows) -> None:
+        self.estimated += sum(c[3] for c in batch)
+        self.spent += sum(r[4] for r in rows)
+        if self.estimated > 0 and self.spent > 0:
+            self.ratio = max(self.spent / self.estimated, 1e-3)
+
+
 class SweepRunner:
     """Runs the jobs of ``store`` on a Dask cluster: a ``LocalCluster`` of ``workers``
     processes (one thread each) started on first use, or the scheduler at ``scheduler``."""
@@ -85,13 +114,17 @@ class SweepRunner:
             return self._client
 
     def _connect(self):
+        import dask
         from distributed import Client, LocalCluster
 
         if self.scheduler:
             return Client(self.scheduler, timeout=30)
-        self._cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
-                                     dashboard_address=None, silence_logs=logging.ERROR, scheduler_port=0)
-        return Client(self._cluster)
+        with dask.config.set(_WORKER_CONFIG):
+            self._cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
+                                         dashboard_address=None, silence_logs=logging.ERROR, scheduler_port=0)
+        client = Client(self._cluster)
+        client.run(warm_up)
+        return client
 
     @property
     def started(self) -> bool:
@@ -145,23 +178,31 @@ class SweepRunner:
 
         if not self.store.set_state(job_id, "running", only_from=("queued", "running")):
             return
-        pending = self.store.pending_cases(job_id)
         client = self.client
-        batches = make_batches(pending, batch_seconds=self.batch_seconds, workers=max(self.worker_count(), 1))
-        futures = {}
-        for batch in batches:
-            key = f"{_KEY_PREFIX}{job_id}-{batch[0][0]}-{uuid.uuid4().hex[:8]}"
-            fut = client.submit(run_batch, [(i, kind, p) for i, kind, p, _ in batch], key=key, pure=False)
-            futures[fut] = batch
+        feed = _Feed(self.store.pending_cases(job_id), self.batch_seconds, max(self.worker_count(), 1))
+        running = as_completed()
         with self._lock:
-            self._futures[job_id] = list(futures)
-        if job_id in self._cancelled:
-            client.cancel(list(futures))
-            return
-        for fut in as_completed(list(futures)):
+            self._futures[job_id] = futures = []
+        submitted: dict = {}
+
+        def submit_more():
+            while len(running.futures) < 2 * feed.workers and (batch := feed.next()):
+                key = f"{_KEY_PREFIX}{job_id}-{batch[0][0]}-{uuid.uuid4().hex[:8]}"
+                fut = client.submit(run_batch, [(i, kind, p) for i, kind, p, _ in batch], key=key, pure=False)
+                submitted[fut.key] = batch
+                futures.append(fut)
+                running.add(fut)
+
+        submit_more()
+        for fut in running:
             if job_id in self._cancelled or self._closed:
                 return
-            self.store.add_results(job_id, self._rows(fut, futures[fut]))
+            batch = submitted.pop(fut.key)
+            rows = self._rows(fut, batch)
+            feed.learn(batch, rows)
+            self.store.add_results(job_id, rows)
+            futures.remove(fut)
+            submit_more()
         self.store.set_state(job_id, "done", only_from=("running",))
 
     @staticmethod
