@@ -10,7 +10,7 @@ COPY app ./app
 RUN python3 -m venv /opt/venv \
     && /opt/venv/bin/pip install --no-cache-dir --upgrade pip==26.3 \
     && /opt/venv/bin/pip install --no-cache-dir . \
-    && /opt/venv/bin/python -c "from app.jobs import warm_up; warm_up()"
+    && /opt/venv/bin/python -c "from solvers.sweep.operations import warm_up; warm_up()"
 
 FROM ${BASE}
 RUN useradd --create-home --uid 10001 --shell /usr/sbin/nologin advcoord
@@ -20,7 +20,8 @@ ENV PATH=/opt/venv/bin:$PATH \
     MPLCONFIGDIR=/tmp/matplotlib \
     PORT=8000 \
     UVICORN_WORKERS=1 \
-    ADVCOORD_WORKERS=2
+    ADVCOORD_WORKERS=2 \
+    ADVCOORD_JOB_STORE=/home/advcoord/data/jobs.sqlite3
 USER 10001
 WORKDIR /home/advcoord
 EXPOSE 8000
