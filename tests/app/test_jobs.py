@@ -6,19 +6,27 @@ import time
 
 import psutil
 import pytest
+from fastapi.testclient import TestClient
+
+from app.main import create_app
+from solvers.sweep import without_timings
+
+from .conftest import TEST_SETTINGS
 
 FINAL = ("done", "failed", "cancelled")
+
+
+@pytest.fixture(scope="module")
+def client(tmp_path_factory):
+    """An app of its own, so that its Dask cluster stops with this module (an idle cluster
+    still takes some CPU, which timed checks elsewhere would feel)."""
+    store = tmp_path_factory.mktemp("jobs") / "jobs.sqlite3"
+    with TestClient(create_app(TEST_SETTINGS.model_copy(update={"job_store": str(store)}))) as c:
+        yield c
 _SYNC = {"worst-case": "/v1/worst-case", "realize": "/v1/realize", "simulate": "/v1/simulate",
          "validate": "/v1/validate", "curve": "/v1/curve"}
 
 
-def stable(value):
-    """A result without its timings (wall-clock seconds and rates differ between runs)."""
-    if isinstance(value, dict):
-        return {k: stable(v) for k, v in value.items() if "seconds" not in k and "per_second" not in k}
-    if isinstance(value, list):
-        return [stable(v) for v in value]
-    return value
 
 
 def wait(client, job_id, timeout=240, seen=None):
@@ -76,7 +84,7 @@ def test_a_sweep_of_200_mixed_cases_equals_the_cases_solved_one_by_one(client):
             sync = client.post(_SYNC[spec["operation"]], json=res["input"])
             if sync.status_code == 200:
                 assert res["status"] == "ok", res["error"]
-                assert stable(res["result"]) == stable(sync.json())
+                assert without_timings(res["result"]) == without_timings(sync.json())
             else:
                 assert sync.status_code == 422 and res["status"] == "error"
                 assert res["error"] == sync.json()["detail"]

@@ -4,6 +4,7 @@ import os
 import tempfile
 from pathlib import Path
 
+import pytest
 import schemathesis
 from hypothesis import HealthCheck, settings
 from schemathesis.config import SchemathesisConfig
@@ -19,6 +20,15 @@ APP = create_app(Settings(workers=2, request_timeout_s=4, max_sim_n=2000, max_cu
                           job_store=str(Path(tempfile.mkdtemp(prefix="advcoord-st-")) / "jobs.sqlite3")))
 CONFIG = SchemathesisConfig.from_path(str(Path(__file__).resolve().parents[2] / "schemathesis.toml"))
 schema = schemathesis.openapi.from_asgi("/openapi.json", APP, config=CONFIG)
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _stop_job_cluster():
+    """Generated jobs start a Dask cluster; it stops with this module."""
+    yield
+    runner = getattr(APP.state, "runner", None)
+    if runner is not None:
+        runner.close()
 
 
 @schema.parametrize()

@@ -37,9 +37,14 @@ def test_a_tiling_pays_whole_periods_only():
     assert int(sy.sum()) == 4 and int(sx.sum()) == 2  # two periods (6 adversaries), not a third's part
 
 
-def test_a_large_graph_keeps_the_heuristic_attack_with_the_milp_bound():
+def test_a_large_graph_keeps_the_heuristic_attack_with_the_milp_bound(monkeypatch):
     from solvers import worst_case
+    from solvers.graph import solve
 
+    # The tiling that beats all-y on this ring is found after about 1.5 s alone (0.86 at
+    # 1 s, 0.69 at 2 s): give the heuristic 4 of the 5 s so that the check does not hang on
+    # the machine's load.
+    monkeypatch.setattr(solve, "HEURISTIC_SHARE", 0.8)
     wc = worst_case("SI", alpha="3/10", gamma="3/5", graph={"family": "ring", "n": 600}, time_limit=5)
     assert wc.attack.efficiency == wc.efficiency < Fraction(10, 13)  # better than holding all at y
     assert not wc.proven or wc.efficiency == wc.certificate.lower_bound
