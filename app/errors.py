@@ -13,7 +13,8 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from solvers import InvalidInput
 
-__all__ = ["PROBLEM", "ServiceBusy", "SolveTimeout", "problem", "install_error_handlers", "PROBLEM_RESPONSES"]
+__all__ = ["PROBLEM", "ServiceBusy", "SolveTimeout", "problem", "field_path", "field_message", "install_error_handlers",
+           "PROBLEM_RESPONSES"]
 
 PROBLEM = "application/problem+json"
 
@@ -31,7 +32,7 @@ def problem(status: int, title: str, detail: str, *, headers: dict | None = None
     return JSONResponse(body, status_code=status, media_type=PROBLEM, headers=headers)
 
 
-def _field_path(error: dict) -> str:
+def field_path(error: dict) -> str:
     path = ""
     for part in error["loc"]:
         if part in ("body", "query", "path"):
@@ -40,7 +41,7 @@ def _field_path(error: dict) -> str:
     return path or "body"
 
 
-def _message(error: dict) -> str:
+def field_message(error: dict) -> str:
     msg = error["msg"]
     for prefix in ("Value error, ", "Assertion failed, "):
         msg = msg.removeprefix(prefix)
@@ -71,7 +72,7 @@ async def _validation(request: Request, exc: RequestValidationError) -> JSONResp
     if request.method in ("POST", "PUT") and body_missing_type and not _is_json(request):
         detail = "body: send a JSON object with the header content-type: application/json"
         return problem(415, "Unsupported media type", detail, errors=[{"field": "body", "message": detail[6:]}])
-    errors = [{"field": _field_path(e), "message": _message(e)} for e in raw]
+    errors = [{"field": field_path(e), "message": field_message(e)} for e in raw]
     first = errors[0] if errors else {"field": "body", "message": "invalid request"}
     return problem(422, "Invalid request", f"{first['field']}: {first['message']}", errors=errors)
 

@@ -18,7 +18,7 @@ import time
 
 import tempfile
 
-from solvers.sweep import JobStore, SweepRunner, run_sweep
+from solvers.sweep import JobStore, SweepRunner, run_sweep, without_timings
 from solvers.sweep.local import prepare_sweep
 from solvers.sweep.operations import run_case, warm_up
 
@@ -38,12 +38,6 @@ def graph_spec(count: int) -> dict:
     return {"operation": "worst-case", "cases": cases}
 
 
-def _stable(value):
-    if isinstance(value, dict):
-        return {k: _stable(v) for k, v in value.items() if "seconds" not in k}
-    if isinstance(value, list):
-        return [_stable(v) for v in value]
-    return value
 
 
 def loop(spec: dict) -> tuple[float, list]:
@@ -90,7 +84,7 @@ def main() -> None:
         t_loop, r_loop = loop(spec)
         t_warm, r_warm = warm(runner, spec)
         t_cold, r_cold = cold(spec, args.workers)
-        same = all([_stable(a) for a in r_loop] == [_stable(b) for b in r] for r in (r_warm, r_cold))
+        same = all([without_timings(a) for a in r_loop] == [without_timings(b) for b in r] for r in (r_warm, r_cold))
         overhead = (t_warm - t_loop / args.workers) / n * 1000
         print(f"| {name} | {n} | {t_loop:.1f} | {t_warm:.1f} | {t_loop / t_warm:.2f}× | {overhead:.2f} | "
               f"{t_cold:.1f} | {t_loop / t_cold:.2f}× | {'yes' if same else 'NO'} |", flush=True)

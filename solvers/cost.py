@@ -13,7 +13,7 @@ from fractions import Fraction
 
 from .errors import InvalidInput
 
-__all__ = ["worst_case_seconds", "curve_seconds", "figure_seconds", "check_time"]
+__all__ = ["worst_case_seconds", "curve_seconds", "figure_seconds", "simulation_seconds", "check_time"]
 
 _MILP_BASE, _MILP_PER_Q = 0.05, 8e-7  # column generation, one family (SI or DI)
 _EXACT_BASE, _EXACT_PER_P = 0.01, 3e-6  # SI envelope: ~2·min(p+1, q) candidate lengths per x-run
@@ -45,6 +45,16 @@ def worst_case_seconds(model: str, alpha: Fraction, n: int | None, method: str, 
     if method == "exact":
         return exact
     return families * _milp_family(alpha) + (exact if cross_check else 0.0)
+
+
+_STEP = 1e-8  # one simulated revision step (bench_simulate: about 10⁸ steps/s)
+
+
+def simulation_seconds(steps: int, replicas: int) -> float:
+    """A rough estimate of a simulation's seconds (steps where no one changes are skipped,
+    so real runs are often shorter); the synchronous service judges simulations by their
+    measured pace instead."""
+    return _STEP * steps * replicas + 0.01
 
 
 def curve_seconds(model: str, alpha: Fraction, n: int | None, method: str, points: int) -> float:

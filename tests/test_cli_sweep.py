@@ -83,3 +83,10 @@ def test_jobs_list_follow_and_results_talk_to_a_running_service(tmp_path, capsys
     assert "has already ended" in text.err and "404: id: no job 0123456789abcdef" in text.err
     rows = list(csv.DictReader(out.open()))
     assert {(r["alpha"], r["gamma"]): r["efficiency"] for r in rows} == EXPECTED
+
+
+def test_sweep_refuses_an_unknown_results_format_before_running(tmp_path, capsys):
+    spec = tmp_path / "spec.toml"
+    spec.write_text(SPEC_TOML)
+    assert main(["sweep", str(spec), "--out", str(tmp_path / "r.xlsx")]) == 2
+    assert capsys.readouterr().err.startswith("advcoord: error: out: the file name must end in .csv, .jsonl or .json")

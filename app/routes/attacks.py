@@ -7,7 +7,7 @@ from fractions import Fraction
 from fastapi import APIRouter, Request
 
 from solvers import InvalidInput
-from solvers.cost import worst_case_seconds
+from solvers.cost import simulation_seconds, worst_case_seconds
 
 from ..dispatch import (Limits, Prepared, alpha_text, check_ring, gamma_text, graph_spec, refuse_if_too_long,
                         run_prepared, sync_limits)
@@ -20,7 +20,6 @@ router = APIRouter(prefix="/v1", tags=["attacks"])
 __all__ = ["router", "prepare_realize", "prepare_validate", "prepare_simulate"]
 
 _SIM_MARGIN_S = 1.0  # a simulation projected past (request time limit − this) is refused with 422
-_STEP_SECONDS = 1e-8  # a job's rough estimate per simulated step (bench_simulate: ~10⁸ steps/s)
 
 
 def prepare_realize(body: RealizeRequest, lim: Limits) -> Prepared:
@@ -84,7 +83,7 @@ def _sim_time_limit(lim: Limits) -> float:
 def prepare_simulate(body: SimulateRequest, lim: Limits) -> Prepared:
     if (body.attack is None) == (body.policy is None):
         raise InvalidInput("attack", "give exactly one of 'attack' and 'policy'")
-    estimate = min(_STEP_SECONDS * body.steps * body.replicas + 0.01, lim.timeout_s)
+    estimate = min(simulation_seconds(body.steps, body.replicas), lim.timeout_s)
     if body.graph is not None:
         return Prepared("simulate_graph", _simulate_graph(body, lim), estimate, cacheable=False)
     cfg = lim.settings

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import asyncio
 import time
+from fractions import Fraction
 from typing import Literal
 
 from fastapi import APIRouter, Path, Query, Request, Response
@@ -22,7 +23,7 @@ from solvers.sweep.rows import flat_row, json_record, plot_rows, rows_csv, rows_
 from solvers.sweep.spec import Case, case_field, expand
 
 from ..dispatch import Limits
-from ..errors import PROBLEM_RESPONSES, _field_path, _message
+from ..errors import PROBLEM_RESPONSES, field_message, field_path
 from ..schemas.jobs import JobList, JobRequest, JobResponse, JobResults
 from ..schemas.protect import ProtectionCurveRequest, ProtectRequest
 from ..schemas.requests import CurveRequest, RealizeRequest, SimulateRequest, ValidateRequest, WorstCaseRequest
@@ -56,7 +57,7 @@ def _prepare_case(op: str, case: Case, lim: Limits) -> tuple[str, dict, float, d
         body = model.model_validate(case.body)
     except ValidationError as err:
         first = err.errors()[0]
-        raise _invalid(case, _field_path(first), _message(first)) from None
+        raise _invalid(case, field_path(first), field_message(first)) from None
     try:
         prepared = prepare(body, lim)
     except InvalidInput as err:
@@ -88,8 +89,6 @@ def _job_json(rec, store) -> dict:
 
 
 def _rational(text: str) -> dict:
-    from fractions import Fraction
-
     return {"exact": text, "value": float(Fraction(text))}
 
 

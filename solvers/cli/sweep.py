@@ -52,23 +52,25 @@ def _load_spec(path: str) -> dict:
         raise InvalidInput("spec", f"{path} is not valid {'TOML' if path.endswith('.toml') else 'JSON'}: {err}") from None
 
 
+_OUT_SUFFIXES = (".csv", ".jsonl", ".json")
+
+
 def _write_results(out: str, outcome) -> None:
+    """The results in the format of ``out``'s suffix (checked before the sweep ran)."""
     from ..sweep.rows import rows_csv, rows_jsonl
 
     if out.endswith(".csv"):
         Path(out).write_text(rows_csv(list(outcome.rows)))
     elif out.endswith(".jsonl"):
         Path(out).write_text(rows_jsonl(list(outcome.records)))
-    elif out.endswith(".json"):
-        Path(out).write_text(json.dumps(list(outcome.records), indent=1))
     else:
-        raise InvalidInput("out", f"the file name must end in .csv, .jsonl or .json, got {out!r}")
+        Path(out).write_text(json.dumps(list(outcome.records), indent=1))
 
 
 def sweep_command(args) -> int:
     from ..sweep import plot_rows, run_sweep
 
-    if not args.out.endswith((".csv", ".jsonl", ".json")):
+    if not args.out.endswith(_OUT_SUFFIXES):
         raise InvalidInput("out", f"the file name must end in .csv, .jsonl or .json, got {args.out!r}")
     if args.figure and not args.x:
         raise InvalidInput("x", "--figure needs --x (the column along x)")

@@ -18,7 +18,7 @@ from fractions import Fraction
 
 from ..errors import InvalidInput
 
-__all__ = ["flat_row", "rows_csv", "rows_jsonl", "json_record", "plot_rows"]
+__all__ = ["flat_row", "rows_csv", "rows_jsonl", "json_record", "plot_rows", "without_timings"]
 
 _ROW_HEAD = ("case", "status", "error", "seconds")
 
@@ -53,6 +53,16 @@ def json_record(index: int, body: dict, ok: bool, result: dict | None, error: st
     """The JSON Lines record of one case: the case, its status and the full result."""
     return {"case": index, "input": body, "status": "ok" if ok else "error", "error": error,
             "seconds": round(seconds, 6), "result": result}
+
+
+def without_timings(value):
+    """A result without its wall-clock fields (keys naming seconds or a per-second rate),
+    to compare two runs of the same case: everything else is reproducible exactly."""
+    if isinstance(value, dict):
+        return {k: without_timings(v) for k, v in value.items() if "seconds" not in k and "per_second" not in k}
+    if isinstance(value, list):
+        return [without_timings(v) for v in value]
+    return value
 
 
 def rows_csv(rows: list[dict]) -> str:

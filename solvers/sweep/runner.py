@@ -37,22 +37,33 @@ _KEY_PREFIX = "advcoord-"
 _WORKER_CONFIG = {"distributed.worker.profile.enabled": False}
 
 
+def _target(work: float, batch_seconds: float, workers: int) -> float:
+    """Seconds of work per task: ``batch_seconds``, less when the work left is small (about
+    four tasks per worker, so that every worker has some)."""
+    return max(min(batch_seconds, work / (4 * max(workers, 1))), 0.02)
+
+
+def _batch_end(cases, start: int, target: float, max_cases: int, scale: float = 1.0) -> int:
+    """Where the batch from ``start`` ends: at least one case, then cases while their
+    estimates (× ``scale``) fit in ``target`` seconds and there are at most ``max_cases``."""
+    end, work = start + 1, scale * cases[start][3]
+    while end < len(cases) and end - start < max_cases and work + scale * cases[end][3] <= target:
+        work += scale * cases[end][3]
+        end += 1
+    return end
+
+
 def make_batches(cases: list[tuple[int, str, dict, float]], *, batch_seconds: float, workers: int,
                  max_cases: int = 1000) -> list[list[tuple[int, str, dict, float]]]:
     """Consecutive cases grouped into tasks of about ``batch_seconds`` of estimated work,
     smaller when the job is small (at least about four tasks per worker, so that every
     worker has work), never more than ``max_cases`` cases."""
-    total = sum(c[3] for c in cases)
-    target = max(min(batch_seconds, total / (4 * max(workers, 1))), 0.02)
-    batches, current, work = [], [], 0.0
-    for case in cases:
-        if current and (work + case[3] > target or len(current) >= max_cases):
-            batches.append(current)
-            current, work = [], 0.0
-        current.append(case)
-        work += case[3]
-    if current:
-        batches.append(current)
+    target = _target(sum(c[3] for c in cases), batch_seconds, workers)
+    batches, at = [], 0
+    while at < len(cases):
+        end = _batch_end(cases, at, target, max_cases)
+        batches.append(cases[at:end])
+        at = end
     return batches
 
 
@@ -72,15 +83,15 @@ class _Feed:
     def __init__(self, cases, batch_seconds: float, workers: int):
         self.cases, self.at, self.workers, self.batch_seconds = cases, 0, workers, batch_seconds
         self.ratio, self.spent, self.estimated = 1.0, 0.0, 0.0
+        self.left = sum(c[3] for c in cases)  # estimated seconds not handed out yet
 
     def next(self) -> list:
-        rest = self.cases[self.at:]
-        if not rest:
+        if self.at >= len(self.cases):
             return []
-        left = self.ratio * sum(c[3] for c in rest[:5000])
-        batch = make_batches(rest[:5000], batch_seconds=self.batch_seconds / self.ratio,
-                             workers=self.workers, max_cases=1000)[0] if left > 0 else rest[:1]
-        self.at += len(batch)
+        target = _target(self.ratio * self.left, self.batch_seconds, self.workers)
+        end = _batch_end(self.cases, self.at, target, 1000, self.ratio)
+        batch = self.cases[self.at:end]
+        self.at, self.left = end, self.left - sum(c[3] for c in batch)
         return batch
 
     def learn(self, batch, rows) -> None:

@@ -17,7 +17,7 @@ import itertools
 import math
 from fractions import Fraction
 
-from ..cost import curve_seconds, worst_case_seconds
+from ..cost import curve_seconds, simulation_seconds, worst_case_seconds
 from ..errors import InvalidInput
 from ..model import parse_alpha, parse_gamma
 from ..ring.segments import parse_model
@@ -25,7 +25,6 @@ from ..ring.segments import parse_model
 __all__ = ["OPERATIONS", "MAX_SWEEP_CASES", "Case", "expand", "case_count", "case_field", "library_case"]
 
 MAX_SWEEP_CASES = 1_000_000
-_STEP_SECONDS = 1e-8  # rough seconds per simulated step (bench_simulate: ~10⁸ steps/s)
 
 # operation: (required fields, optional fields) of its request body
 OPERATIONS: dict[str, tuple[frozenset, frozenset]] = {
@@ -145,7 +144,7 @@ def _simulate(body: dict, time_limit: float) -> tuple[str, dict, float]:
         raise InvalidInput("attack", "give exactly one of 'attack' and 'policy'")
     payload = {"beta": 25, "steps": 1_000_000, "replicas": 1, "seed": 0, "initial": None, **body,
                "time_limit": time_limit}
-    estimate = _STEP_SECONDS * payload["steps"] * payload["replicas"] + 0.01
+    estimate = simulation_seconds(payload["steps"], payload["replicas"])
     if "graph" in body:
         if "policy" in body:
             payload["policy"] = {"x_adversaries": [], "y_adversaries": [], **body["policy"]}

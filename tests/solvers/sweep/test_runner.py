@@ -12,7 +12,7 @@ import pytest
 
 from solvers import worst_case
 from solvers.report import worst_case_json
-from solvers.sweep import run_sweep
+from solvers.sweep import run_sweep, without_timings
 
 SPEC = {"operation": "worst-case", "base": {"model": "SI"},
         "grid": {"alpha": ["1/10", "1/2"], "gamma": ["0", "1/5", "3/5"], "n": [None, 10]}}
@@ -23,12 +23,6 @@ def _expected():
             for g in ("0", "1/5", "3/5") for n in (None, 10)]
 
 
-def _stable(value):
-    if isinstance(value, dict):
-        return {k: _stable(v) for k, v in value.items() if "seconds" not in k}
-    if isinstance(value, list):
-        return [_stable(v) for v in value]
-    return value
 
 
 def _children() -> set[int]:
@@ -42,7 +36,7 @@ def test_a_local_cluster_sweep_matches_the_library_and_leaves_no_process(tmp_pat
     before = _children()
     out = run_sweep(SPEC, store_path=str(tmp_path / "s.sqlite3"), workers=2)
     assert out.state == "done" and out.total == 12
-    assert [_stable(r["result"]) for r in out.records] == [_stable(e) for e in _expected()]
+    assert [without_timings(r["result"]) for r in out.records] == [without_timings(e) for e in _expected()]
     deadline = time.monotonic() + 10
     while _children() - before and time.monotonic() < deadline:
         time.sleep(0.1)
@@ -85,4 +79,4 @@ def test_a_sweep_runs_on_an_external_scheduler_and_worker(external_cluster, tmp_
         assert len(workers) == 1
     out = run_sweep(SPEC, store_path=str(tmp_path / "s.sqlite3"), scheduler=external_cluster)
     assert out.state == "done"
-    assert [_stable(r["result"]) for r in out.records] == [_stable(e) for e in _expected()]
+    assert [without_timings(r["result"]) for r in out.records] == [without_timings(e) for e in _expected()]

@@ -93,3 +93,18 @@ def test_batches_hold_about_a_second_and_keep_every_worker_busy(estimates, worke
     batches = make_batches(cases, batch_seconds=1.0, workers=workers)
     assert [len(b) for b in batches] == sizes
     assert [c for b in batches for c in b] == cases
+
+
+def test_batches_grow_when_cases_run_faster_than_estimated():
+    from solvers.sweep.runner import _Feed
+
+    feed = _Feed([(i, "worst_case", {}, 0.125) for i in range(1000)], batch_seconds=1.0, workers=2)
+    first = feed.next()
+    assert len(first) == 8  # 1 s of estimated work
+    feed.learn(first, [(c[0], True, {}, "", 0.0078125) for c in first])  # each took 1/16 of its estimate
+    second = feed.next()
+    assert len(second) == 124  # 992 × 1/128 s = 7.75 s left, over 4 tasks per worker: 0.97 s each
+    rest = []
+    while batch := feed.next():
+        rest += batch
+    assert [c[0] for c in first + second + rest] == list(range(1000))
