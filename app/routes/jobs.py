@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import asyncio
 import time
-from fractions import Fraction
 from typing import Literal
 
 from fastapi import APIRouter, Path, Query, Request, Response
@@ -18,6 +17,7 @@ from pydantic import ValidationError
 from starlette.exceptions import HTTPException
 
 from solvers import InvalidInput
+from solvers.report import rational_json
 from solvers.ring.figure import FORMATS
 from solvers.sweep.rows import flat_row, json_record, plot_rows, rows_csv, rows_jsonl
 from solvers.sweep.spec import Case, case_field, expand
@@ -84,12 +84,8 @@ def _job_json(rec, store) -> dict:
                          "fraction": rec.done / rec.total if rec.total else 1.0},
             "estimate_s": rec.estimate_s, "created": rec.created, "started": rec.started, "finished": rec.finished,
             "elapsed_s": elapsed, "eta_s": eta, "error": rec.error,
-            "best": None if best is None else {"case": best[0], "efficiency": _rational(best[1])},
+            "best": None if best is None else {"case": best[0], "efficiency": rational_json(best[1])},
             "results_url": f"/v1/jobs/{rec.id}/results"}
-
-
-def _rational(text: str) -> dict:
-    return {"exact": text, "value": float(Fraction(text))}
 
 
 def _record(request: Request, job_id: str):

@@ -137,10 +137,6 @@ class SweepRunner:
         client.run(warm_up)
         return client
 
-    @property
-    def started(self) -> bool:
-        return self._client is not None
-
     def worker_count(self) -> int:
         return len(self.client.scheduler_info(n_workers=-1)["workers"])
 
@@ -197,7 +193,8 @@ class SweepRunner:
         submitted: dict = {}
 
         def submit_more():
-            while len(running.futures) < 2 * feed.workers and (batch := feed.next()):
+            while (job_id not in self._cancelled and len(running.futures) < 2 * feed.workers
+                   and (batch := feed.next())):
                 key = f"{_KEY_PREFIX}{job_id}-{batch[0][0]}-{uuid.uuid4().hex[:8]}"
                 fut = client.submit(run_batch, [(i, kind, p) for i, kind, p, _ in batch], key=key, pure=False)
                 submitted[fut.key] = batch
@@ -226,8 +223,9 @@ class SweepRunner:
             return [(i, False, None, f"task failed: {type(err).__name__}: {err}", 0.0) for i, *_ in batch]
 
     def cancel(self, job_id: str) -> bool:
-        """Cancel a queued or running job: its tasks are cancelled and the workers running
-        them restarted (a running solve stops at once).  Whether the job was cancelled."""
+        """Cancel a queued or running job: its tasks are cancelled, and the workers running
+        them are killed by their nannies, which start fresh ones (a running solve stops at
+        once).  Whether the job was cancelled."""
         if not self.store.set_state(job_id, "cancelled", only_from=("queued", "running")):
             return False
         self._cancelled.add(job_id)

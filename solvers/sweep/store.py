@@ -20,6 +20,7 @@ import threading
 import time
 import uuid
 from dataclasses import dataclass
+from fractions import Fraction
 
 from ..errors import AdvcoordError
 
@@ -202,11 +203,16 @@ class JobStore:
         return [ResultRecord(i, bool(ok), None if r is None else json.loads(r), err, s, json.loads(body))
                 for i, ok, r, err, s, body in rows]
 
-    def best(self, job_id: str) -> tuple[int, str] | None:
-        """(case, exact efficiency) of the least proven efficiency among the job's results."""
-        row = self._db().execute("SELECT idx, efficiency FROM results WHERE job = ? AND efficiency IS NOT NULL "
-                                 "ORDER BY efficiency_float, idx LIMIT 1", (job_id,)).fetchone()
-        return None if row is None else (row[0], row[1])
+    def best(self, job_id: str) -> tuple[int, Fraction] | None:
+        """(case, efficiency) of the least proven efficiency among the job's results: the
+        floats find the candidates, the exact values decide between them."""
+        db = self._db()
+        low = db.execute("SELECT MIN(efficiency_float) FROM results WHERE job = ?", (job_id,)).fetchone()[0]
+        if low is None:
+            return None
+        rows = db.execute("SELECT idx, efficiency FROM results WHERE job = ? AND efficiency_float <= ?",
+                          (job_id, low + 1e-9)).fetchall()
+        return min(((i, Fraction(e)) for i, e in rows), key=lambda r: (r[1], r[0]))
 
     def close(self) -> None:
         conn = getattr(self._local, "conn", None)

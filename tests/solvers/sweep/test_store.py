@@ -1,4 +1,5 @@
 import sqlite3
+from fractions import Fraction
 
 import pytest
 
@@ -34,7 +35,7 @@ def test_results_are_kept_once_and_progress_follows(store):
     results = store.results(job)
     assert [(r.index, r.ok, r.result, r.error) for r in results] == [(1, True, eff, ""), (2, False, None, "alpha: bad")]
     assert results[0].body == CASES[1][3]
-    assert store.best(job) == (1, "3/4")
+    assert store.best(job) == (1, Fraction(3, 4))
 
 
 def test_an_unproven_efficiency_is_not_the_best(store):
@@ -86,3 +87,12 @@ def test_a_file_that_is_not_a_store_is_refused(tmp_path):
     path.write_bytes(b"not a database at all, just text" * 100)
     with pytest.raises(StoreError, match="is not a job store"):
         JobStore(path)
+
+
+def test_the_best_is_decided_exactly_where_the_floats_tie(store):
+    a, b = Fraction(10**17, 10**17 + 1), Fraction(10**17 - 1, 10**17)  # a > b, the same double
+    assert float(a) == float(b) and a > b
+    job = store.create("worst-case", {}, CASES)
+    store.add_results(job, [(0, True, {"efficiency": {"exact": str(a), "value": float(a)}, "proven": True}, "", 0.1),
+                            (1, True, {"efficiency": {"exact": str(b), "value": float(b)}, "proven": True}, "", 0.1)])
+    assert store.best(job) == (1, b)
