@@ -2,7 +2,8 @@
 # Build the Dockerfile with buildah (no Docker engine, no registry) and smoke-test it.
 #  1. a Debian bookworm base (python3.11, venv) made locally with debootstrap;
 #  2. `buildah bud --isolation chroot` of the Dockerfile on that base (pip reaches PyPI);
-#  3. `buildah run`: start uvicorn as the image's user, wait for /readyz, ask one worst case.
+#  3. `buildah run`: start uvicorn as the image's user, wait for /readyz, ask one worst case,
+#     run a two-case job on the image's Dask cluster (its store in /home/advcoord/data).
 # Needs root, buildah and debootstrap (apt-get install buildah debootstrap) and about
 # 1.5 GB of disk: the base root filesystem (~0.25 GB in $ADVCOORD_BASE_CACHE) and buildah's
 # vfs storage of the base and the image (~1.2 GB under /var/lib/containers).
@@ -105,7 +106,23 @@ req = urllib.request.Request(url + "/v1/worst-case", data=json.dumps(
     {"model": "SI", "alpha": "3/10", "gamma": "3/5"}).encode(), headers={"content-type": "application/json"})
 body = json.load(urllib.request.urlopen(req))
 print("worst-case SI 3/10 3/5:", body["efficiency"]["exact"], body["certificate"]["status"], "proven", body["proven"])
-sys.exit(0 if body["efficiency"]["exact"] == "43/65" and body["proven"] else 1)
+if body["efficiency"]["exact"] != "43/65" or not body["proven"]:
+    sys.exit(1)
+req = urllib.request.Request(url + "/v1/jobs", data=json.dumps(
+    {"operation": "worst-case", "base": {"model": "SI", "alpha": "3/10"}, "grid": {"gamma": ["0", "3/5"]}}).encode(),
+    headers={"content-type": "application/json"})
+job = json.load(urllib.request.urlopen(req))
+for _ in range(240):
+    job = json.load(urllib.request.urlopen(url + "/v1/jobs/" + job["id"]))
+    if job["state"] != "queued" and job["state"] != "running":
+        break
+    time.sleep(0.5)
+rows = json.load(urllib.request.urlopen(url + "/v1/jobs/" + job["id"] + "/results"))["results"]
+values = [r["result"]["efficiency"]["exact"] for r in rows]
+print("job on Dask:", job["state"], values)
+import os
+print("job store:", [f for f in os.listdir("/home/advcoord/data") if f.endswith(".sqlite3")])
+sys.exit(0 if job["state"] == "done" and values == ["1", "43/65"] else 1)
 PY
 '
 echo "== image OK (scripts/check-image.sh --clean frees the disk)"
