@@ -70,7 +70,7 @@ def _checked_cases(spec: dict, lim: Limits) -> tuple[str, list]:
     return op, [_prepare_case(op, case, lim) for case in cases]
 
 
-def _job_json(rec, store) -> dict:
+def _job_json(rec, store, runner) -> dict:
     now = time.time()
     elapsed = 0.0 if rec.started is None else (rec.finished or now) - rec.started
     eta = None
@@ -85,6 +85,7 @@ def _job_json(rec, store) -> dict:
             "estimate_s": rec.estimate_s, "created": rec.created, "started": rec.started, "finished": rec.finished,
             "elapsed_s": elapsed, "eta_s": eta, "error": rec.error,
             "best": None if best is None else {"case": best[0], "efficiency": rational_json(best[1])},
+            "live": runner.live(rec.id) if rec.state == "running" else None,
             "results_url": f"/v1/jobs/{rec.id}/results"}
 
 
@@ -108,16 +109,16 @@ async def post_job(body: JobRequest, request: Request, response: Response) -> di
     job_id = await asyncio.to_thread(store.create, op, spec, cases)
     runner.submit(job_id)
     response.headers["Location"] = f"/v1/jobs/{job_id}"
-    return _job_json(store.get(job_id), store)
+    return _job_json(store.get(job_id), store, runner)
 
 
 @router.get("/jobs", operation_id="listJobs", response_model=JobList, summary="The jobs, newest first",
             responses={200: {"description": "A page of jobs"}, **PROBLEM_RESPONSES})
 def list_jobs(request: Request, offset: int = Query(0, ge=0, le=2**62, description="jobs to skip"),
               limit: int = Query(50, ge=1, le=500, description="page size")) -> dict:
-    store = request.app.state.store
-    return {"jobs": [_job_json(r, store) for r in store.list(limit=limit, offset=offset)], "total": store.count(),
-            "offset": offset, "limit": limit}
+    store, runner = request.app.state.store, request.app.state.runner
+    jobs = [_job_json(r, store, runner) for r in store.list(limit=limit, offset=offset)]
+    return {"jobs": jobs, "total": store.count(), "offset": offset, "limit": limit}
 
 
 @router.get("/jobs/{job_id}", operation_id="getJob", response_model=JobResponse,
@@ -125,7 +126,7 @@ def list_jobs(request: Request, offset: int = Query(0, ge=0, le=2**62, descripti
             responses={200: {"description": "The job"}, 404: _NOT_FOUND,
                        **PROBLEM_RESPONSES})
 def get_job(request: Request, job_id: str = _JobId) -> dict:
-    return _job_json(_record(request, job_id), request.app.state.store)
+    return _job_json(_record(request, job_id), request.app.state.store, request.app.state.runner)
 
 
 @router.delete("/jobs/{job_id}", operation_id="cancelJob", response_model=JobResponse,
@@ -136,7 +137,7 @@ async def cancel_job(request: Request, job_id: str = _JobId) -> dict:
     rec = _record(request, job_id)
     if not await asyncio.to_thread(request.app.state.runner.cancel, job_id):
         raise HTTPException(409, f"id: job {job_id} has already ended ({rec.state})")
-    return _job_json(_record(request, job_id), request.app.state.store)
+    return _job_json(_record(request, job_id), request.app.state.store, request.app.state.runner)
 
 
 @router.get("/jobs/{job_id}/results", operation_id="getJobResults", response_model=JobResults,

@@ -8,7 +8,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from .responses import _f
 
-__all__ = ["JobRequest", "JobProgress", "JobResponse", "JobList", "JobResults", "OPERATION_NAMES"]
+__all__ = ["JobRequest", "JobProgress", "JobLive", "JobResponse", "JobList", "JobResults", "OPERATION_NAMES"]
 
 OPERATION_NAMES = ("worst-case", "curve", "realize", "validate", "simulate", "protect", "protection-curve")
 
@@ -44,6 +44,16 @@ class JobProgress(BaseModel):
     fraction: float = _f("done / total; never decreases", 0.6)
 
 
+class JobLive(BaseModel):
+    """What a running graph MILP reported last (floats, about twice a second; not proven)."""
+
+    case: int = _f("the case being solved", 0)
+    incumbent: float | None = _f("η of the best attack HiGHS has found: the worst case is at most this", 0.7365)
+    bound: float | None = _f("HiGHS's bound: the worst case is at least about this (rounded, not proven)", 0.7266)
+    seconds: float = _f("seconds HiGHS has run on this case", 3.4)
+    received: float = _f("Unix time of the report", 1781500003.4)
+
+
 class JobResponse(BaseModel):
     id: str = _f("the job's id", "3f2a9c0d1e4b5a6c")
     operation: str = _f("the operation of every case", "worst-case")
@@ -60,6 +70,8 @@ class JobResponse(BaseModel):
     best: dict[str, Any] | None = _f("worst-case and protection jobs: the least efficiency proven over the cases "
                                      "so far, and the case giving it", {"case": 3, "efficiency": {"exact": "43/65",
                                                                                                   "value": 0.66}})
+    live: JobLive | None = _f("a graph MILP of the job running now: HiGHS's incumbent and bound, live; null when "
+                              "none runs or none has reported yet", None)
     results_url: str = _f("where the results are", "/v1/jobs/3f2a9c0d1e4b5a6c/results")
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 import time
+from contextvars import ContextVar
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -25,7 +26,7 @@ from .graphs import Graph
 from .mincut import graph_static_stability
 from .symmetry import is_vertex_transitive
 
-__all__ = ["GraphAttack", "GraphSolution", "solve_graph"]
+__all__ = ["GraphAttack", "GraphSolution", "MILP_PROGRESS", "solve_graph"]
 
 HEURISTIC_AGENTS = 500  # from this size on, the heuristic runs first (its attack is an upper bound)
 HEURISTIC_SHARE = 0.2  # of the time limit (at least 2 s, at most half of it)
@@ -130,6 +131,33 @@ def _objective_of_efficiency(eta: Fraction, graph: Graph, alpha: Fraction) -> Fr
     return eta * (1 + alpha) * graph.m * q - q * graph.m
 
 
+MILP_PROGRESS: ContextVar = ContextVar("advcoord_milp_progress", default=None)
+"""A callable ``report(incumbent=, bound=, seconds=)`` (floats, not proven) that the main
+MILP of :func:`solve_graph` calls about twice a second while HiGHS searches; a sweep's
+worker sets it to publish a running job's progress."""
+
+
+def _watch(h, graph: Graph, alpha: Fraction) -> None:
+    """Report HiGHS's incumbent and bound, as efficiencies, to ``MILP_PROGRESS`` if set."""
+    report = MILP_PROGRESS.get()
+    if report is None:
+        return
+    offset, scale = alpha.denominator * graph.m, float((1 + alpha) * graph.m * alpha.denominator)
+    last = [time.perf_counter()]
+
+    def on_interrupt(event) -> None:
+        now = time.perf_counter()
+        if now - last[0] < 0.5:
+            return
+        last[0] = now
+        out = event.data_out
+        incumbent, bound = (out.mip_primal_bound + offset) / scale, (out.mip_dual_bound + offset) / scale
+        report(incumbent=incumbent if math.isfinite(incumbent) else None,
+               bound=bound if math.isfinite(bound) else None, seconds=float(out.running_time))
+
+    h.cbMipInterrupt.subscribe(on_interrupt)
+
+
 def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_limit: float = 10.0,
                 warm: GraphAttack | None = None, strengthen: bool = True, protected: np.ndarray | None = None,
                 cutoff: Fraction | None = None, target: Fraction | None = None,
@@ -174,6 +202,7 @@ def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_l
         h.setOptionValue("objective_target", float(_objective_of_efficiency(target, graph, alpha)) + 0.5)
     if collect:
         h.setOptionValue("mip_improving_solution_save", True)
+    _watch(h, graph, alpha)
     build = time.perf_counter() - t0
     start = time.perf_counter()
     h.run()

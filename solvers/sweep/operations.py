@@ -17,7 +17,7 @@ from ..ring.simulate import simulate
 from ..ring.stability import validate
 from ..report import curve_json, ring_attack_json, simulation_json, validation_json, worst_case_json
 
-__all__ = ["JOBS", "warm_up", "run_case", "run_batch"]
+__all__ = ["JOBS", "PROGRESS_TOPIC", "warm_up", "run_case", "run_batch"]
 
 
 def _worst_case(p: dict) -> dict:
@@ -144,6 +144,32 @@ def run_case(job: str, payload: dict) -> tuple[bool, dict | None, str, float]:
         return False, None, f"{type(err).__name__}: {err}", time.perf_counter() - start
 
 
-def run_batch(cases: list[tuple[int, str, dict]]) -> list[tuple[int, bool, dict | None, str, float]]:
-    """A sweep task: every (index, job, payload) of the batch, in order."""
-    return [(i, *run_case(job, payload)) for i, job, payload in cases]
+PROGRESS_TOPIC = "advcoord-milp-progress"
+
+
+def _publisher(tag: str, index: int):
+    """Report a graph MILP's progress as a Dask event on ``PROGRESS_TOPIC``."""
+    from distributed import get_worker
+
+    worker = get_worker()
+    return lambda **values: worker.log_event(PROGRESS_TOPIC, {"tag": tag, "case": index, **values})
+
+
+def _run_watched(tag: str | None, index: int, job: str, payload: dict):
+    if tag is None or job != "worst_case" or payload.get("graph") is None:
+        return run_case(job, payload)
+    from ..graph.solve import MILP_PROGRESS
+
+    token = MILP_PROGRESS.set(_publisher(tag, index))
+    try:
+        return run_case(job, payload)
+    finally:
+        MILP_PROGRESS.reset(token)
+
+
+def run_batch(cases: list[tuple[int, str, dict]], tag: str | None = None
+              ) -> list[tuple[int, bool, dict | None, str, float]]:
+    """A sweep task: every (index, job, payload) of the batch, in order.  With ``tag`` (run
+    on a Dask worker) a graph worst case reports its MILP's incumbent and bound as it goes
+    (events on ``PROGRESS_TOPIC``, tagged)."""
+    return [(i, *_run_watched(tag, i, job, payload)) for i, job, payload in cases]

@@ -21,10 +21,11 @@ import logging
 import os
 import signal
 import threading
+import time
 import uuid
 from concurrent.futures import CancelledError
 
-from .operations import run_batch, warm_up
+from .operations import PROGRESS_TOPIC, run_batch, warm_up
 from .store import JobStore
 
 __all__ = ["SweepRunner", "make_batches"]
@@ -114,6 +115,7 @@ class SweepRunner:
         self._threads: dict[str, threading.Thread] = {}
         self._futures: dict[str, list] = {}
         self._cancelled: set[str] = set()
+        self._live: dict[str, dict] = {}
         self._closed = False
 
     @property
@@ -129,13 +131,27 @@ class SweepRunner:
         from distributed import Client, LocalCluster
 
         if self.scheduler:
-            return Client(self.scheduler, timeout=30)
-        with dask.config.set(_WORKER_CONFIG):
-            self._cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
-                                         dashboard_address=None, silence_logs=logging.ERROR, scheduler_port=0)
-        client = Client(self._cluster)
-        client.run(warm_up)
+            client = Client(self.scheduler, timeout=30)
+        else:
+            with dask.config.set(_WORKER_CONFIG):
+                self._cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
+                                             dashboard_address=None, silence_logs=logging.ERROR, scheduler_port=0)
+            client = Client(self._cluster)
+            client.run(warm_up)
+        client.subscribe_topic(PROGRESS_TOPIC, self._on_progress)
         return client
+
+    def _on_progress(self, event) -> None:
+        _, msg = event
+        job_id = msg.get("tag")
+        if job_id in self._threads:
+            self._live[job_id] = {**msg, "received": time.time()}
+
+    def live(self, job_id: str) -> dict | None:
+        """The latest progress a running graph MILP of the job reported (floats, not
+        proven): case, incumbent, bound, seconds, received (Unix time)."""
+        entry = self._live.get(job_id)
+        return None if entry is None else {k: v for k, v in entry.items() if k != "tag"}
 
     def worker_count(self) -> int:
         return len(self.client.scheduler_info(n_workers=-1)["workers"])
@@ -179,6 +195,7 @@ class SweepRunner:
             with self._lock:
                 self._threads.pop(job_id, None)
                 self._futures.pop(job_id, None)
+                self._live.pop(job_id, None)
 
     def _run_job(self, job_id: str) -> None:
         from distributed import as_completed
@@ -196,7 +213,8 @@ class SweepRunner:
             while (job_id not in self._cancelled and len(running.futures) < 2 * feed.workers
                    and (batch := feed.next())):
                 key = f"{_KEY_PREFIX}{job_id}-{batch[0][0]}-{uuid.uuid4().hex[:8]}"
-                fut = client.submit(run_batch, [(i, kind, p) for i, kind, p, _ in batch], key=key, pure=False)
+                fut = client.submit(run_batch, [(i, kind, p) for i, kind, p, _ in batch], job_id, key=key,
+                                    pure=False)
                 submitted[fut.key] = batch
                 futures.append(fut)
                 running.add(fut)
@@ -207,6 +225,8 @@ class SweepRunner:
                 return
             batch = submitted.pop(fut.key)
             rows = self._rows(fut, batch)
+            if self._live.get(job_id, {}).get("case") in {r[0] for r in rows}:
+                self._live.pop(job_id, None)
             feed.learn(batch, rows)
             self.store.add_results(job_id, rows)
             futures.remove(fut)

@@ -149,7 +149,7 @@ def test_an_unknown_job_is_404_problem_json(client):
         assert r.json()["detail"] == "id: no job 0123456789abcdef in this service's store"
 
 
-def test_cancel_stops_a_long_milp_within_2_seconds(client):
+def test_a_running_milp_reports_its_incumbent_and_bound_and_cancel_stops_it_within_2_seconds(client):
     runner = client.app.state.runner
     spec = {"operation": "worst-case", "cases": [{"model": "SI", "alpha": "3/10", "budget": 16, "time_limit": 600,
                                                   "graph": {"family": "ring", "n": 40}}]}
@@ -162,7 +162,14 @@ def test_cancel_stops_a_long_milp_within_2_seconds(client):
             pid = runner.client.run(os.getpid, workers=busy)[busy[0]]
         time.sleep(0.05)
     assert pid is not None, "the MILP never started"
-    time.sleep(1.0)
+    live = None
+    while (live is None or live["incumbent"] is None) and time.monotonic() < deadline:
+        live = client.get(f"/v1/jobs/{job_id}").json()["live"]
+        time.sleep(0.1)
+    # HiGHS reports as it searches: its incumbent is an attack's η, its bound below it (the
+    # all-y branch of this ring is solved apart, so the incumbent may stand above all-y's 10/13)
+    assert live is not None and live["case"] == 0 and live["seconds"] > 0
+    assert 0 <= live["bound"] <= live["incumbent"] <= 1
     start = time.monotonic()
     r = client.delete(f"/v1/jobs/{job_id}")
     assert r.status_code == 200 and r.json()["state"] == "cancelled"
