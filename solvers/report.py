@@ -131,6 +131,8 @@ def simulation_json(r: SimulationResult) -> dict:
     out = {k: getattr(r, k) for k in ("mean_efficiency", "stderr", "time_at_target", "steps_per_second", "flips_per_second",
                                        "flips", "steps", "replicas", "beta", "seed")}
     out["replica_means"] = list(r.replica_means)
+    out["trace"] = None if r.trace is None else [{"start": w.start, "end": w.end, "efficiency": w.efficiency}
+                                                 for w in r.trace]
     return out
 
 

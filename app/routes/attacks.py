@@ -118,7 +118,7 @@ def _simulate_graph(body: SimulateRequest, lim: Limits) -> dict:
     if body.n is not None:
         raise InvalidInput("n", "does not apply to a graph (the graph gives the agents)")
     payload = {"alpha": alpha_text(lim, body.alpha), "beta": body.beta, "steps": body.steps,
-               "replicas": body.replicas, "seed": body.seed, "initial": body.initial,
+               "replicas": body.replicas, "seed": body.seed, "initial": body.initial, "trace": body.trace,
                "graph": graph_spec(lim, body.graph, agents_limit="max_sim_n"), "time_limit": _sim_time_limit(lim)}
     if body.attack is not None:
         if body.attack.model != "SI":

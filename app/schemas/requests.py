@@ -219,6 +219,9 @@ class SimulateRequest(_Strict):
     seed: Annotated[StrictInt, Field(ge=0, le=2**31 - 1001, description="random seed", examples=[0])] = 0
     initial: Annotated[StrictStr, Field(max_length=20_000, description="target, random, all-x, all-y or a "
                                         "profile (default: target; DU: random)", examples=["target"])] | None = None
+    trace: Annotated[StrictInt, Field(ge=0, le=1000, description="also return the efficiency over time: the run "
+                                      "cut into min(trace, steps) equal windows, each window's mean efficiency "
+                                      "averaged over the replicas (0: none)", examples=[100])] = 0
     attack: AttackSpec | None = Field(None, description="simulate this worst-case attack (give attack or policy)")
     policy: PolicyIn | None = Field(None, description="simulate this explicit policy (give attack or policy)")
 

@@ -202,6 +202,12 @@ class ValidationResponse(BaseModel):
     worst_profile: str = _f("a stable state of least welfare", "xxyyyyyyyy")
 
 
+class TraceWindowOut(BaseModel):
+    start: int = _f("the window holds steps start < t ≤ end of every replica", 0)
+    end: int = _f("its last step", 10000)
+    efficiency: float = _f("mean W_t/W_opt over the window, averaged over the replicas", 0.5667)
+
+
 class SimulationOut(BaseModel):
     mean_efficiency: float = _f("mean W/W_opt over time and replicas", 0.5667)
     stderr: float | None = _f("standard error over replicas (None for one replica)", 0.0001)
@@ -214,6 +220,7 @@ class SimulationOut(BaseModel):
     beta: float = _f("β", 25.0)
     seed: int = _f("seed of replica 0", 0)
     replica_means: list[float] = _f("each replica's mean efficiency", [0.5667])
+    trace: list[TraceWindowOut] | None = _f("the efficiency over time (when trace > 0 was asked)", None)
 
 
 class SimulateResponse(BaseModel):

@@ -15,7 +15,8 @@ import numpy as np
 
 from ..errors import InvalidInput
 from ..model import parse_alpha
-from ..ring.simulate import MAX_REPLICAS, MAX_STEPS, MAX_TOTAL_STEPS, SimulationResult, _check_beta, _check_int, _Clock
+from ..ring.simulate import (MAX_REPLICAS, MAX_STEPS, MAX_TOTAL_STEPS, SimulationResult, _check_beta, _check_int, _Clock,
+                             trace_ends, trace_windows)
 from .graphs import parse_graph
 from .kernel import SMALL_DEGREE, jump, per_step, per_step_small, prob_tables, seed_state
 
@@ -46,39 +47,49 @@ def _counts(graph, state, target_arr):
     return np.array([int(np.sum((si == 1) & (sj == 1))), int(np.sum((si == 0) & (sj == 0))), mismatch], np.int64)
 
 
-def _replica(graph, state, adv, tables, p, q, steps, seed, target_arr, clock):
-    indptr, indices = graph.csr
-    offset, prob, thr = tables
-    kx = np.zeros(graph.n, np.int64)
-    np.add.at(kx, graph.edges[:, 0], state[graph.edges[:, 1]])
-    np.add.at(kx, graph.edges[:, 1], state[graph.edges[:, 0]])
-    counts = _counts(graph, state, target_arr)
-    sums = np.zeros(2)
-    rng = seed_state(seed)
-    remaining, flips, first_jump = steps, 0, True
-    small = int(graph.degrees.max(initial=0)) <= SMALL_DEGREE
-    chunk = max(1, min(_CHUNK_STEPS, (1 << 62) // max((q + p) * graph.m, 1)))  # integer sums cannot overflow
-    while remaining:
-        px = prob[offset + 3 * kx + adv]
-        rate = float(np.mean(np.where(state == 1, 1.0 - px, px)))
-        if rate >= PER_STEP_RATE:
-            kernel = per_step_small if small else per_step
-            k, done = kernel(state, kx, indptr, indices, adv, offset, thr, min(remaining, chunk),
-                               _CHUNK_FLIPS, rng, counts, target_arr, p, q, sums)
-        else:
-            k, done = jump(state, kx, indptr, indices, adv, offset, prob, remaining, _CHUNK_FLIPS, seed, first_jump,
-                           counts, target_arr, p, q, sums)
-            first_jump = False
-        remaining -= done
-        flips += k
-        clock.advance(done)
-    return sums, flips
+class _Replica:
+    """One replica's run: the state, its neighbour counts and random streams, advanced in
+    chunks (each picks its kernel from the state at its start)."""
+
+    def __init__(self, graph, state, adv, tables, p, q, seed, target_arr):
+        self.graph, self.state, self.adv, self.tables, self.p, self.q = graph, state, adv, tables, p, q
+        self.seed, self.target = seed, target_arr
+        self.kx = np.zeros(graph.n, np.int64)
+        np.add.at(self.kx, graph.edges[:, 0], state[graph.edges[:, 1]])
+        np.add.at(self.kx, graph.edges[:, 1], state[graph.edges[:, 0]])
+        self.counts = _counts(graph, state, target_arr)
+        self.sums = np.zeros(2)  # Σ welfare over steps, steps at the target
+        self.rng = seed_state(seed)
+        self.flips, self.first_jump, self.done = 0, True, 0
+        self.small = int(graph.degrees.max(initial=0)) <= SMALL_DEGREE
+        self.chunk = max(1, min(_CHUNK_STEPS, (1 << 62) // max((q + p) * graph.m, 1)))  # sums cannot overflow
+
+    def advance_to(self, end: int, clock) -> None:
+        indptr, indices = self.graph.csr
+        offset, prob, thr = self.tables
+        state, kx, adv, p, q = self.state, self.kx, self.adv, self.p, self.q
+        while self.done < end:
+            remaining = end - self.done
+            px = prob[offset + 3 * kx + adv]
+            rate = float(np.mean(np.where(state == 1, 1.0 - px, px)))
+            if rate >= PER_STEP_RATE:
+                kernel = per_step_small if self.small else per_step
+                k, done = kernel(state, kx, indptr, indices, adv, offset, thr, min(remaining, self.chunk),
+                                 _CHUNK_FLIPS, self.rng, self.counts, self.target, p, q, self.sums)
+            else:
+                k, done = jump(state, kx, indptr, indices, adv, offset, prob, remaining, _CHUNK_FLIPS, self.seed,
+                               self.first_jump, self.counts, self.target, p, q, self.sums)
+                self.first_jump = False
+            self.done += done
+            self.flips += k
+            clock.advance(done)
 
 
 def simulate_on_graph(*, alpha, beta, graph, x_adversaries=(), y_adversaries=(), steps: int, replicas: int = 1,
                       seed: int = 0, initial: str = "target", target: str | None = None,
-                      time_limit: float | None = None, progress=None) -> SimulationResult:
-    """Mean efficiency of log-linear learning on ``graph`` under a static placement."""
+                      time_limit: float | None = None, progress=None, trace: int = 0) -> SimulationResult:
+    """Mean efficiency of log-linear learning on ``graph`` under a static placement
+    (``trace`` as in :func:`solvers.ring.simulate.simulate`)."""
     a = parse_alpha(alpha)
     b = _check_beta(beta)
     g = parse_graph(graph)
@@ -97,16 +108,21 @@ def simulate_on_graph(*, alpha, beta, graph, x_adversaries=(), y_adversaries=(),
     p, q = a.numerator, a.denominator
     tables = prob_tables(g.degrees, p, q, b)
     clock = _Clock(steps * replicas, time_limit, progress)
-    means, hits_total, flips_total = [], 0, 0
+    means, hits_total, flips_total, running = [], 0, 0, []
+    ends = trace_ends(trace, steps)
     for r in range(replicas):
         state = _initial(g, initial, target, np.random.default_rng(seed + r))
-        sums, flips = _replica(g, state, adv, tables, p, q, steps, seed + r, target_arr, clock)
-        means.append(sums[0] / steps / ((q + p) * g.m))
-        hits_total += int(sums[1])
-        flips_total += flips
+        run, at_ends = _Replica(g, state, adv, tables, p, q, seed + r, target_arr), []
+        for end in ends:
+            run.advance_to(end, clock)
+            at_ends.append(float(run.sums[0]) / ((q + p) * g.m))
+        running.append(at_ends)
+        means.append(run.sums[0] / steps / ((q + p) * g.m))
+        hits_total += int(run.sums[1])
+        flips_total += run.flips
     wall = max(time.perf_counter() - clock.start, 1e-9)
     mean = float(np.mean(means))
     stderr = float(np.std(means, ddof=1) / math.sqrt(replicas)) if replicas > 1 else None
     return SimulationResult(mean, stderr, hits_total / (steps * replicas) if target else None,
                             steps * replicas / wall, flips_total / wall, tuple(means), flips_total, steps, replicas,
-                            b, seed)
+                            b, seed, None, trace_windows(ends, running, trace > 0))

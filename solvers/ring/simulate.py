@@ -20,8 +20,8 @@ from .realize import RingAttack
 from .simulate_kernel import run_replica
 from .stability import check_policy
 
-__all__ = ["MAX_SIM_N", "MAX_STEPS", "MAX_REPLICAS", "MAX_TOTAL_STEPS", "INITIALS", "SimulationResult",
-           "SimulationTooLong", "simulate"]
+__all__ = ["MAX_SIM_N", "MAX_STEPS", "MAX_REPLICAS", "MAX_TOTAL_STEPS", "MAX_TRACE", "INITIALS", "SimulationResult",
+           "SimulationTooLong", "TraceWindow", "simulate"]
 
 MAX_SIM_N = 1_000_000
 MAX_STEPS = 10**18  # skipped steps cost nothing; the work grows with the number of flips
@@ -30,6 +30,16 @@ MAX_TOTAL_STEPS = 10**19  # steps × replicas
 MAX_BETA = 10**6
 INITIALS = ("target", "random", "all-x", "all-y")
 OCCUPANCY_MAX_N = 16
+MAX_TRACE = 1000
+
+
+@dataclass(frozen=True)
+class TraceWindow:
+    """Steps ``start`` < t ≤ ``end`` of every replica: their mean W_t/W_opt, averaged over replicas."""
+
+    start: int
+    end: int
+    efficiency: float
 
 
 @dataclass(frozen=True)
@@ -46,6 +56,23 @@ class SimulationResult:
     beta: float
     seed: int
     occupancy: tuple[float, ...] | None = None  # time share of every state (n ≤ 16, on request)
+    trace: tuple[TraceWindow, ...] | None = None  # efficiency over time (on request)
+
+
+def trace_ends(trace, steps: int) -> list[int]:
+    """The last step of each of ``min(trace, steps)`` equal windows (``[steps]`` for no trace)."""
+    trace = _check_int(trace, "trace", 0, MAX_TRACE)
+    windows = min(trace, steps) or 1
+    return [steps * (w + 1) // windows for w in range(windows)]
+
+
+def trace_windows(ends: list[int], sums: list[list[float]], traced: bool) -> tuple[TraceWindow, ...] | None:
+    """Windows from each replica's running sums of W_t/W_opt at ``ends``."""
+    if not traced:
+        return None
+    starts = [0] + ends[:-1]
+    per_replica = [[(b - a) / (e - s) for a, b, s, e in zip([0.0] + r[:-1], r, starts, ends)] for r in sums]
+    return tuple(TraceWindow(s, e, float(np.mean(col))) for s, e, col in zip(starts, ends, zip(*per_replica)))
 
 
 def _check_int(value, field, low, high):
@@ -117,23 +144,28 @@ class _Clock:
                                     "limit; lower steps or replicas, or submit it as a long job")
 
 
-def _run(state, steps, b, a, arrays, share, tgt, seed, occ, clock):
-    """One replica, cut into chunks of about _CHUNK_SECONDS (the same run, bit for bit)."""
-    eff, hits, flips, remaining, chunk, first = 0.0, 0, 0, steps, _FIRST_CHUNK_FLIPS, True
-    while remaining:
-        t0 = time.perf_counter()
-        eff, h, k, done = run_replica(state, remaining, b, a.numerator, a.denominator, *arrays, share, tgt,
-                                      seed, occ, chunk, eff, first)
-        first, remaining, hits, flips = False, remaining - done, hits + h, flips + k
-        clock.advance(done)
-        spent = time.perf_counter() - t0
-        chunk = int(min(max(chunk * _CHUNK_SECONDS / max(spent, 1e-6), 1 << 10), 1 << 30))
-    return eff, hits, flips
+def _run(state, ends, b, a, arrays, share, tgt, seed, occ, clock):
+    """One replica, cut into chunks of about _CHUNK_SECONDS (the same run, bit for bit) and
+    at the window ends (a cut inside an idle stretch redraws it: the same law, by the
+    geometric law's lack of memory).  Returns the running Σ W_t/W_opt at each end."""
+    eff, hits, flips, done_total, chunk, first = 0.0, 0, 0, 0, _FIRST_CHUNK_FLIPS, True
+    sums = []
+    for end in ends:
+        while done_total < end:
+            t0 = time.perf_counter()
+            eff, h, k, done = run_replica(state, end - done_total, b, a.numerator, a.denominator, *arrays, share,
+                                          tgt, seed, occ, chunk, eff, first)
+            first, done_total, hits, flips = False, done_total + done, hits + h, flips + k
+            clock.advance(done)
+            spent = time.perf_counter() - t0
+            chunk = int(min(max(chunk * _CHUNK_SECONDS / max(spent, 1e-6), 1 << 10), 1 << 30))
+        sums.append(eff)
+    return sums, hits, flips
 
 
 def simulate(*, alpha: object, beta: object, n: int | None = None, policy, steps: int,
              replicas: int = 1, seed: int = 0, initial: str = "target", occupancy: bool = False,
-             time_limit: float | None = None, progress=None, graph=None) -> SimulationResult:
+             time_limit: float | None = None, progress=None, graph=None, trace: int = 0) -> SimulationResult:
     """Mean efficiency of log-linear learning at ``beta`` under ``policy`` (see module doc).
 
     ``progress(done, total)`` is called between chunks with the steps simulated so far
@@ -144,10 +176,13 @@ def simulate(*, alpha: object, beta: object, n: int | None = None, policy, steps
     graph worst case (its attack, aimed at its target), or a static placement
     ``{"x_adversaries": [...], "y_adversaries": [...]}`` by label (``initial`` then
     random, all-x, all-y or a profile).
+
+    ``trace=T`` (at most MAX_TRACE) also returns the efficiency over time: the run cut into
+    min(T, steps) equal windows, each window's mean W_t/W_opt averaged over the replicas.
     """
     if graph is not None:
         return _simulate_graph(alpha, beta, n, policy, steps, replicas, seed, initial, occupancy, time_limit,
-                               progress, graph)
+                               progress, graph, trace)
     a = parse_alpha(alpha)
     b = _check_beta(beta)
     n = parse_ring_size(n, maximum=MAX_SIM_N)
@@ -168,12 +203,14 @@ def simulate(*, alpha: object, beta: object, n: int | None = None, policy, steps
         share[list(pol.y_adversaries)] = 0.0
     tgt = np.array([0 if c == "x" else 1 for c in target], np.uint8) if target else np.zeros(0, np.uint8)
     occ = np.zeros(1 << n if occupancy else 0)
-    means, at_target, flips = [], 0, 0
+    ends = trace_ends(trace, steps)
+    means, at_target, flips, sums = [], 0, 0, []
     clock = _Clock(steps * replicas, time_limit, progress)
     for r in range(replicas):
         state = _initial_state(initial, target, n, np.random.default_rng(seed + r))
-        eff_sum, hits, k = _run(state, steps, b, a, arrays, share, tgt, seed + r, occ, clock)
-        means.append(eff_sum / steps)
+        running, hits, k = _run(state, ends, b, a, arrays, share, tgt, seed + r, occ, clock)
+        sums.append(running)
+        means.append(running[-1] / steps)
         at_target += hits
         flips += k
     wall = max(time.perf_counter() - clock.start, 1e-9)
@@ -181,10 +218,11 @@ def simulate(*, alpha: object, beta: object, n: int | None = None, policy, steps
     stderr = float(np.std(means, ddof=1) / math.sqrt(replicas)) if replicas > 1 else None
     return SimulationResult(mean, stderr, at_target / (steps * replicas) if target else None,
                             steps * replicas / wall, flips / wall, tuple(means), flips, steps, replicas, b, seed,
-                            tuple(occ / occ.sum()) if occupancy else None)
+                            tuple(occ / occ.sum()) if occupancy else None, trace_windows(ends, sums, trace > 0))
 
 
-def _simulate_graph(alpha, beta, n, policy, steps, replicas, seed, initial, occupancy, time_limit, progress, graph):
+def _simulate_graph(alpha, beta, n, policy, steps, replicas, seed, initial, occupancy, time_limit, progress, graph,
+                    trace):
     from ..graph.simulate import simulate_on_graph
 
     if n is not None:
@@ -206,4 +244,4 @@ def _simulate_graph(alpha, beta, n, policy, steps, replicas, seed, initial, occu
         initial = "random"
     return simulate_on_graph(alpha=alpha, beta=beta, graph=graph, x_adversaries=xs, y_adversaries=ys, steps=steps,
                              replicas=replicas, seed=seed, initial=initial, target=target, time_limit=time_limit,
-                             progress=progress)
+                             progress=progress, trace=trace)

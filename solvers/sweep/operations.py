@@ -65,7 +65,8 @@ def _simulate_graph(p: dict) -> dict:
     else:
         policy = p["policy"]
     res = simulate(alpha=p["alpha"], beta=p["beta"], graph=p["graph"], policy=policy, steps=p["steps"],
-                   replicas=p["replicas"], seed=p["seed"], initial=p["initial"] or "target", time_limit=limit)
+                   replicas=p["replicas"], seed=p["seed"], initial=p["initial"] or "target", time_limit=limit,
+                   trace=p.get("trace", 0))
     return {"attack": None, "graph_attack": None if wc is None else worst_case_json(wc),
             "simulation": simulation_json(res)}
 
@@ -85,7 +86,8 @@ def _simulate(p: dict) -> dict:
         policy = _policy(p["policy"])
     initial = p["initial"] or ("random" if attack is not None and attack.model == "DU" else "target")
     res = simulate(alpha=p["alpha"], beta=p["beta"], n=p["n"], policy=policy, steps=p["steps"],
-                   replicas=p["replicas"], seed=p["seed"], initial=initial, time_limit=p["time_limit"])
+                   replicas=p["replicas"], seed=p["seed"], initial=initial, time_limit=p["time_limit"],
+                   trace=p.get("trace", 0))
     return {"attack": None if attack is None else ring_attack_json(attack), "graph_attack": None,
             "simulation": simulation_json(res)}
 
