@@ -18,7 +18,7 @@ from .ring.stability import Validation
 
 __all__ = ["rational_json", "certificate_json", "worst_case_json", "saturation_json", "curve_json",
            "policy_json", "ring_attack_json", "simulation_json", "validation_json", "table1_cell_json",
-           "protection_json", "protection_curve_json"]
+           "protection_json", "protection_curve_json", "figure_data_json", "layout_json"]
 
 
 def rational_json(value: Fraction) -> dict:
@@ -169,3 +169,26 @@ def protection_json(p) -> dict:
 def protection_curve_json(c) -> dict:
     """A :class:`~solvers.graph.protect_api.ProtectionCurve` as JSON: one entry per K."""
     return {"steps": [protection_json(s) for s in c.steps], "csv": c.csv()}
+
+
+def _series_json(s) -> dict:
+    jump = None if s.jump_from is None else {"gamma": "0", "value": rational_json(s.jump_from),
+                                             "limit": rational_json(s.points[0][1])}
+    return {"model": s.model, "label": s.label, "steps": s.steps, "jump": jump,
+            "points": [{"gamma": rational_json(g), "efficiency": rational_json(e)} for g, e in s.points]}
+
+
+def figure_data_json(series, *, alpha: Fraction, n: int | None, k: int, ties: str) -> dict:
+    """Figure 1's data (``solvers.ring.figure.figure_series``), with γ_sat when ties count."""
+    from .ring.closed_form import saturation
+
+    return {"alpha": rational_json(alpha), "n": n, "k": k, "ties": ties,
+            "saturation": saturation_json(saturation(alpha)) if ties == "adversary" else None,
+            "series": [_series_json(s) for s in series]}
+
+
+def layout_json(graph, positions) -> dict:
+    """Agents' positions (in agent order) and the edges by agent index."""
+    return {"graph": {"name": graph.name, "agents": graph.n, "edges": graph.m, "labels": list(graph.labels)},
+            "positions": [[round(float(x), 6), round(float(y), 6)] for x, y in positions],
+            "edges": [[int(u), int(v)] for u, v in graph.edges]}

@@ -17,13 +17,17 @@ from ..errors import InvalidInput  # noqa: E402
 from ..ring.figure import FORMATS  # noqa: E402
 from .graphs import Graph  # noqa: E402
 
-__all__ = ["MAX_DRAW_AGENTS", "render_attack", "render_protection_curve"]
+__all__ = ["MAX_DRAW_AGENTS", "layout", "render_attack", "render_protection_curve"]
 
 MAX_DRAW_AGENTS = 5000
 _X, _Y, _PROTECTED = "#1f77b4", "#ff7f0e", "#2ca02c"
 
 
-def _layout(graph: Graph) -> np.ndarray:
+def layout(graph: Graph) -> np.ndarray:
+    """Positions (n × 2, in agent order) the pictures use: a circle for a ring (in cycle
+    order), networkx's spring layout (seed 0) otherwise; at most MAX_DRAW_AGENTS agents."""
+    if graph.n > MAX_DRAW_AGENTS:
+        raise InvalidInput("graph", f"pictures are drawn for at most {MAX_DRAW_AGENTS} agents, got {graph.n}")
     g = graph.to_networkx()
     if graph.m == graph.n and (graph.degrees == 2).all() and nx.is_connected(g):
         pos = nx.circular_layout(nx.cycle_graph(list(nx.cycle_basis(g)[0])))
@@ -36,11 +40,9 @@ def render_attack(graph: Graph, profile: str, x_adversaries, y_adversaries, *, t
                   width: int = 800, height: int = 800, protected=()) -> bytes:
     """The attack as ``fmt`` bytes; adversaries and ``protected`` agents by agent index (the
     protected ones ringed in green), ``profile`` in agent order."""
-    if graph.n > MAX_DRAW_AGENTS:
-        raise InvalidInput("graph", f"pictures are drawn for at most {MAX_DRAW_AGENTS} agents, got {graph.n}")
     if fmt not in FORMATS:
         raise InvalidInput("format", f"must be one of {', '.join(FORMATS)}, got {fmt!r}")
-    pos = _layout(graph)
+    pos = layout(graph)
     dpi = 100
     fig, ax = plt.subplots(figsize=(width / dpi, height / dpi), dpi=dpi)
     try:

@@ -27,7 +27,7 @@ from ..errors import InvalidInput  # noqa: E402
 from .exact import asymptotic_envelope  # noqa: E402
 from ..model import parse_alpha  # noqa: E402
 
-__all__ = ["FORMATS", "MODEL_NAMES", "Series", "asymptotic_series", "finite_series", "render_figure"]
+__all__ = ["FORMATS", "MODEL_NAMES", "Series", "asymptotic_series", "figure_series", "finite_series", "render_figure"]
 
 FORMATS = {"png": "image/png", "svg": "image/svg+xml", "pdf": "application/pdf"}
 MODEL_NAMES = {"SI": "SI: static informed", "DI": "DI: dynamic informed",
@@ -101,6 +101,30 @@ def _check_models(models) -> list[str]:
     return chosen
 
 
+def _check_int(field, value, low, high):
+    if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
+        raise InvalidInput(field, f"must be an integer between {low} and {high}, got {value!r}")
+
+
+def figure_series(*, alpha: object, models=("SI", "DI", "SU", "DU"), n: int | None = None, k: int = 1,
+                  ties: str = "adversary", points: int = 201) -> list[Series]:
+    """Figure 1's data: one exact series per model (SU and DU stay n → ∞ when ``n`` is given)."""
+    a = parse_alpha(alpha)
+    chosen = _check_models(models)
+    _check_int("points", points, 2, 2001)
+    out = []
+    for model in chosen:
+        uninformed = model in ("SU", "DU")
+        kk = k if uninformed else 1
+        suffix = f", k = {kk}" if uninformed else ""
+        if n is not None and not uninformed:
+            out.append(finite_series(model, a, ties, n, f"{MODEL_NAMES[model]} (n = {n})"))
+        else:
+            where = " (n → ∞)" if n is not None else ""
+            out.append(asymptotic_series(model, a, ties, kk, points, f"{MODEL_NAMES[model]}{suffix}{where}"))
+    return out
+
+
 def render_figure(*, alpha: object, models=("SI", "DI", "SU", "DU"), n: int | None = None, k: int = 1,
                   ties: str = "adversary", points: int = 201, width: int = 800, height: int = 500,
                   fmt: str = "png") -> bytes:
@@ -109,23 +133,14 @@ def render_figure(*, alpha: object, models=("SI", "DI", "SU", "DU"), n: int | No
     chosen = _check_models(models)
     if fmt not in FORMATS:
         raise InvalidInput("format", f"must be one of {', '.join(FORMATS)}, got {fmt!r}")
-    for field, value, low, high in (("points", points, 2, 2001), ("width", width, 200, 4000),
-                                    ("height", height, 150, 4000)):
-        if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
-            raise InvalidInput(field, f"must be an integer between {low} and {high}, got {value!r}")
+    _check_int("width", width, 200, 4000)
+    _check_int("height", height, 150, 4000)
+    series = figure_series(alpha=a, models=chosen, n=n, k=k, ties=ties, points=points)
     dpi = 100
     fig, ax = plt.subplots(figsize=(width / dpi, height / dpi), dpi=dpi)
     try:
-        for model in chosen:
-            uninformed = model in ("SU", "DU")
-            kk = k if uninformed else 1
-            suffix = f", k = {kk}" if uninformed else ""
-            if n is not None and not uninformed:
-                series = finite_series(model, a, ties, n, f"{MODEL_NAMES[model]} (n = {n})")
-            else:
-                where = " (n → ∞)" if n is not None else ""
-                series = asymptotic_series(model, a, ties, kk, points, f"{MODEL_NAMES[model]}{suffix}{where}")
-            _draw(ax, series)
+        for s in series:
+            _draw(ax, s)
         if ties == "adversary":  # Theorem 3.4 is stated with ties counted
             _mark_saturation(ax, a, [m for m in chosen if m in ("SI", "DI")])
         where = "n → ∞" if n is None else f"n = {n}"

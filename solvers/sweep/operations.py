@@ -120,8 +120,26 @@ def _figure(p: dict) -> dict:
     return {"data": render_figure(**p)}
 
 
+def _figure_data(p: dict) -> dict:
+    from ..model import parse_alpha
+    from ..report import figure_data_json
+    from ..ring.figure import figure_series
+
+    return figure_data_json(figure_series(**p), alpha=parse_alpha(p["alpha"]), n=p["n"], k=p["k"], ties=p["ties"])
+
+
+def _layout(p: dict) -> dict:
+    from ..graph.draw import layout
+    from ..graph.graphs import parse_graph
+    from ..report import layout_json
+
+    g = parse_graph(p["graph"])
+    return layout_json(g, layout(g))
+
+
 JOBS = {"worst_case": _worst_case, "curve": _curve, "realize": _realize, "validate": _validate,
         "validate_graph": _validate_graph, "simulate": _simulate, "simulate_graph": _simulate_graph, "figure": _figure, "attack_figure": _attack_figure,
+        "figure_data": _figure_data, "layout": _layout,
         "protect": _protect, "protection_curve": _protection_curve, "protection_figure": _protection_figure}
 
 
