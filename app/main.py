@@ -20,7 +20,7 @@ from .config import Settings, settings
 from .errors import install_error_handlers
 from .middleware import BodySizeLimit
 from .pool import WorkerPool
-from .routes import attacks, figure, health, jobs, protect, solve
+from .routes import attacks, figure, health, jobs, protect, solve, web
 from .schemas.responses import Problem
 
 DESCRIPTION = """Exact worst cases of adversarial influence on log-linear learning in graphical
@@ -84,6 +84,7 @@ def create_app(config: Settings = settings, *, start_workers: bool = True) -> Fa
     for module in (health, solve, attacks, figure, protect, jobs):
         app.include_router(module.router)
     _docs_routes(app)
+    web.mount(app)
     install_error_handlers(app)
     app.add_middleware(BodySizeLimit, max_bytes=config.max_body_bytes)
     app.openapi = lambda: _openapi(app)

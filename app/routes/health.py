@@ -1,7 +1,6 @@
 """Liveness and readiness: both answer in-process (GET and HEAD), without a worker."""
 
 from fastapi import APIRouter, Request
-from fastapi.responses import RedirectResponse
 
 from ..errors import PROBLEM, problem
 from ..schemas.responses import Health, Readiness
@@ -29,8 +28,3 @@ def readyz(request: Request):
     if pool.live == 0:
         return problem(503, "Not ready", "no solver worker is running yet")
     return Readiness(status="ready", workers=pool.live, waiting=pool.waiting)
-
-
-@router.get("/", include_in_schema=False)
-def root() -> RedirectResponse:
-    return RedirectResponse("/docs")

@@ -9,12 +9,15 @@ from app.main import app as default_app
 PROBLEM = "application/problem+json"
 
 
-def test_root_redirects_to_docs(client):
+def test_root_is_the_web_page_and_links_the_docs(client):
     r = client.get("/", follow_redirects=False)
-    assert r.status_code in (302, 307) and r.headers["location"] == "/docs"
+    assert r.status_code == 200 and r.headers["content-type"].startswith("text/html")
+    assert "default-src 'self'" in r.headers["content-security-policy"]
+    assert 'href="/docs"' in r.text and 'href="/redoc"' in r.text
+    assert client.head("/").status_code == 200
 
 
-@pytest.mark.parametrize("page", ["/docs", "/redoc"])
+@pytest.mark.parametrize("page", ["/", "/docs", "/redoc"])
 def test_docs_pages_load_only_local_assets(client, page):
     html = client.get(page).text
     urls = re.findall(r'(?:src|href)="([^"]+)"', html) + re.findall(r"url: '([^']+)'", html)

@@ -1,0 +1,185 @@
+// Curves panel: GET /v1/figure-data for the α chosen, drawn; exact values on hover and in a table;
+// the worst profile's segment patterns at the hovered γ from POST /v1/worst-case (method exact).
+
+import { api, busy, clearErrors, debounce, el, isAbort, latest, query, showError } from "./api.js";
+import { clear, frame, polyline, s, scale, ticks } from "./plot.js";
+
+const W = 760, H = 430, M = { left: 52, right: 16, top: 14, bottom: 40 };
+const x = scale(0, 1, M.left, W - M.right);
+const y = scale(0, 1.05, H - M.bottom, M.top);
+const COLOR = { SI: "var(--SI)", DI: "var(--DI)", SU: "var(--SU)", DU: "var(--DU)" };
+export const TABLE_GAMMAS = ["0", "1/10", "1/5", "3/10", "2/5", "1/2", "3/5", "7/10", "4/5", "9/10", "1"];
+
+const frac = (t) => { const [p, q] = t.split("/"); return Number(p) / Number(q ?? 1); };
+
+/** The sample of ``series`` shown at γ: the step holding γ, or the nearest sample; at γ = 0 a jump's value. */
+export function sampleAt(series, gamma) {
+  if (series.jump && gamma === 0) return { gamma: { exact: "0", value: 0 }, efficiency: series.jump.value };
+  const pts = series.points;
+  if (series.steps) {
+    let best = pts[0];
+    for (const p of pts) if (p.gamma.value <= gamma + 1e-12) best = p;
+    return best;
+  }
+  let best = pts[0];
+  for (const p of pts) if (Math.abs(p.gamma.value - gamma) < Math.abs(best.gamma.value - gamma)) best = p;
+  return best;
+}
+
+function drawSeries(svg, series) {
+  const g = s("g", { class: "series-group", "data-model": series.model, stroke: COLOR[series.model], fill: COLOR[series.model] });
+  const pts = series.points.map((p) => [x(p.gamma.value), y(p.efficiency.value)]);
+  if (series.steps) {
+    series.points.forEach((p, i) => {
+      const next = i + 1 < pts.length ? pts[i + 1][0] : x(1);
+      g.append(s("line", { class: "series", x1: pts[i][0], x2: next, y1: pts[i][1], y2: pts[i][1] }));
+      g.append(s("circle", { cx: pts[i][0], cy: pts[i][1], r: pts.length > 60 ? 1.6 : 2.8, stroke: "none" }));
+    });
+  } else {
+    g.append(polyline(pts, { class: "series", "data-model": series.model }));
+  }
+  if (series.jump) {
+    g.append(s("circle", { cx: x(0), cy: y(series.jump.value.value), r: 4.5 }));
+    g.append(s("circle", { cx: x(0), cy: y(series.jump.limit.value), r: 4.5, fill: "#fff", "stroke-width": 1.5 }));
+  }
+  svg.append(g);
+}
+
+function drawSaturation(svg, data, models) {
+  if (!data.saturation) return;
+  const marks = [["SI", data.saturation.gamma_sat_si], ["DI", data.saturation.gamma_sat_di]];
+  marks.forEach(([model, g], i) => {
+    if (!models.includes(model) || g.value > 1) return;
+    svg.append(s("line", { class: "sat", x1: x(g.value), x2: x(g.value), y1: M.top, y2: H - M.bottom, stroke: COLOR[model],
+      "data-model": model, "data-gamma": g.exact }));
+    svg.append(s("text", { x: x(g.value) + 4, y: H - M.bottom - 8 - 14 * i, fill: COLOR[model], class: "tick" },
+      `γsat ${model} = ${g.exact}`));
+  });
+}
+
+function drawLegend(svg, series) {
+  series.forEach((se, i) => {
+    const yy = H - M.bottom - 70 + 15 * i;
+    svg.append(s("line", { x1: M.left + 10, x2: M.left + 30, y1: yy, y2: yy, stroke: COLOR[se.model], "stroke-width": 2 }));
+    svg.append(s("text", { x: M.left + 36, y: yy + 4 }, se.label));
+  });
+}
+
+export function draw(svg, data) {
+  clear(svg);
+  frame(svg, { width: W, height: H, margin: M, x, y, xLabel: "γ (fraction of agents the adversary influences)",
+    yLabel: "worst-case efficiency η", xTicks: ticks(0, 1, 10), yTicks: ticks(0, 1, 5) });
+  drawSaturation(svg, data, data.series.map((se) => se.model));
+  for (const se of data.series) drawSeries(svg, se);
+  drawLegend(svg, data.series);
+  svg.append(s("line", { class: "cursor", x1: -10, x2: -10, y1: M.top, y2: H - M.bottom, visibility: "hidden" }));
+}
+
+export function fillTable(table, data) {
+  const head = table.tHead, body = table.tBodies[0];
+  head.replaceChildren(el("tr", {}, el("th", { scope: "col", text: "γ" }),
+    ...data.series.map((se) => el("th", { scope: "col", text: se.model }))));
+  body.replaceChildren(...TABLE_GAMMAS.map((g) => {
+    const cells = data.series.map((se) => {
+      const p = se.steps || se.jump ? sampleAt(se, frac(g)) : se.points.find((pt) => pt.gamma.exact === g);
+      return el("td", { "data-model": se.model, text: p ? p.efficiency.exact : "—" });
+    });
+    return el("tr", { "data-gamma": g }, el("th", { scope: "row", text: g }), ...cells);
+  }));
+}
+
+function patternText(p) {
+  const share = p.share ? ` on ${p.share.exact} of the agents` : p.repetitions ? ` ×${p.repetitions}` : "";
+  if (p.kind !== "pattern") return `${p.kind}${share}`;
+  return `x${p.lx} y${p.ly} with ${p.adversaries} adversaries (${p.x_adversaries} x, ${p.y_adversaries} y)${share}`;
+}
+
+export function setupCurves(panel) {
+  const form = panel.querySelector("#curves-form");
+  const slider = form.querySelector("#curves-alpha-slider"), alpha = form.querySelector("#curves-alpha");
+  const svg = panel.querySelector("#curves-plot"), readout = panel.querySelector("#curves-hover");
+  const table = panel.querySelector("#curves-table");
+  const signal = latest(), hoverSignal = latest();
+  const patterns = new Map();
+  let data = null, cursor = 0;
+
+  const params = () => ({
+    alpha: alpha.value.trim(), n: form.n.value.trim(), k: form.k.value.trim(), ties: form.ties.value,
+    models: [...form.querySelectorAll("input[name=models]:checked")].map((c) => c.value).join(","),
+  });
+
+  async function load() {
+    const p = params();
+    try {
+      const answer = await busy(panel, "Solving the curves…", () => api("GET", `/v1/figure-data?${query(p)}`, undefined, { signal: signal() }));
+      clearErrors(form);
+      data = answer;
+      panel.dataset.alpha = answer.alpha.exact;
+      draw(svg, data);
+      fillTable(table, data);
+      showAt(cursor);
+    } catch (e) {
+      if (!isAbort(e)) showError(form, e);
+    }
+  }
+  const reload = debounce(load, 250);
+
+  const fetchPatterns = debounce(async (rows) => {
+    const sig = hoverSignal();
+    for (const row of rows) {
+      const { model, gamma, slot } = row;
+      const finite = data.n !== null && (model === "SI" || model === "DI");
+      const body = { model, alpha: data.alpha.exact, gamma, ties: data.ties, method: "exact", k: model[1] === "U" ? data.k : 1 };
+      if (finite) body.n = data.n;
+      const key = JSON.stringify(body);
+      try {
+        if (!patterns.has(key)) patterns.set(key, await api("POST", "/v1/worst-case", body, { signal: sig }));
+        const wc = patterns.get(key);
+        slot.textContent = wc.patterns.map(patternText).join(" + ") || wc.policy;
+      } catch (e) {
+        if (!isAbort(e)) slot.textContent = e.message;
+      }
+    }
+  }, 200);
+
+  function showAt(gamma) {
+    if (!data) return;
+    cursor = Math.min(1, Math.max(0, gamma));
+    const line = svg.querySelector(".cursor");
+    line.setAttribute("x1", x(cursor)); line.setAttribute("x2", x(cursor)); line.setAttribute("visibility", "visible");
+    const rows = [];
+    readout.replaceChildren(el("div", { text: `γ ≈ ${cursor.toFixed(3)}  (α = ${data.alpha.exact}${data.n ? `, n = ${data.n}` : ", n → ∞"})` }));
+    for (const se of data.series) {
+      const p = sampleAt(se, cursor);
+      const slot = el("span", { class: "patterns", text: "…" });
+      readout.append(el("div", { "data-model": se.model }, el("b", { text: `${se.model}: ` }),
+        el("code", { text: `η(${p.gamma.exact}) = ${p.efficiency.exact}` }), " ≈ ", p.efficiency.value.toFixed(4), " — ", slot));
+      rows.push({ model: se.model, gamma: p.gamma.exact, slot });
+    }
+    fetchPatterns(rows);
+  }
+
+  svg.addEventListener("mousemove", (ev) => {
+    const box = svg.getBoundingClientRect();
+    showAt(x.invert(((ev.clientX - box.left) / box.width) * W));
+  });
+  svg.setAttribute("tabindex", "0");
+  svg.addEventListener("keydown", (ev) => {
+    const step = data?.n ? 1 / data.n : 1 / 200;
+    if (ev.key === "ArrowRight" || ev.key === "ArrowLeft") {
+      ev.preventDefault();
+      showAt(cursor + (ev.key === "ArrowRight" ? step : -step));
+    }
+  });
+  slider.addEventListener("input", () => { alpha.value = slider.value; reload(); });
+  alpha.addEventListener("input", () => {
+    const v = alpha.value.includes("/") ? frac(alpha.value) : Number(alpha.value);
+    if (Number.isFinite(v) && v >= 0 && v < 1) slider.value = v;
+    reload();
+  });
+  for (const input of form.querySelectorAll("input:not([type=range]), select")) {
+    if (input !== alpha) input.addEventListener(input.type === "checkbox" || input.tagName === "SELECT" ? "change" : "input", reload);
+  }
+  form.addEventListener("submit", (ev) => { ev.preventDefault(); load(); });
+  load();
+}
