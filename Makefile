@@ -4,7 +4,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 DEVSTAMP := $(VENV)/.installed-dev
 
-.PHONY: venv venv-dev serve test test-fast test-slow bench load openapi image check-image lint-docker clean
+.PHONY: venv venv-dev browser serve test test-fast test-slow test-web bench load openapi image check-image lint-docker clean
 
 # advcoord needs CPython 3.11: stop with a clear message before any .venv is made.
 $(PY):
@@ -27,14 +27,27 @@ venv: $(STAMP)
 
 venv-dev: $(DEVSTAMP)
 
+# The browser tests drive Debian's chromium through Playwright (its own browser download is
+# not used).  Installed with apt-get when missing (as root, or through sudo).
+browser:
+	@command -v chromium >/dev/null 2>&1 || command -v chromium-browser >/dev/null 2>&1 || [ -n "$$ADVCOORD_CHROMIUM" ] || { \
+	  echo "Installing chromium for the browser tests (apt-get)"; \
+	  if [ "$$(id -u)" = 0 ]; then SUDO=; elif command -v sudo >/dev/null 2>&1; then SUDO=sudo; else \
+	    echo "The browser tests need chromium: run 'apt-get install chromium' as root, or set ADVCOORD_CHROMIUM" >&2; exit 1; fi; \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends \
+	    chromium fonts-dejavu-core >/dev/null; }
+
 serve: $(STAMP)
 	$(VENV)/bin/uvicorn app.main:app --host 127.0.0.1 --port 8000
 
-test: $(DEVSTAMP)
+test: $(DEVSTAMP) browser
 	$(PY) -m pytest -m "slow or not slow"
 
-test-fast: $(DEVSTAMP)
+test-fast: $(DEVSTAMP) browser
 	$(PY) -m pytest
+
+test-web: $(DEVSTAMP) browser
+	$(PY) -m pytest tests/web
 
 test-slow: $(DEVSTAMP)
 	$(PY) -m pytest -m slow

@@ -125,7 +125,7 @@ export function el(tag, attrs = {}, ...children) {
 /** A definition list of [term, value] pairs (value: text or a node). */
 export function facts(pairs) {
   const dl = el("dl");
-  for (const [term, value] of pairs) dl.append(el("dt", { text: term }), el("dd", {}, value));
+  for (const [term, value] of pairs) dl.append(el("dt", { text: term }), el("dd", { "data-term": term }, value));
   return dl;
 }
 
@@ -137,4 +137,10 @@ export function badge(ok, yes, no) {
 export function intOrText(value) {
   const t = value.trim();
   return /^-?\d+$/.test(t) ? Number(t) : t;
+}
+
+/** A number typed as a decimal, or the text as typed (the API names what is wrong with it). */
+export function numberOrText(value) {
+  const t = value.trim();
+  return /^-?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?$/i.test(t) ? Number(t) : t;
 }

@@ -107,7 +107,9 @@ export function setupGraph(panel, onAttack) {
   form.source.addEventListener("change", showParams);
   showParams();
 
+  let solved = false;
   async function solve() {
+    solved = true;
     const graph = graphBody(form), K = intOrText(form.protect.value);
     const base = { alpha: form.alpha.value.trim(), gamma: form.gamma.value.trim(), graph, ties: form.ties.value };
     try {
@@ -131,5 +133,5 @@ export function setupGraph(panel, onAttack) {
   simulate.addEventListener("click", () => shown && onAttack(shown));
   form.source.value = "florentine";
   showParams();
-  solve();
+  return { shown() { if (!solved) solve(); } };
 }

@@ -8,7 +8,7 @@ import { setupSimulation } from "./simulate.js";
 
 const tabs = [...document.querySelectorAll("[role=tab]")];
 const names = tabs.map((t) => t.id.replace("tab-", ""));
-let jobs = null, sim = null;
+const panels = {};
 
 function select(name, focus = false) {
   for (const tab of tabs) {
@@ -19,8 +19,7 @@ function select(name, focus = false) {
     if (on && focus) tab.focus();
   }
   if (location.hash !== `#${name}`) history.replaceState(null, "", `#${name}`);
-  if (name === "jobs") jobs?.shown();
-  if (name === "sim") sim?.shown();
+  panels[name]?.shown?.();
 }
 
 tabs.forEach((tab, i) => {
@@ -33,12 +32,12 @@ tabs.forEach((tab, i) => {
   });
 });
 
-sim = setupSimulation(document.getElementById("panel-sim"));
-const simulate = (shown) => { sim.simulate(shown); select("sim"); };
-setupCurves(document.getElementById("panel-curves"));
-setupRing(document.getElementById("panel-ring"), simulate);
-setupGraph(document.getElementById("panel-graph"), simulate);
-jobs = setupJobs(document.getElementById("panel-jobs"));
+const simulate = (shown) => { panels.sim.simulate(shown); select("sim"); };
+panels.sim = setupSimulation(document.getElementById("panel-sim"));
+panels.curves = setupCurves(document.getElementById("panel-curves"));
+panels.ring = setupRing(document.getElementById("panel-ring"), simulate);
+panels.graph = setupGraph(document.getElementById("panel-graph"), simulate);
+panels.jobs = setupJobs(document.getElementById("panel-jobs"));
 window.addEventListener("hashchange", () => names.includes(location.hash.slice(1)) && select(location.hash.slice(1)));
 select(names.includes(location.hash.slice(1)) ? location.hash.slice(1) : "curves");
 document.body.dataset.ready = "true";

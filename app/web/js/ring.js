@@ -76,7 +76,9 @@ export function setupRing(panel, onAttack) {
   const signal = latest();
   let shown = null;
 
+  let solved = false;
   async function solve() {
+    solved = true;
     const body = { model: form.model.value, alpha: form.alpha.value.trim(), gamma: form.gamma.value.trim(),
       n: intOrText(form.n.value), ties: form.ties.value };
     const informed = body.model.endsWith("I");
@@ -97,5 +99,5 @@ export function setupRing(panel, onAttack) {
   }
   form.addEventListener("submit", (ev) => { ev.preventDefault(); solve(); });
   simulate.addEventListener("click", () => shown && onAttack(shown));
-  solve();
+  return { shown() { if (!solved) solve(); } };
 }

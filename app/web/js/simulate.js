@@ -1,6 +1,6 @@
 // Simulation panel: POST /v1/simulate with trace windows on the attack shown; efficiency over time against the exact η.
 
-import { api, busy, clearErrors, el, facts, intOrText, isAbort, latest, showError } from "./api.js";
+import { api, busy, clearErrors, el, facts, intOrText, isAbort, latest, numberOrText, showError } from "./api.js";
 import { clear, frame, polyline, s, scale, ticks } from "./plot.js";
 
 const W = 760, H = 380, M = { left: 56, right: 16, top: 14, bottom: 40 };
@@ -9,7 +9,7 @@ export const DEFAULT_ATTACK = { kind: "ring", model: "DI", alpha: "1/2", gamma: 
   label: "DI, α = 1/2, γ = 3/5 on a 30-ring (strict ties)" };
 
 export function simulationBody(form, attack) {
-  const common = { alpha: attack.alpha, beta: intOrText(form.beta.value), steps: intOrText(form.steps.value),
+  const common = { alpha: attack.alpha, beta: numberOrText(form.beta.value), steps: intOrText(form.steps.value),
     replicas: intOrText(form.replicas.value), seed: intOrText(form.seed.value), trace: TRACE };
   const initial = form.initial.value || undefined;
   if (attack.kind === "ring") {
