@@ -2,8 +2,9 @@
 # Build the Dockerfile with buildah (no Docker engine, no registry) and smoke-test it.
 #  1. a Debian bookworm base (python3.11, venv) made locally with debootstrap;
 #  2. `buildah bud --isolation chroot` of the Dockerfile on that base (pip reaches PyPI);
-#  3. `buildah run`: start uvicorn as the image's user, wait for /readyz, ask one worst case,
-#     run a two-case job on the image's Dask cluster (its store in /home/advcoord/data).
+#  3. `buildah run`: start uvicorn as the image's user, wait for /readyz, check the web page
+#     at / and its scripts, ask one worst case, run a two-case job on the image's Dask
+#     cluster (its store in /home/advcoord/data).
 # Needs root, buildah and debootstrap (apt-get install buildah debootstrap) and about
 # 1.5 GB of disk: the base root filesystem (~0.25 GB in $ADVCOORD_BASE_CACHE) and buildah's
 # vfs storage of the base and the image (~1.2 GB under /var/lib/containers).
@@ -17,7 +18,7 @@ IMAGE=localhost/advcoord:latest
 CACHE=${ADVCOORD_BASE_CACHE:-/var/tmp/advcoord-base-rootfs}
 export BUILDAH_ISOLATION=chroot STORAGE_DRIVER=${STORAGE_DRIVER:-vfs}
 
-usage() { sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; }
 
 prerequisites() {  # every missing one, with how to get it, before anything is written
   local missing=()
@@ -102,6 +103,13 @@ print("healthz:", urllib.request.urlopen(url + "/healthz").read().decode())
 docs = urllib.request.urlopen(url + "/docs").read().decode()
 assert "/static/api-docs/swagger-ui-bundle.js" in docs, "docs page does not use the packaged assets"
 assert urllib.request.urlopen(url + "/static/api-docs/swagger-ui-bundle.js").status == 200
+page = urllib.request.urlopen(url + "/")
+assert "default-src" in page.headers["content-security-policy"], "the web page has no CSP"
+html = page.read().decode()
+assert "/static/web/js/main.js" in html, "the web page is not served at /"
+for asset in ("/static/web/js/main.js", "/static/web/js/curves.js", "/static/web/style.css"):
+    assert urllib.request.urlopen(url + asset).status == 200, asset
+print("web page: / and its scripts served from the package")
 req = urllib.request.Request(url + "/v1/worst-case", data=json.dumps(
     {"model": "SI", "alpha": "3/10", "gamma": "3/5"}).encode(), headers={"content-type": "application/json"})
 body = json.load(urllib.request.urlopen(req))

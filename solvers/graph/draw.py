@@ -1,6 +1,7 @@
 """A picture of an attack on a graph: agents coloured by action at the target, each
 adversary drawn as a small node attached to the agent it influences (as in the paper's
-figures), with a networkx layout (circular for rings, spring otherwise; seeded)."""
+figures), at :func:`solvers.graph.layout.layout`'s positions (a circle for a ring,
+Fruchterman–Reingold otherwise; seeded)."""
 
 from __future__ import annotations
 
@@ -10,30 +11,15 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import networkx as nx  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..errors import InvalidInput  # noqa: E402
 from ..ring.figure import FORMATS  # noqa: E402
 from .graphs import Graph  # noqa: E402
+from .layout import MAX_DRAW_AGENTS, layout  # noqa: E402
 
 __all__ = ["MAX_DRAW_AGENTS", "layout", "render_attack", "render_protection_curve"]
-
-MAX_DRAW_AGENTS = 5000
 _X, _Y, _PROTECTED = "#1f77b4", "#ff7f0e", "#2ca02c"
-
-
-def layout(graph: Graph) -> np.ndarray:
-    """Positions (n × 2, in agent order) the pictures use: a circle for a ring (in cycle
-    order), networkx's spring layout (seed 0) otherwise; at most MAX_DRAW_AGENTS agents."""
-    if graph.n > MAX_DRAW_AGENTS:
-        raise InvalidInput("graph", f"pictures are drawn for at most {MAX_DRAW_AGENTS} agents, got {graph.n}")
-    g = graph.to_networkx()
-    if graph.m == graph.n and (graph.degrees == 2).all() and nx.is_connected(g):
-        pos = nx.circular_layout(nx.cycle_graph(list(nx.cycle_basis(g)[0])))
-    else:
-        pos = nx.spring_layout(g, seed=0, iterations=100 if graph.n <= 500 else 30)
-    return np.array([pos[i] for i in range(graph.n)])
 
 
 def render_attack(graph: Graph, profile: str, x_adversaries, y_adversaries, *, title: str = "", fmt: str = "png",

@@ -129,7 +129,7 @@ def _figure_data(p: dict) -> dict:
 
 
 def _layout(p: dict) -> dict:
-    from ..graph.draw import layout
+    from ..graph.layout import layout
     from ..graph.graphs import parse_graph
     from ..report import layout_json
 

@@ -5,7 +5,7 @@ from fractions import Fraction
 
 import pytest
 
-from solvers.graph.draw import layout
+from solvers.graph.layout import layout
 from solvers.graph.graphs import parse_graph
 from solvers.ring.figure import figure_series
 

@@ -94,83 +94,80 @@ function patternText(p) {
   return `x${p.lx} y${p.ly} with ${p.adversaries} adversaries (${p.x_adversaries} x, ${p.y_adversaries} y)${share}`;
 }
 
-export function setupCurves(panel) {
-  const form = panel.querySelector("#curves-form");
-  const slider = form.querySelector("#curves-alpha-slider"), alpha = form.querySelector("#curves-alpha");
-  const svg = panel.querySelector("#curves-plot"), readout = panel.querySelector("#curves-hover");
-  const table = panel.querySelector("#curves-table");
-  const signal = latest(), hoverSignal = latest();
-  const patterns = new Map();
-  let data = null, cursor = 0;
-
-  const params = () => ({
-    alpha: alpha.value.trim(), n: form.n.value.trim(), k: form.k.value.trim(), ties: form.ties.value,
-    models: [...form.querySelectorAll("input[name=models]:checked")].map((c) => c.value).join(","),
-  });
-
-  async function load() {
-    const p = params();
-    try {
-      const answer = await busy(panel, "Solving the curves…", () => api("GET", `/v1/figure-data?${query(p)}`, undefined, { signal: signal() }));
-      clearErrors(form);
-      data = answer;
-      panel.dataset.alpha = answer.alpha.exact;
-      draw(svg, data);
-      fillTable(table, data);
-      showAt(cursor);
-    } catch (e) {
-      if (!isAbort(e)) showError(form, e);
-    }
-  }
-  const reload = debounce(load, 250);
-
-  const fetchPatterns = debounce(async (rows) => {
-    const sig = hoverSignal();
-    for (const row of rows) {
-      const { model, gamma, slot } = row;
-      const finite = data.n !== null && (model === "SI" || model === "DI");
+/** The worst profile's patterns at each readout row's γ, fetched (and kept) once per question. */
+function patternFetcher() {
+  const seen = new Map(), signal = latest();
+  return debounce(async (data, rows) => {
+    const sig = signal();
+    for (const { model, gamma, slot } of rows) {
       const body = { model, alpha: data.alpha.exact, gamma, ties: data.ties, method: "exact", k: model[1] === "U" ? data.k : 1 };
-      if (finite) body.n = data.n;
+      if (data.n !== null && model[1] === "I") body.n = data.n;
       const key = JSON.stringify(body);
       try {
-        if (!patterns.has(key)) patterns.set(key, await api("POST", "/v1/worst-case", body, { signal: sig }));
-        const wc = patterns.get(key);
+        if (!seen.has(key)) seen.set(key, await api("POST", "/v1/worst-case", body, { signal: sig }));
+        const wc = seen.get(key);
         slot.textContent = wc.patterns.map(patternText).join(" + ") || wc.policy;
       } catch (e) {
         if (!isAbort(e)) slot.textContent = e.message;
       }
     }
   }, 200);
+}
 
+/** The hover readout: a cursor at γ, each curve's exact sample there and its patterns. */
+function hover(svg, readout) {
+  const fetchPatterns = patternFetcher();
+  let data = null, cursor = 0;
   function showAt(gamma) {
     if (!data) return;
     cursor = Math.min(1, Math.max(0, gamma));
     const line = svg.querySelector(".cursor");
     line.setAttribute("x1", x(cursor)); line.setAttribute("x2", x(cursor)); line.setAttribute("visibility", "visible");
-    const rows = [];
-    readout.replaceChildren(el("div", { text: `γ ≈ ${cursor.toFixed(3)}  (α = ${data.alpha.exact}${data.n ? `, n = ${data.n}` : ", n → ∞"})` }));
-    for (const se of data.series) {
-      const p = sampleAt(se, cursor);
-      const slot = el("span", { class: "patterns", text: "…" });
+    const where = data.n ? `, n = ${data.n}` : ", n → ∞";
+    readout.replaceChildren(el("div", { text: `γ ≈ ${cursor.toFixed(3)}  (α = ${data.alpha.exact}${where})` }));
+    const rows = data.series.map((se) => {
+      const p = sampleAt(se, cursor), slot = el("span", { class: "patterns", text: "…" });
       readout.append(el("div", { "data-model": se.model }, el("b", { text: `${se.model}: ` }),
         el("code", { text: `η(${p.gamma.exact}) = ${p.efficiency.exact}` }), " ≈ ", p.efficiency.value.toFixed(4), " — ", slot));
-      rows.push({ model: se.model, gamma: p.gamma.exact, slot });
-    }
-    fetchPatterns(rows);
+      return { model: se.model, gamma: p.gamma.exact, slot };
+    });
+    fetchPatterns(data, rows);
   }
-
+  svg.setAttribute("tabindex", "0");
   svg.addEventListener("mousemove", (ev) => {
     const box = svg.getBoundingClientRect();
     showAt(x.invert(((ev.clientX - box.left) / box.width) * W));
   });
-  svg.setAttribute("tabindex", "0");
   svg.addEventListener("keydown", (ev) => {
+    if (ev.key !== "ArrowRight" && ev.key !== "ArrowLeft") return;
+    ev.preventDefault();
     const step = data?.n ? 1 / data.n : 1 / 200;
-    if (ev.key === "ArrowRight" || ev.key === "ArrowLeft") {
-      ev.preventDefault();
-      showAt(cursor + (ev.key === "ArrowRight" ? step : -step));
-    }
+    showAt(cursor + (ev.key === "ArrowRight" ? step : -step));
   });
+  return { update(next) { data = next; showAt(cursor); } };
+}
+
+export function setupCurves(panel) {
+  const form = panel.querySelector("#curves-form");
+  const slider = form.querySelector("#curves-alpha-slider"), alpha = form.querySelector("#curves-alpha");
+  const svg = panel.querySelector("#curves-plot"), table = panel.querySelector("#curves-table");
+  const readout = hover(svg, panel.querySelector("#curves-hover")), signal = latest();
+
+  async function load() {
+    const p = { alpha: alpha.value.trim(), n: form.n.value.trim(), k: form.k.value.trim(), ties: form.ties.value,
+      models: [...form.querySelectorAll("input[name=models]:checked")].map((c) => c.value).join(",") };
+    try {
+      const data = await busy(panel, "Solving the curves…", () => api("GET", `/v1/figure-data?${query(p)}`, undefined, { signal: signal() }));
+      clearErrors(form);
+      panel.dataset.alpha = data.alpha.exact;
+      draw(svg, data);
+      fillTable(table, data);
+      readout.update(data);
+    } catch (e) {
+      if (!isAbort(e)) showError(form, e);
+    }
+  }
+  const reload = debounce(load, 250);
   slider.addEventListener("input", () => { alpha.value = slider.value; reload(); });
   alpha.addEventListener("input", () => {
     const v = alpha.value.includes("/") ? frac(alpha.value) : Number(alpha.value);
