@@ -98,6 +98,6 @@ async def post_attack_figure(body: AttackFigureRequest, request: Request,
              summary="Positions of a graph's agents for drawing",
              responses={200: {"description": "Positions in agent order and the edges by index"}, **PROBLEM_RESPONSES})
 async def post_layout(body: LayoutRequest, request: Request) -> dict:
-    """The layout /v1/attack-figure draws with (a circle for a ring, a seeded spring layout
+    """The layout /v1/attack-figure draws with (a circle for a ring, a seeded force layout
     otherwise), so a client can draw an attack itself; at most 5000 agents."""
     return await run_job(request, "layout", {"graph": graph_spec(sync_limits(request), body.graph)})

@@ -53,6 +53,7 @@ class LayoutRequest(BaseModel):
 
 class LayoutResponse(BaseModel):
     graph: GraphInfoOut = Field(description="the graph's name, size and agent labels")
-    positions: list[list[float]] = _f("[x, y] per agent, in agent order: a circle for a ring (in cycle order), "
-                                      "networkx's spring layout (seed 0) otherwise", [[1.0, 0.0], [0.31, 0.95]])
+    positions: list[list[float]] = _f("[x, y] in [−1, 1]² per agent, in agent order: a circle for a ring (in cycle "
+                                      "order), a seeded Fruchterman–Reingold force layout otherwise",
+                                      [[1.0, 0.0], [0.31, 0.95]])
     edges: list[list[int]] = _f("the edges as [i, j] agent indices (i < j)", [[0, 1], [1, 2]])
