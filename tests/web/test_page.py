@@ -68,8 +68,10 @@ def test_moving_the_alpha_slider_redraws_the_curves_with_the_apis_values(page):
 def test_hover_shows_the_exact_value_and_the_segment_patterns(page):
     panel = _open(page)
     expect(panel).to_have_attribute("data-alpha", "1/2", timeout=30_000)
-    box = page.locator("#curves-plot").bounding_box()
-    page.mouse.move(box["x"] + box["width"] * (52 + 0.5 * (760 - 68)) / 760, box["y"] + box["height"] / 2)
+    plot = page.locator("#curves-plot")
+    box = plot.bounding_box()
+    left, right, width = map(float, plot.get_attribute("data-gamma-axis").split())
+    page.mouse.move(box["x"] + box["width"] * (left + 0.5 * (right - left)) / width, box["y"] + box["height"] / 2)
     si = page.locator("#curves-hover [data-model=SI]")
     expect(si).to_contain_text("η(1/2) = ")
     curve = _post(page, "/v1/curve", {"model": "SI", "alpha": "1/2", "gammas": ["1/2"]})
@@ -234,6 +236,8 @@ def test_a_screenshot_of_every_panel(request, viewport, screenshots):
     for name in PANELS:
         panel = _open(page, name)
         _wait_idle(panel)
+        if name == "curves":
+            expect(page.locator("#curves-hover .patterns").first).not_to_have_text("…", timeout=30_000)
         if name == "sim":
             expect(page.locator("#sim-plot .trace")).to_have_count(1, timeout=60_000)
         if name == "jobs":
@@ -242,3 +246,31 @@ def test_a_screenshot_of_every_panel(request, viewport, screenshots):
         assert overflow <= 0, f"{name} scrolls sideways by {overflow} px"
         page.screenshot(path=str(screenshots / f"{viewport}-{name}.png"), full_page=True)
         assert (screenshots / f"{viewport}-{name}.png").stat().st_size > 10_000
+
+
+def test_the_graph_attack_is_simulated_from_its_target(page):
+    panel = _open(page, "graph")
+    _wait_idle(panel)
+    page.click("#graph-simulate")
+    expect(page.locator("#panel-sim")).to_be_visible()
+    expect(page.locator("#sim-attack")).to_contain_text("SI on florentine")
+    expect(page.locator("#sim-plot .trace")).to_have_attribute("data-windows", "100", timeout=60_000)
+    wc = _post(page, "/v1/worst-case", {"model": "SI", "alpha": "3/10", "gamma": "2/5",
+                                        "graph": {"family": "florentine"}})
+    expect(page.locator("#sim-plot .eta")).to_have_attribute("data-eta", wc["attack"]["efficiency"]["exact"])
+
+
+def test_jumps_are_drawn_as_jumps_and_gamma_sat_is_marked(page):
+    panel = _open(page)
+    expect(panel).to_have_attribute("data-alpha", "1/2", timeout=30_000)
+    for model in ("SI", "SU"):
+        expect(page.locator(f"#curves-plot [data-model={model}] .jump-value")).to_have_count(0)
+    for model in ("DI", "DU"):
+        group = page.locator(f"#curves-plot .series-group[data-model={model}]")
+        value = float(group.locator(".jump-value").get_attribute("cy"))
+        limit = float(group.locator(".jump-limit").get_attribute("cy"))
+        first_y = float(group.locator("polyline").get_attribute("points").split()[0].split(",")[1])
+        assert value < limit and abs(first_y - limit) < 0.01  # the line starts at the limit: no vertical segment
+    sat = page.request.get("/v1/saturation?alpha=1/2").json()
+    assert page.locator("#curves-plot .sat[data-model=SI]").get_attribute("data-gamma") == sat["gamma_sat_si"]["exact"]
+    assert page.locator("#curves-plot .sat[data-model=DI]").get_attribute("data-gamma") == sat["gamma_sat_di"]["exact"]

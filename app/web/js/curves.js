@@ -4,7 +4,7 @@
 import { api, busy, clearErrors, debounce, el, isAbort, latest, query, showError } from "./api.js";
 import { clear, frame, polyline, s, scale, ticks } from "./plot.js";
 
-const W = 760, H = 430, M = { left: 52, right: 16, top: 14, bottom: 40 };
+const W = 760, H = 430, M = { left: 60, right: 22, top: 14, bottom: 44 };
 const x = scale(0, 1, M.left, W - M.right);
 const y = scale(0, 1.05, H - M.bottom, M.top);
 const COLOR = { SI: "var(--SI)", DI: "var(--DI)", SU: "var(--SU)", DU: "var(--DU)" };
@@ -26,7 +26,7 @@ export function sampleAt(series, gamma) {
   return best;
 }
 
-function drawSeries(svg, series) {
+function drawSeries(svg, series, index) {
   const g = s("g", { class: "series-group", "data-model": series.model, stroke: COLOR[series.model], fill: COLOR[series.model] });
   const pts = series.points.map((p) => [x(p.gamma.value), y(p.efficiency.value)]);
   if (series.steps) {
@@ -38,9 +38,10 @@ function drawSeries(svg, series) {
   } else {
     g.append(polyline(pts, { class: "series", "data-model": series.model }));
   }
-  if (series.jump) {
-    g.append(s("circle", { cx: x(0), cy: y(series.jump.value.value), r: 4.5 }));
-    g.append(s("circle", { cx: x(0), cy: y(series.jump.limit.value), r: 4.5, fill: "#fff", "stroke-width": 1.5 }));
+  if (series.jump) {  // concentric when two curves jump at the same point (DI and DU)
+    const r = 6.5 - 1.6 * index;
+    g.append(s("circle", { cx: x(0), cy: y(series.jump.value.value), r, class: "jump-value" }));
+    g.append(s("circle", { cx: x(0), cy: y(series.jump.limit.value), r, fill: "#fff", "stroke-width": 1.5, class: "jump-limit" }));
   }
   svg.append(g);
 }
@@ -52,26 +53,25 @@ function drawSaturation(svg, data, models) {
     if (!models.includes(model) || g.value > 1) return;
     svg.append(s("line", { class: "sat", x1: x(g.value), x2: x(g.value), y1: M.top, y2: H - M.bottom, stroke: COLOR[model],
       "data-model": model, "data-gamma": g.exact }));
-    svg.append(s("text", { x: x(g.value) + 4, y: H - M.bottom - 8 - 14 * i, fill: COLOR[model], class: "tick" },
+    const right = g.value > 0.7;  // label on the side with room
+    svg.append(s("text", { x: x(g.value) + (right ? -4 : 4), y: H - M.bottom - 8 - 22 * i, fill: COLOR[model], class: "tick",
+      "text-anchor": right ? "end" : "start" },
       `γsat ${model} = ${g.exact}`));
   });
 }
 
-function drawLegend(svg, series) {
-  series.forEach((se, i) => {
-    const yy = H - M.bottom - 70 + 15 * i;
-    svg.append(s("line", { x1: M.left + 10, x2: M.left + 30, y1: yy, y2: yy, stroke: COLOR[se.model], "stroke-width": 2 }));
-    svg.append(s("text", { x: M.left + 36, y: yy + 4 }, se.label));
-  });
+/** The legend, in HTML below the plot (readable at any width). */
+export function fillLegend(box, series) {
+  box.replaceChildren(...series.map((se) => el("span", { class: `line m-${se.model}`, text: se.label })));
 }
 
 export function draw(svg, data) {
   clear(svg);
+  svg.dataset.gammaAxis = `${M.left} ${W - M.right} ${W}`;  // where γ = 0 and γ = 1 sit, of the width
   frame(svg, { width: W, height: H, margin: M, x, y, xLabel: "γ (fraction of agents the adversary influences)",
     yLabel: "worst-case efficiency η", xTicks: ticks(0, 1, 10), yTicks: ticks(0, 1, 5) });
   drawSaturation(svg, data, data.series.map((se) => se.model));
-  for (const se of data.series) drawSeries(svg, se);
-  drawLegend(svg, data.series);
+  data.series.forEach((se, i) => drawSeries(svg, se, i));
   svg.append(s("line", { class: "cursor", x1: -10, x2: -10, y1: M.top, y2: H - M.bottom, visibility: "hidden" }));
 }
 
@@ -151,6 +151,7 @@ export function setupCurves(panel) {
   const form = panel.querySelector("#curves-form");
   const slider = form.querySelector("#curves-alpha-slider"), alpha = form.querySelector("#curves-alpha");
   const svg = panel.querySelector("#curves-plot"), table = panel.querySelector("#curves-table");
+  const legend = panel.querySelector("#curves-legend");
   const readout = hover(svg, panel.querySelector("#curves-hover")), signal = latest();
 
   async function load() {
@@ -161,6 +162,7 @@ export function setupCurves(panel) {
       clearErrors(form);
       panel.dataset.alpha = data.alpha.exact;
       draw(svg, data);
+      fillLegend(legend, data.series);
       fillTable(table, data);
       readout.update(data);
     } catch (e) {

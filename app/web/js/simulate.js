@@ -3,7 +3,7 @@
 import { api, busy, clearErrors, el, facts, intOrText, isAbort, latest, numberOrText, showError } from "./api.js";
 import { clear, frame, polyline, s, scale, ticks } from "./plot.js";
 
-const W = 760, H = 380, M = { left: 56, right: 16, top: 14, bottom: 40 };
+const W = 760, H = 380, M = { left: 72, right: 28, top: 14, bottom: 44 };
 export const TRACE = 100;
 export const DEFAULT_ATTACK = { kind: "ring", model: "DI", alpha: "1/2", gamma: "3/5", n: 30, ties: "strict",
   label: "DI, α = 1/2, γ = 3/5 on a 30-ring (strict ties)" };
