@@ -5,6 +5,7 @@ simulation and jobs panels work, keyboard and narrow windows, a screenshot of ev
 
 from __future__ import annotations
 
+import json
 import re
 
 import pytest
@@ -205,7 +206,7 @@ def test_jobs_are_listed_with_progress_and_can_be_cancelled_and_downloaded(page)
     assert csv.ok and csv.headers["content-type"].startswith("text/csv") and csv.text().count("\n") == 13
     slow = {"operation": "worst-case", "cases": [{"model": "SI", "alpha": "3/10", "gamma": "1/2", "time_limit": 120,
                                                   "graph": {"family": "ring", "n": 40}}] * 3}
-    page.fill("#jobs-spec", __import__("json").dumps(slow))
+    page.fill("#jobs-spec", json.dumps(slow))
     page.click("#jobs-form button[type=submit]")
     newest = page.locator("#jobs-table tbody tr").first
     expect(newest).not_to_have_attribute("data-job", job, timeout=30_000)
