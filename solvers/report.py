@@ -189,6 +189,8 @@ def figure_data_json(series, *, alpha: Fraction, n: int | None, k: int, ties: st
 
 def layout_json(graph, positions) -> dict:
     """Agents' positions (in agent order) and the edges by agent index."""
-    return {"graph": {"name": graph.name, "agents": graph.n, "edges": graph.m, "labels": list(graph.labels)},
+    from .graph.api import GraphInfo
+
+    return {"graph": graph_info_json(GraphInfo(graph.name, graph.n, graph.m, graph.labels)),
             "positions": [[round(float(x), 6), round(float(y), 6)] for x, y in positions],
             "edges": [[int(u), int(v)] for u, v in graph.edges]}

@@ -5,13 +5,9 @@ from __future__ import annotations
 from pydantic import BaseModel, ConfigDict, Field
 
 from .requests import GraphIn
-from .responses import GraphInfoOut, RationalOut, SaturationResponse
+from .responses import GraphInfoOut, RationalOut, SaturationResponse, _f
 
 __all__ = ["FigureDataResponse", "LayoutRequest", "LayoutResponse"]
-
-
-def _f(description: str, example, **kw):
-    return Field(description=description, examples=[example], **kw)
 
 
 class SeriesPoint(BaseModel):
