@@ -125,10 +125,12 @@ def _long_curve(client, monkeypatch, alpha="499991/999983"):
 
 
 def test_long_curves_are_refused_up_front(client):
-    r = client.post("/v1/curve", json={"model": "DI", "alpha": "499991/999983", "points": 201, "method": "milp"})
+    # a large denominator makes the MILP slow; a small numerator keeps the exact envelope fast (about
+    # 0.03 s; at 499991/999983 it takes about 3 s, the whole test limit, and flaked under load)
+    r = client.post("/v1/curve", json={"model": "DI", "alpha": "1001/999983", "points": 201, "method": "milp"})
     detail = _problem(r, 422, "points")["detail"]
     assert detail.startswith("points: estimated ") and "over the 3 s limit; use method exact" in detail
-    ok = client.post("/v1/curve", json={"model": "DI", "alpha": "499991/999983", "points": 201})
+    ok = client.post("/v1/curve", json={"model": "DI", "alpha": "1001/999983", "points": 201})
     assert ok.status_code == 200 and len(ok.json()["points"]) == 201
 
 
