@@ -105,9 +105,10 @@ class BilevelModel:
 
 def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex_transitive: bool = False,
                 flip_cuts: bool = True, rounded_cuts: bool = True, profile: str = "mixed",
-                protected: np.ndarray | None = None) -> BilevelModel:
+                protected: np.ndarray | None = None, deadline: float | None = None) -> BilevelModel:
     """The single-level MILP of the module docstring; ``profile="all-y"`` fixes every a_i = 0;
-    ``protected`` (a 0/1 vector) forbids adversaries there (s^x_i = s^y_i = 0)."""
+    ``protected`` (a 0/1 vector) forbids adversaries there (s^x_i = s^y_i = 0); past
+    ``deadline`` (``time.perf_counter()``) the optional group flip rows stop being added."""
     p, q = alpha.numerator, alpha.denominator
     n, m = graph.n, graph.m
     strict = 1 if ties == "strict" else 0
@@ -138,7 +139,7 @@ def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex
         _flip_rows(b, graph, p, q, z, sx, sy, strict)
         if rounded_cuts:
             _rounded_flip_rows(b, graph, alpha, z, sx, sy, strict)
-            add_set_rows(b, graph, alpha, z, sx, sy, bool(strict), max_sets=max_set_rows(graph))
+            add_set_rows(b, graph, alpha, z, sx, sy, bool(strict), max_sets=max_set_rows(graph), deadline=deadline)
     fixed = None
     if profile == "all-y":
         b.ub[0][:] = 0.0

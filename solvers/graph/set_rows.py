@@ -24,6 +24,7 @@ add |T| ≥ 2.  Connected sets are enumerated by size until ``max_sets``.
 from __future__ import annotations
 
 import math
+import time
 from fractions import Fraction
 
 import numpy as np
@@ -60,13 +61,17 @@ def _need(value: Fraction, strict: bool) -> int:
 
 
 def add_set_rows(b, graph: Graph, alpha: Fraction, z, sx, sy, strict: bool, *, max_sets: int,
-                 max_boundary: int = 2) -> int:
+                 max_boundary: int = 2, deadline: float | None = None) -> int:
     """The rows of the module docstring for the sets of :func:`connected_sets` with at most
     ``max_boundary`` outside neighbours (the runs of a ring, the chains of a sparse graph:
-    the rows that can bind; measured, the others cost more LP time than they save); their count."""
+    the rows that can bind; measured, the others cost more LP time than they save); their count.
+    The rows are valid inequalities, not needed for correctness: past ``deadline`` (a
+    ``time.perf_counter()`` value) no more are added, so a short time limit is kept."""
     indptr, nbrs = graph.csr
     count = 0
-    for t in connected_sets(graph, max_sets=max_sets):
+    for seen, t in enumerate(connected_sets(graph, max_sets=max_sets)):
+        if deadline is not None and seen % 64 == 0 and time.perf_counter() > deadline:
+            break
         inside = set(t)
         outer = [int(j) for i in t for j in nbrs[indptr[i]:indptr[i + 1]].tolist() if j not in inside]
         bdry = sorted(set(outer))

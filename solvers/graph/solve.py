@@ -110,10 +110,14 @@ def _better(a: GraphAttack | None, b: GraphAttack | None) -> GraphAttack | None:
     return a
 
 
+_BUILD_SHARE = 0.25  # of the time limit, for the optional rows of each model (all-y, then the main one)
+
+
 def _all_y(graph, alpha, budget, ties, time_limit) -> tuple[GraphAttack | None, Fraction | None]:
     """(a placement holding all-y within the budget or None, a lower bound on the all-y
     branch: 1/(1+α) unless the MILP with every a_i = 0 proves all-y cannot be held)."""
-    h = _highs(build_model(graph, alpha, budget, ties, profile="all-y"), time_limit, None)
+    deadline = time.perf_counter() + _BUILD_SHARE * time_limit
+    h = _highs(build_model(graph, alpha, budget, ties, profile="all-y", deadline=deadline), time_limit, None)
     h.run()
     status = status_from_highs(h.getModelStatus())
     if status is Status.INFEASIBLE:
@@ -194,7 +198,7 @@ def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_l
         guessed = heuristic_attack(graph, alpha, budget, ties, time_limit=share)
         warm = _better(warm, guessed)
     model = build_model(graph, alpha, budget, ties, vertex_transitive=transitive, rounded_cuts=strengthen,
-                        protected=protected)
+                        protected=protected, deadline=t0 + 2 * _BUILD_SHARE * time_limit)
     h = _highs(model, time_limit - (time.perf_counter() - t0), warm)
     if cutoff is not None:
         h.setOptionValue("objective_bound", float(_objective_of_efficiency(cutoff, graph, alpha)) - 0.5)

@@ -1,6 +1,8 @@
 """The graph MILP (solvers.graph.bilevel / solve) against brute force and the ring solver."""
 
+import importlib
 import random
+import time
 from fractions import Fraction
 
 import networkx as nx
@@ -8,11 +10,14 @@ import pytest
 
 from solvers import worst_case
 from solvers.certificate import Status
+from solvers.graph.bilevel import build_model
 from solvers.graph.graphs import parse_graph
 from solvers.graph.mincut import graph_static_stability
 from solvers.graph.solve import solve_graph
 
 from .brute_force import worst_cases
+
+solve_module = importlib.import_module("solvers.graph.solve")
 
 ALPHAS = [Fraction(0), Fraction(1, 5), Fraction(3, 10), Fraction(1, 2), Fraction(7, 10)]
 
@@ -112,3 +117,27 @@ def test_a_time_limit_keeps_the_best_attack_and_a_bound():
 def test_the_torus_symmetry_is_exact():
     """The torus is taken as vertex-transitive (agent 0 fixed at y): brute force agrees."""
     _check_every_budget(parse_graph({"family": "torus", "rows": 3, "cols": 3}), Fraction(1, 2))
+
+
+def test_past_the_build_deadline_no_group_rows_are_added():
+    graph = parse_graph({"family": "ring", "n": 12})
+    full = build_model(graph, Fraction(3, 10), 7, "adversary")
+    cut = build_model(graph, Fraction(3, 10), 7, "adversary", deadline=0.0)  # a deadline long past
+    assert len(cut.builder.rows) < len(full.builder.rows)
+
+
+def test_without_the_group_rows_the_worst_cases_are_the_same(monkeypatch):
+    """The group flip rows are valid cuts: a model built after its deadline proves the same values."""
+    monkeypatch.setattr(solve_module, "_BUILD_SHARE", 0.0)
+    for ties in ("adversary", "strict"):
+        _ring_check(12, Fraction(3, 10), ties)
+    _check_every_budget(parse_graph(nx.petersen_graph()), Fraction(1, 2))
+
+
+def test_a_large_model_keeps_a_short_time_limit():
+    """Building the optional rows of an 800-ring took about 6 s; they stop at a share of the limit."""
+    graph = parse_graph({"family": "ring", "n": 800})
+    start = time.perf_counter()
+    sol = solve_graph(graph, Fraction(1, 2), 409, "adversary", time_limit=2.0)
+    assert time.perf_counter() - start < 2.0 + 2.0
+    assert sol.certificate.status in (Status.TIME_LIMIT, Status.OPTIMAL)
