@@ -1,26 +1,30 @@
 PYTHON ?= python3.11
 VENV := .venv
+# pytest worker processes for `make test` (pytest-xdist): one per core by default
+TEST_WORKERS ?= auto
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 DEVSTAMP := $(VENV)/.installed-dev
 
-.PHONY: venv venv-dev browser serve test test-fast test-slow test-web bench load openapi image check-image lint-docker clean
+.PHONY: venv venv-dev browser serve test test-fast test-slow test-web bench load openapi image check-image lint-docker \
+	constraints clean
 
-# advcoord needs CPython 3.11: stop with a clear message before any .venv is made.
+# advcoord needs CPython 3.11 or newer (constraints.txt is what it is tested with, on 3.11): stop
+# with a clear message before any .venv is made.
 $(PY):
-	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info[:2] != (3, 11))' 2>/dev/null || { \
-	  echo "advcoord needs Python 3.11; '$(PYTHON)' is: $$(command -v $(PYTHON) >/dev/null 2>&1 && $(PYTHON) --version 2>&1 || echo 'not found')." >&2; \
-	  echo "Install Python 3.11 or run: make $(MAKECMDGOALS) PYTHON=/path/to/python3.11" >&2; exit 1; }
+	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info[:2] < (3, 11))' 2>/dev/null || { \
+	  echo "advcoord needs Python 3.11 or newer; '$(PYTHON)' is: $$(command -v $(PYTHON) >/dev/null 2>&1 && $(PYTHON) --version 2>&1 || echo 'not found')." >&2; \
+	  echo "Install Python 3.11 or run: make $(MAKECMDGOALS) PYTHON=/path/to/python3" >&2; exit 1; }
 	$(PYTHON) -m venv $(VENV) || { rm -rf $(VENV); exit 1; }
 
-$(STAMP): pyproject.toml | $(PY)
+$(STAMP): pyproject.toml constraints.txt | $(PY)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e .
+	$(PY) -m pip install --quiet -c constraints.txt -e .
 	touch $@
 
-$(DEVSTAMP): pyproject.toml | $(PY)
+$(DEVSTAMP): pyproject.toml constraints.txt | $(PY)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e '.[dev]'
+	$(PY) -m pip install --quiet -c constraints.txt -e '.[dev]'
 	touch $(STAMP) $@
 
 venv: $(STAMP)
@@ -41,7 +45,7 @@ serve: $(STAMP)
 	$(VENV)/bin/uvicorn app.main:app --host 127.0.0.1 --port 8000
 
 test: $(DEVSTAMP) browser
-	$(PY) -m pytest -m "slow or not slow"
+	$(PY) -m pytest -n $(TEST_WORKERS) -m "slow or not slow"
 
 test-fast: $(DEVSTAMP) browser
 	$(PY) -m pytest
@@ -71,6 +75,16 @@ lint-docker: $(DEVSTAMP)
 
 openapi: $(STAMP)
 	$(PY) -m app.export_openapi
+
+# The exact versions of a fresh install from the ranges in pyproject.toml, for constraints.txt.
+constraints:
+	rm -rf build/constraints-venv
+	$(PYTHON) -m venv build/constraints-venv
+	build/constraints-venv/bin/pip install --quiet --upgrade pip
+	build/constraints-venv/bin/pip install --quiet '.[dev]'
+	{ sed -n '1,2p' constraints.txt; build/constraints-venv/bin/pip freeze --exclude-editable | grep -iv '^advcoord'; } \
+	  > constraints.new && mv constraints.new constraints.txt
+	rm -rf build/constraints-venv
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info

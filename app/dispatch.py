@@ -85,15 +85,20 @@ def cap_time_limit(body, lim: Limits) -> None:
                                          f"{body.time_limit:g}")
 
 
-def search_seconds(lim: Limits, time_limit: float) -> float:
+RENDER_RESERVE_S = 0.5
+"""Seconds a figure route keeps after its search for drawing the picture."""
+
+
+def search_seconds(lim: Limits, time_limit: float, *, reserve: float = 0.0) -> float:
     """The time a graph search (MILP, protection) is given: the request's limit, ended
     max(1 s, a quarter of the service's request time limit) early so that its answer comes
-    back before the worker is stopped (never below half the limit asked); a job's case
-    keeps its own limit."""
+    back before the worker is stopped, less ``reserve`` for what follows the search (a
+    figure's drawing); never below a quarter of the limit asked.  A job's case keeps its
+    own limit, less the reserve."""
     if not lim.early_stop:
-        return time_limit
+        return max(time_limit - reserve, 0.5 * time_limit)
     margin = max(1.0, 0.25 * lim.timeout_s)
-    return max(min(time_limit, lim.timeout_s - margin), 0.5 * time_limit)
+    return max(min(time_limit, lim.timeout_s - margin) - reserve, 0.25 * time_limit)
 
 
 def check_ring(lim: Limits, n: int | None, field: str = "n") -> None:

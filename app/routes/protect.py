@@ -8,8 +8,8 @@ from fastapi import APIRouter, Path, Request, Response
 
 from solvers.ring.figure import FORMATS
 
-from ..dispatch import (Limits, Prepared, alpha_text, cap_time_limit, gamma_text, graph_spec, run_job, run_prepared,
-                        search_seconds, sync_limits)
+from ..dispatch import (RENDER_RESERVE_S, Limits, Prepared, alpha_text, cap_time_limit, gamma_text, graph_spec,
+                        run_job, run_prepared, search_seconds, sync_limits)
 from ..errors import PROBLEM_RESPONSES
 from ..schemas.protect import ProtectionCurveRequest, ProtectionCurveResponse, ProtectionResponse, ProtectRequest
 
@@ -18,13 +18,13 @@ router = APIRouter(prefix="/v1", tags=["protection"])
 __all__ = ["router", "prepare_protect", "prepare_protection_curve"]
 
 
-def _payload(body, lim: Limits) -> dict:
+def _payload(body, lim: Limits, reserve: float = 0.0) -> dict:
     cap_time_limit(body, lim)
     payload = body.model_dump(exclude={"graph"})
     payload["alpha"] = alpha_text(lim, body.alpha)
     payload["gamma"] = None if body.gamma is None else gamma_text(body.gamma)
     payload["graph"] = graph_spec(lim, body.graph, agents_limit="max_graph_milp_agents")
-    payload["time_limit"] = search_seconds(lim, body.time_limit)
+    payload["time_limit"] = search_seconds(lim, body.time_limit, reserve=reserve)
     return payload
 
 
@@ -69,7 +69,7 @@ async def post_protection_figure(body: ProtectionCurveRequest, request: Request,
                                  fmt: Literal["png", "svg", "pdf"] = Path(description="file format: png, svg or pdf",
                                                                           examples=["png"])) -> Response:
     """The figure of `/v1/protection-curve` for the same request body."""
-    payload = _payload(body, sync_limits(request))
+    payload = _payload(body, sync_limits(request), reserve=RENDER_RESERVE_S)
     payload["fmt"] = fmt
     result = await run_job(request, "protection_figure", payload)
     return Response(result["data"], media_type=FORMATS[fmt])

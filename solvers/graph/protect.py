@@ -76,9 +76,9 @@ class AttackPool:
     """Attacks found so far (with their images), one row per distinct site set, the least
     efficiency kept; shared across protection budgets."""
 
-    def __init__(self, graph: Graph):
+    def __init__(self, graph: Graph, *, seconds: float = 1.0):
         self.graph = graph
-        self.perms = automorphisms(graph)
+        self.perms = automorphisms(graph, seconds=seconds)  # the search for them stops after ``seconds``
         self.best: dict[frozenset, GraphAttack] = {}
 
     def add(self, att: GraphAttack) -> None:

@@ -27,7 +27,7 @@ def test_the_attack_is_validated_and_within_budget(spec, alpha, budget):
 
 def test_on_a_ring_a_tiling_beats_holding_everything_at_y():
     g = parse_graph({"family": "ring", "n": 30})
-    att = heuristic_attack(g, Fraction(3, 10), 18, "adversary", time_limit=6)
+    att = heuristic_attack(g, Fraction(3, 10), 18, "adversary", time_limit=1e6)  # no clock: runs to the end
     assert Fraction(87, 130) <= att.efficiency < Fraction(10, 13)  # exact worst case ≤ η < all-y
 
 
@@ -39,13 +39,15 @@ def test_a_tiling_pays_whole_periods_only():
 
 def test_a_large_graph_keeps_the_heuristic_attack_with_the_milp_bound(monkeypatch):
     from solvers import worst_case
-    from solvers.graph import solve
+    from solvers.graph import heuristic
 
-    # The tiling that beats all-y on this ring is found after about 1.5 s alone (0.86 at
-    # 1 s, 0.69 at 2 s): give the heuristic 4 of the 5 s so that the check does not hang on
-    # the machine's load.
-    monkeypatch.setattr(solve, "HEURISTIC_SHARE", 0.8)
+    # The heuristic runs to completion (no clock: about 3 s here), so its attack is the
+    # same on any machine; the MILP after it may or may not improve it in its 5 s.
+    found = heuristic.heuristic_attack(parse_graph({"family": "ring", "n": 600}), Fraction(3, 10), 360, "adversary",
+                                       time_limit=1e6)
+    assert found.efficiency == Fraction(1801, 2600) < Fraction(10, 13)  # a tiling, better than all-y
+    monkeypatch.setattr(heuristic, "heuristic_attack", lambda *args, time_limit: found)
     wc = worst_case("SI", alpha="3/10", gamma="3/5", graph={"family": "ring", "n": 600}, time_limit=5)
-    assert wc.attack.efficiency == wc.efficiency < Fraction(10, 13)  # better than holding all at y
+    assert wc.attack.efficiency == wc.efficiency <= found.efficiency
     assert not wc.proven or wc.efficiency == wc.certificate.lower_bound
     assert wc.certificate.lower_bound is None or wc.certificate.lower_bound <= wc.efficiency
