@@ -110,7 +110,7 @@ def check_ring(lim: Limits, n: int | None, field: str = "n") -> None:
 def graph_spec(lim: Limits, graph, *, agents_limit: str = "max_graph_agents") -> dict:
     """The solver's specification of a request's graph, refused (422 on graph) over the
     service's agents and edges limits before any work."""
-    from solvers.graph.families import size_bound
+    from solvers.graph.read.families import size_bound
 
     spec = graph.spec()
     if ("family" in spec) == ("edges" in spec):

@@ -19,10 +19,10 @@ from fractions import Fraction
 import numpy as np
 
 from solvers.certificate import Status
-from solvers.graph.graphs import parse_graph
-from solvers.graph.heuristic import heuristic_attack
-from solvers.graph.mincut import graph_static_stability
-from solvers.graph.solve import solve_graph
+from solvers.graph.read.graphs import parse_graph
+from solvers.graph.portfolio.heuristic import heuristic_attack
+from solvers.graph.validate.mincut import graph_static_stability
+from solvers.graph.exact.milp import solve_graph
 
 RINGS = [({"family": "ring", "n": n}, Fraction(a), Fraction(3, 5)) for n in (20, 30, 40)
          for a in ("3/10", "1/2", "7/10")]

@@ -1,4 +1,4 @@
-"""Layouts for drawing (issue 13): ``solvers.graph.layout.layout`` (the compiled
+"""Layouts for drawing (issue 13): ``solvers.graph.draw.layout.layout`` (the compiled
 Fruchterman–Reingold kernel from a pivot-MDS start, above 500 agents) against networkx's
 ``spring_layout`` (seed 0, 50 iterations: the same force model, networkx's sparse variant),
 in the same run, on graphs up to the 5000-agent drawing limit.
@@ -18,8 +18,8 @@ import time
 import networkx as nx
 import numpy as np
 
-from solvers.graph.graphs import parse_graph
-from solvers.graph.layout import layout
+from solvers.graph.read.graphs import parse_graph
+from solvers.graph.draw.layout import layout
 
 GRAPHS = [{"family": "grid", "rows": 25, "cols": 40}, {"family": "barabasi-albert", "n": 1000, "m": 2, "seed": 1},
           {"family": "grid", "rows": 50, "cols": 50}, {"family": "random-regular", "n": 2500, "d": 3, "seed": 1},

@@ -18,9 +18,9 @@ from fractions import Fraction
 
 import numpy as np
 
-from solvers.graph.graphs import parse_graph
-from solvers.graph.protect import AttackPool, solve_protection
-from solvers.graph.solve import solve_graph
+from solvers.graph.read.graphs import parse_graph
+from solvers.graph.protect.search import AttackPool, solve_protection
+from solvers.graph.exact.milp import solve_graph
 
 CASES = {
     "florentine": ({"family": "florentine"}, Fraction(3, 10), Fraction(2, 5), 4),

@@ -84,7 +84,7 @@ def python_loop_graph(graph, alpha: float, beta: float, ys: set, steps: int) -> 
 
 
 def graph_rows() -> None:
-    from solvers.graph.graphs import parse_graph
+    from solvers.graph.read.graphs import parse_graph
 
     print("\nGraphs, per-step regime (β = 1), static y-adversaries on every third agent, from a random profile:")
     print("| graph | agents | kernel steps | kernel steps/s | flips/step | Python loop steps/s | speed-up |")

@@ -6,7 +6,7 @@ Pure mathematics: no web framework is imported here.
 from .api import Curve, Pattern, WorstCase, curve, worst_case
 from .ring.closed_form import Saturation, saturation
 from .errors import AdvcoordError, InvalidInput, SolverFailure
-from .graph.protect_api import Protection, ProtectionCurve, protect, protection_curve
+from .graph.protect.api import Protection, ProtectionCurve, protect, protection_curve
 from .ring.policies import Policy
 from .ring.realize import RingAttack, realize
 from .ring.simulate import SimulationResult, simulate

@@ -13,7 +13,7 @@ from .certificate import Certificate
 from .ring.closed_form import Saturation
 from .ring.policies import Policy
 from .ring.realize import RingAttack
-from .ring.simulate import SimulationResult
+from .simulation import SimulationResult
 from .ring.stability import Validation
 
 __all__ = ["rational_json", "certificate_json", "worst_case_json", "saturation_json", "curve_json",
@@ -154,7 +154,7 @@ def _protection_step_json(r) -> dict:
 
 
 def protection_json(p) -> dict:
-    """A :class:`~solvers.graph.protect_api.Protection` as JSON."""
+    """A :class:`~solvers.graph.protect.api.Protection` as JSON."""
     return {
         "graph": graph_info_json(p.graph), "alpha": rational_json(p.alpha), "gamma": rational_json(p.gamma),
         "budget": p.budget, "protect": p.protect, "ties": p.ties, "protected": list(p.protected),
@@ -167,7 +167,7 @@ def protection_json(p) -> dict:
 
 
 def protection_curve_json(c) -> dict:
-    """A :class:`~solvers.graph.protect_api.ProtectionCurve` as JSON: one entry per K."""
+    """A :class:`~solvers.graph.protect.api.ProtectionCurve` as JSON: one entry per K."""
     return {"steps": [protection_json(s) for s in c.steps], "csv": c.csv()}
 
 

@@ -31,7 +31,7 @@ def _dump(data) -> None:
 
 def graph_from_args(args):
     """The graph of --graph FILE or --family NAME --param k=v, or None for a ring."""
-    from ..graph.graphs import parse_graph, read_graph_file
+    from ..graph.read.graphs import parse_graph, read_graph_file
 
     if args.graph and args.family:
         raise InvalidInput("graph", "give --graph FILE or --family NAME, not both")
@@ -94,7 +94,7 @@ def _with_note(wc, code: int) -> int:
 
 
 def _picture(path: str, graph, wc) -> None:
-    from ..graph.draw import render_attack
+    from ..graph.draw.pictures import render_attack
 
     if graph is None:
         raise InvalidInput("picture", "pictures of an attack are drawn on graphs (give --graph or --family); "

@@ -1,11 +1,11 @@
-"""``advcoord protect``: the defender's question on a graph (see :mod:`solvers.graph.protect`)."""
+"""``advcoord protect``: the defender's question on a graph (see :mod:`solvers.graph.protect.search`)."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 from ..errors import InvalidInput
-from ..graph.protect_api import protect, protection_curve
+from ..graph.protect.api import protect, protection_curve
 from ..report import protection_curve_json, protection_json
 from .commands import EXIT_NOT_PROVEN, _dump, graph_from_args
 
@@ -60,7 +60,7 @@ def protect_command(args) -> int:
         if args.csv:
             Path(args.csv).write_text(curve.csv())
         if args.figure:
-            from ..graph.draw import render_protection_curve
+            from ..graph.draw.pictures import render_protection_curve
 
             Path(args.figure).write_bytes(render_protection_curve(curve, fmt=_fmt(args.figure, "figure")))
     else:
@@ -86,7 +86,7 @@ def protect_command(args) -> int:
 
 
 def _picture(path: str, graph, p) -> None:
-    from ..graph.draw import render_attack
+    from ..graph.draw.pictures import render_attack
 
     att = p.attack
     data = render_attack(graph, att.profile, [graph.index(x) for x in att.x_adversaries],

@@ -11,9 +11,9 @@ import numpy as np
 from ..certificate import Status
 from ..errors import InvalidInput
 from ..model import parse_alpha, parse_gamma
-from .graphs import Graph, parse_graph
-from .mincut import graph_static_stability
-from .solve import solve_graph
+from .read.graphs import Graph, parse_graph
+from .validate.mincut import graph_static_stability
+from .exact.milp import solve_graph
 
 __all__ = ["GraphInfo", "LabelledAttack", "GraphValidation", "graph_budget", "labelled_attack", "graph_worst_case", "validate_on_graph"]
 
@@ -112,7 +112,7 @@ def validate_on_graph(*, alpha: object, profile, x_adversaries=(), y_adversaries
         both = g.labels[int(np.flatnonzero(sx & sy)[0])]
         raise InvalidInput("y_adversaries", f"agent {both!r} has an x- and a y-adversary (one per agent)")
     st = graph_static_stability(g, a, sx, sy)
-    from .mincut import potential_scaled
+    from .validate.mincut import potential_scaled
 
     stable = Fraction(potential_scaled(g, prof, a, sx, sy), a.denominator) == st.maximum
     worst = "".join("x" if v else "y" for v in st.worst_profile.tolist())

@@ -14,7 +14,9 @@ from fractions import Fraction
 import numpy as np
 
 from ..errors import InvalidInput
-from ..model import parse_alpha, parse_profile, parse_ring_size, to_rational
+from ..model import parse_alpha, parse_profile, parse_ring_size
+from ..simulation import (MAX_REPLICAS, MAX_STEPS, MAX_TOTAL_STEPS, MAX_TRACE, Clock, SimulationResult,
+                          SimulationTooLong, TraceWindow, check_beta, check_int, trace_ends, trace_windows)
 from .policies import Policy, policy_arrays
 from .realize import RingAttack
 from .simulate_kernel import run_replica
@@ -24,70 +26,8 @@ __all__ = ["MAX_SIM_N", "MAX_STEPS", "MAX_REPLICAS", "MAX_TOTAL_STEPS", "MAX_TRA
            "SimulationTooLong", "TraceWindow", "simulate"]
 
 MAX_SIM_N = 1_000_000
-MAX_STEPS = 10**18  # skipped steps cost nothing; the work grows with the number of flips
-MAX_REPLICAS = 1000
-MAX_TOTAL_STEPS = 10**19  # steps × replicas
-MAX_BETA = 10**6
 INITIALS = ("target", "random", "all-x", "all-y")
 OCCUPANCY_MAX_N = 16
-MAX_TRACE = 1000
-
-
-@dataclass(frozen=True)
-class TraceWindow:
-    """Steps ``start`` < t ≤ ``end`` of every replica: their mean W_t/W_opt, averaged over replicas."""
-
-    start: int
-    end: int
-    efficiency: float
-
-
-@dataclass(frozen=True)
-class SimulationResult:
-    mean_efficiency: float  # over time and replicas
-    stderr: float | None  # standard error over replicas (None for one replica)
-    time_at_target: float | None  # fraction of steps in the target profile
-    steps_per_second: float  # revision steps simulated per wall-clock second, skipped ones included
-    flips_per_second: float  # action changes (the kernel's real work) per wall-clock second
-    replica_means: tuple[float, ...]
-    flips: int  # action changes, all replicas
-    steps: int
-    replicas: int
-    beta: float
-    seed: int
-    occupancy: tuple[float, ...] | None = None  # time share of every state (n ≤ 16, on request)
-    trace: tuple[TraceWindow, ...] | None = None  # efficiency over time (on request)
-
-
-def trace_ends(trace, steps: int) -> list[int]:
-    """The last step of each of ``min(trace, steps)`` equal windows (``[steps]`` for no trace)."""
-    trace = _check_int(trace, "trace", 0, MAX_TRACE)
-    windows = min(trace, steps) or 1
-    return [steps * (w + 1) // windows for w in range(windows)]
-
-
-def trace_windows(ends: list[int], sums: list[list[float]], traced: bool) -> tuple[TraceWindow, ...] | None:
-    """Windows from each replica's running sums of W_t/W_opt at ``ends``."""
-    if not traced:
-        return None
-    starts = [0] + ends[:-1]
-    per_replica = [[(b - a) / (e - s) for a, b, s, e in zip([0.0] + r[:-1], r, starts, ends)] for r in sums]
-    return tuple(TraceWindow(s, e, float(np.mean(col))) for s, e, col in zip(starts, ends, zip(*per_replica)))
-
-
-def _check_int(value, field, low, high):
-    if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
-        raise InvalidInput(field, f"must be an integer in [{low}, {high}], got {value!r}")
-    return value
-
-
-def _check_beta(beta) -> float:
-    if isinstance(beta, bool) or not isinstance(beta, (int, float, str, Fraction)):
-        raise InvalidInput("beta", f"expected a positive number, got {beta!r}")
-    b = float(to_rational(beta, field="beta"))
-    if not 0 < b <= MAX_BETA or math.isnan(b):
-        raise InvalidInput("beta", f"must satisfy 0 < beta <= {MAX_BETA}, got {beta!r}")
-    return b
 
 
 def _as_policy(policy, n) -> tuple[Policy, str | None]:
@@ -114,34 +54,8 @@ def _initial_state(initial, target, n, rng) -> np.ndarray:
     return np.array([0 if c == "x" else 1 for c in profile], np.uint8)
 
 
-class SimulationTooLong(InvalidInput):
-    """The projected run time exceeds ``time_limit`` (raised early, naming ``steps``)."""
-
-
 _FIRST_CHUNK_FLIPS = 1 << 12
 _CHUNK_SECONDS = 0.25
-
-
-class _Clock:
-    """Progress and the projected time of a run, checked between kernel chunks."""
-
-    def __init__(self, total_steps: int, time_limit: float | None, progress):
-        self.total, self.limit, self.progress = total_steps, time_limit, progress
-        self.start = time.perf_counter()
-        self.done = 0
-
-    def advance(self, steps: int) -> None:
-        self.done += steps
-        elapsed = time.perf_counter() - self.start
-        if self.progress is not None:
-            self.progress(self.done, self.total)
-        if self.limit is None or self.done >= self.total or elapsed < 0.05 * self.limit:
-            return
-        projected = elapsed * self.total / max(self.done, 1)
-        if projected > self.limit:
-            raise SimulationTooLong("steps", f"estimated {projected:.3g} s for {self.total} steps × replicas "
-                                    f"(measured {self.done / elapsed:.3g} steps/s), over the {self.limit:g} s "
-                                    "limit; lower steps or replicas, or submit it as a long job")
 
 
 def _run(state, ends, b, a, arrays, share, tgt, seed, occ, clock):
@@ -172,7 +86,7 @@ def simulate(*, alpha: object, beta: object, n: int | None = None, policy, steps
     (all replicas); with ``time_limit`` (seconds) a run whose measured pace projects past
     the limit stops early with :class:`SimulationTooLong` (an ``InvalidInput`` on ``steps``).
 
-    ``graph=`` simulates on that graph (:mod:`solvers.graph.simulate`): ``policy`` is a
+    ``graph=`` simulates on that graph (:mod:`solvers.graph.simulate.engine`): ``policy`` is a
     graph worst case (its attack, aimed at its target), or a static placement
     ``{"x_adversaries": [...], "y_adversaries": [...]}`` by label (``initial`` then
     random, all-x, all-y or a profile).
@@ -184,11 +98,11 @@ def simulate(*, alpha: object, beta: object, n: int | None = None, policy, steps
         return _simulate_graph(alpha, beta, n, policy, steps, replicas, seed, initial, occupancy, time_limit,
                                progress, graph, trace)
     a = parse_alpha(alpha)
-    b = _check_beta(beta)
+    b = check_beta(beta)
     n = parse_ring_size(n, maximum=MAX_SIM_N)
-    steps = _check_int(steps, "steps", 1, MAX_STEPS)
-    replicas = _check_int(replicas, "replicas", 1, MAX_REPLICAS)
-    seed = _check_int(seed, "seed", 0, 2**31 - 1 - MAX_REPLICAS)
+    steps = check_int(steps, "steps", 1, MAX_STEPS)
+    replicas = check_int(replicas, "replicas", 1, MAX_REPLICAS)
+    seed = check_int(seed, "seed", 0, 2**31 - 1 - MAX_REPLICAS)
     if steps * replicas > MAX_TOTAL_STEPS:
         raise InvalidInput("steps", f"steps × replicas must be at most {MAX_TOTAL_STEPS}, got {steps * replicas}")
     if occupancy and n > OCCUPANCY_MAX_N:
@@ -205,7 +119,7 @@ def simulate(*, alpha: object, beta: object, n: int | None = None, policy, steps
     occ = np.zeros(1 << n if occupancy else 0)
     ends = trace_ends(trace, steps)
     means, at_target, flips, sums = [], 0, 0, []
-    clock = _Clock(steps * replicas, time_limit, progress)
+    clock = Clock(steps * replicas, time_limit, progress)
     for r in range(replicas):
         state = _initial_state(initial, target, n, np.random.default_rng(seed + r))
         running, hits, k = _run(state, ends, b, a, arrays, share, tgt, seed + r, occ, clock)
@@ -223,7 +137,7 @@ def simulate(*, alpha: object, beta: object, n: int | None = None, policy, steps
 
 def _simulate_graph(alpha, beta, n, policy, steps, replicas, seed, initial, occupancy, time_limit, progress, graph,
                     trace):
-    from ..graph.simulate import simulate_on_graph
+    from ..graph.simulate.engine import simulate_on_graph
 
     if n is not None:
         raise InvalidInput("n", "does not apply to a graph (the graph gives the agents)")

@@ -19,6 +19,7 @@ import math
 import numba as nb
 import numpy as np
 
+from ..jump_chain import new_tree, steps_to_flip, tree_pick, tree_set
 from .policies import place
 
 __all__ = ["run_replica"]
@@ -79,49 +80,6 @@ def _agent_rate(state, i, ox, oy, rand_share, table):
 
 
 @nb.njit(cache=True)
-def _new_tree(n):
-    """An empty sum tree over n leaves: (tree, size), size the power of two ≥ n."""
-    size = 1
-    while size < n:
-        size *= 2
-    return np.zeros(2 * size), size
-
-
-@nb.njit(cache=True)
-def _tree_set(tree, size, i, value):
-    k = size + i
-    tree[k] = value
-    k //= 2
-    while k >= 1:
-        tree[k] = tree[2 * k] + tree[2 * k + 1]
-        k //= 2
-
-
-@nb.njit(cache=True)
-def _tree_pick(tree, size, r):
-    k = 1
-    while k < size:
-        if r < tree[2 * k]:
-            k = 2 * k
-        else:
-            r -= tree[2 * k]
-            k = 2 * k + 1
-    return k - size
-
-
-@nb.njit(cache=True)
-def steps_to_flip(total, n, remaining):
-    """Steps that pass before the next flip (at most ``remaining``): geometric with the
-    per-step flip probability total/n, drawn exactly (the idle steps are skipped)."""
-    if total <= 0.0:
-        return remaining
-    rate = total / n
-    u = 1.0 - np.random.random()
-    k = 1.0 if rate >= 1.0 else 1.0 + math.floor(math.log(u) / math.log1p(-rate))
-    return min(remaining, np.int64(min(k - 1.0, 9.0e18)))
-
-
-@nb.njit(cache=True)
 def _half_welfare(state, p, q):
     n, w = state.size, 0
     for i in range(n):
@@ -145,13 +103,13 @@ def run_replica(state, steps, beta, p, q, code, sx, sy, s0, s1, st, sd, nseg, ra
     if reseed:
         np.random.seed(seed)
     n = state.size
-    tree, size = _new_tree(n)
+    tree, size = new_tree(n)
     table = _rate_table(p, q, beta)
     ox, oy = np.zeros(n, np.uint8), np.zeros(n, np.uint8)
     dynamic = code == 1 or code == 2 or code == 3
     place(state, code, sx, sy, s0, s1, st, sd, nseg, ox, oy)
     for i in range(n):
-        _tree_set(tree, size, i, _agent_rate(state, i, ox, oy, rand_share, table))
+        tree_set(tree, size, i, _agent_rate(state, i, ox, oy, rand_share, table))
     w = _half_welfare(state, p, q)
     w_opt = (q + p) * n
     mismatch = 0
@@ -173,9 +131,9 @@ def run_replica(state, steps, beta, p, q, code, sx, sy, s0, s1, st, sd, nseg, ra
         remaining -= stay
         if remaining == 0:
             break
-        i = _tree_pick(tree, size, np.random.random() * total)
+        i = tree_pick(tree, size, np.random.random() * total)
         while i >= n or tree[size + i] <= 0.0:  # rounding at a boundary: draw again
-            i = _tree_pick(tree, size, np.random.random() * total)
+            i = tree_pick(tree, size, np.random.random() * total)
         for j in ((i - 1) % n, (i + 1) % n):  # welfare change of the flip at i
             link_old = (q + p if state[i] == 0 else q) if state[j] == state[i] else 0
             link_new = (q + p if state[i] == 1 else q) if state[j] == 1 - state[i] else 0
@@ -195,10 +153,10 @@ def run_replica(state, steps, beta, p, q, code, sx, sy, s0, s1, st, sd, nseg, ra
         if dynamic:
             place(state, code, sx, sy, s0, s1, st, sd, nseg, ox, oy)
             for j in range(n):
-                _tree_set(tree, size, j, _agent_rate(state, j, ox, oy, rand_share, table))
+                tree_set(tree, size, j, _agent_rate(state, j, ox, oy, rand_share, table))
         else:
             for j in ((i - 1) % n, i, (i + 1) % n):
-                _tree_set(tree, size, j, _agent_rate(state, j, ox, oy, rand_share, table))
+                tree_set(tree, size, j, _agent_rate(state, j, ox, oy, rand_share, table))
         if flips >= max_flips:
             break
     return eff_sum, at_target, flips, steps - remaining

@@ -42,8 +42,8 @@ def _validate_graph(p: dict) -> dict:
 
 
 def _attack_figure(p: dict) -> dict:
-    from ..graph.draw import render_attack
-    from ..graph.graphs import parse_graph
+    from ..graph.draw.pictures import render_attack
+    from ..graph.read.graphs import parse_graph
 
     g = parse_graph(p["graph"])
     if len(p["profile"]) != g.n:
@@ -93,22 +93,22 @@ def _simulate(p: dict) -> dict:
 
 
 def _protect(p: dict) -> dict:
-    from ..graph.protect_api import protect
+    from ..graph.protect.api import protect
     from ..report import protection_json
 
     return protection_json(protect(**p))
 
 
 def _protection_curve(p: dict) -> dict:
-    from ..graph.protect_api import protection_curve
+    from ..graph.protect.api import protection_curve
     from ..report import protection_curve_json
 
     return protection_curve_json(protection_curve(**p))
 
 
 def _protection_figure(p: dict) -> dict:
-    from ..graph.protect_api import protection_curve
-    from ..graph.draw import render_protection_curve
+    from ..graph.protect.api import protection_curve
+    from ..graph.draw.pictures import render_protection_curve
 
     fmt = p.pop("fmt")
     return {"data": render_protection_curve(protection_curve(**p), fmt=fmt)}
@@ -129,8 +129,8 @@ def _figure_data(p: dict) -> dict:
 
 
 def _layout(p: dict) -> dict:
-    from ..graph.layout import layout
-    from ..graph.graphs import parse_graph
+    from ..graph.draw.layout import layout
+    from ..graph.read.graphs import parse_graph
     from ..report import layout_json
 
     g = parse_graph(p["graph"])
@@ -178,7 +178,7 @@ def _publisher(tag: str, index: int):
 def _run_watched(tag: str | None, index: int, job: str, payload: dict):
     if tag is None or job != "worst_case" or payload.get("graph") is None:
         return run_case(job, payload)
-    from ..graph.solve import MILP_PROGRESS
+    from ..graph.exact.milp import MILP_PROGRESS
 
     token = MILP_PROGRESS.set(_publisher(tag, index))
     try:

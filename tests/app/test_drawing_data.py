@@ -5,8 +5,8 @@ from fractions import Fraction
 
 import pytest
 
-from solvers.graph.layout import layout
-from solvers.graph.graphs import parse_graph
+from solvers.graph.draw.layout import layout
+from solvers.graph.read.graphs import parse_graph
 from solvers.ring.figure import figure_series
 
 

@@ -8,7 +8,7 @@ from solvers import InvalidInput, validate, worst_case
 from solvers.certificate import Status
 
 from .brute_force import worst_cases
-from solvers.graph.graphs import parse_graph
+from solvers.graph.read.graphs import parse_graph
 
 SQUARE = {"edges": [["a", "b"], ["b", "c"], ["c", "d"], ["d", "a"], ["a", "c"]]}
 

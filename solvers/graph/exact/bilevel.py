@@ -1,0 +1,246 @@
+"""The informed static adversary on any graph, as one MILP (a bilevel program made single-level).
+
+**The game.**  Agents N, edges E, b_i = 1 for x.  A placement S = (S_x, S_y), disjoint,
+|S_x| + |S_y| ≤ B, gives the potential φ(b;S) = Σ_E w(b_i, b_j) + Σ_{S_x}(1+α)b_i +
+Σ_{S_y}(1 − b_i), w = 1+α (x–x), 1 (y–y), 0; the stochastically stable states are the
+maximizers.  The adversary minimizes the half-welfare Σ_E w(a) of a maximizer a
+(`ties="adversary"`: any maximizer, the least-welfare one counts) or of the unique
+maximizer (`ties="strict"`).
+
+**Single level.**  For fixed S, max_b φ(b;S) is a minimum cut (supermodular pairwise
+terms), so its LP relaxation — max Σ_e (1+α)f_e + g_e + Σ_i c_i b_i + Σ_{S_y} 1 with
+f_e ≤ b_i, b_j, g_e ≤ 1 − b_i, 1 − b_j, 0 ≤ b ≤ 1, c_i = (1+α)s^x_i − s^y_i — is integral.
+Its dual, with u_{e,i} + u_{e,j} = 1+α and v_{e,i} + v_{e,j} = 1 for each edge (u, v ≥ 0;
+equality loses nothing), is
+
+    min |E| + Σ_i s^y_i + Σ_i r_i,   r_i ≥ max(0, ρ_i),  ρ_i = c_i + Σ_{e∋i}(u_{e,i} − v_{e,i}),
+
+and S enters it only in ρ, linearly.  Hence "a maximizes φ(·;S)" ⇔ φ(a;S) ≥ that
+objective for some dual-feasible (u, v, r) (weak duality gives ≤, integrality equality).
+Without loss of generality S_x sits on x-agents and S_y on y-agents (an adversary on an
+agent of the other action leaves φ(a) alone and only raises competitors), so s^x_i ≤ a_i,
+s^y_i ≤ 1 − a_i and φ(a;S) = Σ_E w(a) + (1+α)Σs^x + Σs^y is linear once the products
+X_e = a_i a_j are linearized (X_e ≤ a_i, a_j; X_e ≥ a_i + a_j − 1; exact for binaries):
+Σ_E w(a) = Σ_e [(2+α)X_e + 1 − a_i − a_j].  No big-M is needed.
+
+**Strict.**  a is the unique maximizer of φ(·;S) iff it maximizes the perturbed potential
+ψ(b;S) = φ(b;S) + ε·d(b, a), d the Hamming distance, ε = 1/(q(n+1)).  (Unique ⇒ φ(b) ≤
+φ(a) − 1/q for b ≠ a, since φ takes values in (1/q)ℤ, and ε·d ≤ εn < 1/q; conversely ψ(b)
+≤ ψ(a) = φ(a) with d(b, a) ≥ 1 gives φ(b) < φ(a).)  The perturbation is a unary term,
+ε·(b_i(1 − a_i) + (1 − b_i)a_i), so ψ is still a min-cut and the same duality applies with
+c_i + ε(1 − 2a_i) for c_i and ε·Σa_i added to the constant — linear in the leader's a.
+One dual system serves both conventions; everything is scaled by q(n+1).
+
+**Valid inequalities.**  No agent gains by flipping: for a_i = 1, (1+α)·#x-neighbours +
+(1+α)s^x_i ≥ #y-neighbours; for a_i = 0, #y-neighbours + s^y_i ≥ (1+α)·#x-neighbours
+(strict: with 1/q to spare).  Implied by the dual rows, they tighten the relaxation; so do
+their roundings to integers and the same for connected groups of agents flipping together
+(:mod:`solvers.graph.exact.set_rows`: on a ring, a y-run of length L needs ⌈α(L−1) + 2(1+α)⌉
+y-adversaries).
+
+**Symmetry.**  On a connected vertex-transitive graph a profile with both actions has a
+y-agent next to an x-agent, and an automorphism moves it to agent 0: a_0 = 0 with an
+x-neighbour is fixed, and the two uniform profiles are solved apart (all-x: η = 1; all-y:
+the same MILP with every a_i = 0).
+
+Everything is scaled by q (α = p/q) to integer coefficients; the objective is integral, so
+HiGHS's absolute gap ½ proves the exact optimum, and the attack found is re-validated by a
+minimum cut (:mod:`solvers.graph.validate.mincut`) before it is reported.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numpy as np
+
+from ..read.graphs import Graph
+from .set_rows import add_set_rows
+
+__all__ = ["BilevelModel", "build_model"]
+
+
+class _Builder:
+    """Columns and rows of a MILP, gathered as arrays and handed to HiGHS at once."""
+
+    def __init__(self):
+        self.lb, self.ub, self.cost, self.integer = [], [], [], []
+        self.size = 0
+        self.rows: list[tuple[np.ndarray, np.ndarray, float, float]] = []
+
+    def add_vars(self, count: int, lb: float, ub: float, *, integer: bool = False) -> np.ndarray:
+        idx = np.arange(self.size, self.size + count)
+        self.size += count
+        self.lb.append(np.full(count, lb, dtype=float))
+        self.ub.append(np.full(count, ub, dtype=float))
+        self.cost.append(np.zeros(count))
+        self.integer.append(np.full(count, integer))
+        return idx
+
+    def add_row(self, idx, coef, lo: float, hi: float) -> None:
+        """lo ≤ Σ coef·x[idx] ≤ hi; a variable named twice has its coefficients summed."""
+        idx, coef = np.asarray(idx, dtype=np.int64), np.asarray(coef, dtype=float)
+        if np.unique(idx).size != idx.size:
+            idx, inverse = np.unique(idx, return_inverse=True)
+            coef = np.bincount(inverse, weights=coef)
+        self.rows.append((idx, coef, lo, hi))
+
+    def arrays(self):
+        return (np.concatenate(self.lb), np.concatenate(self.ub), np.concatenate(self.cost),
+                np.concatenate(self.integer))
+
+
+@dataclass
+class BilevelModel:
+    """The MILP and where its variables are."""
+
+    builder: _Builder
+    z: np.ndarray
+    sx: np.ndarray
+    sy: np.ndarray
+    x_edge: np.ndarray
+    fixed_y: int | None  # agent fixed at y by symmetry, if any
+
+
+def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex_transitive: bool = False,
+                flip_cuts: bool = True, rounded_cuts: bool = True, profile: str = "mixed",
+                protected: np.ndarray | None = None, deadline: float | None = None) -> BilevelModel:
+    """The single-level MILP of the module docstring; ``profile="all-y"`` fixes every a_i = 0;
+    ``protected`` (a 0/1 vector) forbids adversaries there (s^x_i = s^y_i = 0); past
+    ``deadline`` (``time.perf_counter()``) the optional group flip rows stop being added."""
+    p, q = alpha.numerator, alpha.denominator
+    n, m = graph.n, graph.m
+    strict = 1 if ties == "strict" else 0
+    b = _Builder()
+    z = b.add_vars(n, 0.0, 1.0, integer=True)
+    sx = b.add_vars(n, 0.0, 1.0, integer=True)
+    sy = b.add_vars(n, 0.0, 1.0, integer=True)
+    X = b.add_vars(m, 0.0, 1.0)
+    e0, e1 = graph.edges[:, 0], graph.edges[:, 1]
+    cost = np.zeros(b.size)
+    cost[X] = 2 * q + p
+    np.add.at(cost, z[e0], -q)
+    np.add.at(cost, z[e1], -q)
+    for e in range(m):
+        b.add_row([X[e], z[e0[e]]], [1, -1], -np.inf, 0)
+        b.add_row([X[e], z[e1[e]]], [1, -1], -np.inf, 0)
+        b.add_row([X[e], z[e0[e]], z[e1[e]]], [1, -1, -1], -1, np.inf)
+    for i in range(n):
+        b.add_row([sx[i], z[i]], [1, -1], -np.inf, 0)
+        b.add_row([sy[i], z[i]], [1, 1], -np.inf, 1)
+    b.add_row(np.concatenate([sx, sy]), np.ones(2 * n), -np.inf, budget)
+    # q·(φ(a;S) − |E| − Σ s^y) = Σ_e [(2q+p)X_e − q a_i − q a_j] + (q+p)Σ s^x
+    phi_idx = np.concatenate([X, z, sx])
+    phi_coef = np.concatenate([np.full(m, 2.0 * q + p), -q * graph.degrees.astype(float), np.full(n, float(q + p))])
+    scale = q * (n + 1) if strict else q
+    _dual_rows(b, graph, scale, p, q, z, sx, sy, phi_idx, phi_coef, 1 if strict else 0)
+    if flip_cuts:
+        _flip_rows(b, graph, p, q, z, sx, sy, strict)
+        if rounded_cuts:
+            _rounded_flip_rows(b, graph, alpha, z, sx, sy, strict)
+            add_set_rows(b, graph, alpha, z, sx, sy, bool(strict), max_sets=max_set_rows(graph), deadline=deadline)
+    fixed = None
+    if profile == "all-y":
+        b.ub[0][:] = 0.0
+    elif vertex_transitive:  # a mixed profile moved so that agent 0 is a y next to an x
+        fixed = 0
+        b.ub[0][0] = 0.0  # a_0 = 0 (z is the first block)
+        indptr, nbrs = graph.csr
+        nb = nbrs[indptr[0]:indptr[1]]
+        if nb.size == 2 and graph.m == graph.n:  # a cycle: a reflection through 0 swaps its neighbours
+            b.lb[0][nb[0]] = 1.0
+        else:
+            b.add_row(z[nb], np.ones(nb.size), 1.0, np.inf)
+    if protected is not None:
+        for block in (1, 2):  # the s^x and s^y blocks
+            b.ub[block][np.asarray(protected, dtype=bool)] = 0.0
+    b.cost_vector = np.concatenate([cost, np.zeros(b.size - cost.size)])
+    return BilevelModel(b, z, sx, sy, X, fixed)
+
+
+def max_set_rows(graph: Graph) -> int:
+    """How many connected sets get group flip rows (:mod:`solvers.graph.exact.set_rows`)."""
+    return min(30 * graph.n, 20_000)
+
+
+def _dual_rows(b: _Builder, graph: Graph, scale: int, p: int, q: int, z, sx, sy, phi_idx, phi_coef, eps: int):
+    """The dual system of max_b ψ(b;S) and the optimality row ψ(a;S) ≥ its objective.
+
+    Scaled by ``scale`` (q, or q(n+1) for strict where ``eps`` = 1 is ε·q(n+1)):
+    u_e = u_{e,i} ∈ [0, (1+α)], v_e = v_{e,i} ∈ [0, 1] (the j-ends take the rest),
+    r_i ≥ 0, r_i ≥ ρ_i = (1+α)s^x_i − s^y_i + ε(1 − 2a_i) + Σ_{e0=i}(u_e − v_e)
+    + Σ_{e1=i}(α − u_e + v_e)."""
+    m, n = graph.m, graph.n
+    f = scale // q
+    u = b.add_vars(m, 0.0, float(f * (q + p)))
+    v = b.add_vars(m, 0.0, float(f * q))
+    r = b.add_vars(n, 0.0, np.inf)
+    e0, e1 = graph.edges[:, 0], graph.edges[:, 1]
+    rows: list[list] = [[[r[i], sx[i], sy[i]] + ([z[i]] if eps else []),
+                         [1.0, -float(f * (q + p)), float(f * q)] + ([2.0 * eps] if eps else []), float(eps)]
+                        for i in range(n)]
+    for e in range(m):
+        i, j = int(e0[e]), int(e1[e])
+        rows[i][0] += [u[e], v[e]]
+        rows[i][1] += [-1.0, 1.0]
+        rows[j][0] += [u[e], v[e]]
+        rows[j][1] += [1.0, -1.0]
+        rows[j][2] += f * p
+    for idx, coef, const in rows:  # r_i − ρ_i ≥ 0, constants moved right
+        b.add_row(idx, coef, const, np.inf)
+    # ψ(a) − |E| − Σ s^y ≥ Σ r_i + ε Σ a_i
+    idx = np.concatenate([phi_idx, r, z]) if eps else np.concatenate([phi_idx, r])
+    coef = np.concatenate([f * phi_coef, -np.ones(n)] + ([np.full(n, -float(eps))] if eps else []))
+    b.add_row(idx, coef, 0.0, np.inf)
+
+
+def _flip_rows(b, graph, p, q, z, sx, sy, strict):
+    """No single agent gains by flipping (strict: by at least 1/q)."""
+    indptr, nbrs = graph.csr
+    for i in range(graph.n):
+        nb = nbrs[indptr[i]:indptr[i + 1]]
+        deg = nb.size
+        # a_i = 1: Σ_j [q − (2q+p) a_j] − (q+p)s^x_i ≤ −strict, relaxed by M(1 − a_i)
+        big = float(q * deg + 1)
+        b.add_row(np.concatenate([z[nb], [sx[i], z[i]]]), np.concatenate([np.full(deg, -(2.0 * q + p)),
+                  [-(q + p), big]]), -np.inf, big - q * deg - strict)
+        # a_i = 0: Σ_j [(2q+p) a_j − q] − q s^y_i ≤ −strict, relaxed by M a_i
+        big = float((q + p) * deg + 1)
+        b.add_row(np.concatenate([z[nb], [sy[i], z[i]]]), np.concatenate([np.full(deg, 2.0 * q + p),
+                  [-float(q), -big]]), -np.inf, q * deg - strict)
+
+
+def _largest(ok, d: int) -> int:
+    """The largest k in 0..d with ok(k), or −1."""
+    return max((k for k in range(d + 1) if ok(k)), default=-1)
+
+
+def _rounded_flip_rows(b, graph, alpha, z, sx, sy, strict):
+    """The flip conditions rounded to integers (k_x = x-neighbours of agent i, degree d).
+
+    A y-agent is stable iff (2+α)k_x − d − s^y_i ≤ 0 (strict: < 0): with T_y (T_y1) the most
+    x-neighbours it tolerates without (with) its y-adversary, k_x > T_y forces s^y_i = 1 and
+    k_x ≤ T_y1.  An x-agent is stable iff d − (2+α)k_x − (1+α)s^x_i ≤ 0 (strict: < 0): with
+    U_x (U_x1) the fewest x-neighbours it needs, k_x < U_x forces s^x_i = 1 and k_x ≥ U_x1.
+    Each implication is one linear row, relaxed when a_i says the other action."""
+    indptr, nbrs = graph.csr
+    for i in range(graph.n):
+        nb = nbrs[indptr[i]:indptr[i + 1]]
+        d = int(nb.size)
+        if d == 0:
+            continue
+        fine = (lambda v: v < 0) if strict else (lambda v: v <= 0)
+        t_y = _largest(lambda k: fine((2 + alpha) * k - d), d)
+        t_y1 = _largest(lambda k: fine((2 + alpha) * k - d - 1), d)
+        u_x = d - _largest(lambda k: fine(d - (2 + alpha) * (d - k)), d)  # least k with the condition
+        u_x1 = d - _largest(lambda k: fine(d - (2 + alpha) * (d - k) - (1 + alpha)), d)
+        ones = np.ones(d)
+        if 0 <= t_y < d:  # (d − T_y)s^y_i ≥ k_x − T_y − d·a_i
+            b.add_row(np.concatenate([z[nb], [sy[i], z[i]]]), np.concatenate([ones, [-(d - t_y), -d]]), -np.inf, t_y)
+        if t_y1 < d:  # k_x ≤ T_y1 + d·a_i (T_y1 = −1: no y-agent can stay here)
+            b.add_row(np.concatenate([z[nb], [z[i]]]), np.concatenate([ones, [-d]]), -np.inf, t_y1)
+        if 0 < u_x <= d:  # U_x s^x_i ≥ U_x − k_x − U_x(1 − a_i)
+            b.add_row(np.concatenate([z[nb], [sx[i], z[i]]]), np.concatenate([ones, [u_x, -u_x]]), 0.0, np.inf)
+        if u_x1 > 0:  # k_x ≥ U_x1 − d(1 − a_i)
+            b.add_row(np.concatenate([z[nb], [z[i]]]), np.concatenate([ones, [-d]]), u_x1 - d, np.inf)

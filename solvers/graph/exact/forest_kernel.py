@@ -1,0 +1,106 @@
+"""Compiled inner loops of the forest dynamic program (:mod:`solvers.graph.exact.forest`).
+
+Tables are int64 arrays ``T[k, d - lo]``: the least welfare of a partial solution that
+spends at most k adversaries and whose potential margin is d (clipped into [lo, hi]);
+``INF`` marks the impossible.  ``merge`` is the (min, +) product of two tables over k and d,
+``find_split`` recovers one pair of entries that gave a merged entry.
+"""
+
+from __future__ import annotations
+
+import numba as nb
+import numpy as np
+
+__all__ = ["INF", "merge", "find_split", "contribution_table"]
+
+INF = np.int64(1) << np.int64(60)
+
+
+@nb.njit(cache=True)
+def merge(P, plo, G, glo, kcap, nlo, nhi):
+    """out[k1 + k2, clip(d1 + c) − nlo] = min P[k1, d1 − plo] + G[k2, c − glo]; sums
+    below ``nlo`` are dropped, above ``nhi`` clipped to it; k1 + k2 ≤ kcap.  Entries at
+    or above ``INF`` are impossible (sums of two stay below 2⁶³ and are capped after)."""
+    k1n, w1 = P.shape
+    k2n, w2 = G.shape
+    kn = min(k1n + k2n - 1, kcap + 1)
+    width = nhi - nlo + 1
+    out = np.full((kn, width), INF, dtype=np.int64)
+    for k1 in range(k1n):
+        for i1 in range(w1):
+            v1 = P[k1, i1]
+            if v1 >= INF:
+                continue
+            shift = i1 + plo + glo - nlo  # out column of G's column 0
+            start = max(0, -shift)  # G columns below nlo are dropped
+            stop = min(w2, width - shift)  # from here on clipped into the last column
+            for k2 in range(min(k2n, kn - k1)):
+                row = out[k1 + k2]
+                g = G[k2]
+                for i2 in range(start, stop):
+                    s = v1 + g[i2]
+                    if s < row[i2 + shift]:
+                        row[i2 + shift] = s
+                for i2 in range(max(start, stop), w2):
+                    s = v1 + g[i2]
+                    if s < row[width - 1]:
+                        row[width - 1] = s
+    for k in range(kn):
+        for i in range(width):
+            if out[k, i] > INF:
+                out[k, i] = INF
+            if k > 0 and out[k - 1, i] < out[k, i]:  # at most k adversaries
+                out[k, i] = out[k - 1, i]
+    return out
+
+
+@nb.njit(cache=True)
+def find_split(P, plo, G, glo, k, d, value, nlo, nhi):
+    """(k1, d1, k2, c) with k1 + k2 ≤ k, clip(d1 + c) = d and P + G = ``value``; (−1, …)
+    when there is none."""
+    k1n, w1 = P.shape
+    k2n, w2 = G.shape
+    for k1 in range(min(k1n, k + 1)):
+        for i1 in range(w1):
+            v1 = P[k1, i1]
+            if v1 >= INF or v1 > value:
+                continue
+            for k2 in range(min(k2n, k - k1 + 1)):
+                for i2 in range(w2):
+                    if v1 + G[k2, i2] != value:
+                        continue
+                    s = i1 + plo + i2 + glo
+                    if s < nlo:
+                        continue
+                    if s > nhi:
+                        s = nhi
+                    if s == d:
+                        return k1, i1 + plo, k2, i2 + glo
+    return -1, 0, -1, 0
+
+
+@nb.njit(cache=True)
+def contribution_table(same, same_lo, opposite, opp_top, big, small, edge_same):
+    """What a child offers its parent of action A (module :mod:`tree_dp`): from the child's
+    table at A (margins d ≥ same_lo), contribution min(big, big − small + d) and the edge's
+    welfare ``edge_same``; from its table at the other action, only the top margin
+    (``opp_top``, its column) counts, contributing −small with no edge welfare.  Returned
+    over c ∈ [−small, big]."""
+    ks = max(same.shape[0], opposite.shape[0])
+    out = np.full((ks, big + small + 1), INF, dtype=np.int64)
+    for k in range(ks):
+        ka = min(k, same.shape[0] - 1)
+        for i in range(same.shape[1]):
+            v = same[ka, i]
+            if v >= INF:
+                continue
+            c = big - small + i + same_lo
+            if c > big:
+                c = big
+            if v + edge_same < out[k, c + small]:
+                out[k, c + small] = v + edge_same
+        kb = min(k, opposite.shape[0] - 1)
+        v = opposite[kb, opp_top]
+        if v < out[k, 0]:
+            out[k, 0] = v
+    return out

@@ -1,0 +1,202 @@
+"""Exact stochastic stability of a static attack on any graph, by one minimum cut.
+
+With b_i = 1 for x, the potential of a placement S is φ(b;S) = Σ_E w(b_i, b_j) +
+Σ_{S_x}(1+α)b_i + Σ_{S_y}(1 − b_i), and −φ = E is the energy
+
+    E(b) = Σ_E [−1 + ((2+α)/2)·[b_i ≠ b_j]] − Σ_i [(α·deg_i/2 + (1+α)s^x_i)·b_i + s^y_i·(1 − b_i)]
+
+(check an x–x edge: −1 − α/2 − α/2 = −(1+α); y–y: −1; mixed: 0).  The pairwise terms are
+a cut cost, so min E is a minimum s–t cut (Greig, Porteous and Seheult): agent i on the
+source side plays x; arcs i↔j of capacity (2+α)/2, s→i of capacity max(0, −δ_i) and i→t
+of max(0, δ_i) with δ_i = D_i(1) − D_i(0) the unary difference.  Everything is scaled by
+2q (α = p/q) to integers, so the cut is exact.
+
+The maximizers of φ are exactly the minimum cuts.  After a maximum flow, the agents
+reached from s in the residual graph are x in every maximizer, those reaching t are y in
+every one, and the maximizer is **unique iff every agent is one of the two** (Picard and
+Queyranne).  The other maximizers are the closed sets of the residual graph on the free
+agents, so the least welfare among them (the placement's η) is found by enumerating the
+closed sets of the condensed free part when it is small, and by a small exact MILP
+otherwise.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import breadth_first_order, connected_components, maximum_flow
+
+from ..read.graphs import Graph
+
+__all__ = ["GraphStability", "graph_static_stability", "profile_welfare", "potential_scaled"]
+
+_INT32 = 2**31 - 1
+
+
+@dataclass(frozen=True)
+class GraphStability:
+    maximum: Fraction  # max_b φ(b;S)
+    unique: bool  # one maximizer only
+    maximizers: int | None  # how many (None: more than enumerated)
+    efficiency: Fraction  # least efficiency over the maximizers (η of the placement)
+    worst_profile: np.ndarray  # a maximizer of least welfare (1 = x)
+    forced_x: np.ndarray  # bool: x in every maximizer
+    forced_y: np.ndarray  # bool: y in every maximizer
+
+
+def profile_welfare(graph: Graph, b: np.ndarray, alpha: Fraction) -> Fraction:
+    """Σ_E w(b_i, b_j) (half the welfare W), exact."""
+    bi, bj = b[graph.edges[:, 0]], b[graph.edges[:, 1]]
+    xx = int(np.sum((bi == 1) & (bj == 1)))
+    yy = int(np.sum((bi == 0) & (bj == 0)))
+    return (1 + alpha) * xx + yy
+
+
+def potential_scaled(graph: Graph, b: np.ndarray, alpha: Fraction, sx: np.ndarray, sy: np.ndarray) -> int:
+    """q·φ(b;S) as an integer (sx, sy: 0/1 arrays)."""
+    p, q = alpha.numerator, alpha.denominator
+    bi, bj = b[graph.edges[:, 0]], b[graph.edges[:, 1]]
+    xx = int(np.sum((bi == 1) & (bj == 1)))
+    yy = int(np.sum((bi == 0) & (bj == 0)))
+    return (q + p) * xx + q * yy + (q + p) * int(np.sum(sx * b)) + q * int(np.sum(sy * (1 - b)))
+
+
+def _unary(graph: Graph, alpha: Fraction, sx, sy) -> tuple[np.ndarray, np.ndarray]:
+    """(D(1), D(0)) per agent, scaled by 2q."""
+    p, q = alpha.numerator, alpha.denominator
+    d1 = -(p * graph.degrees + 2 * (q + p) * sx)
+    d0 = -(2 * q * sy)
+    return d1.astype(np.int64), d0.astype(np.int64)
+
+
+def _network(graph: Graph, alpha: Fraction, delta: np.ndarray):
+    """Capacity matrix on nodes 0..n−1, s = n, t = n+1 (int64)."""
+    p, q = alpha.numerator, alpha.denominator
+    n = graph.n
+    e = graph.edges
+    lam = 2 * q + p
+    src = np.flatnonzero(delta < 0)
+    snk = np.flatnonzero(delta > 0)
+    rows = np.concatenate([e[:, 0], e[:, 1], np.full(src.size, n), snk])
+    cols = np.concatenate([e[:, 1], e[:, 0], src, np.full(snk.size, n + 1)])
+    caps = np.concatenate([np.full(2 * e.shape[0], lam), -delta[src], delta[snk]]).astype(np.int64)
+    return sp.csr_array((caps, (rows, cols)), shape=(n + 2, n + 2))
+
+
+def _max_flow(cap: sp.csr_array, n: int) -> tuple[int, sp.csr_array]:
+    """(flow value, residual capacities) — scipy's Dinic when everything fits in int32,
+    exact Python integers (networkx) otherwise."""
+    total = int(cap[[n], :].sum())
+    if int(cap.data.max(initial=0)) <= _INT32 and total <= _INT32:
+        res = maximum_flow(cap.astype(np.int32), n, n + 1, method="dinic")
+        flow = res.flow.astype(np.int64)
+        residual = (cap - flow).tocsr()
+        residual.eliminate_zeros()
+        residual.data = np.maximum(residual.data, 0)
+        residual.eliminate_zeros()
+        return int(res.flow_value), residual
+    return _max_flow_exact(cap, n)
+
+
+def _max_flow_exact(cap: sp.csr_array, n: int) -> tuple[int, sp.csr_array]:
+    import networkx as nx
+    from networkx.algorithms.flow import boykov_kolmogorov
+
+    g = nx.DiGraph()
+    coo = cap.tocoo()
+    for u, v, c in zip(coo.row.tolist(), coo.col.tolist(), coo.data.tolist()):
+        g.add_edge(u, v, capacity=int(c))
+    r = boykov_kolmogorov(g, n, n + 1)
+    rows, cols, data = [], [], []
+    for u, v, attrs in r.edges(data=True):
+        left = attrs["capacity"] - attrs["flow"]
+        if left > 0:
+            rows.append(u)
+            cols.append(v)
+            data.append(left)
+    residual = sp.csr_array((np.array(data, dtype=np.int64), (rows, cols)), shape=cap.shape)
+    return int(r.graph["flow_value"]), residual
+
+
+def graph_static_stability(graph: Graph, alpha: Fraction, sx: np.ndarray, sy: np.ndarray, *,
+                           enumerate_limit: int = 16) -> GraphStability:
+    """Max φ, uniqueness and the least-welfare maximizer of a static placement (checked)."""
+    n = graph.n
+    d1, d0 = _unary(graph, alpha, sx, sy)
+    delta = d1 - d0
+    cap = _network(graph, alpha, delta)
+    flow, residual = _max_flow(cap, n)
+    q = alpha.denominator
+    min_energy = flow + int(np.minimum(d0, d1).sum()) - 2 * q * graph.m
+    maximum = Fraction(-min_energy, 2 * q)
+    from_s = np.zeros(n + 2, dtype=bool)
+    from_s[breadth_first_order(residual, n, directed=True, return_predecessors=False)] = True
+    to_t = np.zeros(n + 2, dtype=bool)
+    to_t[breadth_first_order(residual.T.tocsr(), n + 1, directed=True, return_predecessors=False)] = True
+    fx, fy = from_s[:n], to_t[:n]
+    free = ~(fx | fy)
+    base = fx.astype(np.int64)
+    if not free.any():
+        eff = profile_welfare(graph, base, alpha) / ((1 + alpha) * graph.m)
+        return GraphStability(maximum, True, 1, eff, base, fx, fy)
+    worst, count = _least_welfare(graph, alpha, residual, base, free, enumerate_limit)
+    eff = profile_welfare(graph, worst, alpha) / ((1 + alpha) * graph.m)
+    return GraphStability(maximum, False, count, eff, worst, fx, fy)
+
+
+def _least_welfare(graph, alpha, residual, base, free, limit):
+    """(least-welfare maximizer, number of maximizers or None) over the closed sets of the
+    residual graph restricted to the free agents (closed: an x agent's residual
+    successors are x)."""
+    idx = np.flatnonzero(free)
+    sub = residual[idx][:, idx]
+    ncomp, comp = connected_components(sub, directed=True, connection="strong")
+    dag = sp.csr_array((np.ones(sub.nnz), (comp[sub.tocoo().row], comp[sub.tocoo().col])), shape=(ncomp, ncomp))
+    succ = [set(dag[[c], :].indices.tolist()) - {c} for c in range(ncomp)]
+    members = [idx[comp == c] for c in range(ncomp)]
+    if ncomp <= limit:
+        return _enumerate_closed(graph, alpha, base, succ, members)
+    from .closure_milp import least_welfare_closure
+
+    return least_welfare_closure(graph, alpha, base, succ, members), None
+
+
+def free_edge_terms(graph, base, members):
+    """(constant half-welfare terms, [(end_i, end_j)] of the edges touching free agents),
+    each end a component index or −1/−2 for an agent fixed at y/x."""
+    owner = np.where(base == 1, -2, -1).astype(np.int64)
+    for c, agents in enumerate(members):
+        owner[agents] = c
+    ei, ej = owner[graph.edges[:, 0]], owner[graph.edges[:, 1]]
+    touching = (ei >= 0) | (ej >= 0)
+    fixed = ~touching
+    xx = int(np.sum(fixed & (ei == -2) & (ej == -2)))
+    yy = int(np.sum(fixed & (ei == -1) & (ej == -1)))
+    return xx, yy, list(zip(ei[touching].tolist(), ej[touching].tolist()))
+
+
+def _enumerate_closed(graph, alpha, base, succ, members):
+    ncomp = len(succ)
+    xx0, yy0, pairs = free_edge_terms(graph, base, members)
+    best, count = None, 0
+    for mask in range(1 << ncomp):
+        if any((mask >> c) & 1 and any(not (mask >> d) & 1 for d in succ[c]) for c in range(ncomp)):
+            continue
+        count += 1
+        xx, yy = xx0, yy0
+        for a, b in pairs:
+            va = 1 if a == -2 else 0 if a == -1 else (mask >> a) & 1
+            vb = 1 if b == -2 else 0 if b == -1 else (mask >> b) & 1
+            xx += va & vb
+            yy += (1 - va) & (1 - vb)
+        w = (1 + alpha) * xx + yy
+        if best is None or w < best[0]:
+            best = (w, mask)
+    b = base.copy()
+    for c in range(ncomp):
+        if (best[1] >> c) & 1:
+            b[members[c]] = 1
+    return b, count

@@ -1,0 +1,108 @@
+"""The forest dynamic program (solvers.graph.exact.forest) against brute force and the MILP."""
+
+import random
+from fractions import Fraction
+
+import networkx as nx
+import numpy as np
+import pytest
+
+from solvers.graph.read.graphs import parse_graph
+from solvers.graph.validate.mincut import graph_static_stability
+from solvers.graph.exact.forest import forest_work, is_forest, solve_forest_dp
+
+from ..brute_force import worst_cases
+
+ALPHAS = [Fraction(0), Fraction(1, 5), Fraction(3, 10), Fraction(1, 2), Fraction(7, 10), Fraction(2, 3)]
+
+
+def _random_forest(n: int, rng: random.Random) -> nx.Graph:
+    """A random tree, or a forest (some agents left alone) when the draw says so."""
+    if rng.random() < 0.6:
+        return nx.random_labeled_tree(n, seed=rng.randrange(10**6))
+    g = nx.Graph()
+    g.add_nodes_from(range(n))
+    for v in range(1, n):
+        if rng.random() < 0.75:
+            g.add_edge(v, rng.randrange(v))
+    if g.number_of_edges() == 0:
+        g.add_edge(0, 1)
+    return g
+
+
+def _cases(count: int, seed: int):
+    rng = random.Random(seed)
+    return [(parse_graph(_random_forest(rng.randint(2, 8), rng)), rng.choice(ALPHAS)) for _ in range(count)]
+
+
+def _check_against_brute_force(graph, alpha):
+    truth = worst_cases(graph, alpha)
+    for ties in ("adversary", "strict"):
+        for b in range(graph.n + 1):
+            att = solve_forest_dp(graph, alpha, b, ties)
+            assert att.efficiency == truth[ties][b], (ties, b)
+            assert int(att.sx.sum() + att.sy.sum()) <= b
+            if att.welfare < att.total or ties == "adversary":
+                st = graph_static_stability(graph, alpha, att.sx, att.sy)
+                assert st.efficiency == att.efficiency and (ties == "adversary" or st.unique), (ties, b)
+                assert not np.any(att.sx & (1 - att.profile)) and not np.any(att.sy & att.profile)
+
+
+@pytest.mark.parametrize("graph, alpha", _cases(40, 1))
+def test_random_forests_equal_brute_force(graph, alpha):
+    _check_against_brute_force(graph, alpha)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("graph, alpha", _cases(200, 2))
+def test_two_hundred_random_forests_equal_brute_force(graph, alpha):
+    _check_against_brute_force(graph, alpha)
+
+
+@pytest.mark.parametrize("spec", [{"family": "ring", "n": 6}, {"family": "grid", "rows": 2, "cols": 3}])
+def test_graphs_with_a_cycle_are_not_forests(spec):
+    assert not is_forest(parse_graph(spec))
+
+
+def test_a_forest_with_isolated_agents_is_a_forest():
+    assert is_forest(parse_graph({"edges": [[0, 1], [1, 2]], "nodes": [0, 1, 2, 3, 4]}))
+
+
+def test_strict_needs_an_adversary_on_every_isolated_agent():
+    g = parse_graph({"edges": [[0, 1]], "nodes": [0, 1, 2]})  # agent 2 alone: x and y tie without help
+    alpha = Fraction(1, 2)
+    assert solve_forest_dp(g, alpha, 0, "strict").efficiency == 1  # no unique maximizer: counted as η = 1
+    one = solve_forest_dp(g, alpha, 1, "strict")
+    assert one.sx[2] + one.sy[2] == 1 and one.efficiency == 1  # all-x, agent 2 decided
+
+
+@pytest.mark.parametrize("tree, alpha, budget, expected", [
+    (nx.balanced_tree(2, 5), Fraction(3, 10), 12, Fraction(53, 62)),
+    (nx.balanced_tree(2, 5), Fraction(3, 10), 37, Fraction(263, 403)),
+    (nx.balanced_tree(2, 5), Fraction(1, 2), 37, Fraction(59, 93)),
+    (nx.path_graph(40), Fraction(3, 10), 24, None),
+    (nx.random_labeled_tree(40, seed=7), Fraction(1, 2), 8, None),
+])
+def test_larger_trees_equal_the_bilevel_milp(tree, alpha, budget, expected):
+    """The MILP proves these (the binary tree of 63 agents at α = 3/10 only at small budgets
+    within its limit; its values are pinned from the DP and checked where the MILP proves)."""
+    from solvers.certificate import Status
+    from solvers.graph.exact.milp import solve_graph
+
+    g = parse_graph(tree)
+    att = solve_forest_dp(g, alpha, budget, "adversary")
+    if expected is not None:
+        assert att.efficiency == expected
+    if g.n <= 40:
+        sol = solve_graph(g, alpha, budget, "adversary", time_limit=60, strengthen=True)
+        if sol.certificate.status is Status.OPTIMAL:
+            assert sol.attack.efficiency == att.efficiency
+        else:
+            assert sol.certificate.lower_bound is None or sol.certificate.lower_bound <= att.efficiency
+            assert att.efficiency <= sol.attack.efficiency
+
+
+def test_the_work_estimate_grows_with_the_budget_and_the_denominator():
+    g = parse_graph(nx.random_labeled_tree(300, seed=1))
+    assert forest_work(g, Fraction(1, 2), 10) < forest_work(g, Fraction(1, 2), 100)
+    assert forest_work(g, Fraction(1, 2), 100) < forest_work(g, Fraction(3, 10), 100)
