@@ -138,8 +138,10 @@ def worst_case(model: str, *, alpha: object, gamma: object = None, k: int = 1, n
     adversary in ⌊γn⌋ (see ``finite.dynamic_budget``).
 
     ``graph=`` (a networkx graph, an edge list or a family, see ``solvers.graph``) solves
-    SI on that graph by its bilevel MILP, with ``gamma`` or an integer ``budget``; the
-    result's ``attack`` gives the target and the adversaries by the agents' labels.
+    SI on that graph, with ``gamma`` or an integer ``budget``: a forest by its exact
+    dynamic program (``method`` "exact"; "auto" when it fits the time limit), anything else
+    by the bilevel MILP (``method`` "milp"); the result's ``attack`` gives the target and
+    the adversaries by the agents' labels.
     """
     if graph is not None:
         return _on_graph(model, alpha, gamma, budget, k, n, ties, method, time_limit, cross_check, offensive, graph)
@@ -201,13 +203,10 @@ def _on_graph(model, alpha, gamma, budget, k, n, ties, method, time_limit, cross
         if value != default:
             raise InvalidInput(field, "does not apply to a graph (it gives the agents and their links)")
     method = _check_method(method)
-    if method == "exact":
-        raise InvalidInput("method", "on a general graph the MILP is the exact method: use auto or milp")
     alpha, ties = parse_alpha(alpha), parse_ties(ties)
     time_limit, _ = _check_solver_options(time_limit, False)
     fields = graph_worst_case(alpha, gamma, budget, graph, ties, method, time_limit)
-    return WorstCase(model="SI", alpha=alpha, k=1, n=None, ties=ties, method="milp", patterns=(), policy="static",
-                     **fields)
+    return WorstCase(model="SI", alpha=alpha, k=1, n=None, ties=ties, patterns=(), policy="static", **fields)
 
 
 def _limit(kind: str, cost: Fraction, share: Fraction) -> Pattern:

@@ -13,7 +13,8 @@ from ..errors import InvalidInput
 from ..model import parse_alpha, parse_gamma
 from .read.graphs import Graph, parse_graph
 from .validate.mincut import graph_static_stability
-from .exact.milp import solve_graph
+from .exact.forest import is_forest
+from .solve import solve_si
 
 __all__ = ["GraphInfo", "LabelledAttack", "GraphValidation", "graph_budget", "labelled_attack", "graph_worst_case", "validate_on_graph"]
 
@@ -69,17 +70,22 @@ def graph_worst_case(alpha: Fraction, gamma, budget, graph, ties: str, method: s
     """The fields of a WorstCase for SI on ``graph`` (model and options already checked)."""
     g = parse_graph(graph)
     gam, b = graph_budget(gamma, budget, g)
-    sol = solve_graph(g, alpha, b, ties, time_limit=time_limit)
+    if method == "exact" and not is_forest(g):
+        raise InvalidInput("method", "exact on a graph is the forest dynamic program, and this graph has a cycle: "
+                                     "use auto or milp")
+    sol = solve_si(g, alpha, b, ties, time_limit=time_limit, method=method)
     cert, att = sol.certificate, sol.attack
     proven = cert.status is Status.OPTIMAL
     used = len(att.x_adversaries) + len(att.y_adversaries)
     note = ""
     if not proven:
         bound = "none" if cert.lower_bound is None else f"{cert.lower_bound} ≈ {float(cert.lower_bound):.6f}"
-        note = (f"NOT PROVEN: the MILP stopped with status {cert.status.value}; the attack shown is the best found "
+        solver = "dynamic program" if cert.method == "forest-dp" else "MILP"
+        note = (f"NOT PROVEN: the {solver} stopped with status {cert.status.value}; the attack shown is the best found "
                 f"(validated by a minimum cut), its efficiency an upper bound on the worst case; proven lower "
                 f"bound: {bound}")
-    return dict(gamma=gam, efficiency=att.efficiency, budget=b, adversaries_used=used,
+    return dict(method="exact" if cert.method == "forest-dp" else "milp", gamma=gam, efficiency=att.efficiency,
+                budget=b, adversaries_used=used,
                 adversaries_per_agent=Fraction(used, g.n), certificate=cert, proven=proven, note=note,
                 graph=GraphInfo(g.name, g.n, g.m, g.labels), attack=labelled_attack(g, att))
 

@@ -73,13 +73,15 @@ def is_forest(graph: Graph) -> bool:
 class _Scaled:
     """The integer game of the module docstring."""
 
-    def __init__(self, graph: Graph, alpha: Fraction, weights: np.ndarray | None, denominator: int, strict: bool):
+    def __init__(self, graph: Graph, alpha: Fraction, weights: np.ndarray | None, denominator: int, strict: bool,
+                 protected: np.ndarray | None = None):
         p, q = alpha.numerator, alpha.denominator
         r = np.ones(graph.m, dtype=np.int64) if weights is None else np.asarray(weights, dtype=np.int64)
         self.X = r * (q + p)
         self.Y = r * q
         self.U = (denominator * q, denominator * (q + p))  # U[a]: a = 0 (y), 1 (x)
         self.st = 1 if strict else 0
+        self.allowed = np.ones(graph.n, dtype=bool) if protected is None else ~np.asarray(protected, dtype=bool)
 
 
 class _Rooted:
@@ -166,11 +168,13 @@ def _chain(game: _Scaled, rooted: _Rooted, tables, v: int, a: int, kcap: int):
     return P, plo, steps, (lo, hi)
 
 
-def _with_own(game: _Scaled, P, plo, a: int, kcap: int, lo: int, hi: int):
-    """The node's table: its own adversary (or none) added to the children's partial."""
+def _with_own(game: _Scaled, P, plo, a: int, kcap: int, lo: int, hi: int, allowed: bool):
+    """The node's table: its own adversary (or none; none if it is protected) added to the
+    children's partial."""
     own = np.full((2, game.U[a] + 1), INF, dtype=np.int64)
     own[0, 0] = 0
-    own[1, game.U[a]] = 0
+    if allowed:
+        own[1, game.U[a]] = 0
     return merge(P, plo, own, 0, kcap, lo, hi), own
 
 
@@ -204,12 +208,13 @@ class _Timeout(Exception):
 
 
 def solve_forest_dp(graph: Graph, alpha: Fraction, budget: int, ties: str, *, weights: np.ndarray | None = None,
-                    denominator: int = 1, deadline: float | None = None) -> ForestAttack | None:
+                    denominator: int = 1, protected: np.ndarray | None = None,
+                    deadline: float | None = None) -> ForestAttack | None:
     """The worst-case attack on a forest (checked by the caller to be one), or None when
-    ``deadline`` (``time.perf_counter()``) passes first.  Strict with no placement
-    holding a unique maximizer: the empty attack is returned with its all-x welfare
-    (the product counts such a case as η = 1)."""
-    game = _Scaled(graph, alpha, weights, denominator, ties == "strict")
+    ``deadline`` (``time.perf_counter()``) passes first.  ``protected`` (0/1 per agent)
+    takes no adversary.  Strict with no placement holding a unique maximizer: the empty
+    attack is returned with its all-x welfare (the product counts such a case as η = 1)."""
+    game = _Scaled(graph, alpha, weights, denominator, ties == "strict", protected)
     rooted = _Rooted(graph)
     tables: list = [None] * graph.n
     try:
@@ -219,7 +224,7 @@ def solve_forest_dp(graph: Graph, alpha: Fraction, budget: int, ties: str, *, we
             tables[v] = [None, None]
             for a in (0, 1):
                 P, plo, _, (lo, hi) = _chain(game, rooted, tables, v, a, budget)
-                tables[v][a] = _trim(_with_own(game, P, plo, a, budget, lo, hi)[0])
+                tables[v][a] = _trim(_with_own(game, P, plo, a, budget, lo, hi, bool(game.allowed[v]))[0])
     except _Timeout:
         return None
     return _read_back(game, rooted, tables, graph, budget)
@@ -278,7 +283,7 @@ def _descend(game, rooted, tables, root, a, k, d, value, kcap, profile, sx, sy) 
         v, a, k, d, value = stack.pop()
         profile[v] = a
         P, plo, steps, (lo, hi) = _chain(game, rooted, tables, v, a, kcap)
-        _, own = _with_own(game, P, plo, a, kcap, lo, hi)
+        _, own = _with_own(game, P, plo, a, kcap, lo, hi, bool(game.allowed[v]))
         k1, d1, k2, _ = find_split(P, plo, own, 0, k, d, value, lo, hi)
         if k1 < 0:
             raise AssertionError("forest DP: no split behind a table entry")

@@ -178,6 +178,8 @@ def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_l
     seconds = time.perf_counter() - start
     best = base if warm is None or warm.efficiency >= base.efficiency else warm
     status, bound, best, message = _conclude(h, model, graph, alpha, ties, best, base, cutoff, branch_bound)
+    if status is Status.TIME_LIMIT and bound == best.efficiency:
+        status, message = Status.OPTIMAL, "stopped at the limit with its bound equal to the attack's efficiency"
     if status is Status.OPTIMAL and bound != best.efficiency:
         status, message = Status.FAILED, f"bound {bound} differs from the attack's η {best.efficiency}"
     if guessed is not None and best is guessed and status is not Status.OPTIMAL:

@@ -4,7 +4,7 @@ worst case is as good as possible, solved exactly by column-and-constraint gener
 **Problem.**  Graph G, α, adversary budget B, protection budget K.  The defender picks
 P ⊆ N, |P| ≤ K; the adversary then picks S_x, S_y ⊆ N ∖ P with |S_x| + |S_y| ≤ B, and
 the efficiency is that of the least-welfare (``strict``: the unique) stochastically stable
-state.  V(K) = max_P wc(P), wc(P) the worst case under P (:func:`solve_graph` with
+state.  V(K) = max_P wc(P), wc(P) the worst case under P (:func:`~solvers.graph.solve.solve_si` with
 ``protected=P``).  Protecting more only removes attacks, so V is non-decreasing in K.
 
 **Master.**  Over a pool 𝒜 of attacks, each with its adversary sites s(A) and efficiency
@@ -42,7 +42,7 @@ from ...certificate import Status
 from ...highs_model import silence_highs_banner
 from ..exact.automorphisms import automorphisms
 from ..read.graphs import Graph
-from ..exact.milp import solve_graph
+from ..solve import solve_si
 from ..validate.attack import GraphAttack, attack_from, no_attack
 from ..exact.symmetry import is_vertex_transitive
 
@@ -210,7 +210,7 @@ def solve_protection(graph: Graph, alpha: Fraction, budget: int, k: int, ties: s
             continue
         mask = np.zeros(graph.n, dtype=np.int64)
         mask[list(P)] = 1
-        sol = solve_graph(graph, alpha, budget, ties, time_limit=left, protected=mask, cutoff=upper,
+        sol = solve_si(graph, alpha, budget, ties, time_limit=left, protected=mask, cutoff=upper,
                           target=lower if lower >= 0 else None, collect=True)
         cert, att = sol.certificate, sol.attack
         found = att.efficiency < upper

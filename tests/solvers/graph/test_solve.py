@@ -1,0 +1,63 @@
+"""solvers.graph.solve: a forest goes to its dynamic program, anything else to the MILP."""
+
+import random
+from fractions import Fraction
+
+import networkx as nx
+import pytest
+
+from solvers import InvalidInput, protect, worst_case
+from solvers.certificate import Status
+from solvers.graph.read.graphs import parse_graph
+from solvers.graph.solve import forest_fits, solve_si
+
+from .brute_force import protection_values
+
+
+@pytest.mark.parametrize("tree, alpha, budget", [
+    (nx.balanced_tree(2, 3), "3/10", 4),
+    (nx.random_labeled_tree(14, seed=3), "1/2", 5),
+    (nx.path_graph(12), "1/5", 6),
+    (nx.star_graph(9), "3/10", 3),
+])
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+def test_a_tree_is_answered_by_the_dp_and_equals_the_milp(tree, alpha, budget, ties):
+    auto = worst_case("SI", alpha=alpha, budget=budget, graph=tree, ties=ties)
+    milp = worst_case("SI", alpha=alpha, budget=budget, graph=tree, ties=ties, method="milp", time_limit=60)
+    assert auto.method == "exact" and auto.certificate.method == "forest-dp" and auto.proven
+    assert milp.method == "milp" and milp.certificate.method == "milp" and milp.proven
+    assert auto.efficiency == milp.efficiency == auto.lower_bound == auto.attack.efficiency
+
+
+def test_exact_on_a_graph_with_a_cycle_is_refused_naming_method():
+    with pytest.raises(InvalidInput) as err:
+        worst_case("SI", alpha="1/2", budget=2, graph={"family": "ring", "n": 8}, method="exact")
+    assert err.value.field == "method" and "forest" in str(err.value)
+
+
+def test_a_binary_tree_the_milp_does_not_prove_in_a_minute_is_exact_at_once():
+    wc = worst_case("SI", alpha="3/10", budget=12, graph=nx.balanced_tree(2, 5), time_limit=5)
+    assert wc.proven and wc.efficiency == Fraction(53, 62) and wc.certificate.method == "forest-dp"
+
+
+def test_a_forest_too_large_for_the_limit_goes_to_the_milp():
+    g = parse_graph(nx.random_labeled_tree(3000, seed=1))
+    assert forest_fits(g, Fraction(1, 2), 50, 60) and not forest_fits(g, Fraction(3, 10), 1800, 0.01)
+    sol = solve_si(g, Fraction(3, 10), 1800, "adversary", time_limit=0.01)
+    assert sol.certificate.method == "milp"
+
+
+def _small_trees(count, seed):
+    rng = random.Random(seed)
+    return [(nx.random_labeled_tree(rng.randint(3, 6), seed=rng.randrange(10**6)), rng.choice(["0", "3/10", "1/2"]),
+             rng.choice(["adversary", "strict"])) for _ in range(count)]
+
+
+@pytest.mark.parametrize("tree, alpha, ties", _small_trees(12, 4))
+def test_protection_on_trees_uses_the_dp_and_equals_brute_force(tree, alpha, ties):
+    g = parse_graph(tree)
+    budget = max(1, g.n // 2)
+    truth = protection_values(g, Fraction(alpha), budget, ties)
+    for k in range(g.n + 1):
+        res = protect(alpha=alpha, budget=budget, graph=tree, protect=k, ties=ties, time_limit=60)
+        assert res.status is Status.OPTIMAL and res.efficiency == truth[k], k
