@@ -79,6 +79,7 @@ def worst_case_json(wc: WorstCase) -> dict:
         "note": wc.note,
         "efficiency": rational_json(wc.efficiency),
         "lower_bound": _optional(wc.lower_bound),
+        "interval": {"lower": _optional(wc.lower_bound), "upper": rational_json(wc.efficiency)},
         "policy": wc.policy,
         "budget": wc.budget,
         "offensive": wc.offensive,

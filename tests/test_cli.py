@@ -192,3 +192,10 @@ def test_simulate_on_a_graph(capsys):
                        "--param", "n=15", "--ties", "strict", "--steps", "100000", "--json")
     data = json.loads(out)
     assert code == 0 and abs(data["simulation"]["mean_efficiency"] - data["graph_attack"]["efficiency"]["value"]) < 1e-3
+
+
+def test_an_unproven_graph_worst_case_prints_its_interval(capsys):
+    code = main(["worst-case", "--model", "SI", "--alpha", "3/10", "--gamma", "3/5", "--family", "grid",
+                 "--param", "rows=20", "--param", "cols=20", "--time-limit", "0.5"])
+    out = capsys.readouterr().out
+    assert code == 3 and "efficiency ∈ [" in out and "NOT PROVEN" in out

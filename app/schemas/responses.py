@@ -104,6 +104,14 @@ class GraphAttackOut(BaseModel):
     unique: bool = _f("the target is the unique stochastically stable state", True)
 
 
+class IntervalOut(BaseModel):
+    """Where the worst case lies: [lower, upper], one point when proven."""
+
+    lower: RationalOut | None = _f("a proven lower bound on η (None: none known)", {"exact": "7/13", "value": 0.5385})
+    upper: RationalOut = _f("η of the attack shown: an upper bound on the worst case", {"exact": "10/13",
+                                                                                         "value": 0.7692})
+
+
 class WorstCaseResponse(BaseModel):
     model: str = _f("adversary class", "SI")
     alpha: RationalOut = _f("α, exact", {"exact": "3/10", "value": 0.3})
@@ -111,14 +119,20 @@ class WorstCaseResponse(BaseModel):
     k: int = _f("ring connectivity", 1)
     n: int | None = _f("ring size (None: n → ∞)", None)
     ties: str = _f("tie convention", "adversary")
-    method: str = _f("the method that gave the answer: milp, exact or closed-form (SU, DU)", "milp")
-    proven: bool = _f("false only when method milp was asked for and did not prove optimality: then efficiency "
-                      "is the best attack found (an upper bound) and lower_bound the proven bound", True)
+    method: str = _f("the method that gave the answer: milp, exact (the ring's envelope or dynamic program, a "
+                     "forest's dynamic program), portfolio (a graph too large for the MILP in its time) or "
+                     "closed-form (SU, DU)", "milp")
+    proven: bool = _f("whether efficiency is the worst case; when false (method milp asked for on a ring, or a "
+                      "graph not solved in its time) efficiency is the best attack found, an upper bound, and the "
+                      "worst case lies in interval", True)
     note: str = _f("why the method differs from the one asked for, or why the answer is not proven", "")
     efficiency: RationalOut = _f("the worst-case efficiency η: the least W/W_opt the adversary can force",
                                  {"exact": "43/65", "value": 0.6615384615384615})
     lower_bound: RationalOut | None = _f("a proven lower bound on η (η itself when proven)", {"exact": "43/65",
                                                                                              "value": 0.6615})
+    interval: IntervalOut = _f("[lower_bound, efficiency]: the worst case lies in it (one point when proven)",
+                               {"lower": {"exact": "43/65", "value": 0.6615}, "upper": {"exact": "43/65",
+                                                                                      "value": 0.6615}})
     policy: str = _f("how the adversary acts: static, aggressive (Definition 3), frontier, su-arrangement, "
                      "random-uninformed, none", "static")
     budget: int | None = _f("finite n: ⌊γn⌋ adversaries", None)

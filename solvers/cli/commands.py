@@ -62,12 +62,12 @@ def worst_case_command(args) -> int:
         _dump(worst_case_json(wc))
         return code
     if not wc.proven:
-        print("NOT PROVEN: the number below is the best attack found, not the worst case")
+        print("NOT PROVEN: the worst case lies in the interval below; the attack shown reaches its upper end")
     if graph is not None:
         return _print_graph_worst_case(wc, code)
     where = "n → ∞" if wc.n is None else f"n = {wc.n}, budget ⌊γn⌋ = {wc.budget}"
     print(f"{wc.model}  α = {wc.alpha}  γ = {wc.gamma}  ({where}, ties = {wc.ties})")
-    print(f"efficiency = {wc.efficiency}  ≈ {float(wc.efficiency):.6f}   policy: {wc.policy}   method: {wc.method}")
+    print(f"{efficiency_text(wc.efficiency, wc.lower_bound, wc.proven)}   policy: {wc.policy}   method: {wc.method}")
     for p in wc.patterns:
         amount = f"share {p.share}" if p.share is not None else f"× {p.repetitions}"
         shape = f"x^{p.lx} y^{p.ly}" if p.kind == "pattern" else p.kind
@@ -103,15 +103,24 @@ def _picture(path: str, graph, wc) -> None:
     att = wc.attack
     data = render_attack(graph, att.profile, [graph.index(x) for x in att.x_adversaries],
                          [graph.index(y) for y in att.y_adversaries], fmt=fmt,
-                         title=f"{graph.name}: SI, α = {wc.alpha}, {wc.budget} adversaries: η = {wc.efficiency}"
-                               + ("" if wc.proven else " (NOT PROVEN)"))
+                         title=f"{graph.name}: SI, α = {wc.alpha}, {wc.budget} adversaries: η "
+                               + (f"= {wc.efficiency}" if wc.proven else
+                                  f"∈ [{wc.lower_bound or 0}, {wc.efficiency}] (not proven)"))
     Path(path).write_bytes(data)
+
+
+def efficiency_text(value, lower, proven: bool) -> str:
+    """"efficiency = v ≈ …" when proven, else the interval [lower, v] it lies in."""
+    if proven:
+        return f"efficiency = {value}  ≈ {float(value):.6f}"
+    low = Fraction(0) if lower is None else lower
+    return f"efficiency ∈ [{low}, {value}]  ≈ [{float(low):.6f}, {float(value):.6f}]"
 
 
 def _print_graph_worst_case(wc, code: int) -> int:
     g, att, cert = wc.graph, wc.attack, wc.certificate
     print(f"SI on {g.name} ({g.agents} agents, {g.edges} edges)  α = {wc.alpha}  budget {wc.budget}  ties = {wc.ties}")
-    print(f"efficiency = {wc.efficiency}  ≈ {float(wc.efficiency):.6f}   method: {wc.method}")
+    print(f"{efficiency_text(wc.efficiency, wc.lower_bound, wc.proven)}   method: {wc.method}")
     print(f"x-adversaries ({len(att.x_adversaries)}): {', '.join(map(str, att.x_adversaries)) or '-'}")
     print(f"y-adversaries ({len(att.y_adversaries)}): {', '.join(map(str, att.y_adversaries)) or '-'}")
     ys = [str(g.labels[i]) for i, c in enumerate(att.profile) if c == "y"]

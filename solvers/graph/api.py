@@ -80,11 +80,13 @@ def graph_worst_case(alpha: Fraction, gamma, budget, graph, ties: str, method: s
     note = ""
     if not proven:
         bound = "none" if cert.lower_bound is None else f"{cert.lower_bound} ≈ {float(cert.lower_bound):.6f}"
-        solver = "dynamic program" if cert.method == "forest-dp" else "MILP"
+        solver = {"forest-dp": "dynamic program", "portfolio": "search (no MILP fits the time left)"}.get(cert.method,
+                                                                                                    "MILP")
         note = (f"NOT PROVEN: the {solver} stopped with status {cert.status.value}; the attack shown is the best found "
                 f"(validated by a minimum cut), its efficiency an upper bound on the worst case; proven lower "
                 f"bound: {bound}")
-    return dict(method="exact" if cert.method == "forest-dp" else "milp", gamma=gam, efficiency=att.efficiency,
+    method = {"forest-dp": "exact", "portfolio": "portfolio"}.get(cert.method, "milp")
+    return dict(method=method, gamma=gam, efficiency=att.efficiency,
                 budget=b, adversaries_used=used,
                 adversaries_per_agent=Fraction(used, g.n), certificate=cert, proven=proven, note=note,
                 graph=GraphInfo(g.name, g.n, g.m, g.labels), attack=labelled_attack(g, att))

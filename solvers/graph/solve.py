@@ -3,18 +3,29 @@
 - **A forest** (trees and lone agents): the dynamic program of
   :mod:`solvers.graph.exact.forest`, exact, when its estimated work fits the time limit.
   Its attack is re-validated by a minimum cut; a disagreement is reported as ``failed``.
-- **Anything else**, or a forest too large for the limit: the bilevel MILP of
-  :mod:`solvers.graph.exact.milp` (the heuristic first on large graphs), proven when
-  HiGHS's bound meets the attack.
+- **Anything else**, or a forest too large for the limit:
+  1. the attack portfolio (:mod:`solvers.graph.portfolio.heuristic`) with a share of the
+     limit;
+  2. the bilevel MILP (:mod:`solvers.graph.exact.milp`) with what is left, searching only
+     below the portfolio's efficiency, when its model can be built in time;
+  3. the proven lower bound: HiGHS's, or the all-x comparison
+     (:mod:`solvers.graph.portfolio.bounds`), whichever is higher.
+  4. when that is not proven, the attacks remembered for this graph with at most B
+     adversaries (:mod:`solvers.graph.portfolio.memory`) where they are better, so that a
+     larger budget never answers worse than a smaller one did in this process.
+  The answer is ``optimal`` when the bound meets the attack, else the interval
+  [bound, attack].
 
-``method="milp"`` skips the dynamic program (the benchmark's and the tests' way to reach
-the MILP on a forest); ``method="exact"`` runs only the dynamic program (a forest, checked
-by the caller), whatever its estimate, until the time limit.
+Everything counts against ``time_limit``: reading is done by the caller, but the
+portfolio, the model, HiGHS and the validations are inside it (a reserve is kept for the
+last validation).  ``method="milp"`` skips the dynamic program; ``method="exact"`` runs
+only the dynamic program (a forest, checked by the caller) until the time limit.
 """
 
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 from fractions import Fraction
 
 import numpy as np
@@ -22,15 +33,30 @@ import numpy as np
 from ..certificate import Certificate, Status
 from .exact.forest import forest_work, is_forest, solve_forest_dp
 from .exact.milp import GraphSolution, solve_graph
+from .portfolio.bounds import all_x_bound
+from .portfolio.heuristic import heuristic_attack
+from .portfolio.memory import MEMORY
 from .read.graphs import Graph
-from .validate.attack import attack_from, no_attack
+from .validate.attack import better, attack_from, no_attack
 
-__all__ = ["FOREST_DP_RATE", "solve_si", "forest_fits"]
+__all__ = ["FOREST_DP_RATE", "MILP_ROWS_PER_SECOND", "PORTFOLIO_SHARE", "solve_si", "forest_fits", "milp_fits"]
 
 FOREST_DP_RATE = 2e8
 """Inner-loop steps per second the forest DP is budgeted at (measured 4–7·10⁸ on this
 project's 2-core machine, bench/bench_graph.py); a forest whose estimate exceeds the time
-limit at this rate goes to the MILP and the heuristic instead."""
+limit at this rate goes to the portfolio and the MILP instead."""
+
+MILP_ROWS_PER_SECOND = 2e4
+"""Model rows the MILP is budgeted to build and solve per second of its time; a graph whose
+model would need more than its time at this rate keeps the portfolio's answer and bound."""
+
+PORTFOLIO_SHARE = 0.2
+"""Of the time limit, for the portfolio before the MILP (at least min(2 s, half the limit))."""
+
+SMALL_GRAPH = 100
+"""Below this many agents the portfolio holds regions only, judging at most 4 placements per
+agent (the MILP proves such graphs quickly; the portfolio only gives it an incumbent), so
+the attack found does not depend on the machine's speed."""
 
 
 def forest_fits(graph: Graph, alpha: Fraction, budget: int, time_limit: float) -> bool:
@@ -38,22 +64,95 @@ def forest_fits(graph: Graph, alpha: Fraction, budget: int, time_limit: float) -
     return is_forest(graph) and forest_work(graph, alpha, budget) <= FOREST_DP_RATE * time_limit
 
 
+def milp_fits(graph: Graph, seconds: float) -> bool:
+    """Can the bilevel model of ``graph`` (about 5|E| + 8|N| rows) be built and searched in ``seconds``?"""
+    return 5 * graph.m + 8 * graph.n <= MILP_ROWS_PER_SECOND * max(seconds, 0.0)
+
+
 def solve_si(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_limit: float, method: str = "auto",
              protected: np.ndarray | None = None, cutoff: Fraction | None = None, target: Fraction | None = None,
-             collect: bool = False) -> GraphSolution:
+             collect: bool = False, max_evaluations: int | None = None) -> GraphSolution:
     """The worst-case SI attack on ``graph`` with its certificate (arguments checked).
 
     ``protected``, ``cutoff``, ``target`` and ``collect`` are those of
     :func:`~solvers.graph.exact.milp.solve_graph`; the dynamic program answers exactly, so
-    for it ``cutoff`` and ``target`` change nothing (its value is the proven worst case)."""
+    for it ``cutoff`` and ``target`` change nothing.  ``max_evaluations`` caps the
+    portfolio's minimum cuts (deterministic answers for tests)."""
     t0 = time.perf_counter()
     if method == "exact" or (method == "auto" and forest_fits(graph, alpha, budget, time_limit)):
         sol = _forest(graph, alpha, budget, ties, protected, t0 + time_limit)
         if sol is not None or method == "exact":
             return sol or _out_of_time(graph, alpha, ties, time.perf_counter() - t0)
-    left = max(time_limit - (time.perf_counter() - t0), 1e-3)
-    return solve_graph(graph, alpha, budget, ties, time_limit=left, protected=protected, cutoff=cutoff,
-                       target=target, collect=collect)
+    sol = _search(graph, alpha, budget, ties, t0, time_limit, protected, cutoff, target, collect, max_evaluations)
+    if sol.certificate.status is Status.FAILED:
+        return sol
+    if sol.certificate.status is not Status.OPTIMAL:
+        sol = _recalled(sol, MEMORY.recall(graph, alpha, ties, budget, protected))
+    MEMORY.remember(graph, alpha, ties, sol.attack)
+    return sol
+
+
+def _recalled(sol: GraphSolution, known) -> GraphSolution:
+    """An unproven solution with the best remembered attack of at most B adversaries where
+    it is better (so a larger budget never answers worse than a smaller one did); optimal
+    if that meets the bound.  Proven answers never depend on what was remembered."""
+    best = sol.attack
+    for att in known:
+        best = better(best, att)
+    if best is sol.attack:
+        return sol
+    cert = sol.certificate
+    message = f"{cert.message}; the attack shown was found for this graph with a smaller budget".lstrip("; ")
+    status = Status.OPTIMAL if cert.lower_bound == best.efficiency else cert.status
+    return replace(sol, attack=best, certificate=replace(cert, status=status, message=message))
+
+
+def _portfolio_seconds(time_limit: float) -> float:
+    return max(PORTFOLIO_SHARE * time_limit, min(2.0, time_limit / 2))
+
+
+def _search(graph, alpha, budget, ties, t0, time_limit, protected, cutoff, target, collect, max_evaluations):
+    """Portfolio, then the MILP below its attack, then the best bound (module docstring)."""
+    evaluations = max_evaluations if max_evaluations is not None else (4 * graph.n if graph.n < SMALL_GRAPH else None)
+    share = _portfolio_seconds(time_limit)
+    if not milp_fits(graph, 0.95 * time_limit - share):  # no MILP will run: the portfolio takes the time
+        share = 0.9 * time_limit - (time.perf_counter() - t0)
+    found = heuristic_attack(graph, alpha, budget, ties, time_limit=share, max_evaluations=evaluations,
+                             protected=protected, tilings=graph.n >= SMALL_GRAPH)
+    trivial = all_x_bound(graph, alpha, budget, ties)
+    left = time_limit - (time.perf_counter() - t0)
+    reserve = 0.05 * time_limit
+    if budget == 0 or not milp_fits(graph, left - reserve):
+        return _without_milp(found, trivial, time.perf_counter() - t0, budget)
+    limit = found.efficiency if cutoff is None else min(cutoff, found.efficiency)
+    sol = solve_graph(graph, alpha, budget, ties, time_limit=max(left - reserve, 1e-3), warm=found,
+                      protected=protected, cutoff=limit, target=target, collect=collect)
+    if cutoff is None and sol.certificate.message.startswith("no attack below the cutoff"):
+        sol = replace(sol, certificate=replace(sol.certificate, message=""))  # the cutoff was the portfolio's own
+    return _with_bound(sol, trivial)
+
+
+def _with_bound(sol: GraphSolution, trivial: Fraction) -> GraphSolution:
+    """The MILP's solution with the all-x bound where it is higher; optimal when they meet."""
+    cert = sol.certificate
+    bound = cert.lower_bound
+    if cert.status is Status.FAILED or (bound is not None and bound >= trivial):
+        return sol
+    bound = trivial
+    status, message = cert.status, cert.message
+    if bound == sol.attack.efficiency:
+        status, message = Status.OPTIMAL, "the attack meets the all-x bound"
+    return replace(sol, certificate=replace(cert, lower_bound=bound, status=status, message=message))
+
+
+def _without_milp(found, trivial: Fraction, seconds: float, budget: int) -> GraphSolution:
+    """The portfolio's answer with the all-x bound, when no MILP fits the time left."""
+    proven = found.efficiency == trivial or budget == 0
+    status = Status.OPTIMAL if proven else Status.TIME_LIMIT
+    message = "" if proven else "the model is too large for the time left: the portfolio's attack and the all-x bound"
+    cert = Certificate("portfolio", status, (), float("inf") if not proven else 0.0, 0, 0, 0.0, seconds, message,
+                       lower_bound=found.efficiency if budget == 0 else trivial)
+    return GraphSolution(found, cert)
 
 
 def _forest(graph, alpha, budget, ties, protected, deadline) -> GraphSolution | None:
@@ -72,7 +171,7 @@ def _forest(graph, alpha, budget, ties, protected, deadline) -> GraphSolution | 
     if attack is None or attack.efficiency != value:
         got = "no unique maximizer" if attack is None else attack.efficiency
         status, message = Status.FAILED, f"the dynamic program's value {value} differs from its attack's ({got})"
-        attack = attack or no_attack(graph, alpha, ties)
+        attack = better(attack, no_attack(graph, alpha, ties))
     cert = Certificate("forest-dp", status, (), 0.0, 0, 0, 0.0, seconds, message,
                        lower_bound=value if status is Status.OPTIMAL else None)
     return GraphSolution(attack, cert)

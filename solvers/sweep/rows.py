@@ -95,29 +95,57 @@ def _sort_key(label: str) -> tuple:
         return (1, 0, label)
 
 
+def _proven(row: dict) -> bool:
+    value = row.get("proven", True)
+    return value is True or str(value).lower() == "true"
+
+
+def _series(rows: list[dict], x: str, y: str, by: str | None) -> dict[str, list[tuple[float, float, float | None]]]:
+    """Per group, (x, y, lower end) points; the lower end is None for a proven y (an
+    unproven efficiency is the interval [lower_bound, efficiency], lower_bound 0 if none)."""
+    groups: dict[str, list[tuple[float, float, float | None]]] = {}
+    for r in rows:
+        low = None
+        if y == "efficiency" and not _proven(r):
+            bound = r.get("lower_bound")
+            low = 0.0 if bound in (None, "") else _number(bound, "lower_bound")
+        groups.setdefault("" if by is None else str(r[by]), []).append((_number(r[x], x), _number(r[y], y), low))
+    return groups
+
+
 def plot_rows(rows: list[dict], *, x: str, y: str = "efficiency", by: str | None = None, fmt: str = "png",
               title: str = "") -> bytes:
-    """``y`` against ``x`` over the rows that succeeded, one line per value of ``by``."""
+    """``y`` against ``x`` over the rows that succeeded, one line per value of ``by``.  An
+    unproven efficiency is drawn as its interval [lower bound, attack] (a bar with an open
+    marker at the attack), never as a point of the line."""
     from matplotlib.figure import Figure
 
     ok = [r for r in rows if r.get("status") == "ok"]
     for column in (x, y, by):
         if column is not None and ok and column not in ok[0]:
             raise InvalidInput(column, f"no such column; columns: {', '.join(ok[0])}")
-    groups: dict[str, list[tuple[float, float]]] = {}
-    for r in ok:
-        groups.setdefault("" if by is None else str(r[by]), []).append((_number(r[x], x), _number(r[y], y)))
     fig = Figure(figsize=(7, 4.5), dpi=100)
     ax = fig.subplots()
-    for label, points in sorted(groups.items(), key=lambda kv: _sort_key(kv[0])):
+    unproven = False
+    for label, points in sorted(_series(ok, x, y, by).items(), key=lambda kv: _sort_key(kv[0])):
         points.sort()
-        ax.plot([p[0] for p in points], [p[1] for p in points], marker="o", ms=3,
-                label=f"{by} = {label}" if by else None)
+        proven = [p for p in points if p[2] is None]
+        line = ax.plot([p[0] for p in proven], [p[1] for p in proven], marker="o", ms=3,
+                       label=f"{by} = {label}" if by else None)[0]
+        cut = [p for p in points if p[2] is not None]
+        if cut:
+            unproven = True
+            ax.vlines([p[0] for p in cut], [p[2] for p in cut], [p[1] for p in cut], colors=line.get_color(), lw=2,
+                      alpha=0.6)
+            ax.plot([p[0] for p in cut], [p[1] for p in cut], ls="none", marker="o", ms=5, mfc="white",
+                    color=line.get_color())
     ax.set_xlabel(x)
     ax.set_ylabel(y)
     ax.set_title(title or f"{y} against {x}")
     ax.grid(alpha=0.3)
-    if by:
+    if unproven:
+        ax.plot([], [], ls="none", marker="o", mfc="white", color="0.3", label="not proven: [lower bound, attack]")
+    if by or unproven:
         ax.legend()
     out = io.BytesIO()
     fig.savefig(out, format=fmt, bbox_inches="tight")

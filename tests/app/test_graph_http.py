@@ -54,3 +54,15 @@ def test_simulate_on_a_graph(client):
     bad = client.post("/v1/simulate", json={"alpha": "1/2", "steps": 10, "graph": SQUARE, "n": 4,
                                             "policy": {"kind": "static"}})
     assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "n"
+
+
+def test_the_worst_case_is_an_interval_one_point_when_proven(client):
+    tree = client.post("/v1/worst-case", json={"model": "SI", "alpha": "3/10", "budget": 12,
+                                               "graph": {"family": "path", "n": 30}}).json()
+    assert tree["proven"] and tree["method"] == "exact" and tree["certificate"]["method"] == "forest-dp"
+    assert tree["interval"]["lower"] == tree["interval"]["upper"] == tree["efficiency"]
+    cut = client.post("/v1/worst-case", json={"model": "SI", "alpha": "3/10", "gamma": "3/5", "time_limit": 0.5,
+                                              "graph": {"family": "grid", "rows": 20, "cols": 20}}).json()
+    assert not cut["proven"] and "NOT PROVEN" in cut["note"]
+    assert cut["interval"] == {"lower": cut["lower_bound"], "upper": cut["efficiency"]}
+    assert cut["interval"]["lower"]["value"] < cut["interval"]["upper"]["value"]

@@ -82,7 +82,9 @@ function summary(layout, wc, prot) {
       ["proven", badge(prot.proven, `yes — ${prot.status}`, `no — ${prot.status}; at most ${prot.upper_bound.exact}`)]);
     if (prot.note) rows.push(["note", prot.note]);
   } else {
-    rows.push(["worst case η", el("code", { text: `${wc.efficiency.exact} ≈ ${wc.efficiency.value.toFixed(4)}` })],
+    const eta = wc.proven ? `${wc.efficiency.exact} ≈ ${wc.efficiency.value.toFixed(4)}`
+      : `∈ [${wc.lower_bound ? wc.lower_bound.exact : "0"}, ${wc.efficiency.exact}] ≈ [${(wc.lower_bound ? wc.lower_bound.value : 0).toFixed(4)}, ${wc.efficiency.value.toFixed(4)}]`;
+    rows.push([wc.proven ? "worst case η" : "worst case η (not proven)", el("code", { text: eta })],
       ["proven bound", el("code", { text: wc.lower_bound ? wc.lower_bound.exact : "—" })],
       ["proven", badge(wc.proven, `yes — ${wc.method}, ${wc.certificate?.status ?? ""}`, `no — ${wc.note}`)],
       ["η of the attack (min cut)", el("code", { text: attack.efficiency.exact })],

@@ -28,9 +28,6 @@ from .symmetry import is_vertex_transitive
 
 __all__ = ["GraphSolution", "MILP_PROGRESS", "solve_graph"]
 
-HEURISTIC_AGENTS = 500  # from this size on, the heuristic runs first (its attack is an upper bound)
-HEURISTIC_SHARE = 0.2  # of the time limit (at least 2 s, at most half of it)
-
 _OPTIONS = {"output_flag": False, "threads": 1, "mip_rel_gap": 0.0, "mip_abs_gap": 0.5, "random_seed": 0}
 
 
@@ -138,10 +135,9 @@ def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_l
     lower bound is min(cutoff, η of the empty placement) — the worst case is at least that.
     ``target`` stops the search at the first attack with η ≤ target (status ``time_limit``,
     with HiGHS's bound); ``collect`` returns the other improving attacks HiGHS met, each
-    re-validated by a minimum cut, in ``others``.
-    From ``HEURISTIC_AGENTS`` agents on (no protection, no cutoff) the heuristic of
-    :mod:`solvers.graph.portfolio.heuristic` runs first with ``HEURISTIC_SHARE`` of the time: its
-    validated attack is kept when the MILP finds nothing better.
+    re-validated by a minimum cut, in ``others``.  ``warm``, a validated attack, is kept
+    when the MILP finds nothing better (the portfolio's, :mod:`solvers.graph.solve`).
+    On a vertex-transitive graph the all-y branch is solved apart with a third of the time.
     ``strengthen=False`` is the plain formulation (no symmetry, no rounded flip rows), kept
     as the benchmark's baseline."""
     t0 = time.perf_counter()
@@ -153,15 +149,8 @@ def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_l
     transitive = strengthen and is_vertex_transitive(graph) and (protected is None or not np.any(protected))
     branch_bound = None  # the all-y branch's lower bound when all-y is solved apart
     if transitive:
-        held, branch_bound = _all_y(graph, alpha, budget, ties, time_limit)
+        held, branch_bound = _all_y(graph, alpha, budget, ties, time_limit / 3)
         warm = better(warm, held)
-    guessed = None
-    if strengthen and protected is None and cutoff is None and graph.n >= HEURISTIC_AGENTS:
-        from ..portfolio.heuristic import heuristic_attack
-
-        share = max(HEURISTIC_SHARE * time_limit, min(2.0, time_limit / 2))
-        guessed = heuristic_attack(graph, alpha, budget, ties, time_limit=share)
-        warm = better(warm, guessed)
     model = build_model(graph, alpha, budget, ties, vertex_transitive=transitive, rounded_cuts=strengthen,
                         protected=protected, deadline=t0 + 2 * _BUILD_SHARE * time_limit)
     h = _highs(model, time_limit - (time.perf_counter() - t0), warm)
@@ -182,8 +171,6 @@ def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_l
         status, message = Status.OPTIMAL, "stopped at the limit with its bound equal to the attack's efficiency"
     if status is Status.OPTIMAL and bound != best.efficiency:
         status, message = Status.FAILED, f"bound {bound} differs from the attack's η {best.efficiency}"
-    if guessed is not None and best is guessed and status is not Status.OPTIMAL:
-        message = f"{message}; the attack shown is the heuristic's (a tiling or region, validated by a minimum cut)"
     info = h.getInfo()
     gap = float(info.mip_gap) if math.isfinite(info.mip_gap) else float("inf")
     cert = Certificate("milp", status, (), gap, int(info.mip_node_count), 1, build, seconds, message,

@@ -40,11 +40,11 @@ def test_a_binary_tree_the_milp_does_not_prove_in_a_minute_is_exact_at_once():
     assert wc.proven and wc.efficiency == Fraction(53, 62) and wc.certificate.method == "forest-dp"
 
 
-def test_a_forest_too_large_for_the_limit_goes_to_the_milp():
+def test_a_forest_too_large_for_the_limit_gets_the_portfolio_and_a_bound():
     g = parse_graph(nx.random_labeled_tree(3000, seed=1))
     assert forest_fits(g, Fraction(1, 2), 50, 60) and not forest_fits(g, Fraction(3, 10), 1800, 0.01)
     sol = solve_si(g, Fraction(3, 10), 1800, "adversary", time_limit=0.01)
-    assert sol.certificate.method == "milp"
+    assert sol.certificate.method == "portfolio" and sol.certificate.lower_bound <= sol.attack.efficiency
 
 
 def _small_trees(count, seed):

@@ -36,3 +36,14 @@ def test_a_figure_names_a_missing_column():
     assert plot_rows(rows, x="gamma", fmt="svg").startswith(b"<?xml")
     with pytest.raises(InvalidInput, match="^beta: no such column"):
         plot_rows(rows, x="beta")
+
+
+def test_unproven_efficiencies_are_intervals_in_the_figure():
+    from solvers.sweep.rows import _series
+
+    rows = [{"status": "ok", "gamma": "1/5", "efficiency": "9/10", "proven": True, "lower_bound": "9/10"},
+            {"status": "ok", "gamma": "2/5", "efficiency": "4/5", "proven": False, "lower_bound": "3/5"},
+            {"status": "ok", "gamma": "3/5", "efficiency": "3/4", "proven": "false", "lower_bound": ""}]
+    points = _series(rows, "gamma", "efficiency", None)[""]
+    assert points == [(0.2, 0.9, None), (0.4, 0.8, 0.6), (0.6, 0.75, 0.0)]
+    assert plot_rows(rows, x="gamma", fmt="svg").startswith(b"<?xml")

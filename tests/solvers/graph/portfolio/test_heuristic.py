@@ -39,6 +39,7 @@ def test_a_tiling_pays_whole_periods_only():
 
 def test_a_large_graph_keeps_the_heuristic_attack_with_the_milp_bound(monkeypatch):
     from solvers import worst_case
+    from solvers.graph import solve
     from solvers.graph.portfolio import heuristic
 
     # The heuristic runs to completion (no clock: about 3 s here), so its attack is the
@@ -46,7 +47,7 @@ def test_a_large_graph_keeps_the_heuristic_attack_with_the_milp_bound(monkeypatc
     found = heuristic.heuristic_attack(parse_graph({"family": "ring", "n": 600}), Fraction(3, 10), 360, "adversary",
                                        time_limit=1e6)
     assert found.efficiency == Fraction(1801, 2600) < Fraction(10, 13)  # a tiling, better than all-y
-    monkeypatch.setattr(heuristic, "heuristic_attack", lambda *args, time_limit: found)
+    monkeypatch.setattr(solve, "heuristic_attack", lambda *args, **kwargs: found)
     wc = worst_case("SI", alpha="3/10", gamma="3/5", graph={"family": "ring", "n": 600}, time_limit=5)
     assert wc.attack.efficiency == wc.efficiency <= found.efficiency
     assert not wc.proven or wc.efficiency == wc.certificate.lower_bound
