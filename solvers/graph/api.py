@@ -13,6 +13,7 @@ from ..errors import InvalidInput
 from ..model import parse_alpha, parse_gamma
 from .read.graphs import Graph, parse_graph
 from .validate.mincut import graph_static_stability
+from .exact.cycle import cycle_order
 from .exact.forest import is_forest
 from .solve import solve_si
 
@@ -70,9 +71,9 @@ def graph_worst_case(alpha: Fraction, gamma, budget, graph, ties: str, method: s
     """The fields of a WorstCase for SI on ``graph`` (model and options already checked)."""
     g = parse_graph(graph)
     gam, b = graph_budget(gamma, budget, g)
-    if method == "exact" and not is_forest(g):
-        raise InvalidInput("method", "exact on a graph is the forest dynamic program, and this graph has a cycle: "
-                                     "use auto or milp")
+    if method == "exact" and not (is_forest(g) or cycle_order(g) is not None):
+        raise InvalidInput("method", "exact on a graph is a dynamic program for forests and single cycles, and this "
+                                     "graph is neither: use auto or milp")
     sol = solve_si(g, alpha, b, ties, time_limit=time_limit, method=method)
     cert, att = sol.certificate, sol.attack
     proven = cert.status is Status.OPTIMAL
@@ -80,12 +81,12 @@ def graph_worst_case(alpha: Fraction, gamma, budget, graph, ties: str, method: s
     note = ""
     if not proven:
         bound = "none" if cert.lower_bound is None else f"{cert.lower_bound} ≈ {float(cert.lower_bound):.6f}"
-        solver = {"forest-dp": "dynamic program", "portfolio": "search (no MILP fits the time left)"}.get(cert.method,
-                                                                                                    "MILP")
+        solver = {"forest-dp": "dynamic program", "portfolio": "search (no MILP fits the time left)"}.get(
+            cert.method, "MILP")
         note = (f"NOT PROVEN: the {solver} stopped with status {cert.status.value}; the attack shown is the best found "
                 f"(validated by a minimum cut), its efficiency an upper bound on the worst case; proven lower "
                 f"bound: {bound}")
-    method = {"forest-dp": "exact", "portfolio": "portfolio"}.get(cert.method, "milp")
+    method = {"forest-dp": "exact", "ring-dp": "exact", "portfolio": "portfolio"}.get(cert.method, "milp")
     return dict(method=method, gamma=gam, efficiency=att.efficiency,
                 budget=b, adversaries_used=used,
                 adversaries_per_agent=Fraction(used, g.n), certificate=cert, proven=proven, note=note,

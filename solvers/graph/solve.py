@@ -3,6 +3,8 @@
 - **A forest** (trees and lone agents): the dynamic program of
   :mod:`solvers.graph.exact.forest`, exact, when its estimated work fits the time limit.
   Its attack is re-validated by a minimum cut; a disagreement is reported as ``failed``.
+- **One cycle** (up to 2000 agents): a ring, answered by the ring's exact finite dynamic
+  program laid out along the cycle, re-validated by a minimum cut.
 - **Anything else**, or a forest too large for the limit:
   1. the attack portfolio (:mod:`solvers.graph.portfolio.heuristic`) with a share of the
      limit;
@@ -31,6 +33,7 @@ from fractions import Fraction
 import numpy as np
 
 from ..certificate import Certificate, Status
+from .exact.cycle import solve_cycle
 from .exact.forest import forest_work, is_forest, solve_forest_dp
 from .exact.milp import GraphSolution, solve_graph
 from .portfolio.bounds import all_x_bound
@@ -79,6 +82,8 @@ def solve_si(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_limi
     for it ``cutoff`` and ``target`` change nothing.  ``max_evaluations`` caps the
     portfolio's minimum cuts (deterministic answers for tests)."""
     t0 = time.perf_counter()
+    if method != "milp" and protected is None and (ring := _cycle(graph, alpha, budget, ties)) is not None:
+        return ring
     if method == "exact" or (method == "auto" and forest_fits(graph, alpha, budget, time_limit)):
         sol = _forest(graph, alpha, budget, ties, protected, t0 + time_limit)
         if sol is not None or method == "exact":
@@ -155,26 +160,37 @@ def _without_milp(found, trivial: Fraction, seconds: float, budget: int) -> Grap
     return GraphSolution(found, cert)
 
 
+def _cycle(graph, alpha, budget, ties) -> GraphSolution | None:
+    """The ring DP's answer on a cycle graph (None when the graph is not one cycle)."""
+    start = time.perf_counter()
+    found = solve_cycle(graph, alpha, budget, ties)
+    if found is None:
+        return None
+    return _exact_solution(graph, alpha, ties, *found, "ring-dp", time.perf_counter() - start)
+
+
+def _exact_solution(graph, alpha, ties, sx, sy, value, method: str, seconds: float) -> GraphSolution:
+    """An exact method's placement re-validated by a minimum cut (``failed`` if its value differs)."""
+    attack = no_attack(graph, alpha, ties) if not sx.any() and not sy.any() else attack_from(graph, alpha, sx, sy,
+                                                                                              ties)
+    status, message = Status.OPTIMAL, ""
+    if attack is None or attack.efficiency != value:
+        got = "no unique maximizer" if attack is None else attack.efficiency
+        status, message = Status.FAILED, f"the exact method's value {value} differs from its attack's ({got})"
+        attack = better(attack, no_attack(graph, alpha, ties))
+    cert = Certificate(method, status, (), 0.0, 0, 0, 0.0, seconds, message,
+                       lower_bound=value if status is Status.OPTIMAL else None)
+    return GraphSolution(attack, cert)
+
+
 def _forest(graph, alpha, budget, ties, protected, deadline) -> GraphSolution | None:
     """The forest DP's answer as a solution (None when it ran out of time)."""
     start = time.perf_counter()
     found = solve_forest_dp(graph, alpha, budget, ties, protected=protected, deadline=deadline)
     if found is None:
         return None
-    seconds = time.perf_counter() - start
-    value = found.efficiency
-    if not found.sx.any() and not found.sy.any():
-        attack = no_attack(graph, alpha, ties)
-    else:
-        attack = attack_from(graph, alpha, found.sx, found.sy, ties)
-    status, message = Status.OPTIMAL, ""
-    if attack is None or attack.efficiency != value:
-        got = "no unique maximizer" if attack is None else attack.efficiency
-        status, message = Status.FAILED, f"the dynamic program's value {value} differs from its attack's ({got})"
-        attack = better(attack, no_attack(graph, alpha, ties))
-    cert = Certificate("forest-dp", status, (), 0.0, 0, 0, 0.0, seconds, message,
-                       lower_bound=value if status is Status.OPTIMAL else None)
-    return GraphSolution(attack, cert)
+    return _exact_solution(graph, alpha, ties, found.sx, found.sy, found.efficiency, "forest-dp",
+                           time.perf_counter() - start)
 
 
 def _out_of_time(graph, alpha, ties, seconds) -> GraphSolution:

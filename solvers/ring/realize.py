@@ -17,7 +17,6 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -25,9 +24,10 @@ import numpy as np
 
 from ..api import worst_case
 from .finite import MAX_FINITE_N, FiniteWorstCase, parse_offensive
+from .placement import layout_patterns, spread, static_placement, y_segment_placement
 from ..model import budget, parse_alpha, parse_gamma, parse_ring_size
 from .policies import Policy, place, policy_arrays, target_segments
-from .segments import PatternCost, parse_model, parse_ties, si_all_y_cost, x_segment_cost
+from .segments import PatternCost, parse_model, parse_ties, x_segment_cost
 from .stability import static_stability
 
 __all__ = ["RingAttack", "realize", "spread", "y_segment_placement"]
@@ -52,67 +52,11 @@ class RingAttack:
     offensive: str = "counted"  # DI: "free" when the offensive adversary is beyond the budget
 
 
-def spread(count: int, start: int, length: int) -> list[int]:
-    """``count`` indices evenly spread over [start, start+length)."""
-    return [start + (k * length) // count for k in range(count)] if count else []
-
-
-def y_segment_placement(start: int, length: int, need: int, alpha: Fraction) -> list[int]:
-    """W1 ∪ W2 on the y-segment [start, start+length), padded to ``need`` agents.
-
-    |W1| = ⌊α·length⌋, so |W1 ∪ W2| ≤ ⌊α·length⌋ + 3 ≤ need under both conventions when
-    α > 0; at α = 0 (need 2 with ties allowed) the two ends suffice and w is left out.
-    """
-    w1 = {t for t in range(length) if math.floor(alpha * (t + 1)) > math.floor(alpha * t)}
-    rest = [t for t in range(length) if t not in w1 and t != length - 1]
-    chosen = w1 | {0, length - 1}
-    if rest and len(chosen) < need:
-        chosen.add(max(rest))  # w
-    pad = [t for t in range(length) if t not in chosen]
-    chosen |= set(pad[: max(0, need - len(chosen))])
-    assert len(chosen) == need, (length, need, alpha)
-    return sorted(start + t for t in chosen)
-
-
-def _all_y_placement(n: int, need: int, alpha: Fraction) -> list[int]:
-    """W1 around the whole ring (spacing ≤ ⌈1/α⌉), padded to ``need`` agents."""
-    chosen = [t for t in range(n) if math.floor(alpha * (t + 1)) > math.floor(alpha * t)][:need]
-    pad = [t for t in range(n) if t not in set(chosen)]
-    return sorted(chosen + pad[: need - len(chosen)])
-
-
-def _x_segment_placement(start: int, length: int, need: int) -> list[int]:
-    order = [0, length - 1] + [t for t in range(1, length - 1)]
-    return sorted({start + t for t in order[:need]})
-
-
-def _layout(patterns) -> tuple[str, list[tuple[int, int, object]]]:
-    profile, blocks = [], []
-    for pc, reps in patterns:
-        for _ in range(reps):
-            blocks.append((len(profile), pc))
-            profile += ["x"] * pc.lx + ["y"] * pc.ly
-    return "".join(profile), blocks
-
-
-def _si_static(model, alpha, n, ties, res) -> tuple[str, list[int], list[int]]:
-    if res.shape == "all-x":
-        return "x" * n, [], []
-    if res.shape == "all-y":
-        return "y" * n, [], _all_y_placement(n, si_all_y_cost(n, alpha, ties), alpha)
-    profile, blocks = _layout(res.patterns)
-    xs, ys = [], []
-    for start, pc in blocks:
-        xs += _x_segment_placement(start, pc.lx, pc.x_adversaries)
-        ys += y_segment_placement(start + pc.lx, pc.ly, pc.y_adversaries, alpha)
-    return profile, xs, ys
-
-
 def _di_policy(alpha, n, ties, res) -> tuple[str, Policy]:
     if res.shape == "all-y":
         kind = "frontier" if res.policy == "frontier" else "aggressive-all-y"
         return "y" * n, Policy(kind, n, target="y" * n, budget=res.adversaries)
-    profile, _ = _layout(res.patterns)
+    profile, _ = layout_patterns(res.patterns)
     segments = target_segments(profile)
     single = sum(t == 0 for *_, t in segments) == 1
     defend = tuple(t == 0 and x_segment_cost("DI", length, alpha, ties, single=single) == 2
@@ -163,7 +107,7 @@ def realize(model: str, *, alpha: object, gamma: object, n: int, ties: str = "ad
     res = _as_finite(worst_case(model, alpha=a, gamma=g, n=n, ties=ties, offensive=offensive))
     if model == "SI" or res.policy in ("static", "none"):
         family = "SI" if res.policy in ("static", "none") else model
-        profile, xs, ys = _si_static(family, a, n, ties, res)
+        profile, xs, ys = static_placement(a, n, ties, res)
         policy = Policy("static", n, tuple(xs), tuple(ys), budget=len(xs) + len(ys))
         return RingAttack(**head, profile=profile, x_at_target=tuple(xs), y_at_target=tuple(ys),
                           policy=policy, adversaries_used=len(xs) + len(ys), efficiency=res.efficiency)

@@ -13,30 +13,20 @@ from __future__ import annotations
 
 import time
 
-import networkx as nx
 import numpy as np
 from networkx.algorithms.isomorphism import GraphMatcher
 
 from ..read.graphs import Graph
+from .cycle import cycle_order
 
 __all__ = ["automorphisms"]
-
-
-def _cycle_order(graph: Graph) -> list[int] | None:
-    """The agents in cycle order when the graph is one cycle, else None."""
-    if graph.n < 3 or graph.m != graph.n or not (graph.degrees == 2).all():
-        return None
-    g = graph.to_networkx()
-    if not nx.is_connected(g):
-        return None
-    return [int(u) for u, _ in nx.find_cycle(g, source=0)]
 
 
 def automorphisms(graph: Graph, *, limit: int | None = None, seconds: float = 1.0) -> np.ndarray:
     """Permutations π (rows; agent i ↦ π[i]) preserving the edges, the identity first."""
     n = graph.n
     limit = 4 * n if limit is None else limit
-    order = _cycle_order(graph)
+    order = cycle_order(graph)
     if order is not None:
         pos = np.empty(n, dtype=np.int64)
         pos[order] = np.arange(n)

@@ -29,10 +29,10 @@ def test_a_tree_is_answered_by_the_dp_and_equals_the_milp(tree, alpha, budget, t
     assert auto.efficiency == milp.efficiency == auto.lower_bound == auto.attack.efficiency
 
 
-def test_exact_on_a_graph_with_a_cycle_is_refused_naming_method():
+def test_exact_on_a_graph_neither_forest_nor_cycle_is_refused_naming_method():
     with pytest.raises(InvalidInput) as err:
-        worst_case("SI", alpha="1/2", budget=2, graph={"family": "ring", "n": 8}, method="exact")
-    assert err.value.field == "method" and "forest" in str(err.value)
+        worst_case("SI", alpha="1/2", budget=2, graph={"family": "grid", "rows": 3, "cols": 3}, method="exact")
+    assert err.value.field == "method" and "forests and single cycles" in str(err.value)
 
 
 def test_a_binary_tree_the_milp_does_not_prove_in_a_minute_is_exact_at_once():
@@ -61,3 +61,23 @@ def test_protection_on_trees_uses_the_dp_and_equals_brute_force(tree, alpha, tie
     for k in range(g.n + 1):
         res = protect(alpha=alpha, budget=budget, graph=tree, protect=k, ties=ties, time_limit=60)
         assert res.status is Status.OPTIMAL and res.efficiency == truth[k], k
+
+
+@pytest.mark.parametrize("n", range(3, 31))
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+def test_a_cycle_through_the_graph_path_gives_the_finite_ring_values(n, ties):
+    from solvers.ring.finite import finite_worst_case
+
+    perm = random.Random(n).sample(range(n), n)
+    g = parse_graph(nx.relabel_nodes(nx.cycle_graph(n), {i: f"a{perm[i]}" for i in range(n)}))  # shuffled labels
+    for alpha in (Fraction(0), Fraction(3, 10), Fraction(1, 2)):
+        for b in range(0, n + 1, max(1, n // 5)):
+            sol = solve_si(g, alpha, b, ties, time_limit=10)
+            assert sol.certificate.method == "ring-dp" and sol.certificate.status is Status.OPTIMAL
+            assert sol.attack.efficiency == finite_worst_case("SI", alpha, b, n, ties).efficiency, (alpha, b)
+            assert len(sol.attack.x_adversaries) + len(sol.attack.y_adversaries) <= b
+
+
+def test_the_forty_ring_through_the_graph_path_is_exact():
+    wc = worst_case("SI", alpha="3/10", budget=16, graph={"family": "ring", "n": 40}, time_limit=5)
+    assert wc.proven and wc.method == "exact" and wc.certificate.method == "ring-dp"

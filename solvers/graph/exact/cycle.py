@@ -1,0 +1,43 @@
+"""A graph that is one cycle is a ring: the ring's exact finite dynamic program answers it.
+
+The n-ring's finite SI worst case (:func:`solvers.ring.finite.finite_worst_case`, exact over
+every profile and checked against brute force) is laid out along the cycle
+(:func:`solvers.ring.placement.static_placement`); the caller re-validates the placement
+by a minimum cut on the graph itself.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import networkx as nx
+import numpy as np
+
+from ...ring.finite import MAX_FINITE_N, finite_worst_case
+from ...ring.placement import static_placement
+from ..read.graphs import Graph
+
+__all__ = ["cycle_order", "solve_cycle"]
+
+
+def cycle_order(graph: Graph) -> list[int] | None:
+    """The agents in cycle order when the graph is one cycle of 3 or more agents, else None."""
+    if graph.n < 3 or graph.m != graph.n or not (graph.degrees == 2).all():
+        return None
+    g = graph.to_networkx()
+    if not nx.is_connected(g):
+        return None
+    return [int(u) for u, _ in nx.find_cycle(g, source=0)]
+
+
+def solve_cycle(graph: Graph, alpha: Fraction, budget: int, ties: str) -> tuple[np.ndarray, np.ndarray, Fraction] | None:
+    """(sx, sy, η) of the worst case when ``graph`` is one cycle the ring solver takes, else None."""
+    order = cycle_order(graph)
+    if order is None or graph.n > MAX_FINITE_N:
+        return None
+    res = finite_worst_case("SI", alpha, budget, graph.n, ties)
+    _, xs, ys = static_placement(alpha, graph.n, ties, res)
+    sx, sy = np.zeros(graph.n, np.int64), np.zeros(graph.n, np.int64)
+    sx[[order[i] for i in xs]] = 1
+    sy[[order[i] for i in ys]] = 1
+    return sx, sy, res.efficiency
