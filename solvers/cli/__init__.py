@@ -90,8 +90,11 @@ def _worst_case_parser(sub) -> None:
     _graph_options(p)
     p.add_argument("--picture", help="on a graph: write a picture of the attack (.png, .svg or .pdf)")
     p.add_argument("--method", default="auto", choices=["auto", "milp", "exact"],
-                   help="auto: MILP, exact method if the MILP does not prove its answer")
-    p.add_argument("--time-limit", type=float, default=DEFAULT_TIME_LIMIT, help="seconds for a MILP solve")
+                   help="auto: on a ring the MILP, the exact method if it does not prove its answer; on a graph "
+                        "a forest's or cycle's dynamic program, else attacks then the MILP; exact: the dynamic "
+                        "program only; milp: the MILP only")
+    p.add_argument("--time-limit", type=float, default=DEFAULT_TIME_LIMIT,
+                   help="seconds for a MILP solve (a graph: for the whole search)")
     p.add_argument("--cross-check", action="store_true", help="also run the exact method (milp)")
     p.add_argument("--json", action="store_true", help="print the result as JSON (the HTTP API's shape)")
 
@@ -172,9 +175,10 @@ def _figure_parser(sub) -> None:
 
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="advcoord", description="Exact worst cases of adversarial influence "
-                                     "on log-linear learning in ring coordination games.",
+                                     "on log-linear learning in coordination games on rings and any graph.",
                                      epilog="Exit status: 0 done, 1 a sweep or job not finished, 2 bad input, "
-                                            "3 NOT PROVEN (method milp).")
+                                            "3 NOT PROVEN (an interval: a ring's method milp, a graph's search "
+                                            "cut by its time limit).")
     parser.add_argument("--version", action="version", version=f"advcoord {_version()}")
     sub = parser.add_subparsers(dest="command", required=True)
     _worst_case_parser(sub)
