@@ -123,7 +123,7 @@ def _check(model, alpha, gamma, k, n, ties, method):
 def worst_case(model: str, *, alpha: object, gamma: object = None, k: int = 1, n: int | None = None,
                ties: str = "adversary", method: str = "auto", time_limit: float = DEFAULT_TIME_LIMIT,
                cross_check: bool = False, offensive: str = "counted", graph: object = None,
-               budget: int | None = None) -> WorstCase:
+               budget: int | None = None, weight: str | None = None) -> WorstCase:
     """The exact worst-case efficiency of log-linear learning under attack.
 
     ``model`` ∈ {SI, DI, SU, DU}; ``n=None`` gives the n → ∞ bound (Theorems 2.1, 2.2, 3.1,
@@ -141,10 +141,16 @@ def worst_case(model: str, *, alpha: object, gamma: object = None, k: int = 1, n
     SI on that graph, with ``gamma`` or an integer ``budget``: a forest by its exact
     dynamic program (``method`` "exact"; "auto" when it fits the time limit), anything else
     by the bilevel MILP (``method`` "milp"); the result's ``attack`` gives the target and
-    the adversaries by the agents' labels.
+    the adversaries by the agents' labels.  ``weight`` names the edge attribute holding
+    edge weights (the networkx way; None: the unweighted game), see :mod:`solvers.graph`.
     """
     if graph is not None:
-        return _on_graph(model, alpha, gamma, budget, k, n, ties, method, time_limit, cross_check, offensive, graph)
+        from .graph.read.graphs import parse_graph
+
+        return _on_graph(model, alpha, gamma, budget, k, n, ties, method, time_limit, cross_check, offensive,
+                         parse_graph(graph, weight=weight))
+    if weight is not None:
+        raise InvalidInput("weight", "edge weights apply to a graph (give graph=)")
     if budget is not None:
         raise InvalidInput("budget", "an integer budget is for graphs; on rings give gamma (and n)")
     if gamma is None:

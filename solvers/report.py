@@ -94,7 +94,8 @@ def worst_case_json(wc: WorstCase) -> dict:
 
 
 def graph_info_json(info) -> dict:
-    return {"name": info.name, "agents": info.agents, "edges": info.edges, "labels": list(info.labels)}
+    return {"name": info.name, "agents": info.agents, "edges": info.edges, "labels": list(info.labels),
+            "weighted": info.weighted}
 
 
 def graph_attack_json(att) -> dict:
@@ -192,6 +193,6 @@ def layout_json(graph, positions) -> dict:
     """Agents' positions (in agent order) and the edges by agent index."""
     from .graph.api import GraphInfo
 
-    return {"graph": graph_info_json(GraphInfo(graph.name, graph.n, graph.m, graph.labels)),
+    return {"graph": graph_info_json(GraphInfo(graph.name, graph.n, graph.m, graph.labels, graph.weighted)),
             "positions": [[round(float(x), 6), round(float(y), 6)] for x, y in positions],
             "edges": [[int(u), int(v)] for u, v in graph.edges]}

@@ -199,3 +199,14 @@ def test_an_unproven_graph_worst_case_prints_its_interval(capsys):
                  "--param", "rows=20", "--param", "cols=20", "--time-limit", "0.5"])
     out = capsys.readouterr().out
     assert code == 3 and "efficiency ∈ [" in out and "NOT PROVEN" in out
+
+
+def test_weights_from_an_edge_list_file_with_weight(capsys, tmp_path):
+    path = tmp_path / "w.txt"
+    path.write_text("a b 3/2\nb c 1/2\nc a 2\nc d 1\n")
+    assert main(["worst-case", "--model", "SI", "--alpha", "1/2", "--budget", "2", "--graph", str(path),
+                 "--weight", "weight", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["graph"]["weighted"] and out["proven"]
+    assert main(["worst-case", "--model", "SI", "--alpha", "1/2", "--budget", "2", "--graph", str(path)]) == 2
+    assert "w.txt line 1" in capsys.readouterr().err

@@ -74,11 +74,13 @@ class GraphIn(BaseModel):
     """A graph: an edge list (labels kept), or a named family with its parameters."""
 
     model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [
-        {"family": "karate"}, {"family": "ring", "n": 20}, {"edges": [["a", "b"], ["b", "c"], ["c", "a"]]}]})
+        {"family": "karate"}, {"family": "ring", "n": 20}, {"edges": [["a", "b"], ["b", "c"], ["c", "a"]]},
+        {"edges": [["a", "b", "3/2"], ["b", "c", 1]]}, {"family": "les-miserables", "weight": "weight"}]})
 
-    edges: Annotated[list[Annotated[list[Label], Field(min_length=2, max_length=2)]], Field(
-        max_length=300_000, description="the edges as [u, v] pairs of agent labels (no self-loops, no repeats)",
-        examples=[[["a", "b"], ["b", "c"]]])] | None = None
+    edges: Annotated[list[Annotated[list[Label | float], Field(min_length=2, max_length=3)]], Field(
+        max_length=300_000, description="the edges as [u, v] pairs of agent labels (no self-loops, no repeats), or "
+        "all as [u, v, w] with a positive rational weight w (\"3/2\", 0.5, 2): an x–x edge then pays w·(1+α), "
+        "y–y w", examples=[[["a", "b"], ["b", "c"]]])] | None = None
     nodes: Annotated[list[Label], Field(max_length=100_000, description="agents, first in agent order (isolated "
                                         "ones included); the edges add the others as they name them",
                                         examples=[["a", "b", "c"]])] | None = None
@@ -94,6 +96,9 @@ class GraphIn(BaseModel):
     cols: StrictInt | None = Field(None, description="grid, torus: columns", examples=[6])
     seed: StrictInt | None = Field(None, description="random families: the seed (a graph is reproducible)",
                                    examples=[1])
+    weight: Annotated[str, Field(min_length=1, max_length=100)] | None = Field(
+        None, description="a family's edge attribute to read as weights (les-miserables, karate, davis carry "
+                          "'weight'); left out, the game is unweighted", examples=["weight"])
 
     def spec(self) -> dict:
         """The solver's graph specification (None fields dropped)."""

@@ -94,6 +94,7 @@ class GraphInfoOut(BaseModel):
     agents: int = _f("number of agents", 34)
     edges: int = _f("number of edges", 78)
     labels: list[int | str] = _f("the agents' labels in agent order (profiles are written in this order)", [0, 1, 2])
+    weighted: bool = _f("the edges' weights are part of the game (an x–x edge pays w·(1+α), y–y w)", False)
 
 
 class GraphAttackOut(BaseModel):

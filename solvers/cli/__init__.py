@@ -75,11 +75,15 @@ def _ring(p, *, n_required: bool = False, k: bool = True) -> None:
 
 def _graph_options(p) -> None:
     g = p.add_argument_group("any graph (instead of a ring)")
-    g.add_argument("--graph", help="a graph file: edge list (.txt/.edges/.edgelist), GraphML (.graphml) or GML (.gml)")
+    g.add_argument("--graph", help="a graph file: edge list (.txt/.edges/.edgelist/.el), GraphML (.graphml), GML "
+                                   "(.gml) or node-link JSON (.json)")
     g.add_argument("--family", help="a named graph: ring, k-ring, path, grid, torus, random-regular, erdos-renyi, "
                                     "watts-strogatz, barabasi-albert, karate, florentine, davis, les-miserables, tutte")
     g.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
                    help="a parameter of --family, e.g. --param n=30 --param seed=1 (repeat)")
+    g.add_argument("--weight", metavar="ATTR",
+                   help="weigh the edges by this attribute (GraphML, GML, JSON, a family's data); an edge list's "
+                        "third column is then its weight.  Left out: the unweighted game")
 
 
 def _worst_case_parser(sub) -> None:

@@ -37,8 +37,11 @@ def graph_from_args(args):
         raise InvalidInput("graph", "give --graph FILE or --family NAME, not both")
     if args.param and not args.family:
         raise InvalidInput("param", "--param goes with --family")
+    weight = getattr(args, "weight", None)
+    if weight is not None and not (args.graph or args.family):
+        raise InvalidInput("weight", "--weight goes with --graph or --family")
     if args.graph:
-        return read_graph_file(args.graph)
+        return read_graph_file(args.graph, weight=weight)
     if args.family:
         params = {}
         for item in args.param:
@@ -46,7 +49,7 @@ def graph_from_args(args):
             if not sep or not key:
                 raise InvalidInput("param", f"expected KEY=VALUE, got {item!r}")
             params[key] = int(value) if value.lstrip("-").isdigit() else value
-        return parse_graph({"family": args.family, **params})
+        return parse_graph({"family": args.family, **params}, weight=weight)
     return None
 
 

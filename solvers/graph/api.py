@@ -17,7 +17,8 @@ from .exact.cycle import cycle_order
 from .exact.forest import is_forest
 from .solve import solve_si
 
-__all__ = ["GraphInfo", "LabelledAttack", "GraphValidation", "graph_budget", "labelled_attack", "graph_worst_case", "validate_on_graph"]
+__all__ = ["GraphInfo", "LabelledAttack", "GraphValidation", "graph_budget", "labelled_attack", "graph_worst_case",
+           "validate_on_graph", "with_weight_note"]
 
 
 @dataclass(frozen=True)
@@ -26,6 +27,7 @@ class GraphInfo:
     agents: int
     edges: int
     labels: tuple  # the agents' labels in agent order (given nodes first, then as edges name them)
+    weighted: bool = False  # the edges' weights are part of the game
 
 
 @dataclass(frozen=True)
@@ -87,10 +89,20 @@ def graph_worst_case(alpha: Fraction, gamma, budget, graph, ties: str, method: s
                 f"(validated by a minimum cut), its efficiency an upper bound on the worst case; proven lower "
                 f"bound: {bound}")
     method = {"forest-dp": "exact", "ring-dp": "exact", "portfolio": "portfolio"}.get(cert.method, "milp")
+    note = with_weight_note(note, g)
     return dict(method=method, gamma=gam, efficiency=att.efficiency,
                 budget=b, adversaries_used=used,
                 adversaries_per_agent=Fraction(used, g.n), certificate=cert, proven=proven, note=note,
-                graph=GraphInfo(g.name, g.n, g.m, g.labels), attack=labelled_attack(g, att))
+                graph=GraphInfo(g.name, g.n, g.m, g.labels, g.weighted), attack=labelled_attack(g, att))
+
+
+def with_weight_note(note: str, graph: Graph) -> str:
+    """``note``, plus a remark when the graph's edges carry weights the call did not use."""
+    if graph.unused_weight is None:
+        return note
+    extra = (f"the edges carry a {graph.unused_weight!r} attribute that this unweighted call does not use (pass "
+             f"weight={graph.unused_weight!r} to weigh the edges)")
+    return f"{note}; {extra}" if note else extra
 
 
 def _profile(graph: Graph, profile) -> np.ndarray:
@@ -123,6 +135,6 @@ def validate_on_graph(*, alpha: object, profile, x_adversaries=(), y_adversaries
     st = graph_static_stability(g, a, sx, sy)
     from .validate.mincut import potential_scaled
 
-    stable = Fraction(potential_scaled(g, prof, a, sx, sy), a.denominator) == st.maximum
+    stable = Fraction(potential_scaled(g, prof, a, sx, sy), a.denominator * g.weight_scale) == st.maximum
     worst = "".join("x" if v else "y" for v in st.worst_profile.tolist())
     return GraphValidation("min-cut", st.efficiency, stable, stable and st.unique, st.maximizers, worst)

@@ -3,8 +3,8 @@
 - **A forest** (trees and lone agents): the dynamic program of
   :mod:`solvers.graph.exact.forest`, exact, when its estimated work fits the time limit.
   Its attack is re-validated by a minimum cut; a disagreement is reported as ``failed``.
-- **One cycle** (up to 2000 agents): a ring, answered by the ring's exact finite dynamic
-  program laid out along the cycle, re-validated by a minimum cut.
+- **One cycle** (up to 2000 agents, unweighted): a ring, answered by the ring's exact finite
+  dynamic program laid out along the cycle, re-validated by a minimum cut.
 - **Anything else**, or a forest too large for the limit:
   1. the attack portfolio (:mod:`solvers.graph.portfolio.heuristic`) with a share of the
      limit;
@@ -64,7 +64,8 @@ the attack found does not depend on the machine's speed."""
 
 def forest_fits(graph: Graph, alpha: Fraction, budget: int, time_limit: float) -> bool:
     """Is ``graph`` a forest whose dynamic program should finish within ``time_limit``?"""
-    return is_forest(graph) and forest_work(graph, alpha, budget) <= FOREST_DP_RATE * time_limit
+    weights = graph.edge_weights if graph.weighted else None
+    return is_forest(graph) and forest_work(graph, alpha, budget, weights) <= FOREST_DP_RATE * time_limit
 
 
 def milp_fits(graph: Graph, seconds: float) -> bool:
@@ -186,7 +187,9 @@ def _exact_solution(graph, alpha, ties, sx, sy, value, method: str, seconds: flo
 def _forest(graph, alpha, budget, ties, protected, deadline) -> GraphSolution | None:
     """The forest DP's answer as a solution (None when it ran out of time)."""
     start = time.perf_counter()
-    found = solve_forest_dp(graph, alpha, budget, ties, protected=protected, deadline=deadline)
+    weights = graph.edge_weights if graph.weighted else None
+    found = solve_forest_dp(graph, alpha, budget, ties, weights=weights, denominator=graph.weight_scale,
+                            protected=protected, deadline=deadline)
     if found is None:
         return None
     return _exact_solution(graph, alpha, ties, found.sx, found.sy, found.efficiency, "forest-dp",

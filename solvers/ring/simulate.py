@@ -79,7 +79,8 @@ def _run(state, ends, b, a, arrays, share, tgt, seed, occ, clock):
 
 def simulate(*, alpha: object, beta: object, n: int | None = None, policy, steps: int,
              replicas: int = 1, seed: int = 0, initial: str = "target", occupancy: bool = False,
-             time_limit: float | None = None, progress=None, graph=None, trace: int = 0) -> SimulationResult:
+             time_limit: float | None = None, progress=None, graph=None, trace: int = 0,
+             weight: str | None = None) -> SimulationResult:
     """Mean efficiency of log-linear learning at ``beta`` under ``policy`` (see module doc).
 
     ``progress(done, total)`` is called between chunks with the steps simulated so far
@@ -95,8 +96,12 @@ def simulate(*, alpha: object, beta: object, n: int | None = None, policy, steps
     min(T, steps) equal windows, each window's mean W_t/W_opt averaged over the replicas.
     """
     if graph is not None:
+        from ..graph.read.graphs import parse_graph
+
         return _simulate_graph(alpha, beta, n, policy, steps, replicas, seed, initial, occupancy, time_limit,
-                               progress, graph, trace)
+                               progress, parse_graph(graph, weight=weight), trace)
+    if weight is not None:
+        raise InvalidInput("weight", "edge weights apply to a graph (give graph=)")
     a = parse_alpha(alpha)
     b = check_beta(beta)
     n = parse_ring_size(n, maximum=MAX_SIM_N)

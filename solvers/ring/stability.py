@@ -155,7 +155,7 @@ def _check_defend(policy: Policy) -> None:
                            f"starting at the first agent whose left neighbour differs), got {len(policy.defend)}")
 
 
-def validate(*, alpha: object, profile, policy: Policy, method: str = "exact", graph=None):
+def validate(*, alpha: object, profile, policy: Policy, method: str = "exact", graph=None, weight: str | None = None):
     """Is ``profile`` stochastically stable under ``policy``, and what is η?  Exact.
 
     Static policies: the potential DP (any n ≥ 3).  State-dependent ones: recurrent classes,
@@ -165,7 +165,11 @@ def validate(*, alpha: object, profile, policy: Policy, method: str = "exact", g
     (:func:`solvers.graph.api.validate_on_graph`).
     """
     if graph is not None:
-        return _validate_graph(alpha, profile, policy, method, graph)
+        from ..graph.read.graphs import parse_graph
+
+        return _validate_graph(alpha, profile, policy, method, parse_graph(graph, weight=weight))
+    if weight is not None:
+        raise InvalidInput("weight", "edge weights apply to a graph (give graph=)")
     a = parse_alpha(alpha)
     prof = parse_profile(profile)
     if method != "exact":

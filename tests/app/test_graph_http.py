@@ -66,3 +66,23 @@ def test_the_worst_case_is_an_interval_one_point_when_proven(client):
     assert not cut["proven"] and "NOT PROVEN" in cut["note"]
     assert cut["interval"] == {"lower": cut["lower_bound"], "upper": cut["efficiency"]}
     assert cut["interval"]["lower"]["value"] < cut["interval"]["upper"]["value"]
+
+
+def test_weighted_edges_over_http(client):
+    body = {"model": "SI", "alpha": "1/2", "budget": 2,
+            "graph": {"edges": [["a", "b", "3/2"], ["b", "c", 0.5], ["c", "a", 2], ["c", "d", "1"]]}}
+    r = client.post("/v1/worst-case", json=body)
+    assert r.status_code == 200, r.text
+    out = r.json()
+    assert out["graph"]["weighted"] and out["proven"]
+    from solvers import worst_case
+
+    assert out["efficiency"]["exact"] == str(worst_case(**{k: v for k, v in body.items()}).efficiency)
+    bad = client.post("/v1/worst-case", json={**body, "graph": {"edges": [["a", "b", "-2"], ["b", "c", "1"]]}})
+    assert bad.status_code == 422 and bad.json()["detail"].startswith("graph.edges[0]: weight must be positive")
+    fam = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "budget": 8,
+                                              "graph": {"family": "les-miserables", "weight": "weight"}}).json()
+    assert fam["graph"]["weighted"] and "does not use" not in fam["note"]
+    plain = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "budget": 8,
+                                                "graph": {"family": "les-miserables"}}).json()
+    assert not plain["graph"]["weighted"] and "'weight' attribute that this unweighted call does not use" in plain["note"]

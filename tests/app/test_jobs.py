@@ -151,8 +151,9 @@ def test_an_unknown_job_is_404_problem_json(client):
 
 def test_a_running_milp_reports_its_incumbent_and_bound_and_cancel_stops_it_within_2_seconds(client):
     runner = client.app.state.runner
+    # a 40-agent ladder at α = 3/10: the MILP does not prove it in a minute (a ring would go to the ring DP)
     spec = {"operation": "worst-case", "cases": [{"model": "SI", "alpha": "3/10", "budget": 16, "time_limit": 600,
-                                                  "graph": {"family": "ring", "n": 40}}]}
+                                                  "graph": {"family": "grid", "rows": 2, "cols": 20}}]}
     job_id = client.post("/v1/jobs", json=spec).json()["id"]
     pid = None
     deadline = time.monotonic() + 60
@@ -166,8 +167,8 @@ def test_a_running_milp_reports_its_incumbent_and_bound_and_cancel_stops_it_with
     while (live is None or live["incumbent"] is None) and time.monotonic() < deadline:
         live = client.get(f"/v1/jobs/{job_id}").json()["live"]
         time.sleep(0.1)
-    # HiGHS reports as it searches: its incumbent is an attack's η, its bound below it (the
-    # all-y branch of this ring is solved apart, so the incumbent may stand above all-y's 10/13)
+    # HiGHS reports as it searches: its incumbent is an attack's η (at worst the portfolio's,
+    # which it starts below), its bound below it
     assert live is not None and live["case"] == 0 and live["seconds"] > 0
     assert 0 <= live["bound"] <= live["incumbent"] <= 1
     start = time.monotonic()

@@ -164,7 +164,7 @@ def test_an_edge_list_with_a_bad_line_shows_the_apis_message(page):
     _wait_idle(panel)
     page.select_option("#graph-source", "edges")
     expect(page.locator("#graph-n")).to_be_hidden()
-    page.fill("#graph-edges", "a b\nb c d")
+    page.fill("#graph-edges", "a b\nb c d e")  # four entries: neither an edge nor a weighted edge
     page.click("#graph-form button[type=submit]")
     slot = page.locator("[data-field='graph.edges'] .error")
     expect(slot).to_contain_text("graph.edges[1]", timeout=30_000)
@@ -205,7 +205,7 @@ def test_jobs_are_listed_with_progress_and_can_be_cancelled_and_downloaded(page)
     csv = page.request.get(first.locator("a", has_text="CSV").get_attribute("href"))
     assert csv.ok and csv.headers["content-type"].startswith("text/csv") and csv.text().count("\n") == 13
     slow = {"operation": "worst-case", "cases": [{"model": "SI", "alpha": "3/10", "gamma": "1/2", "time_limit": 120,
-                                                  "graph": {"family": "ring", "n": 40}}] * 3}
+                                                  "graph": {"family": "grid", "rows": 2, "cols": 20}}] * 3}
     page.fill("#jobs-spec", json.dumps(slow))
     page.click("#jobs-form button[type=submit]")
     newest = page.locator("#jobs-table tbody tr").first

@@ -17,8 +17,14 @@ const label = (token) => (/^\d+$/.test(token) ? Number(token) : token);
 export function graphBody(form) {
   const source = form.source.value;
   if (source === "edges") {
-    const lines = form.edges.value.split("\n").map((l) => l.trim()).filter(Boolean);
-    return { edges: lines.map((l) => l.split(/[\s,]+/).map(label)) };
+    // one edge "u v" (or "u v w" with a weight) per line, a lone label is an agent alone, # starts a comment
+    const lines = form.edges.value.split("\n").map((l) => l.replace(/#.*/, "").trim()).filter(Boolean);
+    const edges = [], nodes = [];
+    for (const line of lines) {
+      const tokens = line.split(/[\s,]+/).map(label);
+      if (tokens.length === 1) nodes.push(tokens[0]); else edges.push(tokens);
+    }
+    return nodes.length ? { edges, nodes } : { edges };
   }
   const graph = { family: source };
   for (const p of FAMILIES[source]) graph[p] = p === "p" ? form.p.value.trim() : intOrText(form[p].value);

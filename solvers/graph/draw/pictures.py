@@ -18,8 +18,16 @@ from ...ring.figure import FORMATS  # noqa: E402
 from ..read.graphs import Graph  # noqa: E402
 from .layout import MAX_DRAW_AGENTS, layout  # noqa: E402
 
-__all__ = ["MAX_DRAW_AGENTS", "layout", "render_attack", "render_protection_curve"]
+__all__ = ["MAX_DRAW_AGENTS", "edge_widths", "layout", "render_attack", "render_protection_curve"]
 _X, _Y, _PROTECTED = "#1f77b4", "#ff7f0e", "#2ca02c"
+
+
+def edge_widths(graph: Graph) -> np.ndarray | float:
+    """Line widths: 0.8 unweighted; weighted, 0.8 × w_e / (mean weight), within [0.3, 5]."""
+    if not graph.weighted:
+        return 0.8
+    r = graph.edge_weights.astype(float)
+    return np.clip(0.8 * r / r.mean(), 0.3, 5.0)
 
 
 def render_attack(graph: Graph, profile: str, x_adversaries, y_adversaries, *, title: str = "", fmt: str = "png",
@@ -33,7 +41,8 @@ def render_attack(graph: Graph, profile: str, x_adversaries, y_adversaries, *, t
     fig, ax = plt.subplots(figsize=(width / dpi, height / dpi), dpi=dpi)
     try:
         seg = pos[graph.edges]
-        ax.add_collection(matplotlib.collections.LineCollection(seg, colors="#999999", linewidths=0.8, zorder=1))
+        ax.add_collection(matplotlib.collections.LineCollection(seg, colors="#999999", linewidths=edge_widths(graph),
+                                                                zorder=1))
         colors = [_X if c == "x" else _Y for c in profile]
         size = max(8, min(200, 40000 / max(graph.n, 1)))
         ax.scatter(pos[:, 0], pos[:, 1], s=size, c=colors, edgecolors="black", linewidths=0.5, zorder=3)

@@ -23,10 +23,11 @@ __all__ = ["automorphisms"]
 
 
 def automorphisms(graph: Graph, *, limit: int | None = None, seconds: float = 1.0) -> np.ndarray:
-    """Permutations π (rows; agent i ↦ π[i]) preserving the edges, the identity first."""
+    """Permutations π (rows; agent i ↦ π[i]) preserving the edges (and their weights), the
+    identity first."""
     n = graph.n
     limit = 4 * n if limit is None else limit
-    order = cycle_order(graph)
+    order = None if graph.weighted else cycle_order(graph)
     if order is not None:
         pos = np.empty(n, dtype=np.int64)
         pos[order] = np.arange(n)
@@ -35,8 +36,13 @@ def automorphisms(graph: Graph, *, limit: int | None = None, seconds: float = 1.
         return np.array(rows[:max(limit, 1)], dtype=np.int64)
     rows = [np.arange(n, dtype=np.int64)]
     g = graph.to_networkx()
+    match = None
+    if graph.weighted:
+        for (i, j), r in zip(graph.edges.tolist(), graph.edge_weights.tolist()):
+            g.edges[i, j]["r"] = r
+        match = lambda a, b: a["r"] == b["r"]  # noqa: E731
     start = time.perf_counter()
-    for mapping in GraphMatcher(g, g).isomorphisms_iter():
+    for mapping in GraphMatcher(g, g, edge_match=match).isomorphisms_iter():
         perm = np.array([mapping[i] for i in range(n)], dtype=np.int64)
         if not np.array_equal(perm, rows[0]):
             rows.append(perm)

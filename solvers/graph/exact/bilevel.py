@@ -46,6 +46,11 @@ the same MILP with every a_i = 0).
 Everything is scaled by q (α = p/q) to integer coefficients; the objective is integral, so
 HiGHS's absolute gap ½ proves the exact optimum, and the attack found is re-validated by a
 minimum cut (:mod:`solvers.graph.validate.mincut`) before it is reported.
+
+**Weights.**  A weighted edge multiplies its payoffs, its linearized welfare and its dual
+pair's bounds by w_e = r_e/s; adversaries keep 1+α and 1.  Everything is scaled by q·s.
+The rounded and group flip rows count neighbours and are left out on a weighted graph (the
+single-agent flip rows stay, with weighted sums); so is symmetry.
 """
 
 from __future__ import annotations
@@ -111,6 +116,7 @@ def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex
     ``deadline`` (``time.perf_counter()``) the optional group flip rows stop being added."""
     p, q = alpha.numerator, alpha.denominator
     n, m = graph.n, graph.m
+    r, s = graph.edge_weights.astype(float), graph.weight_scale
     strict = 1 if ties == "strict" else 0
     b = _Builder()
     z = b.add_vars(n, 0.0, 1.0, integer=True)
@@ -119,9 +125,9 @@ def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex
     X = b.add_vars(m, 0.0, 1.0)
     e0, e1 = graph.edges[:, 0], graph.edges[:, 1]
     cost = np.zeros(b.size)
-    cost[X] = 2 * q + p
-    np.add.at(cost, z[e0], -q)
-    np.add.at(cost, z[e1], -q)
+    cost[X] = (2 * q + p) * r
+    np.add.at(cost, z[e0], -q * r)
+    np.add.at(cost, z[e1], -q * r)
     for e in range(m):
         b.add_row([X[e], z[e0[e]]], [1, -1], -np.inf, 0)
         b.add_row([X[e], z[e1[e]]], [1, -1], -np.inf, 0)
@@ -130,14 +136,15 @@ def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex
         b.add_row([sx[i], z[i]], [1, -1], -np.inf, 0)
         b.add_row([sy[i], z[i]], [1, 1], -np.inf, 1)
     b.add_row(np.concatenate([sx, sy]), np.ones(2 * n), -np.inf, budget)
-    # q·(φ(a;S) − |E| − Σ s^y) = Σ_e [(2q+p)X_e − q a_i − q a_j] + (q+p)Σ s^x
+    # q·s·(φ(a;S) − Σ_E w_e − Σ s^y) = Σ_e r_e[(2q+p)X_e − q a_i − q a_j] + (q+p)s·Σ s^x
     phi_idx = np.concatenate([X, z, sx])
-    phi_coef = np.concatenate([np.full(m, 2.0 * q + p), -q * graph.degrees.astype(float), np.full(n, float(q + p))])
+    phi_coef = np.concatenate([(2.0 * q + p) * r, -q * graph.weighted_degrees.astype(float),
+                               np.full(n, float((q + p) * s))])
     scale = q * (n + 1) if strict else q
     _dual_rows(b, graph, scale, p, q, z, sx, sy, phi_idx, phi_coef, 1 if strict else 0)
     if flip_cuts:
         _flip_rows(b, graph, p, q, z, sx, sy, strict)
-        if rounded_cuts:
+        if rounded_cuts and not graph.weighted:
             _rounded_flip_rows(b, graph, alpha, z, sx, sy, strict)
             add_set_rows(b, graph, alpha, z, sx, sy, bool(strict), max_sets=max_set_rows(graph), deadline=deadline)
     fixed = None
@@ -167,18 +174,21 @@ def max_set_rows(graph: Graph) -> int:
 def _dual_rows(b: _Builder, graph: Graph, scale: int, p: int, q: int, z, sx, sy, phi_idx, phi_coef, eps: int):
     """The dual system of max_b ψ(b;S) and the optimality row ψ(a;S) ≥ its objective.
 
-    Scaled by ``scale`` (q, or q(n+1) for strict where ``eps`` = 1 is ε·q(n+1)):
-    u_e = u_{e,i} ∈ [0, (1+α)], v_e = v_{e,i} ∈ [0, 1] (the j-ends take the rest),
-    r_i ≥ 0, r_i ≥ ρ_i = (1+α)s^x_i − s^y_i + ε(1 − 2a_i) + Σ_{e0=i}(u_e − v_e)
-    + Σ_{e1=i}(α − u_e + v_e)."""
+    Scaled by ``scale``·s (q, or q(n+1) for strict where ``eps`` = 1 is ε·q(n+1)·s; s the
+    weights' scale): u_e = u_{e,i} ∈ [0, (1+α)w_e], v_e = v_{e,i} ∈ [0, w_e] (the j-ends take
+    the rest), r_i ≥ 0, r_i ≥ ρ_i = (1+α)s^x_i − s^y_i + ε(1 − 2a_i) + Σ_{e0=i}(u_e − v_e)
+    + Σ_{e1=i}(α·w_e − u_e + v_e)."""
     m, n = graph.m, graph.n
     f = scale // q
-    u = b.add_vars(m, 0.0, float(f * (q + p)))
-    v = b.add_vars(m, 0.0, float(f * q))
-    r = b.add_vars(n, 0.0, np.inf)
+    r, s = graph.edge_weights, graph.weight_scale
+    u = b.add_vars(m, 0.0, 1.0)
+    v = b.add_vars(m, 0.0, 1.0)
+    b.ub[-2][:] = f * (q + p) * r
+    b.ub[-1][:] = f * q * r
+    rr = b.add_vars(n, 0.0, np.inf)
     e0, e1 = graph.edges[:, 0], graph.edges[:, 1]
-    rows: list[list] = [[[r[i], sx[i], sy[i]] + ([z[i]] if eps else []),
-                         [1.0, -float(f * (q + p)), float(f * q)] + ([2.0 * eps] if eps else []), float(eps)]
+    rows: list[list] = [[[rr[i], sx[i], sy[i]] + ([z[i]] if eps else []),
+                         [1.0, -float(f * (q + p) * s), float(f * q * s)] + ([2.0 * eps] if eps else []), float(eps)]
                         for i in range(n)]
     for e in range(m):
         i, j = int(e0[e]), int(e1[e])
@@ -186,29 +196,32 @@ def _dual_rows(b: _Builder, graph: Graph, scale: int, p: int, q: int, z, sx, sy,
         rows[i][1] += [-1.0, 1.0]
         rows[j][0] += [u[e], v[e]]
         rows[j][1] += [1.0, -1.0]
-        rows[j][2] += f * p
+        rows[j][2] += f * p * int(r[e])
     for idx, coef, const in rows:  # r_i − ρ_i ≥ 0, constants moved right
         b.add_row(idx, coef, const, np.inf)
-    # ψ(a) − |E| − Σ s^y ≥ Σ r_i + ε Σ a_i
-    idx = np.concatenate([phi_idx, r, z]) if eps else np.concatenate([phi_idx, r])
+    # ψ(a) − Σ_E w_e − Σ s^y ≥ Σ r_i + ε Σ a_i
+    idx = np.concatenate([phi_idx, rr, z]) if eps else np.concatenate([phi_idx, rr])
     coef = np.concatenate([f * phi_coef, -np.ones(n)] + ([np.full(n, -float(eps))] if eps else []))
     b.add_row(idx, coef, 0.0, np.inf)
 
 
 def _flip_rows(b, graph, p, q, z, sx, sy, strict):
-    """No single agent gains by flipping (strict: by at least 1/q)."""
+    """No single agent gains by flipping (strict: by at least one lattice step)."""
     indptr, nbrs = graph.csr
+    w = graph.csr_weights
+    s = graph.weight_scale
     for i in range(graph.n):
         nb = nbrs[indptr[i]:indptr[i + 1]]
-        deg = nb.size
-        # a_i = 1: Σ_j [q − (2q+p) a_j] − (q+p)s^x_i ≤ −strict, relaxed by M(1 − a_i)
-        big = float(q * deg + 1)
-        b.add_row(np.concatenate([z[nb], [sx[i], z[i]]]), np.concatenate([np.full(deg, -(2.0 * q + p)),
-                  [-(q + p), big]]), -np.inf, big - q * deg - strict)
-        # a_i = 0: Σ_j [(2q+p) a_j − q] − q s^y_i ≤ −strict, relaxed by M a_i
-        big = float((q + p) * deg + 1)
-        b.add_row(np.concatenate([z[nb], [sy[i], z[i]]]), np.concatenate([np.full(deg, 2.0 * q + p),
-                  [-float(q), -big]]), -np.inf, q * deg - strict)
+        r = w[indptr[i]:indptr[i + 1]].astype(float)
+        total = float(r.sum())
+        # a_i = 1: Σ_j r_ij[q − (2q+p) a_j] − (q+p)s·s^x_i ≤ −strict, relaxed by M(1 − a_i)
+        big = q * total + 1
+        b.add_row(np.concatenate([z[nb], [sx[i], z[i]]]), np.concatenate([-(2.0 * q + p) * r,
+                  [-float((q + p) * s), big]]), -np.inf, big - q * total - strict)
+        # a_i = 0: Σ_j r_ij[(2q+p) a_j − q] − q s·s^y_i ≤ −strict, relaxed by M a_i
+        big = (q + p) * total + 1
+        b.add_row(np.concatenate([z[nb], [sy[i], z[i]]]), np.concatenate([(2.0 * q + p) * r,
+                  [-float(q * s), -big]]), -np.inf, q * total - strict)
 
 
 def _largest(ok, d: int) -> int:

@@ -31,8 +31,9 @@ def cycle_order(graph: Graph) -> list[int] | None:
 
 
 def solve_cycle(graph: Graph, alpha: Fraction, budget: int, ties: str) -> tuple[np.ndarray, np.ndarray, Fraction] | None:
-    """(sx, sy, η) of the worst case when ``graph`` is one cycle the ring solver takes, else None."""
-    order = cycle_order(graph)
+    """(sx, sy, η) of the worst case when ``graph`` is one unweighted cycle the ring solver
+    takes, else None."""
+    order = None if graph.weighted else cycle_order(graph)
     if order is None or graph.n > MAX_FINITE_N:
         return None
     res = finite_worst_case("SI", alpha, budget, graph.n, ties)

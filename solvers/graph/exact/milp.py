@@ -40,7 +40,8 @@ class GraphSolution:
 
 def _efficiency_of_objective(obj_scaled: int, graph: Graph, alpha: Fraction) -> Fraction:
     q = alpha.denominator
-    return Fraction(obj_scaled + q * graph.m, q) / ((1 + alpha) * graph.m)
+    total = int(graph.edge_weights.sum())  # Σ r_e: the objective is q·s·W½ − q·Σ r_e
+    return Fraction(obj_scaled + q * total, q * graph.weight_scale) / ((1 + alpha) * graph.total_weight)
 
 
 def _highs(model, time_limit: float, warm: GraphAttack | None):
@@ -92,9 +93,9 @@ def _all_y(graph, alpha, budget, ties, time_limit) -> tuple[GraphAttack | None, 
 
 
 def _objective_of_efficiency(eta: Fraction, graph: Graph, alpha: Fraction) -> Fraction:
-    """The scaled MILP objective q·W − q·|E| of an efficiency η = W/((1+α)|E|)."""
+    """The scaled MILP objective q·s·W½ − q·Σ r_e of an efficiency η = W½/((1+α)Σ w_e)."""
     q = alpha.denominator
-    return eta * (1 + alpha) * graph.m * q - q * graph.m
+    return eta * (1 + alpha) * graph.total_weight * q * graph.weight_scale - q * int(graph.edge_weights.sum())
 
 
 MILP_PROGRESS: ContextVar = ContextVar("advcoord_milp_progress", default=None)
@@ -103,12 +104,15 @@ MILP of :func:`solve_graph` calls about twice a second while HiGHS searches; a s
 worker sets it to publish a running job's progress."""
 
 
-def _watch(h, graph: Graph, alpha: Fraction) -> None:
-    """Report HiGHS's incumbent and bound, as efficiencies, to ``MILP_PROGRESS`` if set."""
+def _watch(h, graph: Graph, alpha: Fraction, warm: GraphAttack | None) -> None:
+    """Report HiGHS's incumbent (or the warm attack, while HiGHS has none better) and bound,
+    as efficiencies, to ``MILP_PROGRESS`` if set."""
     report = MILP_PROGRESS.get()
     if report is None:
         return
-    offset, scale = alpha.denominator * graph.m, float((1 + alpha) * graph.m * alpha.denominator)
+    known = float("inf") if warm is None else float(warm.efficiency)
+    offset = alpha.denominator * int(graph.edge_weights.sum())
+    scale = float((1 + alpha) * graph.total_weight * alpha.denominator * graph.weight_scale)
     last = [time.perf_counter()]
 
     def on_interrupt(event) -> None:
@@ -118,6 +122,7 @@ def _watch(h, graph: Graph, alpha: Fraction) -> None:
         last[0] = now
         out = event.data_out
         incumbent, bound = (out.mip_primal_bound + offset) / scale, (out.mip_dual_bound + offset) / scale
+        incumbent = min(incumbent, known) if math.isfinite(incumbent) else known
         report(incumbent=incumbent if math.isfinite(incumbent) else None,
                bound=bound if math.isfinite(bound) else None, seconds=float(out.running_time))
 
@@ -160,7 +165,7 @@ def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_l
         h.setOptionValue("objective_target", float(_objective_of_efficiency(target, graph, alpha)) + 0.5)
     if collect:
         h.setOptionValue("mip_improving_solution_save", True)
-    _watch(h, graph, alpha)
+    _watch(h, graph, alpha, warm)
     build = time.perf_counter() - t0
     start = time.perf_counter()
     h.run()

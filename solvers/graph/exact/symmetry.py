@@ -19,6 +19,10 @@ TRANSITIVE_FAMILIES = ("ring", "k-ring", "torus")
 
 
 def is_vertex_transitive(graph: Graph) -> bool:
+    """Known vertex-transitive: a ring, k-ring or torus family, or one cycle; never a
+    weighted graph (its weights need not be symmetric)."""
+    if graph.weighted:
+        return False
     if graph.transitive:
         return True
     deg = graph.degrees

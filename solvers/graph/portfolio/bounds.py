@@ -8,7 +8,7 @@ potential, so φ(a;S) ≥ φ(all-x;S) = (1+α)Σ_E w_e + (1+α)|S_x|, while φ(a
     W½(a) ≥ (1+α)Σ_E w_e − |S_y| ≥ (1+α)Σ_E w_e − B,
 
 and with ``strict`` (a the unique maximizer, so a ≠ all-x gives a strict inequality, on
-the lattice of 1/q) one more 1/q.  Dividing by (1+α)Σ_E w_e: η ≥ 1 − B/((1+α)Σ_E w_e).
+the lattice of 1/(qs), s the weights' common denominator) one more step.  Dividing by (1+α)Σ_E w_e: η ≥ 1 − B/((1+α)Σ_E w_e).
 It is tight for the all-y hold of a graph whose all-y needs exactly αΣ_E w_e adversaries.
 """
 
@@ -22,7 +22,8 @@ __all__ = ["all_x_bound"]
 
 
 def all_x_bound(graph: Graph, alpha: Fraction, budget: int, ties: str) -> Fraction:
-    """max(0, 1 − B/((1+α)|E|)) (``strict``: B − 1/q in place of B), a proven lower bound."""
-    total = (1 + alpha) * graph.m
-    spent = Fraction(budget) - (Fraction(1, alpha.denominator) if ties == "strict" and budget > 0 else 0)
+    """max(0, 1 − B/((1+α)Σ_E w_e)) (``strict``: B − 1/(qs) in place of B), a proven lower bound."""
+    total = (1 + alpha) * graph.total_weight
+    step = Fraction(1, alpha.denominator * graph.weight_scale)  # the lattice of φ
+    spent = Fraction(budget) - (step if ties == "strict" and budget > 0 else 0)
     return max(Fraction(0), 1 - spent / total)

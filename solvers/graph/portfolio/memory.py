@@ -2,7 +2,7 @@
 worse than an attack already found with a smaller one (an attack valid with B adversaries
 is valid with more), and a curve, sweep or job on one graph reuses its attacks.
 
-Keyed by the graph's edges, α and the tie convention; for each number of adversaries the
+Keyed by the graph's edges (and weights), α and the tie convention; for each number of adversaries the
 attack of least efficiency is kept (each validated by a minimum cut when it was found).
 """
 
@@ -31,8 +31,10 @@ class AttackMemory:
 
     @staticmethod
     def key(graph: Graph, alpha: Fraction, ties: str) -> tuple:
-        digest = hashlib.blake2b(np.ascontiguousarray(graph.edges).tobytes(), digest_size=16).hexdigest()
-        return graph.n, digest, alpha, ties
+        h = hashlib.blake2b(np.ascontiguousarray(graph.edges).tobytes(), digest_size=16)
+        if graph.weighted:
+            h.update(np.ascontiguousarray(graph.edge_weights).tobytes() + str(graph.weight_scale).encode())
+        return graph.n, h.hexdigest(), alpha, ties
 
     def remember(self, graph: Graph, alpha: Fraction, ties: str, attack: GraphAttack) -> None:
         size = len(attack.x_adversaries) + len(attack.y_adversaries)

@@ -15,7 +15,7 @@ from ...certificate import Status
 from ...errors import InvalidInput
 from ...model import parse_alpha
 from ...ring.segments import parse_ties
-from ..api import GraphInfo, LabelledAttack, labelled_attack, graph_budget
+from ..api import GraphInfo, LabelledAttack, graph_budget, labelled_attack, with_weight_note
 from ..read.graphs import Graph, parse_graph
 from .search import AttackPool, solve_protection
 
@@ -93,9 +93,9 @@ def _check_time(value: object) -> float:
     return float(value)
 
 
-def _checked(alpha, gamma, budget, graph, ties, time_limit):
+def _checked(alpha, gamma, budget, graph, ties, time_limit, weight=None):
     a = parse_alpha(alpha)
-    g = parse_graph(graph)
+    g = parse_graph(graph, weight=weight)
     gam, b = graph_budget(gamma, budget, g)
     return a, g, gam, b, parse_ties(ties), _check_time(time_limit)
 
@@ -114,7 +114,8 @@ def _result(g, a, gam, b, ties, sol, unprotected) -> Protection:
     elif sol.k > 0 and sol.value == unprotected.value and unprotected.status is Status.OPTIMAL:
         note = (f"protection does not help here: every choice of {sol.k} agents leaves the unprotected worst "
                 f"case {sol.value}")
-    return Protection(GraphInfo(g.name, g.n, g.m, g.labels), a, gam, b, sol.k, ties,
+    note = with_weight_note(note, g)
+    return Protection(GraphInfo(g.name, g.n, g.m, g.labels, g.weighted), a, gam, b, sol.k, ties,
                       tuple(g.labels[i] for i in sol.protected), sol.value, sol.upper_bound, unprotected.value,
                       unprotected.status is Status.OPTIMAL, labelled_attack(g, sol.attack), sol.status, _steps(g, sol),
                       sol.seconds, note)
@@ -134,20 +135,21 @@ def _curve(a, g, gam, b, ties, time_limit, ks) -> list[Protection]:
 
 
 def protect(*, alpha: object, gamma: object = None, budget: object = None, graph: object, protect: object = 1,
-            ties: str = "adversary", time_limit: float = 60.0) -> Protection:
+            ties: str = "adversary", time_limit: float = 60.0, weight: str | None = None) -> Protection:
     """The best ``protect`` = K agents to protect against the informed static adversary with
     budget γ (B = ⌊γ|N|⌋) or ``budget`` on ``graph``, and the worst case V(K) that remains.
 
     V(0) is solved first (its attacks seed the search); ``time_limit`` covers the whole call.
     On a time limit the result keeps the best protected set found with both bounds."""
-    a, g, gam, b, ties, limit = _checked(alpha, gamma, budget, graph, ties, time_limit)
+    a, g, gam, b, ties, limit = _checked(alpha, gamma, budget, graph, ties, time_limit, weight)
     k = _check_protect(protect, g)
     return _curve(a, g, gam, b, ties, limit, {0, k})[-1]
 
 
 def protection_curve(*, alpha: object, gamma: object = None, budget: object = None, graph: object,
-                     max_protect: object = 3, ties: str = "adversary", time_limit: float = 120.0) -> ProtectionCurve:
+                     max_protect: object = 3, ties: str = "adversary", time_limit: float = 120.0,
+                     weight: str | None = None) -> ProtectionCurve:
     """V(K) for K = 0..``max_protect`` in one call (the attacks found reused across K)."""
-    a, g, gam, b, ties, limit = _checked(alpha, gamma, budget, graph, ties, time_limit)
+    a, g, gam, b, ties, limit = _checked(alpha, gamma, budget, graph, ties, time_limit, weight)
     k = _check_protect(max_protect, g, "max_protect")
     return ProtectionCurve(tuple(_curve(a, g, gam, b, ties, limit, set(range(k + 1)))))

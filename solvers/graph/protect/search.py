@@ -136,7 +136,7 @@ def repaired_attacks(graph: Graph, alpha: Fraction, ties: str, pool: AttackPool,
 
 
 def _scaled(eta: Fraction, graph: Graph, alpha: Fraction) -> int:
-    w = eta * (1 + alpha) * graph.m * alpha.denominator
+    w = eta * (1 + alpha) * graph.total_weight * alpha.denominator * graph.weight_scale
     assert w.denominator == 1
     return int(w)
 
@@ -146,7 +146,7 @@ def _master(pool: AttackPool, graph: Graph, alpha: Fraction, k: int, fix_zero: b
     """The master MILP's optimum (scaled θ*, P), or None if it was not proven in time."""
     silence_highs_banner()
     n = graph.n
-    w_max = (alpha.denominator + alpha.numerator) * graph.m
+    w_max = (alpha.denominator + alpha.numerator) * int(graph.edge_weights.sum())
     h = highspy.Highs()
     h.setOptionValue("output_flag", False)
     h.setOptionValue("threads", 1)
@@ -181,7 +181,7 @@ def solve_protection(graph: Graph, alpha: Fraction, budget: int, k: int, ties: s
     (a P known to achieve a value, with its attack) carry over from a smaller K."""
     t0 = time.perf_counter()
     pool = AttackPool(graph) if pool is None else pool
-    scale = (1 + alpha) * graph.m * alpha.denominator
+    scale = (1 + alpha) * graph.total_weight * alpha.denominator * graph.weight_scale
     base = no_attack(graph, alpha, ties)
     best_p, lower, best_att = start if start is not None else (frozenset(), Fraction(-1), base)
     fix_zero = k >= 1 and is_vertex_transitive(graph)

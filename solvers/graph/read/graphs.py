@@ -4,11 +4,21 @@ Every form becomes a :class:`Graph`: agents 0..n−1 with their labels kept, and
 as an (m, 2) integer array with i < j.  Self-loops, multi-edges, an empty edge set and
 unknown families are refused with :class:`InvalidInput` naming the field; isolated agents
 are allowed (they play alone: any action is stable for them unless an adversary decides).
+
+**Weights** (optional): a weighted edge pays w·(1+α) at x–x and w at y–y, w a positive
+rational.  They are read the networkx way, from the edge attribute named by ``weight``
+(``None``, the default, is the paper's unweighted game; an edge without the attribute
+weighs 1, but an attribute no edge carries is refused), or from an edge list's third
+entry.  They are kept exactly as integers ``weights`` over one common ``weight_scale``.
+An unweighted call on a graph whose edges carry a ``weight`` attribute records it in
+``unused_weight``, so that results can say the weights were not used.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
+from fractions import Fraction
 from functools import cached_property
 from pathlib import Path
 
@@ -16,8 +26,9 @@ import networkx as nx
 import numpy as np
 
 from ...errors import InvalidInput
+from ...model import to_rational
 
-__all__ = ["MAX_GRAPH_NODES", "MAX_GRAPH_EDGES", "FAMILIES", "Graph", "parse_graph", "read_graph_file"]
+__all__ = ["MAX_GRAPH_NODES", "MAX_GRAPH_EDGES", "FAMILIES", "FILE_FORMATS", "Graph", "parse_graph", "read_graph_file"]
 
 MAX_GRAPH_NODES = 1_000_000
 MAX_GRAPH_EDGES = 5_000_000
@@ -31,6 +42,33 @@ class Graph:
     edges: np.ndarray  # (m, 2) int64, each row i < j, no repeats
     name: str = "graph"
     transitive: bool = False  # vertex-transitive by construction (ring, k-ring, torus families)
+    weights: np.ndarray | None = None  # int64 per edge, w_e = weights[e] / weight_scale; None: all 1
+    weight_scale: int = 1
+    unused_weight: str | None = None  # an edge attribute carrying weights that the call did not use
+
+    @property
+    def weighted(self) -> bool:
+        return self.weights is not None
+
+    @cached_property
+    def edge_weights(self) -> np.ndarray:
+        """The scaled weights r_e (int64; all 1 when unweighted): w_e = r_e / weight_scale."""
+        return np.ones(self.m, dtype=np.int64) if self.weights is None else self.weights
+
+    @cached_property
+    def weighted_degrees(self) -> np.ndarray:
+        """Σ r_e over the edges at each agent (the degree when unweighted)."""
+        r = self.edge_weights
+        return (np.bincount(self.edges[:, 0], weights=r, minlength=self.n)
+                + np.bincount(self.edges[:, 1], weights=r, minlength=self.n)).astype(np.int64)
+
+    @property
+    def total_weight(self) -> Fraction:
+        """Σ_E w_e (|E| when unweighted)."""
+        return Fraction(int(self.edge_weights.sum()), self.weight_scale)
+
+    def weight(self, e: int) -> Fraction:
+        return Fraction(int(self.edge_weights[e]), self.weight_scale)
 
     @property
     def n(self) -> int:
@@ -53,6 +91,13 @@ class Graph:
         indptr = np.zeros(self.n + 1, dtype=np.int64)
         np.cumsum(np.bincount(both[:, 0], minlength=self.n), out=indptr[1:])
         return indptr, both[:, 1].astype(np.int64)
+
+    @cached_property
+    def csr_weights(self) -> np.ndarray:
+        """r_e aligned with :attr:`csr`'s neighbour list (all 1 when unweighted)."""
+        both = np.concatenate([self.edges, self.edges[:, ::-1]])
+        r = np.concatenate([self.edge_weights, self.edge_weights])
+        return r[np.lexsort((both[:, 1], both[:, 0]))]
 
     @cached_property
     def adjacency(self):
@@ -102,7 +147,24 @@ def _label(node):
     return str(node)
 
 
-def _from_pairs(labels: list, pairs: list, name: str, field: str) -> Graph:
+def _scaled_weights(values: list, field: str) -> tuple[np.ndarray, int]:
+    """(integer weights, common scale) of positive rationals; ``field[k]`` names a bad one."""
+    exact = []
+    for k, value in enumerate(values):
+        try:
+            w = to_rational(value, field=f"{field}[{k}]")
+        except InvalidInput:
+            raise InvalidInput(f"{field}[{k}]", f"weight must be a positive rational (3/2, 0.5, 2), got {value!r}") \
+                from None
+        if w <= 0:
+            raise InvalidInput(f"{field}[{k}]", f"weight must be positive, got {value!r}")
+        exact.append(w)
+    scale = math.lcm(*(w.denominator for w in exact)) if exact else 1
+    return np.array([int(w * scale) for w in exact], dtype=np.int64), scale
+
+
+def _from_pairs(labels: list, pairs: list, name: str, field: str, weights: list | None = None,
+                unused: str | None = None) -> Graph:
     if len(labels) > MAX_GRAPH_NODES:
         raise InvalidInput(field, f"at most {MAX_GRAPH_NODES} agents, got {len(labels)}")
     if len(pairs) > MAX_GRAPH_EDGES:
@@ -128,10 +190,14 @@ def _from_pairs(labels: list, pairs: list, name: str, field: str) -> Graph:
             raise InvalidInput(f"{field}.edges[{k}]", f"edge {u!r}–{v!r} appears twice (multi-edges are refused)")
         seen.add(key)
         rows.append(key)
-    return Graph(tuple(labels), np.array(rows, dtype=np.int64).reshape(-1, 2), name)
+    edges = np.array(rows, dtype=np.int64).reshape(-1, 2)
+    if weights is None:
+        return Graph(tuple(labels), edges, name, unused_weight=unused)
+    r, scale = _scaled_weights(weights, f"{field}.edges")
+    return Graph(tuple(labels), edges, name, weights=r, weight_scale=scale)
 
 
-def _from_networkx(g, name: str = "networkx graph", field: str = "graph") -> Graph:
+def _from_networkx(g, name: str = "networkx graph", field: str = "graph", weight: str | None = None) -> Graph:
     if g.is_directed():
         raise InvalidInput(field, "expected an undirected graph")
     if g.is_multigraph():
@@ -140,88 +206,141 @@ def _from_networkx(g, name: str = "networkx graph", field: str = "graph") -> Gra
     if len(set(labels)) != len(labels):
         raise InvalidInput(field, "two agents have the same label once written as text")
     relabel = dict(zip(g.nodes, labels))
-    return _from_pairs(labels, [(relabel[u], relabel[v]) for u, v in g.edges], name, field)
+    edges = list(g.edges(data=True))
+    pairs = [(relabel[u], relabel[v]) for u, v, _ in edges]
+    if weight is None:
+        unused = "weight" if any("weight" in d for _, _, d in edges) else None
+        return _from_pairs(labels, pairs, name, field, unused=unused)
+    if not any(weight in d for _, _, d in edges):
+        raise InvalidInput("weight", f"no edge has the attribute {weight!r}")
+    return _from_pairs(labels, pairs, name, field, weights=[d.get(weight, 1) for _, _, d in edges])
 
 
 def _from_edge_list(spec: dict, field: str) -> Graph:
     unknown = set(spec) - {"edges", "nodes", "name"}
     if unknown:
-        raise InvalidInput(f"{field}.{sorted(unknown)[0]}", "unknown field (expected edges, nodes, name)")
+        key = sorted(unknown)[0]
+        why = ("an edge list gives its weights as each edge's third entry, [u, v, w]" if key == "weight"
+               else "unknown field (expected edges, nodes, name)")
+        raise InvalidInput(f"{field}.{key}", why)
     edges = spec.get("edges")
     if not isinstance(edges, (list, tuple)):
-        raise InvalidInput(f"{field}.edges", "expected a list of [u, v] pairs")
-    pairs = []
+        raise InvalidInput(f"{field}.edges", "expected a list of [u, v] pairs (or [u, v, weight] triples)")
+    weighted = any(isinstance(e, (list, tuple)) and len(e) == 3 for e in edges)
+    pairs, weights = [], []
     for k, e in enumerate(edges):
-        if not isinstance(e, (list, tuple)) or len(e) != 2 or not all(_is_label(x) for x in e):
-            raise InvalidInput(f"{field}.edges[{k}]", f"expected a pair of agent labels (integers or strings), got {e!r}")
+        size = 3 if weighted else 2
+        if not isinstance(e, (list, tuple)) or len(e) != size or not all(_is_label(x) for x in e[:2]):
+            shape = "[u, v, weight] (the list is weighted: every edge needs its weight)" if weighted else "[u, v]"
+            raise InvalidInput(f"{field}.edges[{k}]", f"expected {shape} with agent labels (integers or strings), "
+                                                      f"got {e!r}")
         pairs.append((e[0], e[1]))
+        if weighted:
+            weights.append(e[2])
     nodes = spec.get("nodes", [])
     if not isinstance(nodes, (list, tuple)) or not all(_is_label(x) for x in nodes):
         raise InvalidInput(f"{field}.nodes", "expected a list of agent labels (integers or strings)")
-    return _from_pairs(list(nodes), pairs, str(spec.get("name", "edge list")), field)
+    return _from_pairs(list(nodes), pairs, str(spec.get("name", "edge list")), field,
+                       weights=weights if weighted else None)
 
 
 def _is_label(x) -> bool:
     return (isinstance(x, int) and not isinstance(x, bool)) or (isinstance(x, str) and 0 < len(x) <= 200)
 
 
-def parse_graph(graph, *, field: str = "graph") -> Graph:
-    """A :class:`Graph` from a networkx graph, ``{"edges": [[u, v], ...], "nodes": [...]}``,
-    ``{"family": name, ...parameters}`` (see :data:`FAMILIES`) or a :class:`Graph`."""
+def parse_graph(graph, *, field: str = "graph", weight: str | None = None) -> Graph:
+    """A :class:`Graph` from a networkx graph, ``{"edges": [[u, v], ...] or [[u, v, w], ...],
+    "nodes": [...]}``, ``{"family": name, ...parameters, "weight": attribute}`` (see
+    :data:`FAMILIES`) or a :class:`Graph`.  ``weight`` names the networkx edge attribute to
+    read as weights (module docstring)."""
     if isinstance(graph, Graph):
         return graph
+    if weight is not None and (not isinstance(weight, str) or not weight):
+        raise InvalidInput("weight", f"expected the name of an edge attribute, got {weight!r}")
     if isinstance(graph, nx.Graph):
-        return _from_networkx(graph, field=field)
+        return _from_networkx(graph, field=field, weight=weight)
     if isinstance(graph, dict):
         if "family" in graph:
-            from .families import family_graph
-
             from dataclasses import replace
 
-            params = {k: v for k, v in graph.items() if k != "family"}
-            built = _from_networkx(*family_graph(graph["family"], params, field), field=field)
-            return replace(built, transitive=graph["family"] in ("ring", "k-ring", "torus"))
+            from .families import family_graph
+
+            params = {k: v for k, v in graph.items() if k not in ("family", "weight")}
+            attr = graph.get("weight", weight)
+            if attr is not None and (not isinstance(attr, str) or not attr):
+                raise InvalidInput(f"{field}.weight", f"expected the name of an edge attribute, got {attr!r}")
+            built = _from_networkx(*family_graph(graph["family"], params, field), field=field, weight=attr)
+            return replace(built, transitive=graph["family"] in ("ring", "k-ring", "torus") and not built.weighted)
+        if weight is not None:
+            raise InvalidInput("weight", "an edge list gives its weights as each edge's third entry, [u, v, w]")
         return _from_edge_list(graph, field)
     raise InvalidInput(field, "expected a networkx Graph, {'edges': [...]} or {'family': ..., ...}")
 
 
-def read_graph_file(path: str | Path, *, field: str = "graph") -> Graph:
-    """An edge-list (.txt, .edges, .edgelist: one "u v" per line, # comments), GraphML
-    (.graphml) or GML (.gml) file; labels are kept as text."""
+EDGE_LIST_SUFFIXES = (".txt", ".edges", ".edgelist", ".el")
+FILE_FORMATS = "edge list (.txt, .edges, .edgelist, .el), GraphML (.graphml), GML (.gml) or node-link JSON (.json)"
+
+
+def read_graph_file(path: str | Path, *, field: str = "graph", weight: str | None = None) -> Graph:
+    """A graph file, its format chosen by suffix (:data:`FILE_FORMATS`); labels are kept as
+    text.  An edge list has one ``u v`` per line (``u v w`` with ``weight``: the third column
+    is the weight), a lone label per line for an agent without edges, ``#`` comments and
+    quotes for labels with spaces; any other line is refused with its number.  GraphML, GML
+    and JSON read ``weight`` as the edge attribute of that name."""
     p = Path(path)
     if not p.is_file():
         raise InvalidInput(field, f"no such file: {path}")
     suffix = p.suffix.lower()
+    if suffix not in EDGE_LIST_SUFFIXES + (".graphml", ".gml", ".json"):
+        raise InvalidInput(field, f"{p.name}: unknown graph file format {suffix or '(no suffix)'!r}; expected "
+                                  f"{FILE_FORMATS}")
     try:
         if suffix == ".graphml":
             g = nx.read_graphml(p)
         elif suffix == ".gml":
             g = nx.read_gml(p)
+        elif suffix == ".json":
+            import json
+
+            g = nx.node_link_graph(json.loads(p.read_text()), edges="links")
         else:
-            g = _read_edge_list(p, field)
+            g = _read_edge_list(p, field, weight is not None)
+            weight = "weight" if weight is not None else None
     except InvalidInput:
         raise
     except Exception as err:  # noqa: BLE001 - a parser's error is bad input here
         raise InvalidInput(field, f"cannot read {p.name}: {err}") from None
-    return _from_networkx(g, name=p.stem, field=field)
+    return _from_networkx(g, name=p.stem, field=field, weight=weight)
 
 
-def _read_edge_list(p: Path, field: str) -> nx.Graph:
+def _read_edge_list(p: Path, field: str, weighted: bool) -> nx.Graph:
+    import shlex
+
     g = nx.Graph()
     for lineno, line in enumerate(p.read_text().splitlines(), start=1):
-        text = line.split("#", 1)[0].strip()
-        if not text:
+        where = f"{p.name} line {lineno}"
+        try:
+            parts = shlex.split(line, comments=True)
+        except ValueError as err:
+            raise InvalidInput(field, f"{where}: {err}") from None
+        if not parts:
             continue
-        parts = text.split()
         if len(parts) == 1:
             g.add_node(parts[0])
             continue
+        if len(parts) != (3 if weighted else 2):
+            hint = ("u v w (the file is read with weights)" if weighted else
+                    "u v (a third column is a weight only with --weight)" if len(parts) == 3 else "u v")
+            raise InvalidInput(field, f"{where}: expected {hint}, got {len(parts)} entries")
         u, v = parts[0], parts[1]
         if u == v:
-            raise InvalidInput(f"{field}", f"{p.name} line {lineno}: self-loop at {u}")
+            raise InvalidInput(field, f"{where}: self-loop at {u}")
         if g.has_edge(u, v):
-            raise InvalidInput(f"{field}", f"{p.name} line {lineno}: edge {u}–{v} appears twice")
-        g.add_edge(u, v)
+            raise InvalidInput(field, f"{where}: edge {u}–{v} appears twice")
+        if weighted:
+            g.add_edge(u, v, weight=parts[2])
+        else:
+            g.add_edge(u, v)
     return g
 
 

@@ -18,7 +18,7 @@ from ...model import parse_alpha
 from ...simulation import (MAX_REPLICAS, MAX_STEPS, MAX_TOTAL_STEPS, Clock, SimulationResult, check_beta, check_int,
                            trace_ends, trace_windows)
 from ..read.graphs import parse_graph
-from .kernel import SMALL_DEGREE, jump, per_step, per_step_small, prob_tables, seed_state
+from .kernel import SMALL_DEGREE, jump, jump_weighted, per_step, per_step_small, prob_tables, seed_state
 
 __all__ = ["PER_STEP_RATE", "simulate_on_graph"]
 
@@ -41,30 +41,33 @@ def _initial(graph, initial, target, rng):
 
 
 def _counts(graph, state, target_arr):
-    e = graph.edges
+    e, r = graph.edges, graph.edge_weights
     si, sj = state[e[:, 0]], state[e[:, 1]]
     mismatch = int(np.sum(state != target_arr)) if target_arr.size else 0
-    return np.array([int(np.sum((si == 1) & (sj == 1))), int(np.sum((si == 0) & (sj == 0))), mismatch], np.int64)
+    return np.array([int(r[(si == 1) & (sj == 1)].sum()), int(r[(si == 0) & (sj == 0)].sum()), mismatch], np.int64)
 
 
 class _Replica:
     """One replica's run: the state, its neighbour counts and random streams, advanced in
     chunks (each picks its kernel from the state at its start)."""
 
-    def __init__(self, graph, state, adv, tables, p, q, seed, target_arr):
+    def __init__(self, graph, state, adv, tables, p, q, seed, target_arr, beta):
         self.graph, self.state, self.adv, self.tables, self.p, self.q = graph, state, adv, tables, p, q
-        self.seed, self.target = seed, target_arr
-        self.kx = np.zeros(graph.n, np.int64)
-        np.add.at(self.kx, graph.edges[:, 0], state[graph.edges[:, 1]])
-        np.add.at(self.kx, graph.edges[:, 1], state[graph.edges[:, 0]])
+        self.seed, self.target, self.beta = seed, target_arr, beta
+        r = graph.edge_weights
+        self.kx = np.zeros(graph.n, np.int64)  # Σ r_e over each agent's x-neighbours
+        np.add.at(self.kx, graph.edges[:, 0], r * state[graph.edges[:, 1]])
+        np.add.at(self.kx, graph.edges[:, 1], r * state[graph.edges[:, 0]])
         self.counts = _counts(graph, state, target_arr)
         self.sums = np.zeros(2)  # Σ welfare over steps, steps at the target
         self.rng = seed_state(seed)
         self.flips, self.first_jump, self.done = 0, True, 0
         self.small = int(graph.degrees.max(initial=0)) <= SMALL_DEGREE
-        self.chunk = max(1, min(_CHUNK_STEPS, (1 << 62) // max((q + p) * graph.m, 1)))  # sums cannot overflow
+        self.chunk = max(1, min(_CHUNK_STEPS, (1 << 62) // max((q + p) * int(r.sum()), 1)))  # sums cannot overflow
 
     def advance_to(self, end: int, clock) -> None:
+        if self.graph.weighted:
+            return self._advance_weighted(end, clock)
         indptr, indices = self.graph.csr
         offset, prob, thr = self.tables
         state, kx, adv, p, q = self.state, self.kx, self.adv, self.p, self.q
@@ -80,6 +83,20 @@ class _Replica:
                 k, done = jump(state, kx, indptr, indices, adv, offset, prob, remaining, _CHUNK_FLIPS, self.seed,
                                self.first_jump, self.counts, self.target, p, q, self.sums)
                 self.first_jump = False
+            self.done += done
+            self.flips += k
+            clock.advance(done)
+
+
+    def _advance_weighted(self, end: int, clock) -> None:
+        g = self.graph
+        indptr, indices = g.csr
+        weights = g.csr_weights
+        while self.done < end:
+            k, done = jump_weighted(self.state, self.kx, g.weighted_degrees, indptr, indices, weights, self.adv,
+                                    self.p, self.q, g.weight_scale, self.beta, end - self.done, _CHUNK_FLIPS,
+                                    self.seed, self.first_jump, self.counts, self.target, self.sums)
+            self.first_jump = False
             self.done += done
             self.flips += k
             clock.advance(done)
@@ -106,18 +123,19 @@ def simulate_on_graph(*, alpha, beta, graph, x_adversaries=(), y_adversaries=(),
         raise InvalidInput("target", f"expected {g.n} letters x/y (one per agent, in agent order)")
     target_arr = (np.array([1 if c == "x" else 0 for c in target], np.uint8) if target else np.zeros(0, np.uint8))
     p, q = a.numerator, a.denominator
-    tables = prob_tables(g.degrees, p, q, b)
+    tables = None if g.weighted else prob_tables(g.degrees, p, q, b)
     clock = Clock(steps * replicas, time_limit, progress)
     means, hits_total, flips_total, running = [], 0, 0, []
     ends = trace_ends(trace, steps)
     for r in range(replicas):
         state = _initial(g, initial, target, np.random.default_rng(seed + r))
-        run, at_ends = _Replica(g, state, adv, tables, p, q, seed + r, target_arr), []
+        run, at_ends = _Replica(g, state, adv, tables, p, q, seed + r, target_arr, b), []
+        full = (q + p) * int(g.edge_weights.sum())  # q·s·W½ of all-x
         for end in ends:
             run.advance_to(end, clock)
-            at_ends.append(float(run.sums[0]) / ((q + p) * g.m))
+            at_ends.append(float(run.sums[0]) / full)
         running.append(at_ends)
-        means.append(run.sums[0] / steps / ((q + p) * g.m))
+        means.append(run.sums[0] / steps / full)
         hits_total += int(run.sums[1])
         flips_total += run.flips
     wall = max(time.perf_counter() - clock.start, 1e-9)

@@ -5,7 +5,7 @@ Variables y_c ∈ {0, 1} per free component (1: its agents play x), closure y_c 
 residual arcs, and for an edge between two different free components t_e ≥ y_c + y_d − 1,
 t_e ≥ 0, standing for the product (the objective's coefficient of t_e is positive, so t_e
 takes the product's value at an optimum).  The half-welfare of an edge is
-1 − x_i − x_j + (2+α)·x_i·x_j; scaled by q it is an integer, so HiGHS's absolute gap ½
+w_e·(1 − x_i − x_j + (2+α)·x_i·x_j); scaled by qs it is an integer, so HiGHS's absolute gap ½
 proves the exact minimum, which is then recomputed in rationals.
 """
 
@@ -32,17 +32,17 @@ def least_welfare_closure(graph, alpha, base, succ, members) -> np.ndarray:
         h.setOptionValue(key, val)
     cost = np.zeros(ncomp)
     products: dict[tuple[int, int], float] = {}
-    for a, b in pairs:
+    for a, b, w in pairs:  # each edge's terms times its weight r_e
         ends = [e for e in (a, b) if e >= 0]
         fixed_x = sum(1 for e in (a, b) if e == -2)
         for e in ends:  # −x_i − x_j, plus (2+α) x_i x_j with a fixed x end
-            cost[e] += -q + ((2 * q + p) if fixed_x else 0)
+            cost[e] += w * (-q + ((2 * q + p) if fixed_x else 0))
         if len(ends) == 2:
             if ends[0] == ends[1]:
-                cost[ends[0]] += 2 * q + p
+                cost[ends[0]] += w * (2 * q + p)
             else:
                 key = (min(ends), max(ends))
-                products[key] = products.get(key, 0.0) + 2 * q + p
+                products[key] = products.get(key, 0.0) + w * (2 * q + p)
     nvar = ncomp + len(products)
     h.addVars(nvar, np.zeros(nvar), np.ones(nvar))
     h.changeColsIntegrality(ncomp, np.arange(ncomp, dtype=np.int32),

@@ -9,7 +9,9 @@ With b_i = 1 for x, the potential of a placement S is φ(b;S) = Σ_E w(b_i, b_j)
 a cut cost, so min E is a minimum s–t cut (Greig, Porteous and Seheult): agent i on the
 source side plays x; arcs i↔j of capacity (2+α)/2, s→i of capacity max(0, −δ_i) and i→t
 of max(0, δ_i) with δ_i = D_i(1) − D_i(0) the unary difference.  Everything is scaled by
-2q (α = p/q) to integers, so the cut is exact.
+2q (α = p/q) to integers, so the cut is exact.  A weighted edge multiplies its terms by
+w_e (deg_i becomes Σ_{e∋i} w_e); with the weights' common denominator s everything is
+scaled by 2qs.
 
 The maximizers of φ are exactly the minimum cuts.  After a maximum flow, the agents
 reached from s in the residual graph are x in every maximizer, those reaching t are y in
@@ -47,28 +49,31 @@ class GraphStability:
     forced_y: np.ndarray  # bool: y in every maximizer
 
 
-def profile_welfare(graph: Graph, b: np.ndarray, alpha: Fraction) -> Fraction:
-    """Σ_E w(b_i, b_j) (half the welfare W), exact."""
+def _welfare_counts(graph: Graph, b: np.ndarray) -> tuple[int, int]:
+    """(Σ r_e over x–x edges, Σ r_e over y–y edges) of the profile b (1 = x)."""
     bi, bj = b[graph.edges[:, 0]], b[graph.edges[:, 1]]
-    xx = int(np.sum((bi == 1) & (bj == 1)))
-    yy = int(np.sum((bi == 0) & (bj == 0)))
-    return (1 + alpha) * xx + yy
+    r = graph.edge_weights
+    return int(r[(bi == 1) & (bj == 1)].sum()), int(r[(bi == 0) & (bj == 0)].sum())
+
+
+def profile_welfare(graph: Graph, b: np.ndarray, alpha: Fraction) -> Fraction:
+    """Σ_E w_e·payoff(b_i, b_j) (half the welfare W), exact."""
+    xx, yy = _welfare_counts(graph, b)
+    return ((1 + alpha) * xx + yy) / graph.weight_scale
 
 
 def potential_scaled(graph: Graph, b: np.ndarray, alpha: Fraction, sx: np.ndarray, sy: np.ndarray) -> int:
-    """q·φ(b;S) as an integer (sx, sy: 0/1 arrays)."""
-    p, q = alpha.numerator, alpha.denominator
-    bi, bj = b[graph.edges[:, 0]], b[graph.edges[:, 1]]
-    xx = int(np.sum((bi == 1) & (bj == 1)))
-    yy = int(np.sum((bi == 0) & (bj == 0)))
-    return (q + p) * xx + q * yy + (q + p) * int(np.sum(sx * b)) + q * int(np.sum(sy * (1 - b)))
+    """q·s·φ(b;S) as an integer (sx, sy: 0/1 arrays; s the weights' scale)."""
+    p, q, scale = alpha.numerator, alpha.denominator, graph.weight_scale
+    xx, yy = _welfare_counts(graph, b)
+    return (q + p) * xx + q * yy + scale * ((q + p) * int(np.sum(sx * b)) + q * int(np.sum(sy * (1 - b))))
 
 
 def _unary(graph: Graph, alpha: Fraction, sx, sy) -> tuple[np.ndarray, np.ndarray]:
-    """(D(1), D(0)) per agent, scaled by 2q."""
-    p, q = alpha.numerator, alpha.denominator
-    d1 = -(p * graph.degrees + 2 * (q + p) * sx)
-    d0 = -(2 * q * sy)
+    """(D(1), D(0)) per agent, scaled by 2qs."""
+    p, q, scale = alpha.numerator, alpha.denominator, graph.weight_scale
+    d1 = -(p * graph.weighted_degrees + 2 * (q + p) * scale * sx)
+    d0 = -(2 * q * scale * sy)
     return d1.astype(np.int64), d0.astype(np.int64)
 
 
@@ -77,12 +82,12 @@ def _network(graph: Graph, alpha: Fraction, delta: np.ndarray):
     p, q = alpha.numerator, alpha.denominator
     n = graph.n
     e = graph.edges
-    lam = 2 * q + p
+    lam = (2 * q + p) * graph.edge_weights
     src = np.flatnonzero(delta < 0)
     snk = np.flatnonzero(delta > 0)
     rows = np.concatenate([e[:, 0], e[:, 1], np.full(src.size, n), snk])
     cols = np.concatenate([e[:, 1], e[:, 0], src, np.full(snk.size, n + 1)])
-    caps = np.concatenate([np.full(2 * e.shape[0], lam), -delta[src], delta[snk]]).astype(np.int64)
+    caps = np.concatenate([lam, lam, -delta[src], delta[snk]]).astype(np.int64)
     return sp.csr_array((caps, (rows, cols)), shape=(n + 2, n + 2))
 
 
@@ -130,8 +135,8 @@ def graph_static_stability(graph: Graph, alpha: Fraction, sx: np.ndarray, sy: np
     cap = _network(graph, alpha, delta)
     flow, residual = _max_flow(cap, n)
     q = alpha.denominator
-    min_energy = flow + int(np.minimum(d0, d1).sum()) - 2 * q * graph.m
-    maximum = Fraction(-min_energy, 2 * q)
+    min_energy = flow + int(np.minimum(d0, d1).sum()) - 2 * q * int(graph.edge_weights.sum())
+    maximum = Fraction(-min_energy, 2 * q * graph.weight_scale)
     from_s = np.zeros(n + 2, dtype=bool)
     from_s[breadth_first_order(residual, n, directed=True, return_predecessors=False)] = True
     to_t = np.zeros(n + 2, dtype=bool)
@@ -140,10 +145,10 @@ def graph_static_stability(graph: Graph, alpha: Fraction, sx: np.ndarray, sy: np
     free = ~(fx | fy)
     base = fx.astype(np.int64)
     if not free.any():
-        eff = profile_welfare(graph, base, alpha) / ((1 + alpha) * graph.m)
+        eff = profile_welfare(graph, base, alpha) / ((1 + alpha) * graph.total_weight)
         return GraphStability(maximum, True, 1, eff, base, fx, fy)
     worst, count = _least_welfare(graph, alpha, residual, base, free, enumerate_limit)
-    eff = profile_welfare(graph, worst, alpha) / ((1 + alpha) * graph.m)
+    eff = profile_welfare(graph, worst, alpha) / ((1 + alpha) * graph.total_weight)
     return GraphStability(maximum, False, count, eff, worst, fx, fy)
 
 
@@ -165,17 +170,18 @@ def _least_welfare(graph, alpha, residual, base, free, limit):
 
 
 def free_edge_terms(graph, base, members):
-    """(constant half-welfare terms, [(end_i, end_j)] of the edges touching free agents),
-    each end a component index or −1/−2 for an agent fixed at y/x."""
+    """(constant weight of x–x edges, of y–y edges, [(end_i, end_j, r_e)] of the edges
+    touching free agents), each end a component index or −1/−2 for an agent fixed at y/x."""
     owner = np.where(base == 1, -2, -1).astype(np.int64)
     for c, agents in enumerate(members):
         owner[agents] = c
     ei, ej = owner[graph.edges[:, 0]], owner[graph.edges[:, 1]]
+    r = graph.edge_weights
     touching = (ei >= 0) | (ej >= 0)
     fixed = ~touching
-    xx = int(np.sum(fixed & (ei == -2) & (ej == -2)))
-    yy = int(np.sum(fixed & (ei == -1) & (ej == -1)))
-    return xx, yy, list(zip(ei[touching].tolist(), ej[touching].tolist()))
+    xx = int(r[fixed & (ei == -2) & (ej == -2)].sum())
+    yy = int(r[fixed & (ei == -1) & (ej == -1)].sum())
+    return xx, yy, list(zip(ei[touching].tolist(), ej[touching].tolist(), r[touching].tolist()))
 
 
 def _enumerate_closed(graph, alpha, base, succ, members):
@@ -187,14 +193,14 @@ def _enumerate_closed(graph, alpha, base, succ, members):
             continue
         count += 1
         xx, yy = xx0, yy0
-        for a, b in pairs:
+        for a, b, w in pairs:
             va = 1 if a == -2 else 0 if a == -1 else (mask >> a) & 1
             vb = 1 if b == -2 else 0 if b == -1 else (mask >> b) & 1
-            xx += va & vb
-            yy += (1 - va) & (1 - vb)
-        w = (1 + alpha) * xx + yy
-        if best is None or w < best[0]:
-            best = (w, mask)
+            xx += w * (va & vb)
+            yy += w * ((1 - va) & (1 - vb))
+        welfare = (1 + alpha) * xx + yy
+        if best is None or welfare < best[0]:
+            best = (welfare, mask)
     b = base.copy()
     for c in range(ncomp):
         if (best[1] >> c) & 1:

@@ -14,12 +14,13 @@ def profiles(n: int) -> np.ndarray:
 
 
 def scaled_potentials(graph, alpha: Fraction, sx, sy, P=None):
-    """q·φ(b;S) and q·(half-welfare) for every profile b (rows of P)."""
-    p, q = alpha.numerator, alpha.denominator
+    """q·s·φ(b;S) and q·s·(half-welfare) for every profile b (rows of P; s the weights' scale)."""
+    p, q, s = alpha.numerator, alpha.denominator, graph.weight_scale
     P = profiles(graph.n) if P is None else P
+    r = graph.edge_weights
     bi, bj = P[:, graph.edges[:, 0]], P[:, graph.edges[:, 1]]
-    welfare = (q + p) * np.sum(bi & bj, axis=1) + q * np.sum((1 - bi) & (1 - bj), axis=1)
-    phi = welfare + (q + p) * (P @ np.asarray(sx)) + q * ((1 - P) @ np.asarray(sy))
+    welfare = (q + p) * ((bi & bj) @ r) + q * (((1 - bi) & (1 - bj)) @ r)
+    phi = welfare + s * ((q + p) * (P @ np.asarray(sx)) + q * ((1 - P) @ np.asarray(sy)))
     return phi, welfare
 
 
@@ -33,7 +34,8 @@ def placement_values(graph, alpha: Fraction):
         phi, welfare = scaled_potentials(graph, alpha, sx, sy, P)
         best = phi.max()
         top = np.flatnonzero(phi == best)
-        least = Fraction(int(welfare[top].min()), alpha.denominator) / ((1 + alpha) * graph.m)
+        least = Fraction(int(welfare[top].min()), alpha.denominator * graph.weight_scale) / (
+            (1 + alpha) * graph.total_weight)
         out.append((int(sx.sum() + sy.sum()), least, top.size == 1))
     return out
 
