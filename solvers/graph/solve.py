@@ -44,10 +44,14 @@ from .validate.attack import better, attack_from, no_attack
 
 __all__ = ["FOREST_DP_RATE", "MILP_ROWS_PER_SECOND", "PORTFOLIO_SHARE", "solve_si", "forest_fits", "milp_fits"]
 
-FOREST_DP_RATE = 2e8
+FOREST_DP_RATE = 3e8
 """Inner-loop steps per second the forest DP is budgeted at (measured 4–7·10⁸ on this
-project's 2-core machine, bench/bench_graph.py); a forest whose estimate exceeds the time
-limit at this rate goes to the portfolio and the MILP instead."""
+project's 2-core machine, bench/bench_sparse.py); a forest whose estimate exceeds
+``FOREST_DP_SHARE`` of the time limit at this rate goes to the portfolio and the MILP."""
+
+FOREST_DP_SHARE = 0.8
+"""Of the time limit, for the forest DP; if it has not finished by then, the portfolio
+answers in the rest (with the all-x bound)."""
 
 MILP_ROWS_PER_SECOND = 2e4
 """Model rows the MILP is budgeted to build and solve per second of its time; a graph whose
@@ -65,7 +69,8 @@ the attack found does not depend on the machine's speed."""
 def forest_fits(graph: Graph, alpha: Fraction, budget: int, time_limit: float) -> bool:
     """Is ``graph`` a forest whose dynamic program should finish within ``time_limit``?"""
     weights = graph.edge_weights if graph.weighted else None
-    return is_forest(graph) and forest_work(graph, alpha, budget, weights) <= FOREST_DP_RATE * time_limit
+    return is_forest(graph) and forest_work(graph, alpha, budget, weights) <= FOREST_DP_RATE * time_limit * \
+        FOREST_DP_SHARE
 
 
 def milp_fits(graph: Graph, seconds: float) -> bool:
@@ -86,7 +91,8 @@ def solve_si(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_limi
     if method != "milp" and protected is None and (ring := _cycle(graph, alpha, budget, ties)) is not None:
         return ring
     if method == "exact" or (method == "auto" and forest_fits(graph, alpha, budget, time_limit)):
-        sol = _forest(graph, alpha, budget, ties, protected, t0 + time_limit)
+        share = 1.0 if method == "exact" else FOREST_DP_SHARE
+        sol = _forest(graph, alpha, budget, ties, protected, t0 + share * time_limit)
         if sol is not None or method == "exact":
             return sol or _out_of_time(graph, alpha, ties, time.perf_counter() - t0)
     sol = _search(graph, alpha, budget, ties, t0, time_limit, protected, cutoff, target, collect, max_evaluations)
@@ -113,16 +119,17 @@ def _recalled(sol: GraphSolution, known) -> GraphSolution:
     return replace(sol, attack=best, certificate=replace(cert, status=status, message=message))
 
 
-def _portfolio_seconds(time_limit: float) -> float:
-    return max(PORTFOLIO_SHARE * time_limit, min(2.0, time_limit / 2))
+def _portfolio_seconds(time_limit: float, left: float) -> float:
+    return min(max(PORTFOLIO_SHARE * time_limit, min(2.0, time_limit / 2)), 0.9 * left)
 
 
 def _search(graph, alpha, budget, ties, t0, time_limit, protected, cutoff, target, collect, max_evaluations):
     """Portfolio, then the MILP below its attack, then the best bound (module docstring)."""
     evaluations = max_evaluations if max_evaluations is not None else (4 * graph.n if graph.n < SMALL_GRAPH else None)
-    share = _portfolio_seconds(time_limit)
-    if not milp_fits(graph, 0.95 * time_limit - share):  # no MILP will run: the portfolio takes the time
-        share = 0.9 * time_limit - (time.perf_counter() - t0)
+    left = time_limit - (time.perf_counter() - t0)  # less than the limit after a forest DP ran out of time
+    share = _portfolio_seconds(time_limit, left)
+    if not milp_fits(graph, 0.95 * left - share):  # no MILP will run: the portfolio takes the time
+        share = 0.9 * left
     found = heuristic_attack(graph, alpha, budget, ties, time_limit=share, max_evaluations=evaluations,
                              protected=protected, tilings=graph.n >= SMALL_GRAPH)
     trivial = all_x_bound(graph, alpha, budget, ties)

@@ -29,6 +29,9 @@ from .symmetry import is_vertex_transitive
 __all__ = ["GraphSolution", "MILP_PROGRESS", "solve_graph"]
 
 _OPTIONS = {"output_flag": False, "threads": 1, "mip_rel_gap": 0.0, "mip_abs_gap": 0.5, "random_seed": 0}
+PRESOLVE_MAX_ROWS = 30_000
+"""Larger models run without HiGHS's presolve: it does not watch the time limit (on a
+10⁴-agent tree's 1.3·10⁵ rows it took 11 s of a 7 s limit)."""
 
 
 @dataclass(frozen=True)
@@ -52,6 +55,8 @@ def _highs(model, time_limit: float, warm: GraphAttack | None):
     for key, val in _OPTIONS.items():
         h.setOptionValue(key, val)
     h.setOptionValue("time_limit", max(float(time_limit), 1e-3))
+    if len(b.rows) > PRESOLVE_MAX_ROWS:
+        h.setOptionValue("presolve", "off")
     h.addVars(b.size, lb, ub)
     ints = np.flatnonzero(integer).astype(np.int32)
     h.changeColsIntegrality(ints.size, ints, np.array([highspy.HighsVarType.kInteger] * ints.size))

@@ -4,7 +4,8 @@ In order, each with a share of the time (and of ``max_evaluations`` when given):
 
 1. attacks handed in (``start``: those a caller already knows, e.g. from a smaller budget);
 2. **tilings** (:mod:`solvers.graph.portfolio.tiling`): periodic y- and x-blocks along a
-   depth-first order, the shape of the ring's exact worst case;
+   depth-first order, the shape of the ring's exact worst case (on graphs whose degrees
+   stay within four times their mean: rings, lattices, geometric graphs; not hubs);
 3. **holds** (:mod:`solvers.graph.portfolio.holds`) of the regions of
    :mod:`solvers.graph.portfolio.regions`: all-y held by hubs, balls around hubs, the
    densest core, communities, sampled balls, sweeps;
@@ -43,6 +44,13 @@ def _placement(graph: Graph, att: GraphAttack) -> tuple[np.ndarray, np.ndarray]:
     return sx, sy
 
 
+def _lattice_like(graph: Graph) -> bool:
+    """Degrees close to their mean (rings, grids, lattices, geometric graphs): where the
+    ring's periodic tilings are worth their time; not scale-free graphs with hubs."""
+    deg = graph.degrees
+    return int(deg.max(initial=0)) <= 4 * float(deg.mean()) + 2
+
+
 def heuristic_attack(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_limit: float = 5.0,
                      seed: int = 0, max_evaluations: int | None = None, protected: np.ndarray | None = None,
                      start: Iterable[GraphAttack] = (), tilings: bool = True) -> GraphAttack:
@@ -55,7 +63,7 @@ def heuristic_attack(graph: Graph, alpha: Fraction, budget: int, ties: str, *, t
                   max_evaluations=max_evaluations, protected=protected)
     for att in start:
         judge.judge(*_placement(graph, att))
-    if protected is None and tilings:
+    if protected is None and tilings and _lattice_like(graph):
         with judge.phase(_TILING_SHARE) as j:
             found = tiling_attack(graph, alpha, budget, ties, deadline=j.deadline)
             if found is not None:
