@@ -57,8 +57,8 @@ MILP_ROWS_PER_SECOND = 2e4
 """Model rows the MILP is budgeted to build and solve per second of its time; a graph whose
 model would need more than its time at this rate keeps the portfolio's answer and bound."""
 
-PORTFOLIO_SHARE = 0.2
-"""Of the time limit, for the portfolio before the MILP (at least min(2 s, half the limit))."""
+PORTFOLIO_SHARE = 0.1
+"""Of the time limit, for the portfolio before the MILP (at least min(1 s, half the limit))."""
 
 SMALL_GRAPH = 100
 """Below this many agents the portfolio holds regions only, judging at most 4 placements per
@@ -120,7 +120,7 @@ def _recalled(sol: GraphSolution, known) -> GraphSolution:
 
 
 def _portfolio_seconds(time_limit: float, left: float) -> float:
-    return min(max(PORTFOLIO_SHARE * time_limit, min(2.0, time_limit / 2)), 0.9 * left)
+    return min(max(PORTFOLIO_SHARE * time_limit, min(1.0, time_limit / 2)), 0.9 * left)
 
 
 def _search(graph, alpha, budget, ties, t0, time_limit, protected, cutoff, target, collect, max_evaluations):

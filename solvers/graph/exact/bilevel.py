@@ -109,7 +109,7 @@ class BilevelModel:
 
 
 def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex_transitive: bool = False,
-                flip_cuts: bool = True, rounded_cuts: bool = True, profile: str = "mixed",
+                flip_cuts: bool = True, rounded_cuts: bool = True, set_rows: bool = True, profile: str = "mixed",
                 protected: np.ndarray | None = None, deadline: float | None = None) -> BilevelModel:
     """The single-level MILP of the module docstring; ``profile="all-y"`` fixes every a_i = 0;
     ``protected`` (a 0/1 vector) forbids adversaries there (s^x_i = s^y_i = 0); past
@@ -146,7 +146,9 @@ def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex
         _flip_rows(b, graph, p, q, z, sx, sy, strict)
         if rounded_cuts and not graph.weighted:
             _rounded_flip_rows(b, graph, alpha, z, sx, sy, strict)
-            add_set_rows(b, graph, alpha, z, sx, sy, bool(strict), max_sets=max_set_rows(graph), deadline=deadline)
+            if set_rows:
+                add_set_rows(b, graph, alpha, z, sx, sy, bool(strict), max_sets=max_set_rows(graph),
+                             deadline=deadline)
     fixed = None
     if profile == "all-y":
         b.ub[0][:] = 0.0

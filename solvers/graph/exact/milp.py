@@ -148,6 +148,9 @@ def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_l
     re-validated by a minimum cut, in ``others``.  ``warm``, a validated attack, is kept
     when the MILP finds nothing better (the portfolio's, :mod:`solvers.graph.solve`).
     On a vertex-transitive graph the all-y branch is solved apart with a third of the time.
+    The group flip rows (:mod:`solvers.graph.exact.set_rows`) are added on vertex-transitive
+    graphs only (rings, k-rings, tori, protected or not): on other sparse graphs they were
+    measured to slow HiGHS down (bench/RESULTS.md, issue 20).
     ``strengthen=False`` is the plain formulation (no symmetry, no rounded flip rows), kept
     as the benchmark's baseline."""
     t0 = time.perf_counter()
@@ -162,6 +165,7 @@ def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_l
         held, branch_bound = _all_y(graph, alpha, budget, ties, time_limit / 3)
         warm = better(warm, held)
     model = build_model(graph, alpha, budget, ties, vertex_transitive=transitive, rounded_cuts=strengthen,
+                        set_rows=strengthen and is_vertex_transitive(graph),
                         protected=protected, deadline=t0 + 2 * _BUILD_SHARE * time_limit)
     h = _highs(model, time_limit - (time.perf_counter() - t0), warm)
     if cutoff is not None:
