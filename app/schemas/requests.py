@@ -97,7 +97,7 @@ class GraphIn(BaseModel):
     seed: StrictInt | None = Field(None, description="random families: the seed (a graph is reproducible)",
                                    examples=[1])
     weight: Annotated[str, Field(min_length=1, max_length=100)] | None = Field(
-        None, description="a family's edge attribute to read as weights (les-miserables, karate, davis carry "
+        None, description="a family's edge attribute to read as weights (les-miserables and karate carry "
                           "'weight'); left out, the game is unweighted", examples=["weight"])
 
     def spec(self) -> dict:

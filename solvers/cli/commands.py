@@ -31,7 +31,8 @@ def _dump(data) -> None:
 
 def graph_from_args(args):
     """The graph of --graph FILE or --family NAME --param k=v, or None for a ring."""
-    from ..graph.read.graphs import parse_graph, read_graph_file
+    from ..graph.read.files import read_graph_file
+    from ..graph.read.graphs import parse_graph
 
     if args.graph and args.family:
         raise InvalidInput("graph", "give --graph FILE or --family NAME, not both")

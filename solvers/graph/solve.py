@@ -58,7 +58,13 @@ MILP_ROWS_PER_SECOND = 2e4
 model would need more than its time at this rate keeps the portfolio's answer and bound."""
 
 PORTFOLIO_SHARE = 0.1
-"""Of the time limit, for the portfolio before the MILP (at least min(1 s, half the limit))."""
+"""Of the time limit, for the portfolio before the MILP (at least min(1 s, half the limit));
+``LARGE_SHARE`` from ``LARGE_GRAPH`` agents on, where the MILP rarely proves in time and the
+portfolio's attack is the answer (bench/RESULTS.md: a 40×40 grid's attack went from 0.82 to
+0.78 with the larger share)."""
+
+LARGE_GRAPH = 1000
+LARGE_SHARE = 0.3
 
 SMALL_GRAPH = 100
 """Below this many agents the portfolio holds regions only, judging at most 4 placements per
@@ -119,15 +125,16 @@ def _recalled(sol: GraphSolution, known) -> GraphSolution:
     return replace(sol, attack=best, certificate=replace(cert, status=status, message=message))
 
 
-def _portfolio_seconds(time_limit: float, left: float) -> float:
-    return min(max(PORTFOLIO_SHARE * time_limit, min(1.0, time_limit / 2)), 0.9 * left)
+def _portfolio_seconds(graph: Graph, time_limit: float, left: float) -> float:
+    share = LARGE_SHARE if graph.n >= LARGE_GRAPH else PORTFOLIO_SHARE
+    return min(max(share * time_limit, min(1.0, time_limit / 2)), 0.9 * left)
 
 
 def _search(graph, alpha, budget, ties, t0, time_limit, protected, cutoff, target, collect, max_evaluations):
     """Portfolio, then the MILP below its attack, then the best bound (module docstring)."""
     evaluations = max_evaluations if max_evaluations is not None else (4 * graph.n if graph.n < SMALL_GRAPH else None)
     left = time_limit - (time.perf_counter() - t0)  # less than the limit after a forest DP ran out of time
-    share = _portfolio_seconds(time_limit, left)
+    share = _portfolio_seconds(graph, time_limit, left)
     if not milp_fits(graph, 0.95 * left - share):  # no MILP will run: the portfolio takes the time
         share = 0.9 * left
     found = heuristic_attack(graph, alpha, budget, ties, time_limit=share, max_evaluations=evaluations,

@@ -9,7 +9,9 @@ _EXPORTS = {
     "MAX_GRAPH_NODES": ".graphs",
     "family_graph": ".families",
     "parse_graph": ".graphs",
-    "read_graph_file": ".graphs",
+    "FILE_FORMATS": ".files",
+    "graph_from_networkx": ".graphs",
+    "read_graph_file": ".files",
 }
 __all__ = sorted(_EXPORTS)
 __getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)

@@ -20,7 +20,6 @@ import math
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import cached_property
-from pathlib import Path
 
 import networkx as nx
 import numpy as np
@@ -28,7 +27,7 @@ import numpy as np
 from ...errors import InvalidInput
 from ...model import to_rational
 
-__all__ = ["MAX_GRAPH_NODES", "MAX_GRAPH_EDGES", "FAMILIES", "FILE_FORMATS", "Graph", "parse_graph", "read_graph_file"]
+__all__ = ["MAX_GRAPH_NODES", "MAX_GRAPH_EDGES", "FAMILIES", "Graph", "graph_from_networkx", "parse_graph"]
 
 MAX_GRAPH_NODES = 1_000_000
 MAX_GRAPH_EDGES = 5_000_000
@@ -197,7 +196,7 @@ def _from_pairs(labels: list, pairs: list, name: str, field: str, weights: list 
     return Graph(tuple(labels), edges, name, weights=r, weight_scale=scale)
 
 
-def _from_networkx(g, name: str = "networkx graph", field: str = "graph", weight: str | None = None) -> Graph:
+def graph_from_networkx(g, name: str = "networkx graph", field: str = "graph", weight: str | None = None) -> Graph:
     if g.is_directed():
         raise InvalidInput(field, "expected an undirected graph")
     if g.is_multigraph():
@@ -258,7 +257,7 @@ def parse_graph(graph, *, field: str = "graph", weight: str | None = None) -> Gr
     if weight is not None and (not isinstance(weight, str) or not weight):
         raise InvalidInput("weight", f"expected the name of an edge attribute, got {weight!r}")
     if isinstance(graph, nx.Graph):
-        return _from_networkx(graph, field=field, weight=weight)
+        return graph_from_networkx(graph, field=field, weight=weight)
     if isinstance(graph, dict):
         if "family" in graph:
             from dataclasses import replace
@@ -269,79 +268,12 @@ def parse_graph(graph, *, field: str = "graph", weight: str | None = None) -> Gr
             attr = graph.get("weight", weight)
             if attr is not None and (not isinstance(attr, str) or not attr):
                 raise InvalidInput(f"{field}.weight", f"expected the name of an edge attribute, got {attr!r}")
-            built = _from_networkx(*family_graph(graph["family"], params, field), field=field, weight=attr)
+            built = graph_from_networkx(*family_graph(graph["family"], params, field), field=field, weight=attr)
             return replace(built, transitive=graph["family"] in ("ring", "k-ring", "torus") and not built.weighted)
         if weight is not None:
             raise InvalidInput("weight", "an edge list gives its weights as each edge's third entry, [u, v, w]")
         return _from_edge_list(graph, field)
     raise InvalidInput(field, "expected a networkx Graph, {'edges': [...]} or {'family': ..., ...}")
-
-
-EDGE_LIST_SUFFIXES = (".txt", ".edges", ".edgelist", ".el")
-FILE_FORMATS = "edge list (.txt, .edges, .edgelist, .el), GraphML (.graphml), GML (.gml) or node-link JSON (.json)"
-
-
-def read_graph_file(path: str | Path, *, field: str = "graph", weight: str | None = None) -> Graph:
-    """A graph file, its format chosen by suffix (:data:`FILE_FORMATS`); labels are kept as
-    text.  An edge list has one ``u v`` per line (``u v w`` with ``weight``: the third column
-    is the weight), a lone label per line for an agent without edges, ``#`` comments and
-    quotes for labels with spaces; any other line is refused with its number.  GraphML, GML
-    and JSON read ``weight`` as the edge attribute of that name."""
-    p = Path(path)
-    if not p.is_file():
-        raise InvalidInput(field, f"no such file: {path}")
-    suffix = p.suffix.lower()
-    if suffix not in EDGE_LIST_SUFFIXES + (".graphml", ".gml", ".json"):
-        raise InvalidInput(field, f"{p.name}: unknown graph file format {suffix or '(no suffix)'!r}; expected "
-                                  f"{FILE_FORMATS}")
-    try:
-        if suffix == ".graphml":
-            g = nx.read_graphml(p)
-        elif suffix == ".gml":
-            g = nx.read_gml(p)
-        elif suffix == ".json":
-            import json
-
-            g = nx.node_link_graph(json.loads(p.read_text()), edges="links")
-        else:
-            g = _read_edge_list(p, field, weight is not None)
-            weight = "weight" if weight is not None else None
-    except InvalidInput:
-        raise
-    except Exception as err:  # noqa: BLE001 - a parser's error is bad input here
-        raise InvalidInput(field, f"cannot read {p.name}: {err}") from None
-    return _from_networkx(g, name=p.stem, field=field, weight=weight)
-
-
-def _read_edge_list(p: Path, field: str, weighted: bool) -> nx.Graph:
-    import shlex
-
-    g = nx.Graph()
-    for lineno, line in enumerate(p.read_text().splitlines(), start=1):
-        where = f"{p.name} line {lineno}"
-        try:
-            parts = shlex.split(line, comments=True)
-        except ValueError as err:
-            raise InvalidInput(field, f"{where}: {err}") from None
-        if not parts:
-            continue
-        if len(parts) == 1:
-            g.add_node(parts[0])
-            continue
-        if len(parts) != (3 if weighted else 2):
-            hint = ("u v w (the file is read with weights)" if weighted else
-                    "u v (a third column is a weight only with --weight)" if len(parts) == 3 else "u v")
-            raise InvalidInput(field, f"{where}: expected {hint}, got {len(parts)} entries")
-        u, v = parts[0], parts[1]
-        if u == v:
-            raise InvalidInput(field, f"{where}: self-loop at {u}")
-        if g.has_edge(u, v):
-            raise InvalidInput(field, f"{where}: edge {u}–{v} appears twice")
-        if weighted:
-            g.add_edge(u, v, weight=parts[2])
-        else:
-            g.add_edge(u, v)
-    return g
 
 
 FAMILIES = ("ring", "k-ring", "path", "grid", "torus", "random-regular", "erdos-renyi", "watts-strogatz",

@@ -18,7 +18,8 @@ from ...model import parse_alpha
 from ...simulation import (MAX_REPLICAS, MAX_STEPS, MAX_TOTAL_STEPS, Clock, SimulationResult, check_beta, check_int,
                            trace_ends, trace_windows)
 from ..read.graphs import parse_graph
-from .kernel import SMALL_DEGREE, jump, jump_weighted, per_step, per_step_small, prob_tables, seed_state
+from .kernel import SMALL_DEGREE, jump, per_step, per_step_small, prob_tables, seed_state
+from .kernel_weighted import jump_weighted
 
 __all__ = ["PER_STEP_RATE", "simulate_on_graph"]
 

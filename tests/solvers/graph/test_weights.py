@@ -13,7 +13,8 @@ from solvers import InvalidInput, protect, simulate, worst_case
 from solvers.certificate import Status
 from solvers.graph.exact.forest import solve_forest_dp
 from solvers.graph.exact.milp import solve_graph
-from solvers.graph.read.graphs import parse_graph, read_graph_file
+from solvers.graph.read.files import read_graph_file
+from solvers.graph.read.graphs import parse_graph
 from solvers.graph.solve import solve_si
 from solvers.graph.validate.mincut import graph_static_stability
 

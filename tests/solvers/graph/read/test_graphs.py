@@ -5,7 +5,8 @@ import pytest
 
 from solvers import InvalidInput
 from solvers.graph.read.families import size_bound
-from solvers.graph.read.graphs import FAMILIES, parse_graph, read_graph_file
+from solvers.graph.read.files import read_graph_file
+from solvers.graph.read.graphs import FAMILIES, parse_graph
 
 FAMILY_SPECS = [
     ({"family": "ring", "n": 7}, 7, 7), ({"family": "k-ring", "n": 9, "k": 2}, 9, 18),
