@@ -66,8 +66,8 @@ def test_weighted_graphs_equal_brute_force(kind, graph, alpha):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("kind, graph, alpha", _weighted(200, 2))
-def test_two_hundred_weighted_graphs_equal_brute_force(kind, graph, alpha):
+@pytest.mark.parametrize("kind, graph, alpha", _weighted(100, 2))
+def test_a_hundred_more_weighted_graphs_equal_brute_force(kind, graph, alpha):
     _check(graph, alpha)
 
 

@@ -76,30 +76,35 @@ def test_strict_needs_an_adversary_on_every_isolated_agent():
     assert one.sx[2] + one.sy[2] == 1 and one.efficiency == 1  # all-x, agent 2 decided
 
 
-@pytest.mark.parametrize("tree, alpha, budget, expected", [
-    (nx.balanced_tree(2, 5), Fraction(3, 10), 12, Fraction(53, 62)),
-    (nx.balanced_tree(2, 5), Fraction(3, 10), 37, Fraction(263, 403)),
-    (nx.balanced_tree(2, 5), Fraction(1, 2), 37, Fraction(59, 93)),
-    (nx.path_graph(40), Fraction(3, 10), 24, None),
-    (nx.random_labeled_tree(40, seed=7), Fraction(1, 2), 8, None),
+@pytest.mark.parametrize("tree, alpha, budget", [
+    (nx.path_graph(16), Fraction(3, 10), 8),
+    (nx.random_labeled_tree(20, seed=7), Fraction(1, 2), 6),
+    (nx.star_graph(12), Fraction(3, 10), 4),
+    (nx.balanced_tree(3, 2), Fraction(3, 10), 5),
+    (nx.random_labeled_tree(22, seed=3), Fraction(1, 2), 7),
 ])
-def test_larger_trees_equal_the_bilevel_milp(tree, alpha, budget, expected):
-    """The MILP proves these (the binary tree of 63 agents at α = 3/10 only at small budgets
-    within its limit; its values are pinned from the DP and checked where the MILP proves)."""
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+def test_larger_trees_equal_the_bilevel_milp(tree, alpha, budget, ties):
+    """Trees beyond brute force that the MILP proves within its limit: the same value."""
     from solvers.certificate import Status
     from solvers.graph.exact.milp import solve_graph
 
     g = parse_graph(tree)
+    att = solve_forest_dp(g, alpha, budget, ties)
+    sol = solve_graph(g, alpha, budget, ties, time_limit=60)
+    assert sol.certificate.status is Status.OPTIMAL and sol.attack.efficiency == att.efficiency
+
+
+@pytest.mark.parametrize("alpha, budget, expected", [
+    (Fraction(3, 10), 12, Fraction(53, 62)), (Fraction(3, 10), 37, Fraction(263, 403)),
+    (Fraction(1, 2), 37, Fraction(59, 93))])
+def test_the_binary_tree_the_milp_did_not_prove_keeps_its_values(alpha, budget, expected):
+    """The 63-agent binary tree of issue 20 (regression values; the method is checked
+    against brute force and the MILP above, and its attack by a minimum cut here)."""
+    g = parse_graph(nx.balanced_tree(2, 5))
     att = solve_forest_dp(g, alpha, budget, "adversary")
-    if expected is not None:
-        assert att.efficiency == expected
-    if g.n <= 40:
-        sol = solve_graph(g, alpha, budget, "adversary", time_limit=60, strengthen=True)
-        if sol.certificate.status is Status.OPTIMAL:
-            assert sol.attack.efficiency == att.efficiency
-        else:
-            assert sol.certificate.lower_bound is None or sol.certificate.lower_bound <= att.efficiency
-            assert att.efficiency <= sol.attack.efficiency
+    assert att.efficiency == expected
+    assert graph_static_stability(g, alpha, att.sx, att.sy).efficiency == expected
 
 
 def test_the_work_estimate_grows_with_the_budget_and_the_denominator():
