@@ -196,7 +196,8 @@ def _from_pairs(labels: list, pairs: list, name: str, field: str, weights: list 
     return Graph(tuple(labels), edges, name, weights=r, weight_scale=scale)
 
 
-def graph_from_networkx(g, name: str = "networkx graph", field: str = "graph", weight: str | None = None) -> Graph:
+def graph_from_networkx(g, name: str = "networkx graph", field: str = "graph", weight: str | None = None,
+                        weight_field: str = "weight") -> Graph:
     if g.is_directed():
         raise InvalidInput(field, "expected an undirected graph")
     if g.is_multigraph():
@@ -211,7 +212,7 @@ def graph_from_networkx(g, name: str = "networkx graph", field: str = "graph", w
         unused = "weight" if any("weight" in d for _, _, d in edges) else None
         return _from_pairs(labels, pairs, name, field, unused=unused)
     if not any(weight in d for _, _, d in edges):
-        raise InvalidInput("weight", f"no edge has the attribute {weight!r}")
+        raise InvalidInput(weight_field, f"no edge has the attribute {weight!r}")
     return _from_pairs(labels, pairs, name, field, weights=[d.get(weight, 1) for _, _, d in edges])
 
 
@@ -268,7 +269,8 @@ def parse_graph(graph, *, field: str = "graph", weight: str | None = None) -> Gr
             attr = graph.get("weight", weight)
             if attr is not None and (not isinstance(attr, str) or not attr):
                 raise InvalidInput(f"{field}.weight", f"expected the name of an edge attribute, got {attr!r}")
-            built = graph_from_networkx(*family_graph(graph["family"], params, field), field=field, weight=attr)
+            built = graph_from_networkx(*family_graph(graph["family"], params, field), field=field, weight=attr,
+                                        weight_field=f"{field}.weight" if "weight" in graph else "weight")
             return replace(built, transitive=graph["family"] in ("ring", "k-ring", "torus") and not built.weighted)
         if weight is not None:
             raise InvalidInput("weight", "an edge list gives its weights as each edge's third entry, [u, v, w]")
