@@ -13,7 +13,8 @@ from ..errors import InvalidInput
 from ..model import parse_alpha, parse_gamma
 from .read.graphs import Graph, parse_graph
 from .validate.mincut import graph_static_stability
-from .exact.cycle import cycle_order
+from ..ring.finite import MAX_FINITE_N
+from .exact.cycle import ring_cycle
 from .exact.forest import is_forest
 from .solve import solve_si
 
@@ -73,9 +74,9 @@ def graph_worst_case(alpha: Fraction, gamma, budget, graph, ties: str, method: s
     """The fields of a WorstCase for SI on ``graph`` (model and options already checked)."""
     g = parse_graph(graph)
     gam, b = graph_budget(gamma, budget, g)
-    if method == "exact" and not (is_forest(g) or cycle_order(g) is not None):
-        raise InvalidInput("method", "exact on a graph is a dynamic program for forests and single cycles, and this "
-                                     "graph is neither: use auto or milp")
+    if method == "exact" and not (is_forest(g) or ring_cycle(g)):
+        raise InvalidInput("method", "exact on a graph is a dynamic program for forests and single unweighted cycles "
+                                     f"of at most {MAX_FINITE_N} agents, and this graph is neither: use auto or milp")
     sol = solve_si(g, alpha, b, ties, time_limit=time_limit, method=method)
     cert, att = sol.certificate, sol.attack
     proven = cert.status is Status.OPTIMAL

@@ -18,6 +18,9 @@
   The answer is ``optimal`` when the bound meets the attack, else the interval
   [bound, attack].
 
+Agents without edges are set aside first (they change no welfare; under ``strict`` each
+takes one adversary to be decided), and the rest is solved as above.
+
 Everything counts against ``time_limit``: reading is done by the caller, but the
 portfolio, the model, HiGHS and the validations are inside it (a reserve is kept for the
 last validation).  ``method="milp"`` skips the dynamic program; ``method="exact"`` runs
@@ -75,8 +78,8 @@ the attack found does not depend on the machine's speed."""
 def forest_fits(graph: Graph, alpha: Fraction, budget: int, time_limit: float) -> bool:
     """Is ``graph`` a forest whose dynamic program should finish within ``time_limit``?"""
     weights = graph.edge_weights if graph.weighted else None
-    return is_forest(graph) and forest_work(graph, alpha, budget, weights) <= FOREST_DP_RATE * time_limit * \
-        FOREST_DP_SHARE
+    work = 1.5 * forest_work(graph, alpha, budget, weights)  # the read-back recomputes about half of it
+    return is_forest(graph) and work <= FOREST_DP_RATE * time_limit * FOREST_DP_SHARE
 
 
 def milp_fits(graph: Graph, seconds: float) -> bool:
@@ -94,9 +97,14 @@ def solve_si(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_limi
     for it ``cutoff`` and ``target`` change nothing.  ``max_evaluations`` caps the
     portfolio's minimum cuts (deterministic answers for tests)."""
     t0 = time.perf_counter()
+    reduced = _without_lone_agents(graph, alpha, budget, ties, protected)
+    if reduced is not None:
+        return reduced(lambda sub, b, prot: solve_si(sub, alpha, b, ties, time_limit=time_limit, method=method,
+                                                     protected=prot, cutoff=cutoff, target=target, collect=collect,
+                                                     max_evaluations=max_evaluations))
     if method != "milp" and protected is None and (ring := _cycle(graph, alpha, budget, ties)) is not None:
         return ring
-    if method == "exact" or (method == "auto" and forest_fits(graph, alpha, budget, time_limit)):
+    if (method == "exact" and is_forest(graph)) or (method == "auto" and forest_fits(graph, alpha, budget, time_limit)):
         share = 1.0 if method == "exact" else FOREST_DP_SHARE
         sol = _forest(graph, alpha, budget, ties, protected, t0 + share * time_limit)
         if sol is not None or method == "exact":
@@ -142,8 +150,9 @@ def _search(graph, alpha, budget, ties, t0, time_limit, protected, cutoff, targe
     trivial = all_x_bound(graph, alpha, budget, ties)
     left = time_limit - (time.perf_counter() - t0)
     reserve = 0.05 * time_limit
-    if budget == 0 or not milp_fits(graph, left - reserve):
-        return _without_milp(found, trivial, time.perf_counter() - t0, budget)
+    if budget == 0 or (protected is not None and np.all(protected)) or not milp_fits(graph, left - reserve):
+        nobody = protected is not None and np.all(protected)
+        return _without_milp(found, trivial, time.perf_counter() - t0, 0 if nobody else budget)
     limit = found.efficiency if cutoff is None else min(cutoff, found.efficiency)
     sol = solve_graph(graph, alpha, budget, ties, time_limit=max(left - reserve, 1e-3), warm=found,
                       protected=protected, cutoff=limit, target=target, collect=collect)
@@ -166,13 +175,52 @@ def _with_bound(sol: GraphSolution, trivial: Fraction) -> GraphSolution:
 
 
 def _without_milp(found, trivial: Fraction, seconds: float, budget: int) -> GraphSolution:
-    """The portfolio's answer with the all-x bound, when no MILP fits the time left."""
+    """The portfolio's answer with the all-x bound, when no MILP fits the time left (or no
+    adversary can be placed: ``budget`` 0, passed as 0 when everyone is protected)."""
     proven = found.efficiency == trivial or budget == 0
     status = Status.OPTIMAL if proven else Status.TIME_LIMIT
     message = "" if proven else "the model is too large for the time left: the portfolio's attack and the all-x bound"
     cert = Certificate("portfolio", status, (), float("inf") if not proven else 0.0, 0, 0, 0.0, seconds, message,
                        lower_bound=found.efficiency if budget == 0 else trivial)
     return GraphSolution(found, cert)
+
+
+def _without_lone_agents(graph: Graph, alpha: Fraction, budget: int, ties: str, protected):
+    """Agents without edges change no welfare: solve the graph without them (``strict``: each
+    needs an adversary, x or y alike, to decide it, so they take that much budget first).
+    Returns a function of the solver for the rest that lifts its solution back, or None."""
+    alone = graph.degrees == 0
+    if not alone.any() or alone.all():
+        return None
+    keep = np.flatnonzero(~alone)
+    index = np.full(graph.n, -1, dtype=np.int64)
+    index[keep] = np.arange(keep.size)
+    sub = Graph(tuple(graph.labels[i] for i in keep), index[graph.edges], graph.name, weights=graph.weights,
+                weight_scale=graph.weight_scale)
+    strict = ties == "strict"
+    need = int(alone.sum()) if strict else 0
+    if strict and (need > budget or (protected is not None and np.any(np.asarray(protected)[alone]))):
+        base = no_attack(graph, alpha, ties)  # some lone agent stays undecided: no unique maximizer
+        return lambda solver: GraphSolution(base, Certificate("milp", Status.OPTIMAL, (), 0.0, 0, 0, 0.0, 0.0,
+                                                              "agents without edges cannot all be decided",
+                                                              lower_bound=base.efficiency))
+
+    def lift(solver):
+        sol = solver(sub, budget - need, None if protected is None else np.asarray(protected)[keep])
+        sx, sy = np.zeros(graph.n, np.int64), np.zeros(graph.n, np.int64)
+        sx[keep[list(sol.attack.x_adversaries)]] = 1
+        sy[keep[list(sol.attack.y_adversaries)]] = 1
+        if strict:
+            sy[alone] = 1
+        attack = no_attack(graph, alpha, ties) if not sx.any() and not sy.any() else attack_from(graph, alpha, sx,
+                                                                                                  sy, ties)
+        if attack is None or attack.efficiency != sol.attack.efficiency:
+            cert = replace(sol.certificate, status=Status.FAILED, lower_bound=None,
+                           message="the attack lifted from the graph without its lone agents changed its value")
+            return GraphSolution(better(attack, no_attack(graph, alpha, ties)), cert)
+        return GraphSolution(attack, sol.certificate)
+
+    return lift
 
 
 def _cycle(graph, alpha, budget, ties) -> GraphSolution | None:

@@ -17,7 +17,7 @@ from ...ring.finite import MAX_FINITE_N, finite_worst_case
 from ...ring.placement import static_placement
 from ..read.graphs import Graph
 
-__all__ = ["cycle_order", "solve_cycle"]
+__all__ = ["cycle_order", "ring_cycle", "solve_cycle"]
 
 
 def cycle_order(graph: Graph) -> list[int] | None:
@@ -30,12 +30,17 @@ def cycle_order(graph: Graph) -> list[int] | None:
     return [int(u) for u, _ in nx.find_cycle(g, source=0)]
 
 
+def ring_cycle(graph: Graph) -> bool:
+    """Is ``graph`` one unweighted cycle the ring solver takes (3 to MAX_FINITE_N agents)?"""
+    return not graph.weighted and graph.n <= MAX_FINITE_N and cycle_order(graph) is not None
+
+
 def solve_cycle(graph: Graph, alpha: Fraction, budget: int, ties: str) -> tuple[np.ndarray, np.ndarray, Fraction] | None:
     """(sx, sy, η) of the worst case when ``graph`` is one unweighted cycle the ring solver
     takes, else None."""
-    order = None if graph.weighted else cycle_order(graph)
-    if order is None or graph.n > MAX_FINITE_N:
+    if not ring_cycle(graph):
         return None
+    order = cycle_order(graph)
     res = finite_worst_case("SI", alpha, budget, graph.n, ties)
     _, xs, ys = static_placement(alpha, graph.n, ties, res)
     sx, sy = np.zeros(graph.n, np.int64), np.zeros(graph.n, np.int64)

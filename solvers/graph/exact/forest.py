@@ -42,10 +42,10 @@ from dataclasses import dataclass
 from fractions import Fraction
 
 import numpy as np
-from scipy.sparse.csgraph import breadth_first_order, connected_components
+from scipy.sparse.csgraph import connected_components
 
 from ..read.graphs import Graph
-from .forest_kernel import INF, contribution_table, find_split, merge
+from .forest_kernel import INF, add_own, contribution_table, find_own, find_split, merge
 
 __all__ = ["ForestAttack", "is_forest", "forest_work", "solve_forest_dp"]
 
@@ -85,25 +85,38 @@ class _Scaled:
 
 
 class _Rooted:
-    """Each tree rooted at a centre; children lists and the weight index of the parent edge."""
+    """Each tree rooted at a centre; children lists and the weight index of the parent edge
+    (each component searched on its own, in time linear in its size)."""
 
     def __init__(self, graph: Graph):
         n = graph.n
         indptr, nbrs = graph.csr
         eid = _edge_ids(graph)
-        ncomp, comp = connected_components(graph.adjacency, directed=False)
         self.roots: list[int] = []
         self.parent = np.full(n, -1, dtype=np.int64)
         self.parent_edge = np.full(n, -1, dtype=np.int64)
         self.order: list[int] = []  # children before parents
-        for c in range(ncomp):
-            members = np.flatnonzero(comp == c)
-            root = _centre(graph, int(members[0]))
-            self.roots.append(root)
-            order, pred = breadth_first_order(graph.adjacency, root, directed=False, return_predecessors=True)
+        seen = np.zeros(n, dtype=bool)
+        for start in range(n):
+            if seen[start]:
+                continue
+            if indptr[start] == indptr[start + 1]:  # an agent alone
+                seen[start] = True
+                self.roots.append(start)
+                self.order.append(start)
+                continue
+            far = _bfs(indptr, nbrs, start)[0][-1]
+            order, pred = _bfs(indptr, nbrs, far)
+            path = [order[-1]]
+            while pred[path[-1]] >= 0:
+                path.append(pred[path[-1]])
+            root = path[len(path) // 2]  # a centre: the middle of a longest path
+            order, pred = _bfs(indptr, nbrs, root)
             for v in order[1:]:
                 self.parent[v] = pred[v]
-            self.order.extend(order[::-1].tolist())
+            seen[order] = True
+            self.roots.append(root)
+            self.order.extend(reversed(order))
         self.children: list[list[int]] = [[] for _ in range(n)]
         for v in range(n):
             u = self.parent[v]
@@ -113,19 +126,22 @@ class _Rooted:
         self.indptr, self.nbrs = indptr, nbrs
 
 
+def _bfs(indptr: np.ndarray, nbrs: np.ndarray, start: int) -> tuple[list[int], dict]:
+    """(breadth-first order from ``start``, predecessor of each agent reached; −1 at start)."""
+    order, pred = [int(start)], {int(start): -1}
+    head = 0
+    while head < len(order):
+        u = order[head]
+        head += 1
+        for v in nbrs[indptr[u]:indptr[u + 1]].tolist():
+            if v not in pred:
+                pred[v] = u
+                order.append(v)
+    return order, pred
+
+
 def _edge_ids(graph: Graph) -> dict:
     return {(int(i), int(j)): e for e, (i, j) in enumerate(graph.edges.tolist())}
-
-
-def _centre(graph: Graph, start: int) -> int:
-    """A centre of the tree holding ``start``: the middle of a longest path."""
-    adj = graph.adjacency
-    far = breadth_first_order(adj, start, directed=False, return_predecessors=False)[-1]
-    order, pred = breadth_first_order(adj, int(far), directed=False, return_predecessors=True)
-    path = [int(order[-1])]
-    while pred[path[-1]] >= 0:
-        path.append(int(pred[path[-1]]))
-    return path[len(path) // 2]
 
 
 def _window(game: _Scaled, rooted: _Rooted, v: int, a: int) -> tuple[int, int]:
@@ -154,14 +170,18 @@ def _chain(game: _Scaled, rooted: _Rooted, tables, v: int, a: int, kcap: int):
     offers = [_offer(game, rooted, tables, c, a) for c in rooted.children[v]]
     ranges = [(g_lo, g_lo + G.shape[1] - 1) for G, g_lo in offers]
     rem_lo = sum(r[0] for r in ranges)
-    rem_hi = sum(r[1] for r in ranges) + game.U[a]
+    rem_hi = sum(r[1] for r in ranges) + (game.U[a] if game.allowed[v] else 0)
     P = np.zeros((1, 1), dtype=np.int64)
-    plo = 0
+    plo, done_lo, done_hi = 0, 0, 0
     steps = []
     for (G, g_lo), (c_lo, c_hi) in zip(offers, ranges):
         rem_lo -= c_lo
         rem_hi -= c_hi
-        nlo, nhi = lo - rem_hi, hi - rem_lo
+        done_lo += c_lo
+        done_hi += c_hi
+        # what the rest can still repair or spoil, within what these children can reach
+        nlo, nhi = max(lo - rem_hi, done_lo), min(hi - rem_lo, done_hi)
+        nhi = max(nhi, nlo)
         nxt = merge(P, plo, G, g_lo, kcap, nlo, nhi)
         steps.append((P, plo, G, g_lo, nlo, nhi))
         P, plo = nxt, nlo
@@ -171,11 +191,7 @@ def _chain(game: _Scaled, rooted: _Rooted, tables, v: int, a: int, kcap: int):
 def _with_own(game: _Scaled, P, plo, a: int, kcap: int, lo: int, hi: int, allowed: bool):
     """The node's table: its own adversary (or none; none if it is protected) added to the
     children's partial."""
-    own = np.full((2, game.U[a] + 1), INF, dtype=np.int64)
-    own[0, 0] = 0
-    if allowed:
-        own[1, game.U[a]] = 0
-    return merge(P, plo, own, 0, kcap, lo, hi), own
+    return add_own(P, plo, game.U[a], allowed, kcap, lo, hi)
 
 
 def _trim(T: np.ndarray) -> np.ndarray:
@@ -224,7 +240,7 @@ def solve_forest_dp(graph: Graph, alpha: Fraction, budget: int, ties: str, *, we
             tables[v] = [None, None]
             for a in (0, 1):
                 P, plo, _, (lo, hi) = _chain(game, rooted, tables, v, a, budget)
-                tables[v][a] = _trim(_with_own(game, P, plo, a, budget, lo, hi, bool(game.allowed[v]))[0])
+                tables[v][a] = _trim(_with_own(game, P, plo, a, budget, lo, hi, bool(game.allowed[v])))
     except _Timeout:
         return None
     return _read_back(game, rooted, tables, graph, budget)
@@ -283,11 +299,10 @@ def _descend(game, rooted, tables, root, a, k, d, value, kcap, profile, sx, sy) 
         v, a, k, d, value = stack.pop()
         profile[v] = a
         P, plo, steps, (lo, hi) = _chain(game, rooted, tables, v, a, kcap)
-        _, own = _with_own(game, P, plo, a, kcap, lo, hi, bool(game.allowed[v]))
-        k1, d1, k2, _ = find_split(P, plo, own, 0, k, d, value, lo, hi)
+        k1, d1, own = find_own(P, plo, game.U[a], bool(game.allowed[v]), k, d, value, lo, hi)
         if k1 < 0:
             raise AssertionError("forest DP: no split behind a table entry")
-        if k2 == 1:
+        if own == 1:
             (sx if a == 1 else sy)[v] = 1
         k, d, value = k1, d1, int(P[k1, d1 - plo])
         for child, (Pp, pp_lo, G, g_lo, nlo, nhi) in zip(reversed(rooted.children[v]), reversed(steps)):

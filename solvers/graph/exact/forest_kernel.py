@@ -11,7 +11,7 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
-__all__ = ["INF", "merge", "find_split", "contribution_table"]
+__all__ = ["INF", "merge", "find_split", "contribution_table", "add_own", "find_own"]
 
 INF = np.int64(1) << np.int64(60)
 
@@ -104,3 +104,49 @@ def contribution_table(same, same_lo, opposite, opp_top, big, small, edge_same):
         if v < out[k, 0]:
             out[k, 0] = v
     return out
+
+
+@nb.njit(cache=True)
+def add_own(P, plo, shift, allowed, kcap, lo, hi):
+    """The node's own adversary: out[k, clip(d) − lo] from P[k, d − plo] (none) and
+    out[k + 1, clip(d + shift) − lo] (one, if ``allowed``); margins below ``lo`` dropped,
+    above ``hi`` clipped; at most k adversaries, k ≤ kcap."""
+    kn, w = P.shape
+    rows = min(kn + (1 if allowed else 0), kcap + 1)
+    out = np.full((rows, hi - lo + 1), INF, dtype=np.int64)
+    for k in range(kn):
+        for i in range(w):
+            v = P[k, i]
+            if v >= INF:
+                continue
+            d = i + plo
+            if k < rows and d >= lo:
+                j = min(d, hi) - lo
+                if v < out[k, j]:
+                    out[k, j] = v
+            if allowed and k + 1 < rows and d + shift >= lo:
+                j = min(d + shift, hi) - lo
+                if v < out[k + 1, j]:
+                    out[k + 1, j] = v
+    for k in range(1, rows):
+        for j in range(hi - lo + 1):
+            if out[k - 1, j] < out[k, j]:
+                out[k, j] = out[k - 1, j]
+    return out
+
+
+@nb.njit(cache=True)
+def find_own(P, plo, shift, allowed, k, d, value, lo, hi):
+    """(k1, d1, s): the entry of P and the own adversary s ∈ {0, 1} behind out[k, d] = value
+    of :func:`add_own`; (−1, 0, 0) when there is none."""
+    kn, w = P.shape
+    for k1 in range(min(kn, k + 1)):
+        for i in range(w):
+            if P[k1, i] != value:
+                continue
+            d1 = i + plo
+            if d1 >= lo and min(d1, hi) == d:
+                return k1, d1, 0
+            if allowed and k1 + 1 <= k and d1 + shift >= lo and min(d1 + shift, hi) == d:
+                return k1, d1, 1
+    return -1, 0, 0

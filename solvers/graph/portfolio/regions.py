@@ -66,12 +66,16 @@ def _communities(graph: Graph, seed: int) -> Iterator[np.ndarray]:
             yield _mask(graph.n, sorted(comm))
 
 
-def _peripheral(graph: Graph) -> list[int]:
-    """A far agent of each component (the last of a breadth-first order from its first agent)."""
+def _peripheral(graph: Graph, most: int = 4) -> list[int]:
+    """A far agent of each of the ``most`` largest components (the last of a breadth-first
+    order from its first agent)."""
     _, comp = connected_components(graph.adjacency, directed=False)
+    sizes = np.bincount(comp)
     out = []
-    for c in np.unique(comp):
-        first = int(np.flatnonzero(comp == c)[0])
+    for c in np.argsort(-sizes, kind="stable")[:most]:
+        if sizes[c] < 2:
+            break
+        first = int(np.argmax(comp == c))
         out.append(int(breadth_first_order(graph.adjacency, first, directed=False, return_predecessors=False)[-1]))
     return out
 
@@ -88,5 +92,5 @@ def candidate_regions(graph: Graph, alpha: Fraction, budget: int, *, seed: int =
     rng = np.random.default_rng(seed)
     for c in rng.choice(graph.n, size=min(SAMPLED, graph.n), replace=False):
         yield from _prefixes(graph, int(c), sizes)
-    for far in _peripheral(graph)[:4]:
+    for far in _peripheral(graph):
         yield from _prefixes(graph, far, sizes)

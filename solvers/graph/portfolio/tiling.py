@@ -37,16 +37,22 @@ FINALISTS = 8
 
 def search_order(graph: Graph) -> np.ndarray:
     """Every agent, component by component: a depth-first order from the far end of a
-    breadth-first search from the component's first agent."""
+    breadth-first search from the component's first agent (agents alone as they come)."""
     adj = graph.adjacency
     seen = np.zeros(graph.n, dtype=bool)
+    degree = graph.degrees
     parts = []
     for start in range(graph.n):
-        if not seen[start]:
-            first = breadth_first_order(adj, start, directed=False, return_predecessors=False)
-            order = depth_first_order(adj, int(first[-1]), directed=False, return_predecessors=False)
-            seen[order] = True
-            parts.append(order)
+        if seen[start]:
+            continue
+        if degree[start] == 0:
+            seen[start] = True
+            parts.append(np.array([start]))
+            continue
+        first = breadth_first_order(adj, start, directed=False, return_predecessors=False)
+        order = depth_first_order(adj, int(first[-1]), directed=False, return_predecessors=False)
+        seen[order] = True
+        parts.append(order)
     return np.concatenate(parts)
 
 

@@ -31,6 +31,7 @@ __all__ = ["MAX_GRAPH_NODES", "MAX_GRAPH_EDGES", "FAMILIES", "Graph", "graph_fro
 
 MAX_GRAPH_NODES = 1_000_000
 MAX_GRAPH_EDGES = 5_000_000
+MAX_WEIGHT_SCALE = 10**9  # the weights' common denominator and largest scaled weight
 
 
 @dataclass(frozen=True, eq=False)
@@ -57,9 +58,10 @@ class Graph:
     @cached_property
     def weighted_degrees(self) -> np.ndarray:
         """Σ r_e over the edges at each agent (the degree when unweighted)."""
-        r = self.edge_weights
-        return (np.bincount(self.edges[:, 0], weights=r, minlength=self.n)
-                + np.bincount(self.edges[:, 1], weights=r, minlength=self.n)).astype(np.int64)
+        out = np.zeros(self.n, dtype=np.int64)
+        np.add.at(out, self.edges[:, 0], self.edge_weights)
+        np.add.at(out, self.edges[:, 1], self.edge_weights)
+        return out
 
     @property
     def total_weight(self) -> Fraction:
@@ -159,7 +161,12 @@ def _scaled_weights(values: list, field: str) -> tuple[np.ndarray, int]:
             raise InvalidInput(f"{field}[{k}]", f"weight must be positive, got {value!r}")
         exact.append(w)
     scale = math.lcm(*(w.denominator for w in exact)) if exact else 1
-    return np.array([int(w * scale) for w in exact], dtype=np.int64), scale
+    scaled = [int(w * scale) for w in exact]
+    if scale > MAX_WEIGHT_SCALE or max(scaled, default=0) > MAX_WEIGHT_SCALE:
+        raise InvalidInput(field, f"the weights need a common denominator of {scale} (scaled weights up to "
+                                  f"{max(scaled)}), over the {MAX_WEIGHT_SCALE} exact arithmetic keeps fast; round "
+                                  "them to fewer digits")
+    return np.array(scaled, dtype=np.int64), scale
 
 
 def _from_pairs(labels: list, pairs: list, name: str, field: str, weights: list | None = None,

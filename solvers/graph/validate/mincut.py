@@ -111,6 +111,7 @@ def _max_flow_exact(cap: sp.csr_array, n: int) -> tuple[int, sp.csr_array]:
     from networkx.algorithms.flow import boykov_kolmogorov
 
     g = nx.DiGraph()
+    g.add_nodes_from(range(n + 2))  # the source and the sink even without arcs
     coo = cap.tocoo()
     for u, v, c in zip(coo.row.tolist(), coo.col.tolist(), coo.data.tolist()):
         g.add_edge(u, v, capacity=int(c))
@@ -155,15 +156,23 @@ def graph_static_stability(graph: Graph, alpha: Fraction, sx: np.ndarray, sy: np
 def _least_welfare(graph, alpha, residual, base, free, limit):
     """(least-welfare maximizer, number of maximizers or None) over the closed sets of the
     residual graph restricted to the free agents (closed: an x agent's residual
-    successors are x)."""
+    successors are x).  A free agent without edges changes no welfare: it is left at y and
+    counted as a factor 2 of the maximizers."""
+    alone = free & (graph.degrees == 0)
+    free = free & ~alone
+    if not free.any():
+        k = int(alone.sum())
+        return base.copy(), (2 ** k if k <= 60 else None)
     idx = np.flatnonzero(free)
     sub = residual[idx][:, idx]
     ncomp, comp = connected_components(sub, directed=True, connection="strong")
     dag = sp.csr_array((np.ones(sub.nnz), (comp[sub.tocoo().row], comp[sub.tocoo().col])), shape=(ncomp, ncomp))
     succ = [set(dag[[c], :].indices.tolist()) - {c} for c in range(ncomp)]
     members = [idx[comp == c] for c in range(ncomp)]
+    k = int(alone.sum())
     if ncomp <= limit:
-        return _enumerate_closed(graph, alpha, base, succ, members)
+        worst, count = _enumerate_closed(graph, alpha, base, succ, members)
+        return worst, (count * 2 ** k if k <= 60 else None)
     from .closure_milp import least_welfare_closure
 
     return least_welfare_closure(graph, alpha, base, succ, members), None

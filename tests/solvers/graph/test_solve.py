@@ -32,7 +32,7 @@ def test_a_tree_is_answered_by_the_dp_and_equals_the_milp(tree, alpha, budget, t
 def test_exact_on_a_graph_neither_forest_nor_cycle_is_refused_naming_method():
     with pytest.raises(InvalidInput) as err:
         worst_case("SI", alpha="1/2", budget=2, graph={"family": "grid", "rows": 3, "cols": 3}, method="exact")
-    assert err.value.field == "method" and "forests and single cycles" in str(err.value)
+    assert err.value.field == "method" and "forests and single unweighted cycles" in str(err.value)
 
 
 def test_a_binary_tree_the_milp_does_not_prove_in_a_minute_is_exact_at_once():
@@ -81,3 +81,22 @@ def test_a_cycle_through_the_graph_path_gives_the_finite_ring_values(n, ties):
 def test_the_forty_ring_through_the_graph_path_is_exact():
     wc = worst_case("SI", alpha="3/10", budget=16, graph={"family": "ring", "n": 40}, time_limit=5)
     assert wc.proven and wc.method == "exact" and wc.certificate.method == "ring-dp"
+
+
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+def test_lone_agents_are_set_aside_and_decided_under_strict(ties):
+    """Agents without edges change no welfare; under strict each takes an adversary."""
+    from .brute_force import worst_cases
+
+    spec = {"edges": [[0, 1], [1, 2], [2, 0], [2, 3]], "nodes": list(range(7))}  # agents 4, 5, 6 alone
+    g = parse_graph(spec)
+    truth = worst_cases(g, Fraction(3, 10))
+    for b in range(g.n + 1):
+        wc = worst_case("SI", alpha="3/10", budget=b, graph=spec, ties=ties)
+        assert wc.proven and wc.efficiency == truth[ties][b], b
+
+
+def test_many_lone_agents_cost_nothing():
+    spec = {"edges": [[0, 1], [1, 2], [2, 0]], "nodes": list(range(20_000))}
+    wc = worst_case("SI", alpha="3/10", budget=3, graph=spec, time_limit=5)
+    assert wc.proven and wc.efficiency == worst_case("SI", alpha="3/10", budget=3, graph={"family": "ring", "n": 3}).efficiency

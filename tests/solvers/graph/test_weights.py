@@ -173,3 +173,35 @@ def test_protection_on_a_weighted_graph_equals_brute_force():
     for k in range(g.n + 1):
         res = protect(alpha=alpha, budget=2, graph=spec, protect=k, time_limit=60)
         assert res.status is Status.OPTIMAL and res.efficiency == truth[k], k
+
+
+def test_capacities_past_32_bits_take_the_exact_flow_and_equal_brute_force():
+    g = parse_graph({"edges": [["a", "b", "100000000"], ["b", "c", "1"], ["c", "d", "3/2"]]})
+    alpha = Fraction(3, 10)
+    truth = worst_cases(g, alpha)
+    for b in range(g.n + 1):
+        assert solve_si(g, alpha, b, "adversary", time_limit=30).attack.efficiency == truth["adversary"][b]
+
+
+def test_tiny_weights_keep_the_forest_dp_fast_and_exact():
+    """Small weights make the adversary's step s(q+p) wide (s = 1000 here); the DP's tables
+    stay as narrow as the edges' payoffs (this took 43 s on a 100-leaf star before)."""
+    star = {"edges": [[0, i, "1/1000"] for i in range(1, 6)] + [[5, 6, "1/1000"]]}
+    g, alpha = parse_graph(star), Fraction(3, 10)
+    truth = worst_cases(g, alpha)
+    for ties in ("adversary", "strict"):
+        for b in range(g.n + 1):
+            sol = solve_si(g, alpha, b, ties, time_limit=30)
+            assert sol.certificate.method == "forest-dp" and sol.attack.efficiency == truth[ties][b], (ties, b)
+
+
+def test_weights_beyond_exact_arithmetic_and_exact_on_weighted_cycles_are_refused():
+    primes = [101, 103, 107, 109, 113, 127, 131, 137, 139, 149, 151]
+    with pytest.raises(InvalidInput) as err:
+        parse_graph({"edges": [[i, i + 1, f"1/{p}"] for i, p in enumerate(primes)]})
+    assert err.value.field == "graph.edges" and "common denominator" in str(err.value)
+    cycle = {"edges": [[0, 1, "2"], [1, 2, 1], [2, 3, 1], [3, 4, 1], [4, 0, "1/2"]]}
+    with pytest.raises(InvalidInput) as err:
+        worst_case("SI", alpha="3/10", budget=1, graph=cycle, method="exact")
+    assert err.value.field == "method"
+    assert worst_case("SI", alpha="3/10", budget=1, graph=cycle).proven  # auto: the MILP
