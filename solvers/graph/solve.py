@@ -210,10 +210,10 @@ def _without_lone_agents(graph: Graph, alpha: Fraction, budget: int, ties: str, 
         sx, sy = np.zeros(graph.n, np.int64), np.zeros(graph.n, np.int64)
         sx[keep[list(sol.attack.x_adversaries)]] = 1
         sy[keep[list(sol.attack.y_adversaries)]] = 1
-        if strict:
+        empty = not sx.any() and not sy.any()  # no attack on the rest: the lone agents need none either
+        if strict and not empty:
             sy[alone] = 1
-        attack = no_attack(graph, alpha, ties) if not sx.any() and not sy.any() else attack_from(graph, alpha, sx,
-                                                                                                  sy, ties)
+        attack = no_attack(graph, alpha, ties) if empty else attack_from(graph, alpha, sx, sy, ties)
         if attack is None or attack.efficiency != sol.attack.efficiency:
             cert = replace(sol.certificate, status=Status.FAILED, lower_bound=None,
                            message="the attack lifted from the graph without its lone agents changed its value")

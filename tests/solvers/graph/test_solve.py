@@ -83,16 +83,21 @@ def test_the_forty_ring_through_the_graph_path_is_exact():
     assert wc.proven and wc.method == "exact" and wc.certificate.method == "ring-dp"
 
 
+@pytest.mark.parametrize("alpha", ["0", "3/10"])
+@pytest.mark.parametrize("spec", [
+    {"edges": [[0, 1], [1, 2], [2, 0], [2, 3]], "nodes": list(range(7))},  # agents 4, 5, 6 alone
+    {"edges": [[1, 3]], "nodes": [0, 1, 2, 3]},  # at α = 0 the edge alone has no unique maximizer
+])
 @pytest.mark.parametrize("ties", ["adversary", "strict"])
-def test_lone_agents_are_set_aside_and_decided_under_strict(ties):
-    """Agents without edges change no welfare; under strict each takes an adversary."""
+def test_lone_agents_are_set_aside_and_decided_under_strict(ties, spec, alpha):
+    """Agents without edges change no welfare; under strict each takes an adversary, unless
+    the rest is not attacked at all."""
     from .brute_force import worst_cases
 
-    spec = {"edges": [[0, 1], [1, 2], [2, 0], [2, 3]], "nodes": list(range(7))}  # agents 4, 5, 6 alone
     g = parse_graph(spec)
-    truth = worst_cases(g, Fraction(3, 10))
+    truth = worst_cases(g, Fraction(alpha))
     for b in range(g.n + 1):
-        wc = worst_case("SI", alpha="3/10", budget=b, graph=spec, ties=ties)
+        wc = worst_case("SI", alpha=alpha, budget=b, graph=spec, ties=ties)
         assert wc.proven and wc.efficiency == truth[ties][b], b
 
 
