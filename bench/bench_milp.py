@@ -4,7 +4,7 @@ Run: .venv/bin/python bench/bench_milp.py [--queries 50] [--seed 0]
 Queries: (model, α, γ, ties) drawn with denominators ≤ 40 (asymptotic), and the same with
 n ∈ [10, 200] (finite n).  Exact caches are cleared before every exact query, so both
 columns are uncached.  Dinkelbach iterations = HiGHS solves; model build (Pyomo model and
-its HiGHS copy, or cvxpy compilation) is reported apart from HiGHS time.
+its HiGHS copy, or building the rows) is reported apart from HiGHS time.
 """
 
 from __future__ import annotations
@@ -45,7 +45,7 @@ def p95(xs: list[float]) -> float:
 
 
 def report(label: str, queries: list[dict]) -> None:
-    worst_case(**queries[0], method="milp")  # warm the imports (cvxpy takes a second)
+    worst_case(**queries[0], method="milp")  # warm the imports
     t_milp, r_milp = measure(queries, "milp")
     t_exact, r_exact = measure(queries, "exact")
     assert all(a.efficiency == b.efficiency for a, b in zip(r_milp, r_exact)), "milp and exact disagree"

@@ -1,19 +1,14 @@
 """advcoord solvers: exact worst cases of adversarial influence on log-linear learning.
 
-Pure mathematics: no web framework is imported here.
+Pure mathematics: no web framework is imported here.  The public names are loaded on
+first use (:mod:`solvers.lazy`), so ``import solvers`` does not start HiGHS, Pyomo or the
+numba kernels.
 """
 
-from .api import Curve, Pattern, WorstCase, curve, worst_case
-from .ring.closed_form import Saturation, saturation
 from .errors import AdvcoordError, InvalidInput, SolverFailure
-from .graph.protect.api import Protection, ProtectionCurve, protect, protection_curve
-from .ring.policies import Policy
-from .ring.realize import RingAttack, realize
-from .ring.simulate import SimulationResult, simulate
-from .ring.stability import Validation, validate
-from .sweep import SweepOutcome, run_sweep
+from .lazy import lazy_exports
 
-__all__ = ["SweepOutcome", "run_sweep", 
+__all__ = [
     "AdvcoordError",
     "InvalidInput",
     "SolverFailure",
@@ -35,4 +30,18 @@ __all__ = ["SweepOutcome", "run_sweep",
     "ProtectionCurve",
     "protect",
     "protection_curve",
+    "SweepOutcome",
+    "run_sweep",
 ]
+
+_EXPORTS = {
+    **dict.fromkeys(["Curve", "Pattern", "WorstCase", "curve", "worst_case"], ".api"),
+    **dict.fromkeys(["Saturation", "saturation"], ".ring.closed_form"),
+    **dict.fromkeys(["Protection", "ProtectionCurve", "protect", "protection_curve"], ".graph.protect.api"),
+    "Policy": ".ring.policies",
+    **dict.fromkeys(["RingAttack", "realize"], ".ring.realize"),
+    **dict.fromkeys(["SimulationResult", "simulate"], ".ring.simulate"),
+    **dict.fromkeys(["Validation", "validate"], ".ring.stability"),
+    **dict.fromkeys(["SweepOutcome", "run_sweep"], ".sweep"),
+}
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)

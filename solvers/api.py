@@ -11,12 +11,12 @@ from dataclasses import dataclass, replace
 from fractions import Fraction
 
 from .certificate import Certificate, Status
+from .defaults import DEFAULT_TIME_LIMIT, MAX_CURVE_POINTS, MAX_TIME_LIMIT
 from .ring.closed_form import du_efficiency, su_converted_share, su_efficiency
 from .errors import InvalidInput
 from .ring.exact import asymptotic_envelope
 from .ring.finite import MAX_FINITE_N, finite_worst_case, parse_offensive
 from .ring.finite_curve import finite_efficiencies
-from .ring.milp import DEFAULT_TIME_LIMIT, solve_asymptotic
 from .ring.milp_finite import solve_finite
 from .model import budget, parse_alpha, parse_gamma, parse_ring_size
 from .ring.segments import INFORMED_MODELS, parse_model, parse_ties
@@ -25,8 +25,6 @@ __all__ = ["METHODS", "MAX_CURVE_POINTS", "MAX_TIME_LIMIT", "Pattern", "WorstCas
            "curve"]
 
 METHODS = ("auto", "milp", "exact")
-MAX_CURVE_POINTS = 10_001
-MAX_TIME_LIMIT = 600.0
 
 
 @dataclass(frozen=True)
@@ -266,6 +264,8 @@ def _solve_family(family, alpha, gamma, ties, method, time_limit, cross_check):
     if method == "exact":
         value, used = asymptotic_envelope(family, alpha, ties).evaluate(gamma)
         return value, used, None
+    from .ring.milp import solve_asymptotic  # Pyomo loads only for the MILP
+
     sol = solve_asymptotic(family, alpha, gamma, ties, time_limit=time_limit)
     exact = asymptotic_envelope(family, alpha, ties).evaluate(gamma)[0] if cross_check else None
     cert = _checked(sol.certificate, None if exact is None else exact / (1 + alpha), sol.value / (1 + alpha))

@@ -10,8 +10,6 @@ with ``mip_rel_gap = 0``; objectives are integer-valued, so ``mip_abs_gap = 1/2`
 
 from __future__ import annotations
 
-import os
-import sys
 import time
 from dataclasses import dataclass
 
@@ -21,6 +19,7 @@ import pyomo.environ as pyo
 from pyomo.repn import generate_standard_repn
 
 from .certificate import Status, status_from_highs
+from .highs_banner import silence_highs_banner
 
 __all__ = ["MAX_EXACT_COEFFICIENT", "HighsSolve", "HighsModel", "silence_highs_banner"]
 
@@ -30,27 +29,6 @@ _OPTIONS = {"output_flag": False, "threads": 1, "presolve": "off", "mip_rel_gap"
             "mip_abs_gap": 0.5, "random_seed": 0,
             # the feasibility-jump heuristic costs ~8 ms a solve on these 4-variable models
             "mip_heuristic_run_feasibility_jump": False}
-
-
-_BANNER_DONE = False
-
-
-def silence_highs_banner() -> None:
-    """HiGHS prints a banner to fd 1 at its first construction; keep stdout clean (JSON)."""
-    global _BANNER_DONE
-    if _BANNER_DONE:
-        return
-    _BANNER_DONE = True
-    sys.stdout.flush()
-    saved = os.dup(1)
-    try:
-        with open(os.devnull, "wb") as null:
-            os.dup2(null.fileno(), 1)
-            highspy.Highs()
-    finally:
-        os.dup2(saved, 1)
-        os.close(saved)
-
 
 
 @dataclass(frozen=True)

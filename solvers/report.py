@@ -7,14 +7,16 @@ from __future__ import annotations
 
 from dataclasses import asdict
 from fractions import Fraction
+from typing import TYPE_CHECKING
 
-from .api import Curve, Pattern, WorstCase
-from .certificate import Certificate
-from .ring.closed_form import Saturation
-from .ring.policies import Policy
-from .ring.realize import RingAttack
-from .simulation import SimulationResult
-from .ring.stability import Validation
+if TYPE_CHECKING:  # the JSON shapes need no solver loaded
+    from .api import Curve, Pattern, WorstCase
+    from .certificate import Certificate
+    from .ring.closed_form import Saturation
+    from .ring.policies import Policy
+    from .ring.realize import RingAttack
+    from .ring.stability import Validation
+    from .simulation import SimulationResult
 
 __all__ = ["rational_json", "certificate_json", "worst_case_json", "saturation_json", "curve_json",
            "policy_json", "ring_attack_json", "simulation_json", "validation_json", "table1_cell_json",

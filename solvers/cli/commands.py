@@ -6,23 +6,24 @@ import json
 import sys
 from fractions import Fraction
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from ..api import MAX_CURVE_POINTS, curve, worst_case
-from ..ring.closed_form import saturation
+from ..api import curve, worst_case
+from ..defaults import MAX_CURVE_POINTS
 from ..errors import InvalidInput
-from ..ring.policies import Policy
-from .progress import Progress
-from ..ring.realize import realize
 from ..report import (curve_json, ring_attack_json, saturation_json, simulation_json, table1_cell_json,
-                     validation_json, worst_case_json)
-from ..ring.simulate import simulate
-from ..ring.stability import validate
-from ..ring.table1 import render_table1, table1
+                      validation_json, worst_case_json)
+from ..ring.closed_form import saturation
+from .exits import EXIT_NOT_PROVEN
+from .progress import Progress
 
-__all__ = ["HANDLERS", "EXIT_INVALID", "EXIT_NOT_PROVEN"]
+if TYPE_CHECKING:
+    from ..ring.policies import Policy
 
-EXIT_INVALID = 2
-EXIT_NOT_PROVEN = 3
+# Realizing, validating and simulating load numba kernels: those commands import them when they run.
+
+__all__ = ["worst_case_command", "saturation_command", "curve_command", "realize_command", "validate_command",
+           "simulate_command", "table1_command", "figure_command", "graph_from_args"]
 
 
 def _dump(data) -> None:
@@ -31,9 +32,6 @@ def _dump(data) -> None:
 
 def graph_from_args(args):
     """The graph of --graph FILE or --family NAME --param k=v, or None for a ring."""
-    from ..graph.read.files import read_graph_file
-    from ..graph.read.graphs import parse_graph
-
     if args.graph and args.family:
         raise InvalidInput("graph", "give --graph FILE or --family NAME, not both")
     if args.param and not args.family:
@@ -42,8 +40,12 @@ def graph_from_args(args):
     if weight is not None and not (args.graph or args.family):
         raise InvalidInput("weight", "--weight goes with --graph or --family")
     if args.graph:
+        from ..graph.read.files import read_graph_file
+
         return read_graph_file(args.graph, weight=weight)
     if args.family:
+        from ..graph.read.graphs import parse_graph
+
         params = {}
         for item in args.param:
             key, sep, value = item.partition("=")
@@ -165,6 +167,8 @@ def curve_command(args) -> int:
 
 
 def realize_command(args) -> int:
+    from ..ring.realize import realize
+
     at = realize(args.model, alpha=args.alpha, gamma=args.gamma, n=args.n, ties=args.ties, offensive=args.offensive)
     if args.json:
         _dump(ring_attack_json(at))
@@ -200,6 +204,8 @@ def _labels(graph, text: str, field: str) -> tuple:
 
 
 def _policy_from_args(args, n: int) -> Policy:
+    from ..ring.policies import Policy
+
     defend = tuple(t.strip() == "1" for t in args.defend.split(",") if t.strip())
     target = args.target or (args.profile if args.kind != "static" else None)
     return Policy(args.kind, n, _indices(args.x_adversaries, "x-adversaries"),
@@ -207,6 +213,8 @@ def _policy_from_args(args, n: int) -> Policy:
 
 
 def _read_attack(source: str) -> tuple[str, Policy]:
+    from ..ring.policies import Policy
+
     text = sys.stdin.read() if source == "-" else Path(source).read_text()
     data = json.loads(text)
     if isinstance(data, dict) and isinstance(data.get("attack"), dict):  # worst-case --json on a graph
@@ -221,6 +229,9 @@ def _read_attack(source: str) -> tuple[str, Policy]:
 
 
 def validate_command(args) -> int:
+    from ..ring.policies import Policy
+    from ..ring.stability import validate
+
     if (args.attack is None) == (args.profile is None):
         raise InvalidInput("attack", "give exactly one of --attack and --profile")
     graph = graph_from_args(args)
@@ -243,6 +254,8 @@ def validate_command(args) -> int:
 
 
 def _simulate_graph_command(args, graph) -> int:
+    from ..ring.simulate import simulate
+
     wc = worst_case(args.model, alpha=args.alpha, gamma=args.gamma, budget=args.budget, ties=args.ties, graph=graph)
     bar = Progress("simulate")
     try:
@@ -264,6 +277,9 @@ def _simulate_graph_command(args, graph) -> int:
 
 
 def simulate_command(args) -> int:
+    from ..ring.realize import realize
+    from ..ring.simulate import simulate
+
     graph = graph_from_args(args)
     if graph is not None:
         return _simulate_graph_command(args, graph)
@@ -294,6 +310,8 @@ def simulate_command(args) -> int:
 
 
 def table1_command(args) -> int:
+    from ..ring.table1 import render_table1, table1
+
     bar = Progress("table1", unit="cell")
     try:
         cells = table1(gamma=args.gamma, replicas=args.replicas, steps=args.steps, beta=args.beta, ties=args.ties,
@@ -318,8 +336,3 @@ def figure_command(args) -> int:
     Path(args.out).write_bytes(data)
     print(f"wrote {args.out} ({len(data)} bytes, {fmt})")
     return 0
-
-
-HANDLERS = {"worst-case": worst_case_command, "saturation": saturation_command, "curve": curve_command,
-            "realize": realize_command, "validate": validate_command, "simulate": simulate_command,
-            "table1": table1_command, "figure": figure_command}

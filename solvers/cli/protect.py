@@ -7,27 +7,10 @@ from pathlib import Path
 from ..errors import InvalidInput
 from ..graph.protect.api import protect, protection_curve
 from ..report import protection_curve_json, protection_json
-from .commands import EXIT_NOT_PROVEN, _dump, graph_from_args
+from .commands import _dump, graph_from_args
+from .exits import EXIT_NOT_PROVEN
 
-__all__ = ["add_protect_parser", "protect_command"]
-
-
-def add_protect_parser(sub, make_parser, graph_options) -> None:
-    p = make_parser(sub, "protect", "which K agents to protect (no adversary can take them) so that the informed "
-                                    "static adversary's worst case is best, proven")
-    p.add_argument("--alpha", required=True, help="payoff bonus α ∈ [0,1), e.g. 3/10")
-    p.add_argument("--gamma", help="adversary budget: fraction γ ∈ [0,1] of the agents, e.g. 2/5")
-    p.add_argument("--budget", type=int, help="adversary budget as a number of agents (instead of --gamma)")
-    p.add_argument("--protect", type=int, default=1, help="K, the number of agents the defender may protect")
-    p.add_argument("--up-to", action="store_true", help="solve every K = 0..--protect: the price of protection")
-    p.add_argument("--ties", default="adversary", choices=["adversary", "strict"],
-                   help="adversary: a target tied with another stable state counts; strict: it must be unique")
-    p.add_argument("--time-limit", type=float, default=60.0, help="seconds for the whole call")
-    graph_options(p)
-    p.add_argument("--picture", help="write the graph with the protected agents and the attack left (.png/.svg/.pdf)")
-    p.add_argument("--figure", help="with --up-to: write V(K) against K (.png/.svg/.pdf)")
-    p.add_argument("--csv", help="with --up-to: write one row per K to this file")
-    p.add_argument("--json", action="store_true", help="print the result as JSON (the HTTP API's shape)")
+__all__ = ["protect_command"]
 
 
 def _fmt(path: str, field: str) -> str:

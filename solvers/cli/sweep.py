@@ -12,11 +12,11 @@ import urllib.request
 from pathlib import Path
 
 from ..errors import InvalidInput
+from .exits import EXIT_FAILED
 from .progress import Progress
 
 __all__ = ["add_sweep_parsers", "sweep_command", "jobs_command"]
 
-EXIT_FAILED = 1
 _FINAL = ("done", "failed", "cancelled")
 
 

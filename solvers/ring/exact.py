@@ -36,7 +36,6 @@ from fractions import Fraction
 from functools import lru_cache
 
 import numpy as np
-from scipy.spatial import ConvexHull, QhullError
 
 from .pricing_exact import count_arrays
 from .segments import PatternCost, min_y_length
@@ -134,6 +133,8 @@ def _near_lower_hull(cost: np.ndarray, value: np.ndarray) -> np.ndarray:
     passes the test, and the exact hull of the survivors equals the exact hull of all."""
     if cost.size < 64:
         return np.arange(cost.size)
+    from scipy.spatial import ConvexHull, QhullError  # scipy.spatial takes 0.4 s to import
+
     order = np.lexsort((value, cost))
     c, v = cost[order], value[order]
     try:

@@ -47,6 +47,7 @@ from math import lcm
 import pyomo.environ as pyo
 
 from ..certificate import Certificate, DinkelbachStep, PricingRound, Status
+from ..defaults import DEFAULT_TIME_LIMIT
 from .exact import HullPoint
 from ..highs_model import MAX_EXACT_COEFFICIENT, HighsModel
 from .milp_master import Master
@@ -55,7 +56,6 @@ from .segments import PatternCost, min_y_length, pattern_cost, pattern_half_welf
 
 __all__ = ["DEFAULT_TIME_LIMIT", "MilpSolution", "length_bounds", "pricing_model", "solve_asymptotic"]
 
-DEFAULT_TIME_LIMIT = 10.0
 HIGHS_STEP_SECONDS = 0.05  # a pricing MILP HiGHS has not finished by then is decided by the exact oracle
 
 

@@ -1,6 +1,5 @@
-"""The finite-n worst case (SI and DI) as an integer linear program, modelled in cvxpy and
-solved by HiGHS: a second modelling layer beside the Pyomo one, checked against the DP of
-:mod:`solvers.ring.finite`.
+"""The finite-n worst case (SI and DI) as an integer linear program handed to HiGHS as
+matrices, checked against the DP of :mod:`solvers.ring.finite`.
 
 Segment lengths with the same cost form runs r = [a_r, b_r] of cost v_r.  Integer
 variables per run: k_r segments with total length L_r, a_r·k_r ≤ L_r ≤ b_r·k_r (any such
@@ -21,25 +20,23 @@ single-segment tie rule) are taken from :mod:`solvers.ring.finite`.
 from __future__ import annotations
 
 import time
-import warnings
 from collections import Counter
 from fractions import Fraction
 
 import numpy as np
-from scipy import sparse
+import highspy
 
-from ..certificate import Certificate, Status
+from ..certificate import Certificate, Status, status_from_highs
+from ..errors import SolverFailure
 from .finite import FiniteWorstCase, all_y_option, dynamic_budget, single_pair_option
-from ..highs_model import silence_highs_banner
+from ..highs_banner import silence_highs_banner
 from .segments import pattern_cost, x_segment_cost, y_segment_cost
 
 __all__ = ["solve_finite"]
 
-_HIGHS_OPTIONS = {"threads": 1, "mip_rel_gap": 0.0, "mip_abs_gap": 0.5, "random_seed": 0,
+_HIGHS_OPTIONS = {"output_flag": False, "threads": 1, "mip_rel_gap": 0.0, "mip_abs_gap": 0.5, "random_seed": 0,
                   # measured in bench/bench_milp.py: both only cost time on these ILPs
                   "mip_heuristic_run_feasibility_jump": False, "presolve_rule_off": 1 << 15}  # probing
-_CVXPY_STATUS = {"optimal": Status.OPTIMAL, "infeasible": Status.INFEASIBLE,
-                 "user_limit": Status.TIME_LIMIT}
 
 
 def _runs(cost_of, n: int) -> np.ndarray:
@@ -90,33 +87,47 @@ def _matrices(xr, yr, n, avail, alpha):
 
 def _segments_ilp(model, alpha, ties, n, avail, time_limit):
     """(status, gap, nodes, seconds, (lxs, lys) or None) of the ILP above."""
-    import cvxpy as cp  # imported here: cvxpy takes a second to import
-
     silence_highs_banner()
-
     xr = _runs(lambda l: x_segment_cost(model, l, alpha, ties), n)
     yr = _runs(lambda l: y_segment_cost(model, l, alpha, ties), n)
     if avail < 0 or not len(xr) or not len(yr) or xr[0, 0] + yr[0, 0] > n:
         return Status.INFEASIBLE, 0.0, 0, 0.0, None
-    z = cp.Variable(2 * (len(xr) + len(yr)), integer=True)  # [k_x, L_x, k_y, L_y]
-    a_eq, b_eq, a_ub, b_ub, cost = _matrices(xr, yr, n, avail, alpha)
-    prob = cp.Problem(cp.Minimize(cost @ z), [sparse.csr_array(a_eq) @ z == b_eq,
-                                              sparse.csr_array(a_ub) @ z <= b_ub, z >= 0])
-    with warnings.catch_warnings():  # a time limit is reported as a status, not a warning
-        warnings.simplefilter("ignore", UserWarning)
-        prob.solve(solver=cp.HIGHS, ignore_dpp=True, **_HIGHS_OPTIONS, time_limit=max(time_limit, 1e-6))
-    status = _CVXPY_STATUS.get(prob.status, Status.FAILED)
-    info = prob.solver_stats.extra_stats
+    h = _highs(*_matrices(xr, yr, n, avail, alpha), time_limit)  # z = [k_x, L_x, k_y, L_y]
+    start = time.perf_counter()
+    h.run()
+    seconds = time.perf_counter() - start
+    status = status_from_highs(h.getModelStatus())
+    info = h.getInfo()
     gap = float(info.mip_gap) if status is Status.OPTIMAL else float("inf")
-    seconds = float(prob.solver_stats.solve_time or 0.0)
     if status is not Status.OPTIMAL:
         return status, gap, int(info.mip_node_count), seconds, None
-    values = np.rint(z.value).astype(np.int64)
+    values = np.rint(np.asarray(h.getSolution().col_value)).astype(np.int64)
     lengths = []
     for r, block in ((xr, values[: 2 * len(xr)]), (yr, values[2 * len(xr):])):
         ks, ls = block[: len(r)], block[len(r):]
         lengths.append([x for i in range(len(r)) for x in _split(int(ls[i]), int(ks[i]), int(r[i, 0]))])
     return status, gap, int(info.mip_node_count), seconds, tuple(lengths)
+
+
+def _highs(a_eq, b_eq, a_ub, b_ub, cost, time_limit: float) -> highspy.Highs:
+    """min c·z, A_eq·z = b_eq, A_ub·z ≤ b_ub, z ≥ 0 integer, as a HiGHS instance (rows by CSR)."""
+    h = highspy.Highs()
+    for key, val in {**_HIGHS_OPTIONS, "time_limit": max(float(time_limit), 1e-3)}.items():
+        h.setOptionValue(key, val)
+    size, inf = cost.size, highspy.kHighsInf
+    cols = np.arange(size, dtype=np.int32)
+    h.addVars(size, np.zeros(size), np.full(size, inf))
+    h.changeColsIntegrality(size, cols, np.array([highspy.HighsVarType.kInteger] * size))
+    h.changeColsCost(size, cols, cost.astype(np.float64))
+    mat = np.vstack([a_eq, a_ub])
+    row, col = np.nonzero(mat)
+    starts = np.searchsorted(row, np.arange(mat.shape[0])).astype(np.int32)
+    lower = np.concatenate([b_eq, np.full(len(b_ub), -inf)]).astype(np.float64)
+    upper = np.concatenate([b_eq, b_ub]).astype(np.float64)
+    if h.addRows(mat.shape[0], lower, upper, row.size, starts, col.astype(np.int32),
+                 mat[row, col].astype(np.float64)) != highspy.HighsStatus.kOk:
+        raise SolverFailure("HiGHS refused the finite ring ILP's rows")
+    return h
 
 
 def _as_result(model, alpha, ties, n, avail, lxs, lys, policy, extra) -> FiniteWorstCase:

@@ -20,7 +20,7 @@ import numpy as np
 
 from ...certificate import Certificate, Status, status_from_highs
 from ...errors import SolverFailure
-from ...highs_model import silence_highs_banner
+from ...highs_banner import silence_highs_banner
 from .bilevel import build_model
 from ..read.graphs import Graph
 from ..validate.attack import GraphAttack, attack_from, better, no_attack

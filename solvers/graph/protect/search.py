@@ -39,7 +39,7 @@ import highspy
 import numpy as np
 
 from ...certificate import Status
-from ...highs_model import silence_highs_banner
+from ...highs_banner import silence_highs_banner
 from ..exact.automorphisms import automorphisms
 from ..read.graphs import Graph
 from ..solve import solve_si

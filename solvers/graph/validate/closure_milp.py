@@ -14,7 +14,7 @@ from __future__ import annotations
 import highspy
 import numpy as np
 
-from ...highs_model import silence_highs_banner
+from ...highs_banner import silence_highs_banner
 
 __all__ = ["least_welfare_closure"]
 

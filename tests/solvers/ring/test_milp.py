@@ -1,4 +1,4 @@
-"""The MILP layer (issue 3): Pyomo/HiGHS column generation and the cvxpy finite ILP,
+"""The MILP layer (issue 3): Pyomo/HiGHS column generation and the finite ILP,
 against the exact envelope and the exact DP."""
 
 from fractions import Fraction
@@ -200,15 +200,15 @@ def test_a_time_limit_after_one_round_keeps_a_proven_lower_bound(monkeypatch):
 
 
 def test_cross_check_disagreement_is_failed_and_falls_back(monkeypatch):
-    import solvers.api as api
+    import solvers.ring.milp as milp  # solvers.api looks it up there when a MILP runs
 
-    real = api.solve_asymptotic
+    real = milp.solve_asymptotic
 
     def off_by_one(*args, **kw):
         sol = real(*args, **kw)
         return milp_solution_with(sol, value=sol.value + Fraction(1, 1000))
 
-    monkeypatch.setattr(api, "solve_asymptotic", off_by_one)
+    monkeypatch.setattr(milp, "solve_asymptotic", off_by_one)
     explicit = worst_case("SI", alpha="3/10", gamma="3/5", method="milp", cross_check=True)
     assert explicit.certificate.status is Status.FAILED and not explicit.proven
     assert explicit.certificate.lower_bound is None
