@@ -68,7 +68,7 @@ def create_app(config: Settings = settings, *, start_workers: bool = True) -> Fa
         app.state.runner = runner = SweepRunner(store, scheduler=config.dask_scheduler, workers=config.dask_workers,
                                                 batch_seconds=config.job_batch_s)
         if start_workers:
-            await asyncio.to_thread(pool.start)
+            pool.start_in_background()  # /healthz answers now, /readyz once a worker is warm
         runner.resume()
         yield
         await asyncio.to_thread(runner.close)

@@ -7,6 +7,10 @@ short bounded queue (``queue_length`` waiting requests, each at most ``queue_wai
 seconds); past either bound it is refused with 503 (admission control) instead of
 queueing behind long solves.  The event loop only awaits a thread that polls the worker's
 pipe, so /healthz keeps answering.
+
+The server starts the workers in the background (:meth:`WorkerPool.start_in_background`):
+/healthz answers at once, /readyz once a worker is warm, and a request that arrives during
+the warm-up waits for it (up to ``start_timeout``) before it joins the queue.
 """
 
 from __future__ import annotations
@@ -80,6 +84,8 @@ class WorkerPool:
         self.solves = 0  # jobs sent to a worker (for tests and /readyz)
         self._lock = threading.Lock()
         self._started = False
+        self._ready = threading.Event()  # set when the first workers have started (or failed to)
+        self._generation = 0  # one per start; a stop moves it on
 
     @property
     def waiting(self) -> int:
@@ -89,35 +95,67 @@ class WorkerPool:
     def live(self) -> int:
         return self._live
 
+    @property
+    def ready(self) -> bool:
+        """Has the warm-up ended (every first worker ready, or given up on)?"""
+        return self._ready.is_set()
+
     def start(self) -> None:
+        """Start the workers and wait until they are warm; a second caller waits for the first."""
         with self._lock:
-            if self._started:
-                return
-            self._started = True
+            first, self._started, generation = not self._started, True, self._generation
+        if not first:
+            self._ready.wait(self.start_timeout)
+            return
         workers = [_Worker(self._ctx) for _ in range(self.size)]
         for w in workers:
-            self._adopt(w)
+            self._adopt(w, generation)
+        with self._lock:
+            if generation == self._generation:
+                self._ready.set()
 
-    def _adopt(self, w: _Worker) -> None:
-        if w.wait_ready(self.start_timeout):
-            with self._lock:
+    def start_in_background(self) -> None:
+        """:meth:`start` in a thread: the server answers while the workers warm up."""
+        threading.Thread(target=self.start, name="advcoord-pool-start", daemon=True).start()
+
+    async def _warm(self) -> None:
+        """Wait (without holding a thread) until the warm-up has ended."""
+        if not self._started:
+            await asyncio.to_thread(self.start)
+            return
+        deadline = time.monotonic() + self.start_timeout
+        while not self._ready.is_set() and time.monotonic() < deadline:
+            await asyncio.sleep(0.02)
+
+    def _adopt(self, w: _Worker, generation: int) -> None:
+        """Put a started worker to use once it is warm, unless the pool stopped meanwhile."""
+        try:
+            warm = w.wait_ready(self.start_timeout)
+        except (EOFError, OSError):
+            warm = False
+        with self._lock:
+            if warm and generation == self._generation:
                 self._idle.append(w)
                 self._live += 1
-        else:
+                return
+        if not warm and generation == self._generation:
             log.error("a solver worker failed to start")
-            w.kill()
+        w.kill()
 
     def _replace(self, w: _Worker) -> None:
         with self._lock:
             self._live -= 1
+            generation = self._generation
         w.kill()
-        threading.Thread(target=lambda: self._adopt(_Worker(self._ctx)), daemon=True).start()
+        threading.Thread(target=lambda: self._adopt(_Worker(self._ctx), generation), daemon=True).start()
 
     def stop(self) -> None:
         with self._lock:
             workers, self._idle = list(self._idle), deque()
+            self._generation += 1  # workers still starting are killed when they report
             self._live = 0
             self._started = False
+            self._ready.clear()
         for w in workers:
             w.kill()
 
@@ -148,8 +186,8 @@ class WorkerPool:
 
     async def run(self, job: str, payload: dict, timeout: float | None = None):
         """The job's result; InvalidInput, ServiceBusy (503) or SolveTimeout (504) otherwise."""
-        if not self._started:
-            await asyncio.to_thread(self.start)
+        if not self._ready.is_set():
+            await self._warm()
         w = await self._acquire()
         self.solves += 1
         limit = self.timeout if timeout is None else timeout

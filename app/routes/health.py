@@ -1,4 +1,5 @@
-"""Liveness and readiness: both answer in-process (GET and HEAD), without a worker."""
+"""Liveness and readiness: both answer in-process (GET and HEAD), without a worker: /healthz
+as soon as the server is up, /readyz once a solver worker is warm."""
 
 from fastapi import APIRouter, Request
 
@@ -20,11 +21,13 @@ def healthz() -> Health:
 @router.get("/readyz", operation_id="getReadiness", response_model=Readiness,
             summary="Readiness: solver workers are running",
             responses={200: {"description": "Solver workers are running"},
-                       503: {"description": "No solver worker is running yet",
+                       503: {"description": "The solver workers are warming up, or none is running",
                              "content": {PROBLEM: {"schema": {"$ref": "#/components/schemas/Problem"}}}}})
 def readyz(request: Request):
     """How many solver workers run, and how many requests wait for one."""
     pool = request.app.state.pool
     if pool.live == 0:
-        return problem(503, "Not ready", "no solver worker is running yet")
+        why = "no solver worker is running" if pool.ready else \
+            "the solver workers are warming up; requests sent now wait for them"
+        return problem(503, "Not ready", why)
     return Readiness(status="ready", workers=pool.live, waiting=pool.waiting)

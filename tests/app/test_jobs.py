@@ -6,12 +6,11 @@ import time
 
 import psutil
 import pytest
-from fastapi.testclient import TestClient
 
 from app.main import create_app
 from solvers.sweep import without_timings
 
-from .conftest import TEST_SETTINGS
+from .conftest import TEST_SETTINGS, started
 
 FINAL = ("done", "failed", "cancelled")
 
@@ -21,7 +20,7 @@ def client(tmp_path_factory):
     """An app of its own, so that its Dask cluster stops with this module (an idle cluster
     still takes some CPU, which timed checks elsewhere would feel)."""
     store = tmp_path_factory.mktemp("jobs") / "jobs.sqlite3"
-    with TestClient(create_app(TEST_SETTINGS.model_copy(update={"job_store": str(store)}))) as c:
+    with started(create_app(TEST_SETTINGS.model_copy(update={"job_store": str(store)}))) as c:
         yield c
 _SYNC = {"worst-case": "/v1/worst-case", "realize": "/v1/realize", "simulate": "/v1/simulate",
          "validate": "/v1/validate", "curve": "/v1/curve"}

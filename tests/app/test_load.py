@@ -4,16 +4,17 @@ merged into one solve."""
 import threading
 
 import pytest
-from fastapi.testclient import TestClient
 
 from app.config import Settings
 from app.main import create_app
+
+from .conftest import started
 
 
 @pytest.fixture(scope="module")
 def queued():
     app = create_app(Settings(workers=2, request_timeout_s=30, queue_length=32, queue_wait_s=30, cache_size=0))
-    with TestClient(app) as c:
+    with started(app) as c:
         yield c
 
 
@@ -50,7 +51,7 @@ def test_twenty_identical_uncached_requests_cost_one_solve(queued):
 
 def test_a_full_queue_is_refused_at_once():
     app = create_app(Settings(workers=1, request_timeout_s=30, queue_length=0, cache_size=0))
-    with TestClient(app) as c:
+    with started(app) as c:
         slow = {"model": "DI", "alpha": "499987/999983", "points": 11}
         fast = {"model": "SI", "alpha": "1/3", "gamma": "1/2"}
         results = [None, None]

@@ -34,4 +34,5 @@ def _stop_job_cluster():
 @schema.parametrize()
 @settings(max_examples=int(os.environ.get("SCHEMATHESIS_EXAMPLES", "25")), deadline=None, suppress_health_check=list(HealthCheck))
 def test_api_conforms_to_its_schema(case):
+    APP.state.pool.start()  # each test's lifespan restarts the workers: wait until they are warm
     case.call_and_validate()

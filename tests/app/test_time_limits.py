@@ -10,10 +10,11 @@ import tempfile
 from pathlib import Path
 
 import pytest
-from fastapi.testclient import TestClient
 
 from app.config import Settings
 from app.main import create_app
+
+from .conftest import started
 
 LIMIT_S = 2.0
 SETTINGS = Settings(workers=1, request_timeout_s=LIMIT_S, cache_size=0, queue_length=4, queue_wait_s=30,
@@ -24,7 +25,7 @@ HARD = {"family": "erdos-renyi", "n": 120, "p": 0.04, "seed": 3}
 
 @pytest.fixture(scope="module")
 def client():
-    with TestClient(create_app(SETTINGS)) as c:
+    with started(create_app(SETTINGS)) as c:
         yield c
 
 
