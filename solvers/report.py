@@ -95,13 +95,21 @@ def worst_case_json(wc: WorstCase) -> dict:
     }
 
 
+def _labels_json(labels) -> list:
+    """Agents' labels in their JSON form (a tuple such as (0, 2) as "0,2")."""
+    from .graph.read.graphs import label_text
+
+    return [label_text(lab) for lab in labels]
+
+
 def graph_info_json(info) -> dict:
-    return {"name": info.name, "agents": info.agents, "edges": info.edges, "labels": list(info.labels),
+    return {"name": info.name, "agents": info.agents, "edges": info.edges, "labels": _labels_json(info.labels),
             "weighted": info.weighted}
 
 
 def graph_attack_json(att) -> dict:
-    return {"profile": att.profile, "x_adversaries": list(att.x_adversaries), "y_adversaries": list(att.y_adversaries),
+    return {"profile": att.profile, "x_adversaries": _labels_json(att.x_adversaries),
+            "y_adversaries": _labels_json(att.y_adversaries),
             "efficiency": rational_json(att.efficiency), "unique": att.unique}
 
 
@@ -152,7 +160,7 @@ def table1_cell_json(c) -> dict:
 
 
 def _protection_step_json(r) -> dict:
-    return {"protected": list(r.protected), "upper_bound": rational_json(r.upper_bound),
+    return {"protected": _labels_json(r.protected), "upper_bound": rational_json(r.upper_bound),
             "response": _optional(r.response), "lower_bound": rational_json(r.lower_bound),
             "attacks": r.attacks, "seconds": r.seconds}
 
@@ -161,7 +169,7 @@ def protection_json(p) -> dict:
     """A :class:`~solvers.graph.protect.api.Protection` as JSON."""
     return {
         "graph": graph_info_json(p.graph), "alpha": rational_json(p.alpha), "gamma": rational_json(p.gamma),
-        "budget": p.budget, "protect": p.protect, "ties": p.ties, "protected": list(p.protected),
+        "budget": p.budget, "protect": p.protect, "ties": p.ties, "protected": _labels_json(p.protected),
         "efficiency": rational_json(p.efficiency), "upper_bound": rational_json(p.upper_bound),
         "gap": rational_json(p.gap), "proven": p.proven, "status": p.status.value,
         "unprotected": rational_json(p.unprotected), "unprotected_proven": p.unprotected_proven,

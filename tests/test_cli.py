@@ -133,7 +133,7 @@ def test_validate_static_from_flags(capsys):
     code, out, _ = run(capsys, "validate", "--alpha", "1/2", "--profile", "xxyyyyyyyy", "--y-adversaries", "2,9")
     assert code == 0 and out.startswith("xxyyyyyyyy: NOT stable")  # 2 adversaries cannot hold 8 y agents
     code, _, err = run(capsys, "validate", "--alpha", "1/2", "--profile", "xxyy", "--y-adversaries", "a,b")
-    assert code == 2 and err.startswith("advcoord: error: y-adversaries: ")
+    assert code == 2 and err.startswith("advcoord: error: y_adversaries: ")
 
 
 def test_figure_writes_the_format_of_the_suffix(capsys, tmp_path):
@@ -210,3 +210,23 @@ def test_weights_from_an_edge_list_file_with_weight(capsys, tmp_path):
     assert out["graph"]["weighted"] and out["proven"]
     assert main(["worst-case", "--model", "SI", "--alpha", "1/2", "--budget", "2", "--graph", str(path)]) == 2
     assert "w.txt line 1" in capsys.readouterr().err
+
+
+def test_grid_labels_can_be_named_one_flag_each_or_as_a_json_list(capsys):
+    """Issue 21: a grid's agents are labelled "r,c"; --y-adversary takes one label each."""
+    grid = ["--family", "grid", "--param", "rows=4", "--param", "cols=4"]
+    code, out, _ = run(capsys, "worst-case", "--model", "SI", "--alpha", "3/10", "--budget", "8", *grid)
+    assert code == 0 and 'y-adversaries (8): "0,1" "0,2" "1,0"' in out
+    holders = ["--y-adversary", "0,1", "--y-adversary", "0,2", "--y-adversaries", '["1,0","1,1","1,2","1,3","2,1","2,2"]']
+    code, out, _ = run(capsys, "validate", "--alpha", "3/10", "--profile", "y" * 16, *holders, *grid)
+    assert code == 0 and out.startswith("y" * 16 + ": the unique stable state") and "η = 10/13" in out
+    code, _, err = run(capsys, "validate", "--alpha", "3/10", "--profile", "y" * 16, "--y-adversary", "9,9", *grid)
+    assert code == 2 and err.startswith("advcoord: error: y_adversary: no agent labelled '9,9'")
+
+
+def test_long_profiles_are_abbreviated_and_printed_once(capsys):
+    code, out, _ = run(capsys, "validate", "--alpha", "1/2", "--profile", "y" * 200, "--y-adversaries",
+                       ",".join(map(str, range(0, 200, 2))))
+    first, second = out.splitlines()[:2]
+    assert code == 0 and first.startswith("y" * 60 + "… (200 agents; --json prints them all)")
+    assert second.endswith("least-welfare stable state the same")

@@ -127,10 +127,10 @@ def _print_graph_worst_case(wc, code: int) -> int:
     g, att, cert = wc.graph, wc.attack, wc.certificate
     print(f"SI on {g.name} ({g.agents} agents, {g.edges} edges)  α = {wc.alpha}  budget {wc.budget}  ties = {wc.ties}")
     print(f"{efficiency_text(wc.efficiency, wc.lower_bound, wc.proven)}   method: {wc.method}")
-    print(f"x-adversaries ({len(att.x_adversaries)}): {', '.join(map(str, att.x_adversaries)) or '-'}")
-    print(f"y-adversaries ({len(att.y_adversaries)}): {', '.join(map(str, att.y_adversaries)) or '-'}")
-    ys = [str(g.labels[i]) for i, c in enumerate(att.profile) if c == "y"]
-    print(f"agents at y in the target ({len(ys)}): {', '.join(ys) or '-'}")
+    print(f"x-adversaries ({len(att.x_adversaries)}): {shown_labels(att.x_adversaries)}")
+    print(f"y-adversaries ({len(att.y_adversaries)}): {shown_labels(att.y_adversaries)}")
+    ys = [g.labels[i] for i, c in enumerate(att.profile) if c == "y"]
+    print(f"agents at y in the target ({len(ys)}): {shown_labels(ys)}")
     bound = "-" if cert.lower_bound is None else f"{cert.lower_bound} ≈ {float(cert.lower_bound):.6f}"
     print(f"certificate: {cert.status.value}, proven lower bound {bound}, {cert.nodes} nodes, "
           f"{cert.solve_seconds:.2f} s {cert.message}".rstrip())
@@ -175,32 +175,74 @@ def realize_command(args) -> int:
         return 0
     print(f"{at.model}  α = {at.alpha}  γ = {at.gamma}  n = {at.n}  ({at.policy.kind} policy, "
           f"{at.adversaries_used} of {at.budget} adversaries)")
-    print(f"target    {at.profile}")
+    print(f"target    {shown_profile(at.profile)}")
     marks = "".join("X" if i in at.x_at_target else "Y" if i in at.y_at_target else "." for i in range(at.n))
-    print(f"at target {marks}   (X/Y: an x/y-adversary on that agent)")
+    print(f"at target {shown_profile(marks)}   (X/Y: an x/y-adversary on that agent)")
     print(f"exact η = {at.efficiency} ≈ {float(at.efficiency):.6f}")
     return 0
 
 
-def _indices(text: str, field: str) -> tuple[int, ...]:
+def _indices(tokens: list, field: str) -> tuple[int, ...]:
+    """Ring agents 0..n−1 named by ``tokens`` (see :func:`_tokens`)."""
     try:
-        return tuple(int(t) for t in text.split(",") if t.strip())
+        return tuple(int(t) for t in tokens)
     except ValueError:
-        raise InvalidInput(field, f"expected comma-separated agent indices, got {text!r}") from None
+        raise InvalidInput(field, f"expected agent indices 0..n−1, got {tokens!r}") from None
 
 
-def _labels(graph, text: str, field: str) -> tuple:
-    """Agent labels from "a,b,3": as written when the graph has that label, else as integers."""
-    known = set(graph.labels)
+def _tokens(text: str, field: str) -> list:
+    """The labels of "a,b,3" or of a JSON list ``["0,1", "0,2"]``."""
+    if not text.lstrip().startswith("["):
+        return [t.strip() for t in text.split(",") if t.strip()]
+    try:
+        items = json.loads(text)
+    except json.JSONDecodeError as err:
+        raise InvalidInput(field, f"expected a JSON list of labels: {err}") from None
+    if not isinstance(items, list) or not all(isinstance(t, (str, int)) and not isinstance(t, bool) for t in items):
+        raise InvalidInput(field, "expected a JSON list of labels (strings or integers)")
+    return items
+
+
+def _labels(graph, tokens: list, field: str) -> tuple:
+    """The graph's agents named by ``tokens``: a label as written (or its text, "0,2" for
+    the grid agent (0, 2)), else the integer it spells."""
     out = []
-    for token in (t.strip() for t in text.split(",") if t.strip()):
-        if token in known:
-            out.append(token)
-        elif token.lstrip("-").isdigit() and int(token) in known:
-            out.append(int(token))
+    for token in tokens:
+        for candidate in (token, int(token) if isinstance(token, str) and token.lstrip("-").isdigit() else None):
+            if candidate is not None:
+                try:
+                    out.append(graph.labels[graph.index(candidate)])
+                    break
+                except InvalidInput:
+                    continue
         else:
             raise InvalidInput(field, f"no agent labelled {token!r} in the graph")
     return tuple(out)
+
+
+PROFILE_SHOWN = 80  # agents of a profile or a list printed in full; --json prints everything
+
+
+def shown_profile(profile: str) -> str:
+    """A profile as printed: whole up to 80 agents, else its start and its length."""
+    if len(profile) <= PROFILE_SHOWN:
+        return profile
+    return f"{profile[:PROFILE_SHOWN - 20]}… ({len(profile)} agents; --json prints them all)"
+
+
+def shown_labels(labels) -> str:
+    """Labels as printed: separated by spaces, one with a space, comma or quote in JSON
+    quotes; past 80 labels, the count of the rest."""
+    from ..graph.read.graphs import label_text
+
+    def one(lab) -> str:
+        text = str(label_text(lab))
+        return json.dumps(text, ensure_ascii=False) if any(c in text for c in ' ,"') or not text else text
+
+    labels = list(labels)
+    head = " ".join(one(lab) for lab in labels[:PROFILE_SHOWN])
+    more = len(labels) - PROFILE_SHOWN
+    return (head + (f" … and {more} more" if more > 0 else "")) or "-"
 
 
 def _policy_from_args(args, n: int) -> Policy:
@@ -208,8 +250,11 @@ def _policy_from_args(args, n: int) -> Policy:
 
     defend = tuple(t.strip() == "1" for t in args.defend.split(",") if t.strip())
     target = args.target or (args.profile if args.kind != "static" else None)
-    return Policy(args.kind, n, _indices(args.x_adversaries, "x-adversaries"),
-                  _indices(args.y_adversaries, "y-adversaries"), target, defend, args.random_count)
+    xs = _indices(args.x_adversary, "x_adversary") + _indices(_tokens(args.x_adversaries, "x_adversaries"),
+                                                               "x_adversaries")
+    ys = _indices(args.y_adversary, "y_adversary") + _indices(_tokens(args.y_adversaries, "y_adversaries"),
+                                                               "y_adversaries")
+    return Policy(args.kind, n, xs, ys, target, defend, args.random_count)
 
 
 def _read_attack(source: str) -> tuple[str, Policy]:
@@ -239,8 +284,11 @@ def validate_command(args) -> int:
         profile, policy = _read_attack(args.attack)
     elif graph is not None:
         profile = args.profile
-        policy = Policy("static", graph.n, _labels(graph, args.x_adversaries, "x-adversaries"),
-                        _labels(graph, args.y_adversaries, "y-adversaries"))
+        xs = _labels(graph, args.x_adversary, "x_adversary") + _labels(
+            graph, _tokens(args.x_adversaries, "x_adversaries"), "x_adversaries")
+        ys = _labels(graph, args.y_adversary, "y_adversary") + _labels(
+            graph, _tokens(args.y_adversaries, "y_adversaries"), "y_adversaries")
+        policy = Policy("static", graph.n, xs, ys)
     else:
         profile, policy = args.profile, _policy_from_args(args, len(args.profile))
     v = validate(alpha=args.alpha, profile=profile, policy=policy, graph=graph)
@@ -248,8 +296,9 @@ def validate_command(args) -> int:
         _dump(validation_json(v))
         return 0
     verdict = "the unique stable state" if v.target_unique else "stable, tied" if v.target_stable else "NOT stable"
-    print(f"{profile}: {verdict} ({v.stable_states} stochastically stable states, {v.method})")
-    print(f"η = {v.efficiency} ≈ {float(v.efficiency):.6f}; least-welfare stable state {v.worst_profile}")
+    print(f"{shown_profile(profile)}: {verdict} ({v.stable_states} stochastically stable states, {v.method})")
+    worst = "the same" if v.worst_profile == profile else shown_profile(v.worst_profile)
+    print(f"η = {v.efficiency} ≈ {float(v.efficiency):.6f}; least-welfare stable state {worst}")
     return 0
 
 
@@ -300,7 +349,7 @@ def simulate_command(args) -> int:
         return 0
     print(f"{attack.model}  α = {attack.alpha}  γ = {attack.gamma}  n = {attack.n}  ({attack.policy.kind}, "
           f"{attack.adversaries_used} of {attack.budget} adversaries)")
-    print(f"target {attack.profile}   exact η = {attack.efficiency} ≈ {float(attack.efficiency):.4f}")
+    print(f"target {shown_profile(attack.profile)}   exact η = {attack.efficiency} ≈ {float(attack.efficiency):.4f}")
     err = "" if res.stderr is None else f" ± {res.stderr:.4f}"
     at = "" if res.time_at_target is None else f", at target {res.time_at_target:.4f} of the time"
     print(f"simulated η = {res.mean_efficiency:.4f}{err} (β = {res.beta:g}, {res.replicas} × {res.steps} steps{at})")

@@ -118,7 +118,12 @@ def _attack_parsers(sub) -> None:
     v.add_argument("--profile", help="the profile, e.g. xxyyyyyyyy (with --kind)")
     v.add_argument("--kind", default="static", choices=["static", "aggressive", "frontier", "aggressive-all-y",
                                                         "random-uninformed"], help="policy kind (with --profile)")
-    v.add_argument("--x-adversaries", default="", help="comma-separated agents with an x-adversary (static)")
+    v.add_argument("--x-adversary", action="append", default=[], metavar="LABEL",
+                   help="an agent with an x-adversary (static; repeat; any label, e.g. a grid's 0,2)")
+    v.add_argument("--y-adversary", action="append", default=[], metavar="LABEL",
+                   help="an agent with a y-adversary (static; repeat)")
+    v.add_argument("--x-adversaries", default="", help="comma-separated agents with an x-adversary (static), or a "
+                                                       "JSON list of labels")
     v.add_argument("--y-adversaries", default="", help="comma-separated agents with a y-adversary (static, "
                                                        "random-uninformed: the fixed set)")
     v.add_argument("--target", help="target profile of a dynamic policy (default: --profile)")

@@ -27,7 +27,7 @@ import numpy as np
 from ...errors import InvalidInput
 from ...model import to_rational
 
-__all__ = ["MAX_GRAPH_NODES", "MAX_GRAPH_EDGES", "FAMILIES", "Graph", "graph_from_networkx", "parse_graph"]
+__all__ = ["MAX_GRAPH_NODES", "MAX_GRAPH_EDGES", "FAMILIES", "Graph", "graph_from_networkx", "label_text", "parse_graph"]
 
 MAX_GRAPH_NODES = 1_000_000
 MAX_GRAPH_EDGES = 5_000_000
@@ -116,7 +116,15 @@ class Graph:
 
     @cached_property
     def _index(self) -> dict:
-        return {lab: i for i, lab in enumerate(self.labels)}
+        """Label → agent, by the label itself and by its text (``"0,2"`` finds ``(0, 2)``)."""
+        index = {label_text(lab): i for i, lab in enumerate(self.labels)}
+        index.update({lab: i for i, lab in enumerate(self.labels)})
+        return index
+
+    @property
+    def label_texts(self) -> tuple:
+        """:func:`label_text` of every agent's label, in agent order."""
+        return tuple(label_text(lab) for lab in self.labels)
 
     def indicator(self, labels, field: str) -> np.ndarray:
         """A 0/1 array marking the agents of ``labels`` (for placements); ``field[k]``
@@ -135,8 +143,10 @@ class Graph:
         return g
 
 
-def _label(node):
-    """A JSON-friendly label: ints and strings as they are, anything else as its text."""
+def label_text(node):
+    """An agent's label as JSON and the command line write it: integers and strings as they
+    are, a tuple (networkx's grids: ``(0, 2)``) as its entries joined by commas (``"0,2"``),
+    anything else as ``str``.  Python keeps the node itself (:attr:`Graph.labels`)."""
     if isinstance(node, (bool, np.bool_)):
         return str(node)
     if isinstance(node, (int, np.integer)):
@@ -146,6 +156,7 @@ def _label(node):
     if isinstance(node, tuple):
         return ",".join(str(x) for x in node)
     return str(node)
+
 
 
 def _scaled_weights(values: list, field: str) -> tuple[np.ndarray, int]:
@@ -209,8 +220,8 @@ def graph_from_networkx(g, name: str = "networkx graph", field: str = "graph", w
         raise InvalidInput(field, "expected an undirected graph")
     if g.is_multigraph():
         raise InvalidInput(field, "multigraphs are refused: give each edge once")
-    labels = [_label(v) for v in g.nodes]
-    if len(set(labels)) != len(labels):
+    labels = [v.item() if isinstance(v, np.generic) else v for v in g.nodes]
+    if len({label_text(v) for v in labels}) != len(labels):
         raise InvalidInput(field, "two agents have the same label once written as text")
     relabel = dict(zip(g.nodes, labels))
     edges = list(g.edges(data=True))

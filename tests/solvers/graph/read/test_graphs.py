@@ -39,9 +39,30 @@ def test_edge_lists_keep_labels_and_isolated_agents():
     assert g.labels == ("z", "a", "b", 3) and g.n == 4 and g.m == 2 and g.degrees.tolist() == [0, 1, 2, 1]
 
 
-def test_networkx_graphs_and_tuple_labels():
+def test_networkx_graphs_keep_their_node_objects_and_write_them_as_text():
     g = parse_graph(nx.grid_2d_graph(2, 2))
-    assert set(g.labels) == {"0,0", "0,1", "1,0", "1,1"} and g.m == 4
+    assert set(g.labels) == {(0, 0), (0, 1), (1, 0), (1, 1)} and g.m == 4
+    assert set(g.label_texts) == {"0,0", "0,1", "1,0", "1,1"}
+    assert g.index((1, 0)) == g.index("1,0")  # the text form names the same agent
+
+
+def test_a_tuple_labelled_graphs_attack_indexes_the_graph():
+    """Issue 21: the attack's labels are the networkx nodes, so G.nodes[v] works on them;
+    JSON writes them in their text form."""
+    import json
+
+    from solvers import protect, worst_case
+    from solvers.report import protection_json, worst_case_json
+
+    G = nx.grid_2d_graph(4, 4)
+    nx.set_node_attributes(G, "sensor", "kind")
+    wc = worst_case("SI", alpha="3/10", budget=8, graph=G)
+    assert wc.proven and len(wc.attack.y_adversaries) == 8
+    assert all(G.nodes[v]["kind"] == "sensor" for v in wc.attack.y_adversaries + wc.attack.x_adversaries)
+    data = json.loads(json.dumps(worst_case_json(wc)))
+    assert data["attack"]["y_adversaries"] == [f"{r},{c}" for r, c in wc.attack.y_adversaries]
+    p = protect(graph=G, alpha="3/10", budget=3, protect=1)
+    assert all(v in G for v in p.protected) and protection_json(p)["protected"] == [f"{r},{c}" for r, c in p.protected]
 
 
 @pytest.mark.parametrize("spec, field", [
