@@ -107,6 +107,10 @@ def check_ring(lim: Limits, n: int | None, field: str = "n") -> None:
         raise InvalidInput(field, f"at most {most} agents in this service, got {n}")
 
 
+_LARGER = ("the server's operator raises it with %s, and the command line and the Python library take graphs "
+           "up to 10^6 agents (docs/limits.md)")
+
+
 def graph_spec(lim: Limits, graph, *, agents_limit: str = "max_graph_agents") -> dict:
     """The solver's specification of a request's graph, refused (422 on graph) over the
     service's agents and edges limits before any work."""
@@ -120,9 +124,10 @@ def graph_spec(lim: Limits, graph, *, agents_limit: str = "max_graph_agents") ->
     most_agents = getattr(cfg, agents_limit)
     if agents > most_agents:
         raise InvalidInput("graph", f"at most {most_agents} agents for this operation in this service, got up to "
-                                    f"{agents}")
+                                    f"{agents}; {_LARGER % ('ADVCOORD_' + agents_limit.upper())}")
     if edges > cfg.max_graph_edges:
-        raise InvalidInput("graph", f"at most {cfg.max_graph_edges} edges in this service, got up to {edges}")
+        raise InvalidInput("graph", f"at most {cfg.max_graph_edges} edges in this service, got up to {edges}; "
+                                    f"{_LARGER % 'ADVCOORD_MAX_GRAPH_EDGES'}")
     return spec
 
 

@@ -196,6 +196,15 @@ def _worst_case_free(args: dict, method: str, time_limit: float, cross_check: bo
                      note=f"the MILP stopped with status {cert.status.value}; answered by the exact method instead")
 
 
+_NOT_ON_A_GRAPH = {
+    "n": "does not apply to a graph: the graph gives the agents",
+    "k": "does not apply to a graph: k is a ring's connectivity, the graph gives the links",
+    "offensive": "does not apply to a graph: it counts the offensive adversary of DI on a ring",
+    "cross_check": "does not apply to a graph: every attack found there is re-validated by a minimum cut, and the "
+                   "certificate says how the answer was proven",
+}
+
+
 def _on_graph(model, alpha, gamma, budget, k, n, ties, method, time_limit, cross_check, offensive, graph):
     from .graph.api import graph_worst_case
 
@@ -205,7 +214,7 @@ def _on_graph(model, alpha, gamma, budget, k, n, ties, method, time_limit, cross
     for field, value, default in (("n", n, None), ("k", k, 1), ("offensive", offensive, "counted"),
                                   ("cross_check", cross_check, False)):
         if value != default:
-            raise InvalidInput(field, "does not apply to a graph (it gives the agents and their links)")
+            raise InvalidInput(field, _NOT_ON_A_GRAPH[field])
     method = _check_method(method)
     alpha, ties = parse_alpha(alpha), parse_ties(ties)
     time_limit, _ = _check_solver_options(time_limit, False)

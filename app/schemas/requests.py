@@ -172,7 +172,7 @@ class PolicyIn(_Strict):
     static placement on the request's graph (agents by label)."""
 
     kind: Literal["static", "aggressive", "frontier", "aggressive-all-y", "random-uninformed"] = Field(
-        description="static: fixed placement; aggressive: Definition 3 aimed at target; frontier / "
+        "static", description="static (the default): fixed placement; aggressive: Definition 3 aimed at target; frontier / "
                     "aggressive-all-y: the dynamic all-y policies; random-uninformed: y_adversaries plus "
                     "random_count drawn each step", examples=["static"])
     x_adversaries: Annotated[list[Label], Field(max_length=100_000, description="agents with an x-adversary "

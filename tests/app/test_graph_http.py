@@ -86,3 +86,30 @@ def test_weighted_edges_over_http(client):
     plain = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "budget": 8,
                                                 "graph": {"family": "les-miserables"}}).json()
     assert not plain["graph"]["weighted"] and "'weight' attribute that this unweighted call does not use" in plain["note"]
+
+
+def test_validate_takes_a_plain_static_placement(client):
+    """Issue 21: {x_adversaries, y_adversaries} is a static placement; kind defaults to static."""
+    grid = {"family": "grid", "rows": 4, "cols": 4}
+    holders = ["0,1", "0,2", "1,0", "1,1", "1,2", "1,3", "2,1", "2,2"]
+    v = client.post("/v1/validate", json={"alpha": "3/10", "profile": "y" * 16, "graph": grid,
+                                          "policy": {"y_adversaries": holders}})
+    assert v.status_code == 200, v.text
+    assert v.json()["target_unique"] and v.json()["efficiency"]["exact"] == "10/13"
+
+
+@pytest.mark.parametrize("extra, words", [
+    ({"n": 4}, "the graph gives the agents"), ({"k": 2}, "k is a ring's connectivity"),
+    ({"offensive": "free"}, "offensive adversary of DI"), ({"cross_check": True}, "re-validated by a minimum cut"),
+])
+def test_each_ring_option_refused_on_a_graph_says_why(client, extra, words):
+    r = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "budget": 2, "graph": SQUARE, **extra})
+    err = r.json()["errors"][0]
+    assert r.status_code == 422 and err["field"] == next(iter(extra)) and words in err["message"], r.text
+
+
+def test_a_graph_over_the_size_limit_names_the_setting_and_the_surfaces_that_take_more(client):
+    r = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "budget": 2,
+                                            "graph": {"family": "ring", "n": 5000}})
+    reason = r.json()["errors"][0]["message"]
+    assert r.status_code == 422 and "ADVCOORD_MAX_GRAPH_MILP_AGENTS" in reason and "command line" in reason
