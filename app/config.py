@@ -58,6 +58,8 @@ class Settings(BaseSettings):
     job_store: str = Field(default_factory=default_job_store, description="the SQLite file of durable jobs")
     dask_scheduler: str | None = Field(None, description="run jobs on this Dask scheduler (tcp://host:8786) "
                                                          "instead of a local cluster")
+    dask_dashboard: str | None = Field(None, description="the local Dask cluster's dashboard address (:8787); "
+                                                         "none by default")
     dask_workers: int = Field(2, ge=1, le=256, description="worker processes of the local Dask cluster")
     job_batch_s: float = Field(1.0, gt=0, le=60, description="estimated seconds of work per Dask task")
     job_case_time_limit_s: float = Field(MAX_TIME_LIMIT, gt=0, le=MAX_TIME_LIMIT,

@@ -66,6 +66,7 @@ def create_app(config: Settings = settings, *, start_workers: bool = True) -> Fa
     async def lifespan(app: FastAPI):
         app.state.store = store = JobStore(config.job_store)
         app.state.runner = runner = SweepRunner(store, scheduler=config.dask_scheduler, workers=config.dask_workers,
+                                                dashboard=config.dask_dashboard,
                                                 batch_seconds=config.job_batch_s)
         if start_workers:
             pool.start_in_background()  # /healthz answers now, /readyz once a worker is warm

@@ -230,3 +230,13 @@ def test_long_profiles_are_abbreviated_and_printed_once(capsys):
     first, second = out.splitlines()[:2]
     assert code == 0 and first.startswith("y" * 60 + "… (200 agents; --json prints them all)")
     assert second.endswith("least-welfare stable state the same")
+
+
+def test_a_closed_pipe_ends_the_command_quietly():
+    """`advcoord ... | head` closes stdout early: no traceback, no 'Broken pipe' message."""
+    import subprocess
+    import sys
+
+    cmd = f"{sys.executable} -m solvers.cli curve --model SI --alpha 1/2 --points 2001 --csv | head -c 20"
+    done = subprocess.run(["bash", "-o", "pipefail", "-c", cmd], capture_output=True, text=True)
+    assert done.stdout.startswith("gamma,") and done.stderr == "" and done.returncode == 0

@@ -68,6 +68,8 @@ def test_jobs_list_follow_and_results_talk_to_a_running_service(tmp_path, capsys
     proc = _server(tmp_path / "jobs.sqlite3", port)
     try:
         _wait_up(base, proc)
+        assert main(["jobs", "list", "--url", base]) == 0
+        assert capsys.readouterr().out == f"no jobs on {base}\n"
         job_id = _call("POST", f"{base}/v1/jobs", {"operation": "worst-case", "base": {"model": "SI"},
                                                     "grid": {"alpha": ["3/10", "1/2"], "gamma": ["0", "3/5"]}})["id"]
         assert main(["jobs", "follow", job_id, "--url", base]) == 0
@@ -79,8 +81,9 @@ def test_jobs_list_follow_and_results_talk_to_a_running_service(tmp_path, capsys
     finally:
         _kill_group(proc)
     text = capsys.readouterr()
-    assert f"{job_id}  done" in text.out
-    assert "has already ended" in text.err and "404: id: no job 0123456789abcdef" in text.err
+    assert f"{job_id}  done" in text.out and "ETA" not in text.out and "nan" not in text.out + text.err
+    assert f"advcoord: error: id: job {job_id} has already ended (done)\n" in text.err
+    assert "advcoord: error: id: no job 0123456789abcdef" in text.err
     rows = list(csv.DictReader(out.open()))
     assert {(r["alpha"], r["gamma"]): r["efficiency"] for r in rows} == EXPECTED
 

@@ -11,6 +11,7 @@ command loads the modules it needs when it runs.
 from __future__ import annotations
 
 import json
+import os
 import sys
 from importlib import import_module
 
@@ -44,6 +45,10 @@ def main(argv: list[str] | None = None) -> int:
     try:
         module, name = _HANDLERS[args.command]
         return getattr(import_module(f".{module}", __package__), name)(args) or 0
+    except BrokenPipeError:  # `advcoord ... | head` closed the pipe: stop quietly
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())  # Python would flush to the closed pipe at exit
+        return 0
     except InvalidInput as err:
         print(f"advcoord: error: {err}", file=sys.stderr)
         return EXIT_INVALID

@@ -23,7 +23,11 @@ class Progress:
         self.start = time.perf_counter()
         self.last_line, self.last_tenth = 0.0, -1
 
-    def update(self, done: int, total: int, label: str = "") -> None:
+    def update(self, done: int, total: int, label: str = "", *, elapsed: float | None = None) -> None:
+        """``elapsed``: seconds the work has already run when it started before this
+        process watched it (a job followed), else counted from this object's creation."""
+        if elapsed is not None:
+            self.start = time.perf_counter() - elapsed
         if self.plain:
             self._line(done, total, label)
             return
@@ -32,6 +36,8 @@ class Progress:
 
             self.bar = tqdm(total=total, desc=self.description, unit=self.unit, unit_scale=True,
                             file=self.stream, dynamic_ncols=True)
+        if elapsed is not None:
+            self.bar.start_t = self.bar._time() - elapsed
         self.bar.set_postfix_str(label, refresh=False)
         self.bar.update(done - self.bar.n)
 
@@ -42,10 +48,10 @@ class Progress:
             return
         self.last_line, self.last_tenth = now, tenth
         elapsed = now - self.start
-        eta = elapsed * (total - done) / done if done else float("nan")
+        eta = f", ETA {elapsed * (total - done) / done:.1f} s" if 0 < done < total else ""
         extra = f" {label}" if label else ""
         print(f"{self.description}: {done}/{total} {self.unit}s ({100 * done / max(total, 1):.0f} %), "
-              f"{elapsed:.1f} s elapsed, ETA {eta:.1f} s{extra}", file=self.stream, flush=True)
+              f"{elapsed:.1f} s elapsed{eta}{extra}", file=self.stream, flush=True)
 
     def close(self) -> None:
         if self.bar is not None:

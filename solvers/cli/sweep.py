@@ -102,16 +102,22 @@ def _http(method: str, url: str) -> tuple[int, bytes]:
             detail = json.loads(body)["detail"]
         except (ValueError, KeyError):
             detail = body.decode(errors="replace")
-        raise InvalidInput("id" if err.code in (404, 409) else "url", f"{err.code}: {detail}") from None
+        if err.code in (404, 409):  # the server's detail already reads "id: job … has already ended (done)"
+            field, _, reason = str(detail).partition(": ")
+            raise InvalidInput("id", reason if field == "id" and reason else str(detail)) from None
+        raise InvalidInput("url", f"{err.code}: {detail}") from None
     except urllib.error.URLError as err:
         raise InvalidInput("url", f"cannot reach {url}: {err.reason}") from None
 
 
 def _line(job: dict) -> str:
+    """One job as a line: id, state, operation, cases done, errors, time run, and the ETA
+    while it runs and one is known."""
     p = job["progress"]
-    eta = "" if job["eta_s"] is None else f", ETA {job['eta_s']:.0f} s"
+    eta = f", ETA {job['eta_s']:.0f} s" if job["state"] == "running" and job.get("eta_s") is not None else ""
+    ran = f", {job['elapsed_s']:.1f} s" if job.get("started") is not None else ""
     return (f"{job['id']}  {job['state']:<9} {job['operation']:<16} {p['done']}/{p['total']} "
-            f"({p['failed']} errors){eta}")
+            f"({p['failed']} errors){ran}{eta}")
 
 
 def _follow(base: str, job_id: str) -> int:
@@ -119,7 +125,8 @@ def _follow(base: str, job_id: str) -> int:
     try:
         while True:
             job = json.loads(_http("GET", f"{base}/v1/jobs/{job_id}")[1])
-            bar.update(job["progress"]["done"], job["progress"]["total"])
+            bar.update(job["progress"]["done"], job["progress"]["total"],
+                       elapsed=job["elapsed_s"] if job.get("started") is not None else None)
             if job["state"] in _FINAL:
                 break
             time.sleep(0.5)
@@ -134,8 +141,11 @@ def jobs_command(args) -> int:
     if args.action != "list" and not args.id:
         raise InvalidInput("id", f"`jobs {args.action}` needs the job's id")
     if args.action == "list":
-        for job in json.loads(_http("GET", f"{base}/v1/jobs")[1])["jobs"]:
+        jobs = json.loads(_http("GET", f"{base}/v1/jobs")[1])["jobs"]
+        for job in jobs:
             print(_line(job))
+        if not jobs:
+            print(f"no jobs on {base}")
     elif args.action == "show":
         print(json.dumps(json.loads(_http("GET", f"{base}/v1/jobs/{args.id}")[1]), indent=2))
     elif args.action == "follow":

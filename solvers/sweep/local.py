@@ -54,7 +54,8 @@ def run_sweep(spec, *, store_path: str | None = None, scheduler: str | None = No
         store_path = os.path.join(tempfile.mkdtemp(prefix="advcoord-sweep-"), "jobs.sqlite3")
     store = JobStore(store_path)
     job_id = store.create(op, spec, cases)
-    runner = SweepRunner(store, scheduler=scheduler, workers=workers, batch_seconds=batch_seconds)
+    runner = SweepRunner(store, scheduler=scheduler, workers=workers, batch_seconds=batch_seconds,
+                         dashboard=os.environ.get("ADVCOORD_DASK_DASHBOARD"))
     start = time.perf_counter()
     try:
         runner.submit(job_id)

@@ -104,11 +104,13 @@ class _Feed:
 
 class SweepRunner:
     """Runs the jobs of ``store`` on a Dask cluster: a ``LocalCluster`` of ``workers``
-    processes (one thread each) started on first use, or the scheduler at ``scheduler``."""
+    processes (one thread each) started on first use, or the scheduler at ``scheduler``.
+    The local cluster has no dashboard unless ``dashboard`` gives its address (``:8787``)."""
 
     def __init__(self, store: JobStore, *, scheduler: str | None = None, workers: int = 2,
-                 batch_seconds: float = 1.0):
+                 batch_seconds: float = 1.0, dashboard: str | None = None):
         self.store, self.scheduler, self.workers, self.batch_seconds = store, scheduler, workers, batch_seconds
+        self.dashboard = dashboard or None
         self._cluster = None
         self._client = None
         self._lock = threading.Lock()
@@ -135,7 +137,7 @@ class SweepRunner:
         else:
             with dask.config.set(_WORKER_CONFIG):
                 self._cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
-                                             dashboard_address=None, silence_logs=logging.ERROR, scheduler_port=0)
+                                             dashboard_address=self.dashboard, silence_logs=logging.ERROR, scheduler_port=0)
             client = Client(self._cluster)
             client.run(warm_up)
         client.subscribe_topic(PROGRESS_TOPIC, self._on_progress)
