@@ -248,5 +248,6 @@ class AttackFigureRequest(_Strict):
     protected: Annotated[list[Label], Field(max_length=100_000, description="agents the defender protects (ringed "
                                             "in green), e.g. a /v1/protect answer's protected", examples=[["b"]])] = []
     title: Annotated[StrictStr, Field(max_length=200, description="the picture's title", examples=["my attack"])] = ""
+    labels: StrictBool = Field(False, description="write each agent's label beside it (graphs of at most 500 agents)")
     width: Annotated[StrictInt, Field(ge=200, le=4000, description="pixels at 100 dpi", examples=[800])] = 800
     height: Annotated[StrictInt, Field(ge=150, le=4000, description="pixels at 100 dpi", examples=[800])] = 800

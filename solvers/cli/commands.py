@@ -63,7 +63,7 @@ def worst_case_command(args) -> int:
                     offensive=args.offensive, graph=graph, budget=args.budget)
     code = 0 if wc.proven else EXIT_NOT_PROVEN
     if args.picture:
-        _picture(args.picture, graph, wc)
+        _picture(args.picture, graph, wc, args.labels)
     if args.json:
         _dump(worst_case_json(wc))
         return code
@@ -99,7 +99,7 @@ def _with_note(wc, code: int) -> int:
     return code
 
 
-def _picture(path: str, graph, wc) -> None:
+def _picture(path: str, graph, wc, labels: bool = False) -> None:
     from ..graph.draw.pictures import render_attack
 
     if graph is None:
@@ -108,7 +108,7 @@ def _picture(path: str, graph, wc) -> None:
     fmt = Path(path).suffix.lstrip(".").lower()
     att = wc.attack
     data = render_attack(graph, att.profile, [graph.index(x) for x in att.x_adversaries],
-                         [graph.index(y) for y in att.y_adversaries], fmt=fmt,
+                         [graph.index(y) for y in att.y_adversaries], fmt=fmt, labels=labels,
                          title=f"{graph.name}: SI, α = {wc.alpha}, {wc.budget} adversaries: η "
                                + (f"= {wc.efficiency}" if wc.proven else
                                   f"∈ [{wc.lower_bound or 0}, {wc.efficiency}] (not proven)"))

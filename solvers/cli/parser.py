@@ -84,6 +84,7 @@ def _worst_case_parser(sub) -> None:
     p.add_argument("--budget", type=int, help="on a graph: the number of adversaries (instead of --gamma)")
     _graph_options(p)
     p.add_argument("--picture", help="on a graph: write a picture of the attack (.png, .svg or .pdf)")
+    p.add_argument("--labels", action="store_true", help="with --picture: write each agent's label beside it")
     p.add_argument("--method", default="auto", choices=["auto", "milp", "exact"],
                    help="auto: on a ring the MILP, the exact method if it does not prove its answer; on a graph "
                         "a forest's or cycle's dynamic program, else attacks then the MILP; exact: the dynamic "
@@ -207,6 +208,7 @@ def _protect_parser(sub) -> None:
     p.add_argument("--time-limit", type=float, default=60.0, help="seconds for the whole call")
     _graph_options(p)
     p.add_argument("--picture", help="write the graph with the protected agents and the attack left (.png/.svg/.pdf)")
+    p.add_argument("--labels", action="store_true", help="with --picture: write each agent's label beside it")
     p.add_argument("--figure", help="with --up-to: write V(K) against K (.png/.svg/.pdf)")
     p.add_argument("--csv", help="with --up-to: write one row per K to this file")
     p.add_argument("--json", action="store_true", help="print the result as JSON (the HTTP API's shape)")

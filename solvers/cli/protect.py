@@ -50,7 +50,7 @@ def protect_command(args) -> int:
         steps = (protect(protect=args.protect, **kwargs),)
     last = steps[-1]
     if args.picture:
-        _picture(args.picture, graph, last)
+        _picture(args.picture, graph, last, args.labels)
     if args.json:
         _dump(protection_curve_json(curve) if args.up_to else protection_json(last))
     else:
@@ -68,13 +68,13 @@ def protect_command(args) -> int:
     return 0 if all(p.proven for p in steps) else EXIT_NOT_PROVEN
 
 
-def _picture(path: str, graph, p) -> None:
+def _picture(path: str, graph, p, labels: bool = False) -> None:
     from ..graph.draw.pictures import render_attack
 
     att = p.attack
     data = render_attack(graph, att.profile, [graph.index(x) for x in att.x_adversaries],
                          [graph.index(y) for y in att.y_adversaries], fmt=_fmt(path, "picture"),
-                         protected=[graph.index(v) for v in p.protected],
+                         protected=[graph.index(v) for v in p.protected], labels=labels,
                          title=f"{graph.name}: {len(p.protected)} protected (K = {p.protect}), {p.budget} adversaries, α = {p.alpha}: "
                                f"V = {p.efficiency}" + ("" if p.proven else " (NOT PROVEN)"))
     Path(path).write_bytes(data)

@@ -51,7 +51,8 @@ def _attack_figure(p: dict) -> dict:
     xs = [g.index(a) for a in p["x_adversaries"]]
     ys = [g.index(a) for a in p["y_adversaries"]]
     return {"data": render_attack(g, p["profile"], xs, ys, title=p["title"], fmt=p["fmt"], width=p["width"],
-                                  height=p["height"], protected=[g.index(a) for a in p["protected"]])}
+                                  height=p["height"], protected=[g.index(a) for a in p["protected"]],
+                                  labels=p.get("labels", False))}
 
 
 def _simulate_graph(p: dict) -> dict:

@@ -18,7 +18,7 @@ from ...ring.figure import FORMATS  # noqa: E402
 from ..read.graphs import Graph  # noqa: E402
 from .layout import MAX_DRAW_AGENTS, layout  # noqa: E402
 
-__all__ = ["MAX_DRAW_AGENTS", "edge_widths", "layout", "render_attack", "render_protection_curve"]
+__all__ = ["MAX_DRAW_AGENTS", "MAX_LABELLED_AGENTS", "edge_widths", "layout", "render_attack", "render_protection_curve"]
 _X, _Y, _PROTECTED = "#1f77b4", "#ff7f0e", "#2ca02c"
 
 
@@ -30,15 +30,27 @@ def edge_widths(graph: Graph) -> np.ndarray | float:
     return np.clip(0.8 * r / r.mean(), 0.3, 5.0)
 
 
+MAX_LABELLED_AGENTS = 500  # more labels than this would cover the drawing
+
+
 def render_attack(graph: Graph, profile: str, x_adversaries, y_adversaries, *, title: str = "", fmt: str = "png",
-                  width: int = 800, height: int = 800, protected=()) -> bytes:
+                  width: int = 800, height: int = 800, protected=(), labels: bool = False) -> bytes:
     """The attack as ``fmt`` bytes; adversaries and ``protected`` agents by agent index (the
-    protected ones ringed in green), ``profile`` in agent order."""
+    protected ones ringed in green), ``profile`` in agent order; ``labels`` writes each
+    agent's label beside it (at most 500 agents).  The legend sits in a strip below the
+    drawing, so it covers no agent."""
     if fmt not in FORMATS:
         raise InvalidInput("format", f"must be one of {', '.join(FORMATS)}, got {fmt!r}")
+    if labels and graph.n > MAX_LABELLED_AGENTS:
+        raise InvalidInput("labels", f"labels are drawn for at most {MAX_LABELLED_AGENTS} agents, the graph has "
+                                     f"{graph.n}")
     pos = layout(graph)
     dpi = 100
-    fig, ax = plt.subplots(figsize=(width / dpi, height / dpi), dpi=dpi)
+    fig = plt.figure(figsize=(width / dpi, height / dpi), dpi=dpi)
+    entries = 5 if len(protected) else 4
+    columns = max(1, min(entries, width // 140))
+    strip = min(0.3, (16 + 18 * -(-entries // columns)) / height)  # the legend's rows, in figure height
+    ax = fig.add_axes((0.02, strip, 0.96, 0.94 - strip))
     try:
         seg = pos[graph.edges]
         ax.add_collection(matplotlib.collections.LineCollection(seg, colors="#999999", linewidths=edge_widths(graph),
@@ -58,15 +70,30 @@ def render_attack(graph: Graph, profile: str, x_adversaries, y_adversaries, *, t
                        zorder=2)
             handles.append(plt.Line2D([], [], marker="o", ls="", markerfacecolor="none", markeredgecolor=_PROTECTED,
                                       markeredgewidth=2, label="protected agent"))
-        ax.legend(handles=handles, loc="lower left", fontsize=8)
+        if labels:
+            _labels(ax, graph, pos)
+        fig.legend(handles=handles, loc="lower center", ncol=columns, fontsize=8, frameon=False,
+                   bbox_to_anchor=(0.5, 0.0), handletextpad=0.3, columnspacing=1.2)
         ax.set_title(title, fontsize=10)
         ax.set_aspect("equal")
         ax.axis("off")
         buf = io.BytesIO()
-        fig.savefig(buf, format=fmt, dpi=dpi)
+        with matplotlib.rc_context({"svg.fonttype": "none"}):  # SVG text stays text (searchable, smaller)
+            fig.savefig(buf, format=fmt, dpi=dpi)
     finally:
         plt.close(fig)
     return buf.getvalue()
+
+
+def _labels(ax, graph: Graph, pos: np.ndarray) -> None:
+    """Each agent's label (its text form), just above and right of it."""
+    from ..read.graphs import label_text
+
+    spread = np.ptp(pos, axis=0).max() or 1.0
+    size = max(5, min(9, 900 / max(graph.n, 1)))
+    for (x, y), lab in zip(pos, graph.labels):
+        ax.annotate(str(label_text(lab)), (x, y), xytext=(x + 0.022 * spread, y + 0.022 * spread), fontsize=size,
+                    zorder=5, color="#222222")
 
 
 def _adversaries(ax, pos, agents, color, size):

@@ -73,12 +73,21 @@ class ProtectionCurve:
     steps: tuple[Protection, ...]
 
     def csv(self) -> str:
-        """One row per K: exact values as p/q beside floats, the protected labels joined by ';'."""
-        lines = ["protect,efficiency,efficiency_float,upper_bound,proven,protected,seconds"]
+        """One row per K: exact values as p/q beside floats, the protected labels (their text,
+        a grid's "0,2") joined by ';', quoted as CSV needs; a newline after every row."""
+        import csv
+        import io
+
+        from ..read.graphs import label_text
+
+        out = io.StringIO()
+        writer = csv.writer(out, lineterminator="\n")
+        writer.writerow(["protect", "efficiency", "efficiency_float", "upper_bound", "proven", "protected", "seconds"])
         for s in self.steps:
-            lines.append(f"{s.protect},{s.efficiency},{float(s.efficiency):.6f},{s.upper_bound},"
-                         f"{str(s.proven).lower()},{';'.join(map(str, s.protected))},{s.seconds:.3f}")
-        return "\n".join(lines) + "\n"
+            writer.writerow([s.protect, s.efficiency, f"{float(s.efficiency):.6f}", s.upper_bound,
+                             str(s.proven).lower(), ";".join(str(label_text(v)) for v in s.protected),
+                             f"{s.seconds:.3f}"])
+        return out.getvalue()
 
 
 def _check_protect(value: object, graph: Graph, field: str = "protect") -> int:

@@ -148,3 +148,19 @@ def test_a_cutoff_at_or_below_the_worst_case_proves_only_the_cutoff(cutoff, stat
     assert solve_graph(g, Fraction(1, 2), 5, "adversary", protected=mask).attack.efficiency == Fraction(2, 3)
     sol = solve_graph(g, Fraction(1, 2), 5, "adversary", protected=mask, cutoff=cutoff)
     assert sol.certificate.status.value == status and sol.certificate.lower_bound == bound
+
+
+def test_csv_quotes_labels_with_commas_and_ends_with_a_newline():
+    import csv
+    import io
+
+    import networkx as nx
+
+    ring = nx.relabel_nodes(nx.cycle_graph(12), lambda i: (i, 0))  # tuple labels, written "i,0"
+    curve = protection_curve(alpha="1/2", budget=5, graph=ring, max_protect=3)
+    text = curve.csv()
+    rows = list(csv.DictReader(io.StringIO(text)))
+    assert text.endswith("\n") and [r["protect"] for r in rows] == ["0", "1", "2", "3"]
+    assert [r["efficiency"] for r in rows] == ["13/18", "13/18", "13/18", "1"]  # three guards hold the ring
+    protected = rows[3]["protected"].split(";")
+    assert len(protected) == 3 and all(p.endswith(",0") for p in protected)
