@@ -72,6 +72,7 @@ class WorstCase:
     offensive_adversaries: int = 0  # finite DI aggressive: Definition 3's offensive one (not in patterns)
     graph: object | None = None  # on a graph: its GraphInfo (name, agents, edges)
     attack: object | None = None  # on a graph: the LabelledAttack (target, adversaries by label)
+    protected: tuple | None = None  # on a graph: the agents no adversary could take (labels), if any
     note: str = ""  # why the method differs from the one asked for, or why it is not proven
 
     @property
@@ -121,7 +122,7 @@ def _check(model, alpha, gamma, k, n, ties, method):
 def worst_case(model: str, *, alpha: object, gamma: object = None, k: int = 1, n: int | None = None,
                ties: str = "adversary", method: str = "auto", time_limit: float = DEFAULT_TIME_LIMIT,
                cross_check: bool = False, offensive: str = "counted", graph: object = None,
-               budget: int | None = None, weight: str | None = None) -> WorstCase:
+               budget: int | None = None, weight: str | None = None, protected: Iterable | None = None) -> WorstCase:
     """The exact worst-case efficiency of log-linear learning under attack.
 
     ``model`` ∈ {SI, DI, SU, DU}; ``n=None`` gives the n → ∞ bound (Theorems 2.1, 2.2, 3.1,
@@ -141,14 +142,18 @@ def worst_case(model: str, *, alpha: object, gamma: object = None, k: int = 1, n
     by the bilevel MILP (``method`` "milp"); the result's ``attack`` gives the target and
     the adversaries by the agents' labels.  ``weight`` names the edge attribute holding
     edge weights (the networkx way; None: the unweighted game), see :mod:`solvers.graph`.
+    ``protected`` (labels, on a graph) are agents no adversary can take: the worst case
+    left when the defender protects them, equal to :func:`~solvers.protect`'s V for that set.
     """
     if graph is not None:
         from .graph.read.graphs import parse_graph
 
         return _on_graph(model, alpha, gamma, budget, k, n, ties, method, time_limit, cross_check, offensive,
-                         parse_graph(graph, weight=weight))
+                         parse_graph(graph, weight=weight), protected)
     if weight is not None:
         raise InvalidInput("weight", "edge weights apply to a graph (give graph=)")
+    if protected is not None:
+        raise InvalidInput("protected", "protected agents apply to a graph (give graph=); on a ring see protect()")
     if budget is not None:
         raise InvalidInput("budget", "an integer budget is for graphs; on rings give gamma (and n)")
     if gamma is None:
@@ -205,7 +210,7 @@ _NOT_ON_A_GRAPH = {
 }
 
 
-def _on_graph(model, alpha, gamma, budget, k, n, ties, method, time_limit, cross_check, offensive, graph):
+def _on_graph(model, alpha, gamma, budget, k, n, ties, method, time_limit, cross_check, offensive, graph, protected):
     from .graph.api import graph_worst_case
 
     model = parse_model(model)
@@ -218,7 +223,7 @@ def _on_graph(model, alpha, gamma, budget, k, n, ties, method, time_limit, cross
     method = _check_method(method)
     alpha, ties = parse_alpha(alpha), parse_ties(ties)
     time_limit, _ = _check_solver_options(time_limit, False)
-    fields = graph_worst_case(alpha, gamma, budget, graph, ties, method, time_limit)
+    fields = graph_worst_case(alpha, gamma, budget, graph, ties, method, time_limit, protected)
     return WorstCase(model="SI", alpha=alpha, k=1, n=None, ties=ties, patterns=(), policy="static", **fields)
 
 

@@ -92,6 +92,7 @@ def worst_case_json(wc: WorstCase) -> dict:
         "certificate": None if wc.certificate is None else certificate_json(wc.certificate),
         "graph": None if wc.graph is None else graph_info_json(wc.graph),
         "attack": None if wc.attack is None else graph_attack_json(wc.attack),
+        "protected": None if wc.protected is None else _labels_json(wc.protected),
     }
 
 

@@ -53,3 +53,12 @@ def test_not_proven_exits_3(capsys):
 def test_bad_input_exits_2(capsys, argv, field):
     code, _, err = run(capsys, "protect", *argv)
     assert code == 2 and f"error: {field}:" in err, err
+
+
+def test_worst_case_with_protected_agents_on_the_command_line(capsys):
+    ring = ["--family", "ring", "--param", "n=12", "--alpha", "1/2", "--budget", "5"]
+    assert main(["worst-case", "--model", "SI", *ring, "--protected", "0", "--protected", "5", "--protected", "7"]) == 0
+    out = capsys.readouterr().out
+    assert "efficiency = 1 " in out and "protected (3): 0 5 7" in out
+    assert main(["worst-case", "--model", "SI", "--alpha", "1/2", "--gamma", "1/2", "--protected", "0"]) == 2
+    assert capsys.readouterr().err.startswith("advcoord: error: protected: protected agents apply to a graph")

@@ -117,6 +117,9 @@ class WorstCaseRequest(_Strict):
     budget: Annotated[StrictInt, Field(ge=0, le=1_000_000, description="on a graph: the number of adversaries "
                                        "(instead of gamma)", examples=[5])] | None = None
     graph: GraphIn | None = Field(None, description="solve SI on this graph instead of a ring")
+    protected: Annotated[list[Label], Field(max_length=100_000, description="on a graph: agents no adversary may "
+                                            "take (the defender protects them): the worst case that is left, "
+                                            "/v1/protect's V for this set", examples=[["Medici"]])] | None = None
     k: K = 1
     n: RingN | None = None
     ties: Ties = "adversary"

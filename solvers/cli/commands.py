@@ -58,9 +58,12 @@ def graph_from_args(args):
 
 def worst_case_command(args) -> int:
     graph = graph_from_args(args)
+    if args.protected is not None and graph is None:
+        raise InvalidInput("protected", "protected agents apply to a graph (give --graph or --family)")
+    protected = None if args.protected is None else _labels(graph, args.protected, "protected")
     wc = worst_case(args.model, alpha=args.alpha, gamma=args.gamma, k=args.k, n=args.n, ties=args.ties,
                     method=args.method, time_limit=args.time_limit, cross_check=args.cross_check,
-                    offensive=args.offensive, graph=graph, budget=args.budget)
+                    offensive=args.offensive, graph=graph, budget=args.budget, protected=protected)
     code = 0 if wc.proven else EXIT_NOT_PROVEN
     if args.picture:
         _picture(args.picture, graph, wc, args.labels)
@@ -127,6 +130,8 @@ def _print_graph_worst_case(wc, code: int) -> int:
     g, att, cert = wc.graph, wc.attack, wc.certificate
     print(f"SI on {g.name} ({g.agents} agents, {g.edges} edges)  α = {wc.alpha}  budget {wc.budget}  ties = {wc.ties}")
     print(f"{efficiency_text(wc.efficiency, wc.lower_bound, wc.proven)}   method: {wc.method}")
+    if wc.protected is not None:
+        print(f"protected ({len(wc.protected)}): {shown_labels(wc.protected)}")
     print(f"x-adversaries ({len(att.x_adversaries)}): {shown_labels(att.x_adversaries)}")
     print(f"y-adversaries ({len(att.y_adversaries)}): {shown_labels(att.y_adversaries)}")
     ys = [g.labels[i] for i, c in enumerate(att.profile) if c == "y"]

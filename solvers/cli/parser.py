@@ -83,6 +83,9 @@ def _worst_case_parser(sub) -> None:
     p.add_argument("--gamma", help="budget: fraction γ ∈ [0,1] of the agents, e.g. 3/5")
     p.add_argument("--budget", type=int, help="on a graph: the number of adversaries (instead of --gamma)")
     _graph_options(p)
+    p.add_argument("--protected", action="append", default=None, metavar="LABEL",
+                   help="on a graph: an agent no adversary may take (repeat): the worst case left when the "
+                        "defender protects these agents")
     p.add_argument("--picture", help="on a graph: write a picture of the attack (.png, .svg or .pdf)")
     p.add_argument("--labels", action="store_true", help="with --picture: write each agent's label beside it")
     p.add_argument("--method", default="auto", choices=["auto", "milp", "exact"],

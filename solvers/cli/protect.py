@@ -7,7 +7,7 @@ from pathlib import Path
 from ..errors import InvalidInput
 from ..graph.protect.api import protect, protection_curve
 from ..report import protection_curve_json, protection_json
-from .commands import _dump, graph_from_args
+from .commands import _dump, graph_from_args, shown_labels
 from .exits import EXIT_NOT_PROVEN
 
 __all__ = ["protect_command"]
@@ -24,7 +24,7 @@ def _fmt(path: str, field: str) -> str:
 
 def _print(p) -> None:
     status = "proven" if p.proven else f"NOT PROVEN ({p.status.value}), at most {p.upper_bound}"
-    who = ", ".join(map(str, p.protected)) or "nobody"
+    who = shown_labels(p.protected) if p.protected else "nobody"
     print(f"K = {p.protect}: V = {p.efficiency} ≈ {float(p.efficiency):.6f} ({status}); protect: {who}; "
           f"{len(p.rounds)} rounds, {p.seconds:.2f} s")
 
@@ -61,8 +61,8 @@ def protect_command(args) -> int:
         for p in steps:
             _print(p)
         att = last.attack
-        print(f"attack left: y-adversaries {', '.join(map(str, att.y_adversaries)) or '-'}; "
-              f"x-adversaries {', '.join(map(str, att.x_adversaries)) or '-'}; η = {att.efficiency}")
+        print(f"attack left: y-adversaries {shown_labels(att.y_adversaries)}; "
+              f"x-adversaries {shown_labels(att.x_adversaries)}; η = {att.efficiency}")
         if last.note:
             print(f"note: {last.note}")
     return 0 if all(p.proven for p in steps) else EXIT_NOT_PROVEN

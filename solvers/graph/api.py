@@ -70,14 +70,23 @@ def labelled_attack(graph: Graph, att) -> LabelledAttack:
                           tuple(labels[i] for i in att.y_adversaries), att.efficiency, att.unique)
 
 
-def graph_worst_case(alpha: Fraction, gamma, budget, graph, ties: str, method: str, time_limit: float) -> dict:
-    """The fields of a WorstCase for SI on ``graph`` (model and options already checked)."""
+def graph_worst_case(alpha: Fraction, gamma, budget, graph, ties: str, method: str, time_limit: float,
+                     protected=None) -> dict:
+    """The fields of a WorstCase for SI on ``graph`` (model and options already checked);
+    ``protected``: labels of agents no adversary may take."""
     g = parse_graph(graph)
     gam, b = graph_budget(gamma, budget, g)
-    if method == "exact" and not (is_forest(g) or ring_cycle(g)):
+    mask = None
+    if protected is not None:
+        if isinstance(protected, (str, bytes)) or not hasattr(protected, "__iter__"):
+            raise InvalidInput("protected", f"expected a list of agent labels, got {protected!r}")
+        mask = g.indicator(list(protected), "protected")
+    cycle_ok = ring_cycle(g) and mask is None
+    if method == "exact" and not (is_forest(g) or cycle_ok):
         raise InvalidInput("method", "exact on a graph is a dynamic program for forests and single unweighted cycles "
-                                     f"of at most {MAX_FINITE_N} agents, and this graph is neither: use auto or milp")
-    sol = solve_si(g, alpha, b, ties, time_limit=time_limit, method=method)
+                                     f"of at most {MAX_FINITE_N} agents (with protected agents: forests), and this "
+                                     "graph is neither: use auto or milp")
+    sol = solve_si(g, alpha, b, ties, time_limit=time_limit, method=method, protected=mask)
     cert, att = sol.certificate, sol.attack
     proven = cert.status is Status.OPTIMAL
     used = len(att.x_adversaries) + len(att.y_adversaries)
@@ -94,7 +103,8 @@ def graph_worst_case(alpha: Fraction, gamma, budget, graph, ties: str, method: s
     return dict(method=method, gamma=gam, efficiency=att.efficiency,
                 budget=b, adversaries_used=used,
                 adversaries_per_agent=Fraction(used, g.n), certificate=cert, proven=proven, note=note,
-                graph=GraphInfo(g.name, g.n, g.m, g.labels, g.weighted), attack=labelled_attack(g, att))
+                graph=GraphInfo(g.name, g.n, g.m, g.labels, g.weighted), attack=labelled_attack(g, att),
+                protected=None if mask is None else tuple(g.labels[i] for i in np.flatnonzero(mask)))
 
 
 def with_weight_note(note: str, graph: Graph) -> str:

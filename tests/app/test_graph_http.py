@@ -113,3 +113,15 @@ def test_a_graph_over_the_size_limit_names_the_setting_and_the_surfaces_that_tak
                                             "graph": {"family": "ring", "n": 5000}})
     reason = r.json()["errors"][0]["message"]
     assert r.status_code == 422 and "ADVCOORD_MAX_GRAPH_MILP_AGENTS" in reason and "command line" in reason
+
+
+def test_worst_case_with_protected_agents_over_http(client):
+    body = {"model": "SI", "alpha": "1/2", "budget": 5, "graph": {"family": "ring", "n": 12}}
+    p = client.post("/v1/protect", json={"alpha": "1/2", "budget": 5, "graph": {"family": "ring", "n": 12},
+                                         "protect": 3}).json()
+    wc = client.post("/v1/worst-case", json={**body, "protected": p["protected"]}).json()
+    assert wc["proven"] and wc["protected"] == p["protected"] and wc["efficiency"] == p["efficiency"]
+    plain = client.post("/v1/worst-case", json=body).json()
+    assert plain["protected"] is None and plain["efficiency"]["exact"] == "13/18"
+    r = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "gamma": "1/2", "n": 10, "protected": [0]})
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == "protected"

@@ -71,3 +71,17 @@ def protection_values(graph, alpha: Fraction, budget: int, ties: str) -> list[Fr
     for k in range(1, n + 1):  # |P| ≤ K
         best[k] = max(best[k], best[k - 1])
     return best
+
+
+def protected_worst_cases(graph, alpha: Fraction, protected: set[int]) -> dict[str, list[Fraction]]:
+    """:func:`worst_cases` over the placements that put no adversary on ``protected``."""
+    res = {"adversary": [Fraction(1)] * (graph.n + 1), "strict": [Fraction(1)] * (graph.n + 1)}
+    for assign, (size, least, unique) in zip(itertools.product((0, 1, 2), repeat=graph.n),
+                                             placement_values(graph, alpha)):
+        if any(assign[i] for i in protected):
+            continue
+        for b in range(size, graph.n + 1):
+            res["adversary"][b] = min(res["adversary"][b], least)
+            if unique:
+                res["strict"][b] = min(res["strict"][b], least)
+    return res

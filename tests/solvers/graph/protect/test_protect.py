@@ -1,5 +1,6 @@
 """The defender's problem (issue 11): exact against brute force, the API's promises, bad input."""
 
+import re
 from fractions import Fraction
 
 import networkx as nx
@@ -164,3 +165,41 @@ def test_csv_quotes_labels_with_commas_and_ends_with_a_newline():
     assert [r["efficiency"] for r in rows] == ["13/18", "13/18", "13/18", "1"]  # three guards hold the ring
     protected = rows[3]["protected"].split(";")
     assert len(protected) == 3 and all(p.endswith(",0") for p in protected)
+
+
+@pytest.mark.parametrize("index, graph", list(enumerate(_random_graphs(10, 23, most=6))))
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+def test_worst_case_with_protected_agents_equals_brute_force(index, graph, ties):
+    """Issue 21: worst_case(protected=P) is the least η over placements avoiding P."""
+    from ..brute_force import protected_worst_cases
+
+    rng = np.random.default_rng(index)
+    alpha = ALPHAS[index % 3]
+    chosen = sorted({int(i) for i in rng.choice(graph.n, size=int(rng.integers(1, graph.n)), replace=False)})
+    truth = protected_worst_cases(graph, alpha, set(chosen))[ties]
+    spec = {"edges": graph.edges.tolist(), "nodes": list(range(graph.n))}
+    for b in range(graph.n + 1):
+        wc = worst_case("SI", alpha=alpha, budget=b, graph=spec, ties=ties, protected=[graph.labels[i] for i in chosen])
+        assert wc.proven and wc.efficiency == truth[b], (b, chosen)
+        assert not set(wc.attack.x_adversaries + wc.attack.y_adversaries) & set(chosen)
+
+
+@pytest.mark.parametrize("graph, alpha, budget, k", [
+    ({"family": "florentine"}, "3/10", 4, 2), ({"family": "ring", "n": 12}, "1/2", 5, 3),
+    (nx.balanced_tree(2, 3), "1/2", 4, 2),
+])
+def test_worst_case_with_protects_own_set_equals_its_value(graph, alpha, budget, k):
+    p = protect(alpha=alpha, budget=budget, graph=graph, protect=k)
+    wc = worst_case("SI", alpha=alpha, budget=budget, graph=graph, protected=list(p.protected))
+    assert p.proven and wc.proven and wc.efficiency == p.efficiency and wc.protected == p.protected
+
+
+@pytest.mark.parametrize("kwargs, field", [
+    ({"protected": ["Nobody"], "graph": {"family": "florentine"}}, "protected[0]"),
+    ({"protected": "Medici", "graph": {"family": "florentine"}}, "protected"),
+    ({"protected": [0], "n": 10}, "protected"),
+])
+def test_bad_protected_agents_are_refused(kwargs, field):
+    budget = {"budget": 2} if "graph" in kwargs else {"gamma": "1/2"}
+    with pytest.raises(InvalidInput, match=rf"^{re.escape(field)}: "):
+        worst_case("SI", alpha="1/2", **budget, **kwargs)
