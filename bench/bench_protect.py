@@ -23,7 +23,7 @@ from solvers.graph.protect.search import AttackPool, solve_protection
 from solvers.graph.exact.milp import solve_graph
 
 CASES = {
-    "florentine": ({"family": "florentine"}, Fraction(3, 10), Fraction(2, 5), 4),
+    "florentine": ({"family": "florentine"}, Fraction(3, 10), Fraction(2, 5), 6),
     "tutte": ({"family": "tutte"}, Fraction(1, 2), Fraction(3, 5), 4),
     "ring-1/2": ({"family": "ring", "n": 30}, Fraction(1, 2), Fraction(3, 5), 6),
     "ring-3/10": ({"family": "ring", "n": 30}, Fraction(3, 10), Fraction(3, 5), 6),

@@ -133,7 +133,7 @@ def _result(g, a, gam, b, ties, sol, unprotected) -> Protection:
 def _curve(a, g, gam, b, ties, time_limit, ks) -> list[Protection]:
     t0 = time.perf_counter()
     pool, start, out, zero = AttackPool(g, seconds=min(1.0, 0.1 * time_limit)), None, [], None
-    for k in range(max(ks) + 1):
+    for k in sorted(ks):
         left = max(time_limit - (time.perf_counter() - t0), 1e-3)
         sol = solve_protection(g, a, b, k, ties, time_limit=left, pool=pool, start=start)
         zero = sol if zero is None else zero

@@ -24,6 +24,13 @@ off.  A P seen again meets its own row, so the loop is finite.  Every wc(P) prov
 the way is a lower bound on V(K); the answer is optimal when the two bounds meet, which
 is exact because both are on the integer lattice of w.
 
+**Attack families.**  An answer of the attacker enters the pool with its variants
+(:func:`attack_family`): the same kind of hold with one adversary moved at a time, each
+validated by a minimum cut.  Every row is an attack the adversary can make whenever P
+misses its sites, so the bound stays valid, and one answer now cuts off every P that
+misses any variant: on Florentine (α = 3/10, 6 adversaries) the all-y hold has so many
+site sets that without them no 6 protected families were proven in a minute.
+
 **Symmetry.**  Each attack enters the pool with its images under the automorphisms found
 (:mod:`solvers.graph.exact.automorphisms`); on a vertex-transitive graph an optimal P can be
 rotated to hold agent 0, so p_0 = 1 when K ≥ 1.
@@ -46,7 +53,10 @@ from ..solve import solve_si
 from ..validate.attack import GraphAttack, attack_from, no_attack
 from ..exact.symmetry import is_vertex_transitive
 
-__all__ = ["ProtectionRound", "ProtectionSolution", "solve_protection", "AttackPool"]
+__all__ = ["ProtectionRound", "ProtectionSolution", "solve_protection", "AttackPool", "attack_family"]
+
+FAMILY_CUTS_PER_NODE = 16  # minimum cuts spent on an answer's variants, per agent (bench_protect.py)
+FAMILY_SHARE = 0.05  # of the time left, at most, for one answer's variants
 
 
 @dataclass(frozen=True)
@@ -81,6 +91,7 @@ class AttackPool:
         self.graph = graph
         self.perms = automorphisms(graph, seconds=seconds)  # the search for them stops after ``seconds``
         self.best: dict[frozenset, GraphAttack] = {}
+        self._scaled: dict[Fraction, int] = {}
 
     def add(self, att: GraphAttack) -> None:
         for perm in self.perms:
@@ -88,6 +99,13 @@ class AttackPool:
             old = self.best.get(sites)
             if old is None or att.efficiency < old.efficiency:
                 self.best[sites] = _image(att, perm)
+
+    def scaled(self, eta: Fraction, alpha: Fraction) -> int:
+        """:func:`_scaled` of ``eta``, remembered (the master asks for every row each round)."""
+        w = self._scaled.get(eta)
+        if w is None:
+            w = self._scaled[eta] = _scaled(eta, self.graph, alpha)
+        return w
 
     def touched(self, protected: frozenset, below: Fraction, most: int) -> list[GraphAttack]:
         """Up to ``most`` of the least-efficiency attacks below ``below`` that ``protected`` blocks."""
@@ -135,6 +153,40 @@ def repaired_attacks(graph: Graph, alpha: Fraction, ties: str, pool: AttackPool,
     return out
 
 
+def attack_family(graph: Graph, alpha: Fraction, ties: str, att: GraphAttack, below: Fraction, *,
+                  most: int, deadline: float = float("inf")) -> list[GraphAttack]:
+    """Attacks like ``att`` with other sites: one adversary moved at a time to another agent
+    of the same action in the target (a y-adversary to a y-agent, an x- to an x-agent),
+    depth first from ``att`` (so the variants drift apart), each validated by a minimum
+    cut, kept when below ``below``.  One answer of the attacker thus rules out every
+    protected set that misses one of the variants, not only those that miss ``att``'s own
+    sites (an all-y hold has many site sets).  At most ``most`` minimum cuts, and none
+    after ``deadline`` (``time.perf_counter()``)."""
+    profile = np.array([c == "x" for c in att.profile])
+    seen = {frozenset(att.x_adversaries + att.y_adversaries)}
+    queue, out, cuts = [att], [], 0
+    while queue and cuts < most and time.perf_counter() < deadline:
+        cur = queue.pop()
+        sx = np.zeros(graph.n, dtype=np.int64)
+        sy = np.zeros(graph.n, dtype=np.int64)
+        sx[list(cur.x_adversaries)], sy[list(cur.y_adversaries)] = 1, 1
+        for i in cur.x_adversaries + cur.y_adversaries:
+            side = sx if sx[i] else sy
+            for j in np.flatnonzero((profile == bool(sx[i])) & (sx == 0) & (sy == 0)).tolist():
+                sites = frozenset(set(cur.x_adversaries + cur.y_adversaries) - {i} | {j})
+                if sites in seen or cuts >= most or time.perf_counter() >= deadline:
+                    continue
+                seen.add(sites)
+                side[i], side[j] = 0, 1
+                cand = attack_from(graph, alpha, sx, sy, ties)
+                side[i], side[j] = 1, 0
+                cuts += 1
+                if cand is not None and cand.efficiency < below:
+                    out.append(cand)
+                    queue.append(cand)
+    return out
+
+
 def _scaled(eta: Fraction, graph: Graph, alpha: Fraction) -> int:
     w = eta * (1 + alpha) * graph.total_weight * alpha.denominator * graph.weight_scale
     assert w.denominator == 1
@@ -163,7 +215,7 @@ def _master(pool: AttackPool, graph: Graph, alpha: Fraction, k: int, fix_zero: b
     h.changeColsCost(n + 1, np.arange(n + 1, dtype=np.int32), np.concatenate([np.zeros(n), [-1.0]]))
     h.addRow(-np.inf, float(k), n, np.arange(n, dtype=np.int32), np.ones(n))
     for sites, att in pool.best.items():
-        w = _scaled(att.efficiency, graph, alpha)
+        w = pool.scaled(att.efficiency, alpha)
         idx = np.array(sorted(sites) + [n], dtype=np.int32)
         h.addRow(-np.inf, float(w), idx.size, idx, np.concatenate([np.full(len(sites), -float(w_max - w)), [1.0]]))
     h.run()
@@ -216,6 +268,10 @@ def solve_protection(graph: Graph, alpha: Fraction, budget: int, k: int, ties: s
         found = att.efficiency < upper
         if found:
             pool.add(att)
+            family_end = time.perf_counter() + FAMILY_SHARE * max(time_limit - (time.perf_counter() - t0), 0.0)
+            for variant in attack_family(graph, alpha, ties, att, upper, most=FAMILY_CUTS_PER_NODE * graph.n,
+                                         deadline=family_end):
+                pool.add(variant)
         for other in sol.others:
             if other.efficiency < upper:
                 pool.add(other)

@@ -203,3 +203,11 @@ def test_bad_protected_agents_are_refused(kwargs, field):
     budget = {"budget": 2} if "graph" in kwargs else {"gamma": "1/2"}
     with pytest.raises(InvalidInput, match=rf"^{re.escape(field)}: "):
         worst_case("SI", alpha="1/2", **budget, **kwargs)
+
+
+@pytest.mark.slow
+def test_florentine_six_protected_families_are_proven():
+    """Issue 21: every 6 protected families leave a 6-adversary all-y hold (10/13); without
+    the attack families the search did not prove it in a minute."""
+    p = protect(alpha="3/10", gamma="2/5", graph={"family": "florentine"}, protect=6, time_limit=60)
+    assert p.proven and p.efficiency == p.unprotected == Fraction(10, 13)
