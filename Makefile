@@ -6,7 +6,8 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 DEVSTAMP := $(VENV)/.installed-dev
 
-.PHONY: venv venv-dev browser serve test test-fast test-slow test-web bench load openapi image check-image lint-docker \
+
+.PHONY: venv venv-dev browser serve test lint test-fast test-slow test-web bench load openapi image check-image lint-docker \
 	constraints clean
 
 # advcoord needs CPython 3.11 or newer (constraints.txt is what it is tested with, on 3.11): stop
@@ -44,8 +45,13 @@ browser:
 serve: $(STAMP)
 	$(VENV)/bin/uvicorn app.main:app --host 127.0.0.1 --port 8000
 
-test: $(DEVSTAMP) browser
+test: lint browser
 	$(PY) -m pytest -n $(TEST_WORKERS) -m "slow or not slow"
+
+# ruff: the lint rules and the formatting configured in pyproject.toml (`ruff format .` fixes the latter)
+lint: $(DEVSTAMP)
+	$(PY) -m ruff check .
+	$(PY) -m ruff format --check --quiet .
 
 test-fast: $(DEVSTAMP) browser
 	$(PY) -m pytest

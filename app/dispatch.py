@@ -15,8 +15,17 @@ from solvers.model import parse_alpha, parse_gamma
 
 from .config import Settings
 
-__all__ = ["Limits", "Prepared", "limits", "sync_limits", "alpha_text", "gamma_text", "refuse_if_too_long",
-           "run_job", "run_prepared"]
+__all__ = [
+    "Limits",
+    "Prepared",
+    "limits",
+    "sync_limits",
+    "alpha_text",
+    "gamma_text",
+    "refuse_if_too_long",
+    "run_job",
+    "run_prepared",
+]
 
 _JOB_HINT = "use method exact, fewer points or a smaller input"
 _AS_JOB = "; or submit it as a job (POST /v1/jobs), which has no request time limit"
@@ -81,8 +90,9 @@ def cap_time_limit(body, lim: Limits) -> None:
     if "time_limit" not in body.model_fields_set:
         body.time_limit = min(body.time_limit, lim.timeout_s)
     if body.time_limit > lim.timeout_s:
-        raise InvalidInput("time_limit", f"at most {lim.timeout_s:g} s in this service ({lim.what}), got "
-                                         f"{body.time_limit:g}")
+        raise InvalidInput(
+            "time_limit", f"at most {lim.timeout_s:g} s in this service ({lim.what}), got {body.time_limit:g}"
+        )
 
 
 RENDER_RESERVE_S = 0.5
@@ -107,8 +117,10 @@ def check_ring(lim: Limits, n: int | None, field: str = "n") -> None:
         raise InvalidInput(field, f"at most {most} agents in this service, got {n}")
 
 
-_LARGER = ("the server's operator raises it with %s, and the command line and the Python library take graphs "
-           "up to 10^6 agents (docs/limits.md)")
+_LARGER = (
+    "the server's operator raises it with %s, and the command line and the Python library take graphs "
+    "up to 10^6 agents (docs/limits.md)"
+)
 
 
 def graph_spec(lim: Limits, graph, *, agents_limit: str = "max_graph_agents") -> dict:
@@ -123,11 +135,17 @@ def graph_spec(lim: Limits, graph, *, agents_limit: str = "max_graph_agents") ->
     agents, edges = size_bound(spec)
     most_agents = getattr(cfg, agents_limit)
     if agents > most_agents:
-        raise InvalidInput("graph", f"at most {most_agents} agents for this operation in this service, got up to "
-                                    f"{agents}; {_LARGER % ('ADVCOORD_' + agents_limit.upper())}")
+        raise InvalidInput(
+            "graph",
+            f"at most {most_agents} agents for this operation in this service, got up to "
+            f"{agents}; {_LARGER % ('ADVCOORD_' + agents_limit.upper())}",
+        )
     if edges > cfg.max_graph_edges:
-        raise InvalidInput("graph", f"at most {cfg.max_graph_edges} edges in this service, got up to {edges}; "
-                                    f"{_LARGER % 'ADVCOORD_MAX_GRAPH_EDGES'}")
+        raise InvalidInput(
+            "graph",
+            f"at most {cfg.max_graph_edges} edges in this service, got up to {edges}; "
+            f"{_LARGER % 'ADVCOORD_MAX_GRAPH_EDGES'}",
+        )
     return spec
 
 

@@ -13,8 +13,16 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from solvers import InvalidInput
 
-__all__ = ["PROBLEM", "ServiceBusy", "SolveTimeout", "problem", "field_path", "field_message", "install_error_handlers",
-           "PROBLEM_RESPONSES"]
+__all__ = [
+    "PROBLEM",
+    "ServiceBusy",
+    "SolveTimeout",
+    "problem",
+    "field_path",
+    "field_message",
+    "install_error_handlers",
+    "PROBLEM_RESPONSES",
+]
 
 PROBLEM = "application/problem+json"
 
@@ -94,8 +102,14 @@ def _allowed(request: Request) -> str:
 
 
 async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
-    titles = {400: "Malformed request", 404: "Not found", 405: "Method not allowed", 409: "Conflict", 413: "Request body too large",
-              415: "Unsupported media type"}
+    titles = {
+        400: "Malformed request",
+        404: "Not found",
+        405: "Method not allowed",
+        409: "Conflict",
+        413: "Request body too large",
+        415: "Unsupported media type",
+    }
     headers = getattr(exc, "headers", None)
     if exc.status_code == 405:
         headers = {**(headers or {}), "Allow": _allowed(request)}
@@ -126,12 +140,20 @@ def install_error_handlers(app: FastAPI) -> None:
 
 _PROBLEM_SCHEMA = {"content": {PROBLEM: {"schema": {"$ref": "#/components/schemas/Problem"}}}}
 PROBLEM_RESPONSES = {
-    400: {"description": "The body is not valid JSON; `detail` gives the line, column and character", **_PROBLEM_SCHEMA},
+    400: {
+        "description": "The body is not valid JSON; `detail` gives the line, column and character",
+        **_PROBLEM_SCHEMA,
+    },
     413: {"description": "Request body too large", **_PROBLEM_SCHEMA},
     415: {"description": "The body was not sent as application/json", **_PROBLEM_SCHEMA},
-    422: {"description": "Invalid input, or work estimated to exceed the time limit; `errors[].field` names "
-                         "the field", **_PROBLEM_SCHEMA},
-    503: {"description": "Every worker is busy; retry after `Retry-After` seconds", **_PROBLEM_SCHEMA,
-          "headers": {"Retry-After": {"schema": {"type": "integer"}}}},
+    422: {
+        "description": "Invalid input, or work estimated to exceed the time limit; `errors[].field` names the field",
+        **_PROBLEM_SCHEMA,
+    },
+    503: {
+        "description": "Every worker is busy; retry after `Retry-After` seconds",
+        **_PROBLEM_SCHEMA,
+        "headers": {"Retry-After": {"schema": {"type": "integer"}}},
+    },
     504: {"description": "The solve ran past the time limit and was stopped", **_PROBLEM_SCHEMA},
 }

@@ -45,29 +45,41 @@ def _docs_routes(app: FastAPI) -> None:
 
     @app.get("/docs", include_in_schema=False)
     def swagger():
-        return get_swagger_ui_html(openapi_url="/openapi.json", title=f"{app.title} API",
-                                   swagger_js_url=f"{DOCS_ASSETS}/swagger-ui-bundle.js",
-                                   swagger_css_url=f"{DOCS_ASSETS}/swagger-ui.css",
-                                   swagger_favicon_url=f"{DOCS_ASSETS}/favicon.png",
-                                   swagger_ui_parameters={"validatorUrl": None, "defaultModelsExpandDepth": 0})
+        return get_swagger_ui_html(
+            openapi_url="/openapi.json",
+            title=f"{app.title} API",
+            swagger_js_url=f"{DOCS_ASSETS}/swagger-ui-bundle.js",
+            swagger_css_url=f"{DOCS_ASSETS}/swagger-ui.css",
+            swagger_favicon_url=f"{DOCS_ASSETS}/favicon.png",
+            swagger_ui_parameters={"validatorUrl": None, "defaultModelsExpandDepth": 0},
+        )
 
     @app.get("/redoc", include_in_schema=False)
     def redoc():
-        return get_redoc_html(openapi_url="/openapi.json", title=f"{app.title} API",
-                              redoc_js_url=f"{DOCS_ASSETS}/redoc.standalone.js",
-                              redoc_favicon_url=f"{DOCS_ASSETS}/favicon.png", with_google_fonts=False)
+        return get_redoc_html(
+            openapi_url="/openapi.json",
+            title=f"{app.title} API",
+            redoc_js_url=f"{DOCS_ASSETS}/redoc.standalone.js",
+            redoc_favicon_url=f"{DOCS_ASSETS}/favicon.png",
+            with_google_fonts=False,
+        )
 
 
 def create_app(config: Settings = settings, *, start_workers: bool = True) -> FastAPI:
-    pool = WorkerPool(config.workers, config.request_timeout_s, queue_length=config.queue_length,
-                      queue_wait_s=config.queue_wait_s)
+    pool = WorkerPool(
+        config.workers, config.request_timeout_s, queue_length=config.queue_length, queue_wait_s=config.queue_wait_s
+    )
 
     @asynccontextmanager
     async def lifespan(app: FastAPI):
         app.state.store = store = JobStore(config.job_store)
-        app.state.runner = runner = SweepRunner(store, scheduler=config.dask_scheduler, workers=config.dask_workers,
-                                                dashboard=config.dask_dashboard,
-                                                batch_seconds=config.job_batch_s)
+        app.state.runner = runner = SweepRunner(
+            store,
+            scheduler=config.dask_scheduler,
+            workers=config.dask_workers,
+            dashboard=config.dask_dashboard,
+            batch_seconds=config.job_batch_s,
+        )
         if start_workers:
             pool.start_in_background()  # /healthz answers now, /readyz once a worker is warm
         runner.resume()
@@ -76,8 +88,14 @@ def create_app(config: Settings = settings, *, start_workers: bool = True) -> Fa
         store.close()
         pool.stop()
 
-    app = FastAPI(title=config.title, version=config.version, description=DESCRIPTION, lifespan=lifespan,
-                  docs_url=None, redoc_url=None)
+    app = FastAPI(
+        title=config.title,
+        version=config.version,
+        description=DESCRIPTION,
+        lifespan=lifespan,
+        docs_url=None,
+        redoc_url=None,
+    )
     app.state.pool = pool
     app.state.cache = ResultCache(config.cache_size)
     app.state.inflight = {}
@@ -96,7 +114,8 @@ def _openapi(app: FastAPI) -> dict:
     if app.openapi_schema is None:
         spec = get_openapi(title=app.title, version=app.version, description=app.description, routes=app.routes)
         spec.setdefault("components", {}).setdefault("schemas", {})["Problem"] = Problem.model_json_schema(
-            ref_template="#/components/schemas/{model}")
+            ref_template="#/components/schemas/{model}"
+        )
         defs = spec["components"]["schemas"]["Problem"].pop("$defs", {})
         spec["components"]["schemas"].update(defs)
         for path in spec["paths"].values():

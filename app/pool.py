@@ -73,8 +73,15 @@ class _Worker:
 
 
 class WorkerPool:
-    def __init__(self, size: int, timeout: float, start_timeout: float = 120.0, *, queue_length: int = 0,
-                 queue_wait_s: float = 0.0):
+    def __init__(
+        self,
+        size: int,
+        timeout: float,
+        start_timeout: float = 120.0,
+        *,
+        queue_length: int = 0,
+        queue_wait_s: float = 0.0,
+    ):
         self.size, self.timeout, self.start_timeout = size, timeout, start_timeout
         self.queue_length, self.queue_wait_s = queue_length, queue_wait_s
         self._ctx = mp.get_context("spawn")
@@ -170,8 +177,10 @@ class WorkerPool:
             return w
         with self._lock:
             if self._waiting >= self.queue_length:
-                raise ServiceBusy(f"every solver worker is busy and {self._waiting} requests are waiting "
-                                  f"(at most {self.queue_length}); retry shortly")
+                raise ServiceBusy(
+                    f"every solver worker is busy and {self._waiting} requests are waiting "
+                    f"(at most {self.queue_length}); retry shortly"
+                )
             self._waiting += 1
         try:
             deadline = time.monotonic() + self.queue_wait_s
@@ -195,8 +204,9 @@ class WorkerPool:
             status, value = await asyncio.to_thread(w.call, job, payload, limit)
         except TimeoutError:
             self._replace(w)
-            raise SolveTimeout(f"the solve took longer than {limit:g} s and was stopped; submit long work as a job "
-                               f"(POST /v1/jobs)") from None
+            raise SolveTimeout(
+                f"the solve took longer than {limit:g} s and was stopped; submit long work as a job (POST /v1/jobs)"
+            ) from None
         except (EOFError, OSError, BrokenPipeError):
             self._replace(w)
             raise RuntimeError("a solver worker died") from None

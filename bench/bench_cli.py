@@ -23,23 +23,55 @@ import time
 import urllib.error
 import urllib.request
 
-EAGER = ("import solvers.api, solvers.ring.milp, solvers.ring.realize, solvers.ring.simulate, "
-         "solvers.ring.stability, solvers.graph.api, solvers.graph.protect.api, solvers.sweep, solvers.ring.figure")
+EAGER = (
+    "import solvers.api, solvers.ring.milp, solvers.ring.realize, solvers.ring.simulate, "
+    "solvers.ring.stability, solvers.graph.api, solvers.graph.protect.api, solvers.sweep, solvers.ring.figure"
+)
 
 CASES = [
     ("baseline: python -c pass", [sys.executable, "-c", "pass"]),
     ("baseline: every solver loaded up front", [sys.executable, "-c", EAGER]),
     ("advcoord --help", [sys.executable, "-m", "solvers.cli", "--help"]),
     ("advcoord worst-case --help", [sys.executable, "-m", "solvers.cli", "worst-case", "--help"]),
-    ("ring SI n = 10, γ = 1/2 (finite ILP)",
-     [sys.executable, "-m", "solvers.cli", "worst-case", "--model", "SI", "--alpha", "3/10", "--n", "10",
-      "--gamma", "1/2"]),
-    ("ring SI n → ∞, γ = 1/2 (Pyomo MILP)",
-     [sys.executable, "-m", "solvers.cli", "worst-case", "--model", "SI", "--alpha", "3/10", "--gamma", "1/2"]),
+    (
+        "ring SI n = 10, γ = 1/2 (finite ILP)",
+        [
+            sys.executable,
+            "-m",
+            "solvers.cli",
+            "worst-case",
+            "--model",
+            "SI",
+            "--alpha",
+            "3/10",
+            "--n",
+            "10",
+            "--gamma",
+            "1/2",
+        ],
+    ),
+    (
+        "ring SI n → ∞, γ = 1/2 (Pyomo MILP)",
+        [sys.executable, "-m", "solvers.cli", "worst-case", "--model", "SI", "--alpha", "3/10", "--gamma", "1/2"],
+    ),
     ("saturation", [sys.executable, "-m", "solvers.cli", "saturation", "--alpha", "3/10"]),
-    ("graph: Florentine, 3 adversaries",
-     [sys.executable, "-m", "solvers.cli", "worst-case", "--model", "SI", "--alpha", "3/10", "--budget", "3",
-      "--family", "florentine"]),
+    (
+        "graph: Florentine, 3 adversaries",
+        [
+            sys.executable,
+            "-m",
+            "solvers.cli",
+            "worst-case",
+            "--model",
+            "SI",
+            "--alpha",
+            "3/10",
+            "--budget",
+            "3",
+            "--family",
+            "florentine",
+        ],
+    ),
 ]
 
 
@@ -66,8 +98,12 @@ def _server_start() -> tuple[float, float]:
         port = s.getsockname()[1]
     env = {**os.environ, "ADVCOORD_JOB_STORE": os.path.join(tempfile.mkdtemp(), "jobs.sqlite3")}
     start = time.perf_counter()
-    proc = subprocess.Popen([sys.executable, "-m", "uvicorn", "app.main:app", "--port", str(port)], env=env,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "uvicorn", "app.main:app", "--port", str(port)],
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     try:
         live = ready = None
         while ready is None and time.perf_counter() - start < 120:
@@ -87,8 +123,10 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=7)
     args = parser.parse_args()
-    print(f"# {platform.machine()}, Python {platform.python_version()}, {os.cpu_count()} cores, "
-          f"median of {args.runs} runs (one warm-up run first)\n")
+    print(
+        f"# {platform.machine()}, Python {platform.python_version()}, {os.cpu_count()} cores, "
+        f"median of {args.runs} runs (one warm-up run first)\n"
+    )
     print("| command | median s | min s | max s |\n|---|---:|---:|---:|")
     for name, cmd in CASES:
         _seconds(cmd)  # bytecode and numba caches written

@@ -18,8 +18,15 @@ from solvers import worst_case
 from solvers.ring.exact import asymptotic_envelope
 from solvers.ring.segments import pattern_cost, pattern_half_welfare
 
-ALPHAS = [Fraction(3, 10), Fraction(37, 100), Fraction(1, 100), Fraction(377, 1000),
-          Fraction(3777, 10000), Fraction(1, 10000), Fraction(9999, 10000)]
+ALPHAS = [
+    Fraction(3, 10),
+    Fraction(37, 100),
+    Fraction(1, 100),
+    Fraction(377, 1000),
+    Fraction(3777, 10000),
+    Fraction(1, 10000),
+    Fraction(9999, 10000),
+]
 GAMMA = Fraction(3, 5)
 
 
@@ -57,7 +64,10 @@ def main() -> None:
     parser.add_argument("--reps", type=int, default=20)
     args = parser.parse_args()
     print(f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, γ = {GAMMA}, SI")
-    print(f"{'alpha':>11} {'denominator':>11} {'exact ms':>10} {'pairs≤30 ms':>12} {'speed-up':>9}  exact value vs bounded")
+    print(
+        f"{'alpha':>11} {'denominator':>11} {'exact ms':>10} {'pairs≤30 ms':>12} {'speed-up':>9}"
+        "  exact value vs bounded"
+    )
     for alpha in ALPHAS:
         t_exact, exact = time_exact(alpha, args.reps)
         t0 = time.perf_counter()
@@ -65,8 +75,10 @@ def main() -> None:
         t_pairs = time.perf_counter() - t0
         gap = "equal" if bounded == exact else f"{float(exact):.6f} < {float(bounded):.6f}"
         assert exact <= bounded
-        print(f"{str(alpha):>11} {alpha.denominator:>11} {t_exact * 1e3:>10.3f} {t_pairs * 1e3:>12.1f} "
-              f"{t_pairs / t_exact:>8.0f}×  {gap}")
+        print(
+            f"{str(alpha):>11} {alpha.denominator:>11} {t_exact * 1e3:>10.3f} {t_pairs * 1e3:>12.1f} "
+            f"{t_pairs / t_exact:>8.0f}×  {gap}"
+        )
 
 
 if __name__ == "__main__":

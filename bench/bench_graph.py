@@ -24,14 +24,21 @@ from solvers.graph.portfolio.heuristic import heuristic_attack
 from solvers.graph.validate.mincut import graph_static_stability
 from solvers.graph.exact.milp import solve_graph
 
-RINGS = [({"family": "ring", "n": n}, Fraction(a), Fraction(3, 5)) for n in (20, 30, 40)
-         for a in ("3/10", "1/2", "7/10")]
+RINGS = [
+    ({"family": "ring", "n": n}, Fraction(a), Fraction(3, 5)) for n in (20, 30, 40) for a in ("3/10", "1/2", "7/10")
+]
 GRAPHS = [
-    (spec, Fraction(1, 2), Fraction(g)) for spec in (
-        {"family": "karate"}, {"family": "florentine"}, {"family": "davis"}, {"family": "grid", "rows": 6, "cols": 6},
+    (spec, Fraction(1, 2), Fraction(g))
+    for spec in (
+        {"family": "karate"},
+        {"family": "florentine"},
+        {"family": "davis"},
+        {"family": "grid", "rows": 6, "cols": 6},
         {"family": "random-regular", "n": 40, "d": 3, "seed": 1},
-        {"family": "watts-strogatz", "n": 40, "k": 4, "p": "1/10", "seed": 1})
-    for g in ("1/10", "1/5", "2/5", "3/5")]
+        {"family": "watts-strogatz", "n": 40, "k": 4, "p": "1/10", "seed": 1},
+    )
+    for g in ("1/10", "1/5", "2/5", "3/5")
+]
 
 
 def run(spec, alpha, gamma, limit, strengthen):
@@ -51,9 +58,13 @@ def main() -> None:
     if args.heuristic_only:
         heuristic_rows()
         return
-    print(f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, HiGHS threads = 1, "
-          f"limit {args.limit:g} s")
-    head = "| graph | α | γ | budget | η | proven | s |" + (" plain s | plain proven | ratio |" if args.baseline else "")
+    print(
+        f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, HiGHS threads = 1, "
+        f"limit {args.limit:g} s"
+    )
+    head = "| graph | α | γ | budget | η | proven | s |" + (
+        " plain s | plain proven | ratio |" if args.baseline else ""
+    )
     print(head)
     print("|---|---|---|---:|---|---|---:|" + ("---:|---|---:|" if args.baseline else ""))
     times = []
@@ -68,8 +79,7 @@ def main() -> None:
             row += f" {psecs:.2f} | {'yes' if pok else 'NO'} | {psecs / secs:.1f}× |"
         print(row, flush=True)
     finite = [t for t in times if t != float("inf")]
-    print(f"\nproven {len(finite)}/{len(times)}; median {statistics.median(times):.2f} s; max "
-          f"{max(times):.2f} s")
+    print(f"\nproven {len(finite)}/{len(times)}; median {statistics.median(times):.2f} s; max {max(times):.2f} s")
     big = parse_graph({"family": "random-regular", "n": 100_000, "d": 6, "seed": 1})
     rng = np.random.default_rng(0)
     a = rng.integers(0, 3, big.n)
@@ -86,18 +96,27 @@ def heuristic_rows() -> None:
 
     print("\n| graph (10⁴ agents) | α | heuristic η | s | all-y η (1/(1+α), where it can be held) | ring n → ∞ exact |")
     print("|---|---|---:|---:|---:|---:|")
-    for spec in ({"family": "ring", "n": 10_000}, {"family": "torus", "rows": 100, "cols": 100},
-                 {"family": "watts-strogatz", "n": 10_000, "k": 4, "p": "1/10", "seed": 1},
-                 {"family": "random-regular", "n": 10_000, "d": 3, "seed": 1}):
+    for spec in (
+        {"family": "ring", "n": 10_000},
+        {"family": "torus", "rows": 100, "cols": 100},
+        {"family": "watts-strogatz", "n": 10_000, "k": 4, "p": "1/10", "seed": 1},
+        {"family": "random-regular", "n": 10_000, "d": 3, "seed": 1},
+    ):
         g = parse_graph(spec)
         for alpha in (Fraction(3, 10), Fraction(1, 2)):
             start = time.perf_counter()
             att = heuristic_attack(g, alpha, int(Fraction(3, 5) * g.n), "adversary", time_limit=10)
             secs = time.perf_counter() - start
-            ring = (f"{float(worst_case('SI', alpha=alpha, gamma='3/5').efficiency):.4f}"
-                    if spec["family"] == "ring" else "-")
-            print(f"| {g.name} | {alpha} | {float(att.efficiency):.4f} | {secs:.1f} | {float(1 / (1 + alpha)):.4f} | "
-                  f"{ring} |", flush=True)
+            ring = (
+                f"{float(worst_case('SI', alpha=alpha, gamma='3/5').efficiency):.4f}"
+                if spec["family"] == "ring"
+                else "-"
+            )
+            print(
+                f"| {g.name} | {alpha} | {float(att.efficiency):.4f} | {secs:.1f} | {float(1 / (1 + alpha)):.4f} | "
+                f"{ring} |",
+                flush=True,
+            )
 
 
 if __name__ == "__main__":

@@ -21,9 +21,14 @@ import numpy as np
 from solvers.graph.read.graphs import parse_graph
 from solvers.graph.draw.layout import layout
 
-GRAPHS = [{"family": "grid", "rows": 25, "cols": 40}, {"family": "barabasi-albert", "n": 1000, "m": 2, "seed": 1},
-          {"family": "grid", "rows": 50, "cols": 50}, {"family": "random-regular", "n": 2500, "d": 3, "seed": 1},
-          {"family": "grid", "rows": 70, "cols": 70}, {"family": "barabasi-albert", "n": 5000, "m": 3, "seed": 1}]
+GRAPHS = [
+    {"family": "grid", "rows": 25, "cols": 40},
+    {"family": "barabasi-albert", "n": 1000, "m": 2, "seed": 1},
+    {"family": "grid", "rows": 50, "cols": 50},
+    {"family": "random-regular", "n": 2500, "d": 3, "seed": 1},
+    {"family": "grid", "rows": 70, "cols": 70},
+    {"family": "barabasi-albert", "n": 5000, "m": 3, "seed": 1},
+]
 
 
 def _best(fn, runs=2):

@@ -23,8 +23,12 @@ from solvers.ring.exact import asymptotic_envelope
 def draw(rng: random.Random, finite: bool) -> dict:
     q = rng.randint(2, 40)
     s = rng.randint(2, 40)
-    query = dict(model=rng.choice(["SI", "DI"]), alpha=Fraction(rng.randint(1, q - 1), q),
-                 gamma=Fraction(rng.randint(1, s), s), ties=rng.choice(["adversary", "strict"]))
+    query = dict(
+        model=rng.choice(["SI", "DI"]),
+        alpha=Fraction(rng.randint(1, q - 1), q),
+        gamma=Fraction(rng.randint(1, s), s),
+        ties=rng.choice(["adversary", "strict"]),
+    )
     if finite:
         query["n"] = rng.randint(10, 200)
     return query
@@ -54,10 +58,12 @@ def report(label: str, queries: list[dict]) -> None:
     solves = [c.solves for c in certs]
     build = [c.build_seconds for c in certs]
     highs = [c.solve_seconds for c in certs]
-    print(f"| {label} | {len(queries)} | {statistics.median(t_milp) * 1e3:.2f} | {p95(t_milp) * 1e3:.2f} | "
-          f"{statistics.median(t_exact) * 1e3:.2f} | {p95(t_exact) * 1e3:.2f} | "
-          f"{statistics.median(solves):g} / {max(solves)} | {statistics.median(build) * 1e3:.2f} | "
-          f"{statistics.median(highs) * 1e3:.2f} |")
+    print(
+        f"| {label} | {len(queries)} | {statistics.median(t_milp) * 1e3:.2f} | {p95(t_milp) * 1e3:.2f} | "
+        f"{statistics.median(t_exact) * 1e3:.2f} | {p95(t_exact) * 1e3:.2f} | "
+        f"{statistics.median(solves):g} / {max(solves)} | {statistics.median(build) * 1e3:.2f} | "
+        f"{statistics.median(highs) * 1e3:.2f} |"
+    )
 
 
 def main() -> None:
@@ -66,10 +72,14 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
     rng = random.Random(args.seed)
-    print(f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, "
-          f"{args.queries} queries per row, seed {args.seed}; all milp values equal exact")
-    print("| queries | count | milp median ms | milp p95 ms | exact median ms | exact p95 ms "
-          "| HiGHS solves median / max | build ms (median) | HiGHS ms (median) |")
+    print(
+        f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, "
+        f"{args.queries} queries per row, seed {args.seed}; all milp values equal exact"
+    )
+    print(
+        "| queries | count | milp median ms | milp p95 ms | exact median ms | exact p95 ms "
+        "| HiGHS solves median / max | build ms (median) | HiGHS ms (median) |"
+    )
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     report("asymptotic", [draw(rng, False) for _ in range(args.queries)])
     report("finite n ≤ 200", [draw(rng, True) for _ in range(args.queries)])

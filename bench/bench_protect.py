@@ -62,8 +62,11 @@ def run_case(name, limit, most_sets):
             enum = f"{secs:.2f}" if value is not None else f">{secs:.0f}"
             same = "-" if value is None else ("yes" if value == sol.value else f"NO: {value}")
         who = ", ".join(str(g.labels[i]) for i in sol.protected) or "nobody"
-        print(f"| {k} | {sol.value} | {float(sol.value):.4f} | {proven} | {who} | {len(sol.rounds)} | "
-              f"{sol.seconds:.2f} | {per:.2f} | {len(pool.best)} | {enum} | {same} |", flush=True)
+        print(
+            f"| {k} | {sol.value} | {float(sol.value):.4f} | {proven} | {who} | {len(sol.rounds)} | "
+            f"{sol.seconds:.2f} | {per:.2f} | {len(pool.best)} | {enum} | {same} |",
+            flush=True,
+        )
 
 
 def main() -> None:
@@ -72,7 +75,9 @@ def main() -> None:
     ap.add_argument("--cases", default=",".join(CASES))
     ap.add_argument("--enumerate", type=int, default=500, help="largest number of sets the baseline enumerates")
     args = ap.parse_args()
-    print(f"# {platform.machine()}, Python {platform.python_version()}, HiGHS threads = 1, limit {args.limit:g} s per K")
+    print(
+        f"# {platform.machine()}, Python {platform.python_version()}, HiGHS threads = 1, limit {args.limit:g} s per K"
+    )
     for name in args.cases.split(","):
         run_case(name, args.limit, args.enumerate)
 

@@ -42,8 +42,13 @@ def tiled(attack, copies: int) -> Policy:
     """The 30-ring attack repeated ``copies`` times around a longer ring (same patterns)."""
     n = attack.n
     shift = lambda idx: tuple(i + k * n for k in range(copies) for i in idx)  # noqa: E731
-    return Policy("static", n * copies, shift(attack.policy.x_adversaries), shift(attack.policy.y_adversaries),
-                  target=attack.profile * copies)
+    return Policy(
+        "static",
+        n * copies,
+        shift(attack.policy.x_adversaries),
+        shift(attack.policy.y_adversaries),
+        target=attack.profile * copies,
+    )
 
 
 def main() -> None:
@@ -58,20 +63,21 @@ def main() -> None:
             res = simulate(alpha="0.5", beta=beta, n=n, policy=attack, steps=steps)
             assert n > 30 or beta < 25 or res.time_at_target > 0.999
             py = python_loop(0.5, beta, attack, 200_000)
-            print(f"| {n} | {beta:g} | {steps:.0e} | {res.steps_per_second:.3g} | {res.flips} | {py:.3g} | "
-                  f"{res.steps_per_second / py:.0f}× |")
+            print(
+                f"| {n} | {beta:g} | {steps:.0e} | {res.steps_per_second:.3g} | {res.flips} | {py:.3g} | "
+                f"{res.steps_per_second / py:.0f}× |"
+            )
     graph_rows()
     start = time.perf_counter()
     subprocess.run([sys.executable, "-m", "solvers.cli", "table1"], check=True, capture_output=True)
     print(f"\n`advcoord table1` (30 reps × 10^6 steps, 36 cells): {time.perf_counter() - start:.1f} s wall")
 
 
-
 def python_loop_graph(graph, alpha: float, beta: float, ys: set, steps: int) -> float:
     """Per-step log-linear learning on a graph in plain Python (the baseline)."""
     rng = random.Random(0)
     indptr, indices = graph.csr
-    nbrs = [indices[indptr[i]:indptr[i + 1]].tolist() for i in range(graph.n)]
+    nbrs = [indices[indptr[i] : indptr[i + 1]].tolist() for i in range(graph.n)]
     state = [rng.randrange(2) for _ in range(graph.n)]  # 1 = x
     start = time.perf_counter()
     for _ in range(steps):
@@ -89,16 +95,22 @@ def graph_rows() -> None:
     print("\nGraphs, per-step regime (β = 1), static y-adversaries on every third agent, from a random profile:")
     print("| graph | agents | kernel steps | kernel steps/s | flips/step | Python loop steps/s | speed-up |")
     print("|---|---:|---:|---:|---:|---:|---:|")
-    for spec in ({"family": "ring", "n": 1000}, {"family": "torus", "rows": 100, "cols": 100},
-                 {"family": "random-regular", "n": 100_000, "d": 3, "seed": 1}):
+    for spec in (
+        {"family": "ring", "n": 1000},
+        {"family": "torus", "rows": 100, "cols": 100},
+        {"family": "random-regular", "n": 100_000, "d": 3, "seed": 1},
+    ):
         g = parse_graph(spec)
         ys = [g.labels[i] for i in range(0, g.n, 3)]
         simulate(alpha="1/2", beta=1, graph=g, policy={"y_adversaries": ys}, steps=10**5, initial="random")  # JIT
         steps = 10**8
         res = simulate(alpha="1/2", beta=1, graph=g, policy={"y_adversaries": ys}, steps=steps, initial="random")
         py = python_loop_graph(g, 0.5, 1.0, set(range(0, g.n, 3)), 200_000)
-        print(f"| {g.name} | {g.n} | {steps:.0e} | {res.steps_per_second:.3g} | {res.flips / steps:.3f} | "
-              f"{py:.3g} | {res.steps_per_second / py:.0f}× |", flush=True)
+        print(
+            f"| {g.name} | {g.n} | {steps:.0e} | {res.steps_per_second:.3g} | {res.flips / steps:.3f} | "
+            f"{py:.3g} | {res.steps_per_second / py:.0f}× |",
+            flush=True,
+        )
 
 
 if __name__ == "__main__":

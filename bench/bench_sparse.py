@@ -94,7 +94,9 @@ def _plain(graph, alpha, budget, limit):
 
 
 def suite_rows(limit: float, quick: bool) -> None:
-    print("| graph | agents | edges | α | γ | B | product η | method | proven | s | plain proven | plain s | speed-up |")
+    print(
+        "| graph | agents | edges | α | γ | B | product η | method | proven | s | plain proven | plain s | speed-up |"
+    )
     print("|---|---:|---:|---|---|---:|---|---|---|---:|---|---:|---:|")
     ours, plain, ratios = [], [], []
     for name, g in sparse_suite():
@@ -111,35 +113,51 @@ def suite_rows(limit: float, quick: bool) -> None:
             plain.append(pok)
             ratios.append(pt / max(t, 1e-3))
             eta = str(wc.efficiency) if wc.proven else f"[{wc.lower_bound}, {wc.efficiency}]"
-            print(f"| {name} | {g.number_of_nodes()} | {g.number_of_edges()} | {alpha} | {gamma} | {b} | {eta} | "
-                  f"{wc.method} | {'yes' if wc.proven else 'NO'} | {secs:.2f} | {'yes' if pok else 'NO'} | "
-                  f"{psecs:.2f} | {pt / max(t, 1e-3):.1f}× |", flush=True)
-    print(f"\nproduct proven {sum(ours)}/{len(ours)}; plain proven {sum(plain)}/{len(plain)}; median speed-up "
-          f"{statistics.median(ratios):.1f}× (unproven counted at the {limit:g} s limit)")
+            print(
+                f"| {name} | {g.number_of_nodes()} | {g.number_of_edges()} | {alpha} | {gamma} | {b} | {eta} | "
+                f"{wc.method} | {'yes' if wc.proven else 'NO'} | {secs:.2f} | {'yes' if pok else 'NO'} | "
+                f"{psecs:.2f} | {pt / max(t, 1e-3):.1f}× |",
+                flush=True,
+            )
+    print(
+        f"\nproduct proven {sum(ours)}/{len(ours)}; plain proven {sum(plain)}/{len(plain)}; median speed-up "
+        f"{statistics.median(ratios):.1f}× (unproven counted at the {limit:g} s limit)"
+    )
 
 
 def size_rows(limit: float) -> None:
     print("\n| instance | agents | edges | B | limit s | wall s | method | proven | interval |")
     print("|---|---:|---:|---:|---:|---:|---|---|---|")
-    rows = [("random tree 10⁴, α = 1/2", nx.random_labeled_tree(10_000, seed=21), "1/2", "3/5", 10.0),
-            ("random forest 10⁴ (4 trees), α = 1/2", nx.disjoint_union_all(
-                [nx.random_labeled_tree(2500, seed=s) for s in range(4)]), "1/2", "1/5", 10.0),
-            ("random tree 200, α = 3/10", nx.random_labeled_tree(200, seed=22), "3/10", "3/5", 1.0),
-            ("ring 40 (graph path), α = 3/10", nx.cycle_graph(40), "3/10", "2/5", 5.0),
-            ("ring 1000 (graph path), α = 3/10", nx.cycle_graph(1000), "3/10", "2/5", 10.0),
-            ("Barabási–Albert 2000, α = 3/10", nx.barabasi_albert_graph(2000, 2, seed=1), "3/10", "3/5", limit),
-            ("grid 40×40, α = 3/10", nx.grid_2d_graph(40, 40), "3/10", "3/5", limit),
-            ("torus 100×100, α = 3/10", nx.grid_2d_graph(100, 100, periodic=True), "3/10", "3/5", limit),
-            ("RGG 5000 (degree 6), α = 1/10", _rgg(5000, 6.0, 7), "1/10", "4/5", limit),
-            ("Barabási–Albert 10⁵, α = 3/10", nx.barabasi_albert_graph(100_000, 2, seed=3), "3/10", "1/5", limit)]
+    rows = [
+        ("random tree 10⁴, α = 1/2", nx.random_labeled_tree(10_000, seed=21), "1/2", "3/5", 10.0),
+        (
+            "random forest 10⁴ (4 trees), α = 1/2",
+            nx.disjoint_union_all([nx.random_labeled_tree(2500, seed=s) for s in range(4)]),
+            "1/2",
+            "1/5",
+            10.0,
+        ),
+        ("random tree 200, α = 3/10", nx.random_labeled_tree(200, seed=22), "3/10", "3/5", 1.0),
+        ("ring 40 (graph path), α = 3/10", nx.cycle_graph(40), "3/10", "2/5", 5.0),
+        ("ring 1000 (graph path), α = 3/10", nx.cycle_graph(1000), "3/10", "2/5", 10.0),
+        ("Barabási–Albert 2000, α = 3/10", nx.barabasi_albert_graph(2000, 2, seed=1), "3/10", "3/5", limit),
+        ("grid 40×40, α = 3/10", nx.grid_2d_graph(40, 40), "3/10", "3/5", limit),
+        ("torus 100×100, α = 3/10", nx.grid_2d_graph(100, 100, periodic=True), "3/10", "3/5", limit),
+        ("RGG 5000 (degree 6), α = 1/10", _rgg(5000, 6.0, 7), "1/10", "4/5", limit),
+        ("Barabási–Albert 10⁵, α = 3/10", nx.barabasi_albert_graph(100_000, 2, seed=3), "3/10", "1/5", limit),
+    ]
     for name, g, a, gam, lim in rows:
         MEMORY.clear()
         b = int(Fraction(gam) * g.number_of_nodes())
         wc, secs = _product(g, a, b, lim)
-        interval = str(wc.efficiency) if wc.proven else (f"[{float(wc.lower_bound or 0):.4f}, "
-                                                         f"{float(wc.efficiency):.4f}]")
-        print(f"| {name} | {g.number_of_nodes()} | {g.number_of_edges()} | {b} | {lim:g} | {secs:.2f} | "
-              f"{wc.method} | {'yes' if wc.proven else 'NO'} | {interval} |", flush=True)
+        interval = (
+            str(wc.efficiency) if wc.proven else (f"[{float(wc.lower_bound or 0):.4f}, {float(wc.efficiency):.4f}]")
+        )
+        print(
+            f"| {name} | {g.number_of_nodes()} | {g.number_of_edges()} | {b} | {lim:g} | {secs:.2f} | "
+            f"{wc.method} | {'yes' if wc.proven else 'NO'} | {interval} |",
+            flush=True,
+        )
 
 
 def main() -> None:
@@ -148,8 +166,10 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="α = 3/10 only")
     ap.add_argument("--sizes-only", action="store_true")
     args = ap.parse_args()
-    print(f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, HiGHS threads = 1, "
-          f"limit {args.limit:g} s")
+    print(
+        f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, HiGHS threads = 1, "
+        f"limit {args.limit:g} s"
+    )
     if not args.sizes_only:
         suite_rows(args.limit, args.quick)
     size_rows(args.limit)

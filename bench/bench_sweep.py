@@ -26,18 +26,26 @@ from solvers.sweep.operations import run_case, warm_up
 def ring_spec(count: int) -> dict:
     alphas = [f"{k}/40" for k in range(1, 40, 2)]  # 20 values of α
     gammas = [f"{k}/25" for k in range(25)]  # 25 values of γ
-    cases = [{"model": m, "alpha": a, "gamma": g, "method": "milp"}
-             for m in ("SI", "DI") for a in alphas for g in gammas][:count]
+    cases = [
+        {"model": m, "alpha": a, "gamma": g, "method": "milp"} for m in ("SI", "DI") for a in alphas for g in gammas
+    ][:count]
     return {"operation": "worst-case", "cases": cases}
 
 
 def graph_spec(count: int) -> dict:
-    cases = [{"model": "SI", "alpha": a, "budget": b, "time_limit": 60,
-              "graph": {"family": "erdos-renyi", "n": 16, "p": "1/4", "seed": s}}
-             for s in range(10) for a in ("3/10", "1/2") for b in (1, 2, 3, 4, 5)][:count]
+    cases = [
+        {
+            "model": "SI",
+            "alpha": a,
+            "budget": b,
+            "time_limit": 60,
+            "graph": {"family": "erdos-renyi", "n": 16, "p": "1/4", "seed": s},
+        }
+        for s in range(10)
+        for a in ("3/10", "1/2")
+        for b in (1, 2, 3, 4, 5)
+    ][:count]
     return {"operation": "worst-case", "cases": cases}
-
-
 
 
 def loop(spec: dict) -> tuple[float, list]:
@@ -70,24 +78,33 @@ def main() -> None:
     ap.add_argument("--ring", type=int, default=1000)
     ap.add_argument("--graph", type=int, default=100)
     args = ap.parse_args()
-    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, Python "
-          f"{platform.python_version()}; local cluster of {args.workers} workers (1 thread each)\n")
-    print("| sweep | cases | loop, 1 process (s) | Dask, warm cluster (s) | speed-up | overhead per case (ms) "
-          "| run_sweep from cold (s) | speed-up | same results |")
+    print(
+        f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, Python "
+        f"{platform.python_version()}; local cluster of {args.workers} workers (1 thread each)\n"
+    )
+    print(
+        "| sweep | cases | loop, 1 process (s) | Dask, warm cluster (s) | speed-up | overhead per case (ms) "
+        "| run_sweep from cold (s) | speed-up | same results |"
+    )
     print("|---|---:|---:|---:|---:|---:|---:|---:|---|")
     warm_up()
     runner = SweepRunner(JobStore(os.path.join(tempfile.mkdtemp(), "bench.sqlite3")), workers=args.workers)
     runner.client  # start the cluster before the clock
-    for name, spec in (("ring worst cases (MILP)", ring_spec(args.ring)),
-                       ("graph worst cases (MILP)", graph_spec(args.graph))):
+    for name, spec in (
+        ("ring worst cases (MILP)", ring_spec(args.ring)),
+        ("graph worst cases (MILP)", graph_spec(args.graph)),
+    ):
         n = len(spec["cases"])
         t_loop, r_loop = loop(spec)
         t_warm, r_warm = warm(runner, spec)
         t_cold, r_cold = cold(spec, args.workers)
         same = all([without_timings(a) for a in r_loop] == [without_timings(b) for b in r] for r in (r_warm, r_cold))
         overhead = (t_warm - t_loop / args.workers) / n * 1000
-        print(f"| {name} | {n} | {t_loop:.1f} | {t_warm:.1f} | {t_loop / t_warm:.2f}× | {overhead:.2f} | "
-              f"{t_cold:.1f} | {t_loop / t_cold:.2f}× | {'yes' if same else 'NO'} |", flush=True)
+        print(
+            f"| {name} | {n} | {t_loop:.1f} | {t_warm:.1f} | {t_loop / t_warm:.2f}× | {overhead:.2f} | "
+            f"{t_cold:.1f} | {t_loop / t_cold:.2f}× | {'yes' if same else 'NO'} |",
+            flush=True,
+        )
     runner.close()
 
 

@@ -21,8 +21,7 @@ from .ring.milp_finite import solve_finite
 from .model import budget, parse_alpha, parse_gamma, parse_ring_size
 from .ring.segments import INFORMED_MODELS, parse_model, parse_ties
 
-__all__ = ["METHODS", "MAX_CURVE_POINTS", "MAX_TIME_LIMIT", "Pattern", "WorstCase", "Curve", "worst_case",
-           "curve"]
+__all__ = ["METHODS", "MAX_CURVE_POINTS", "MAX_TIME_LIMIT", "Pattern", "WorstCase", "Curve", "worst_case", "curve"]
 
 METHODS = ("auto", "milp", "exact")
 
@@ -101,8 +100,7 @@ def _check_method(method: object) -> str:
 
 
 def _check_solver_options(time_limit: object, cross_check: object) -> tuple[float, bool]:
-    if isinstance(time_limit, bool) or not isinstance(time_limit, (int, float)) \
-            or not 0 < time_limit <= MAX_TIME_LIMIT:
+    if isinstance(time_limit, bool) or not isinstance(time_limit, (int, float)) or not 0 < time_limit <= MAX_TIME_LIMIT:
         raise InvalidInput("time_limit", f"must be a number of seconds in (0, {MAX_TIME_LIMIT:g}], got {time_limit!r}")
     if not isinstance(cross_check, bool):
         raise InvalidInput("cross_check", f"must be true or false, got {cross_check!r}")
@@ -119,10 +117,23 @@ def _check(model, alpha, gamma, k, n, ties, method):
     return model, alpha, gamma, _check_k(k, model, n), n, parse_ties(ties), _check_method(method)
 
 
-def worst_case(model: str, *, alpha: object, gamma: object = None, k: int = 1, n: int | None = None,
-               ties: str = "adversary", method: str = "auto", time_limit: float = DEFAULT_TIME_LIMIT,
-               cross_check: bool = False, offensive: str = "counted", graph: object = None,
-               budget: int | None = None, weight: str | None = None, protected: Iterable | None = None) -> WorstCase:
+def worst_case(
+    model: str,
+    *,
+    alpha: object,
+    gamma: object = None,
+    k: int = 1,
+    n: int | None = None,
+    ties: str = "adversary",
+    method: str = "auto",
+    time_limit: float = DEFAULT_TIME_LIMIT,
+    cross_check: bool = False,
+    offensive: str = "counted",
+    graph: object = None,
+    budget: int | None = None,
+    weight: str | None = None,
+    protected: Iterable | None = None,
+) -> WorstCase:
     """The exact worst-case efficiency of log-linear learning under attack.
 
     ``model`` ∈ {SI, DI, SU, DU}; ``n=None`` gives the n → ∞ bound (Theorems 2.1, 2.2, 3.1,
@@ -148,8 +159,21 @@ def worst_case(model: str, *, alpha: object, gamma: object = None, k: int = 1, n
     if graph is not None:
         from .graph.read.graphs import parse_graph
 
-        return _on_graph(model, alpha, gamma, budget, k, n, ties, method, time_limit, cross_check, offensive,
-                         parse_graph(graph, weight=weight), protected)
+        return _on_graph(
+            model,
+            alpha,
+            gamma,
+            budget,
+            k,
+            n,
+            ties,
+            method,
+            time_limit,
+            cross_check,
+            offensive,
+            parse_graph(graph, weight=weight),
+            protected,
+        )
     if weight is not None:
         raise InvalidInput("weight", "edge weights apply to a graph (give graph=)")
     if protected is not None:
@@ -178,8 +202,12 @@ def worst_case(model: str, *, alpha: object, gamma: object = None, k: int = 1, n
     why = f"the MILP stopped with status {cert.status.value}" + (f" ({cert.message})" if cert.message else "")
     if method == "milp":
         bound = "none" if cert.lower_bound is None else f"{cert.lower_bound} ≈ {float(cert.lower_bound):.6f}"
-        return replace(found, proven=False, note=f"NOT PROVEN: {why}; the attack shown is the best found, its "
-                       f"efficiency an upper bound on the worst case; proven lower bound: {bound}")
+        return replace(
+            found,
+            proven=False,
+            note=f"NOT PROVEN: {why}; the attack shown is the best found, its "
+            f"efficiency an upper bound on the worst case; proven lower bound: {bound}",
+        )
     exact = WorstCase(**args, method="exact", **solve(model, alpha, gamma, n, ties, "exact", time_limit, False))
     return replace(exact, certificate=cert, note=f"{why}; answered by the exact method instead")
 
@@ -190,15 +218,22 @@ def _worst_case_free(args: dict, method: str, time_limit: float, cross_check: bo
     exact = finite_worst_case("DI", args["alpha"], b, args["n"], args["ties"], "free")
     if method == "exact":
         return WorstCase(**args, method="exact", **_finite_result(exact, args["n"], b, None), offensive="free")
-    res, cert = solve_finite("DI", args["alpha"], b, args["n"], args["ties"], time_limit=time_limit,
-                             offensive="free")
+    res, cert = solve_finite("DI", args["alpha"], b, args["n"], args["ties"], time_limit=time_limit, offensive="free")
     cert = _checked(cert, exact.efficiency if cross_check else None, res.efficiency)
     found = WorstCase(**args, method="milp", **_finite_result(res, args["n"], b, cert), offensive="free")
     if cert.status is Status.OPTIMAL or method == "milp":
-        return found if cert.status is Status.OPTIMAL else replace(found, proven=False,
-                                                                 note=f"NOT PROVEN: MILP status {cert.status.value}")
-    return WorstCase(**args, method="exact", **_finite_result(exact, args["n"], b, cert), offensive="free",
-                     note=f"the MILP stopped with status {cert.status.value}; answered by the exact method instead")
+        return (
+            found
+            if cert.status is Status.OPTIMAL
+            else replace(found, proven=False, note=f"NOT PROVEN: MILP status {cert.status.value}")
+        )
+    return WorstCase(
+        **args,
+        method="exact",
+        **_finite_result(exact, args["n"], b, cert),
+        offensive="free",
+        note=f"the MILP stopped with status {cert.status.value}; answered by the exact method instead",
+    )
 
 
 _NOT_ON_A_GRAPH = {
@@ -206,7 +241,7 @@ _NOT_ON_A_GRAPH = {
     "k": "does not apply to a graph: k is a ring's connectivity, the graph gives the links",
     "offensive": "does not apply to a graph: it counts the offensive adversary of DI on a ring",
     "cross_check": "does not apply to a graph: every attack found there is re-validated by a minimum cut, and the "
-                   "certificate says how the answer was proven",
+    "certificate says how the answer was proven",
 }
 
 
@@ -216,8 +251,12 @@ def _on_graph(model, alpha, gamma, budget, k, n, ties, method, time_limit, cross
     model = parse_model(model)
     if model != "SI":
         raise InvalidInput("model", f"on a graph only SI is solved so far; {model} on graphs is not available yet")
-    for field, value, default in (("n", n, None), ("k", k, 1), ("offensive", offensive, "counted"),
-                                  ("cross_check", cross_check, False)):
+    for field, value, default in (
+        ("n", n, None),
+        ("k", k, 1),
+        ("offensive", offensive, "counted"),
+        ("cross_check", cross_check, False),
+    ):
         if value != default:
             raise InvalidInput(field, _NOT_ON_A_GRAPH[field])
     method = _check_method(method)
@@ -235,8 +274,14 @@ def _no_attack(n: int | None = None) -> dict:
     pat = _limit("long-x", Fraction(0), Fraction(1))
     if n is not None:
         pat = Pattern("long-x", None, None, 0, 0, 0, Fraction(0), repetitions=1)
-    return dict(efficiency=Fraction(1), patterns=(pat,), policy="none", budget=None,
-                adversaries_per_agent=Fraction(0), adversaries_used=None if n is None else 0)
+    return dict(
+        efficiency=Fraction(1),
+        patterns=(pat,),
+        policy="none",
+        budget=None,
+        adversaries_per_agent=Fraction(0),
+        adversaries_used=None if n is None else 0,
+    )
 
 
 def _su(alpha, gamma, k) -> dict:
@@ -246,16 +291,28 @@ def _su(alpha, gamma, k) -> dict:
     pats = (_limit("long-y", Fraction(1), f),)
     if f < 1:
         pats += (_limit("long-x", k * alpha, 1 - f),)
-    return dict(efficiency=su_efficiency(alpha, gamma, k), patterns=pats, policy="su-arrangement",
-                budget=None, adversaries_per_agent=gamma, adversaries_used=None)
+    return dict(
+        efficiency=su_efficiency(alpha, gamma, k),
+        patterns=pats,
+        policy="su-arrangement",
+        budget=None,
+        adversaries_per_agent=gamma,
+        adversaries_used=None,
+    )
 
 
 def _du(alpha, gamma, k) -> dict:
     eff = du_efficiency(alpha, gamma, k)
     if eff == 1:
         return _no_attack()
-    return dict(efficiency=eff, patterns=(_limit("long-y", Fraction(0), Fraction(1)),),
-                policy="random-uninformed", budget=None, adversaries_per_agent=Fraction(0), adversaries_used=None)
+    return dict(
+        efficiency=eff,
+        patterns=(_limit("long-y", Fraction(0), Fraction(1)),),
+        policy="random-uninformed",
+        budget=None,
+        adversaries_per_agent=Fraction(0),
+        adversaries_used=None,
+    )
 
 
 def _checked(cert: Certificate, exact_value: Fraction | None, value: Fraction) -> Certificate:
@@ -324,12 +381,29 @@ def _asymptotic(model, alpha, gamma, n, ties, method, time_limit, cross_check) -
         if pc is None:
             pats.append(_limit(vertex.kind, vertex.cost, share))
         else:
-            pats.append(Pattern("pattern", pc.lx, pc.ly, pc.adversaries, pc.x_adversaries,
-                                pc.y_adversaries, vertex.cost, share=share))
+            pats.append(
+                Pattern(
+                    "pattern",
+                    pc.lx,
+                    pc.ly,
+                    pc.adversaries,
+                    pc.x_adversaries,
+                    pc.y_adversaries,
+                    vertex.cost,
+                    share=share,
+                )
+            )
     spent = sum((v.cost * s for v, s in used), Fraction(0))
     policy = "static" if family == "SI" else "aggressive"
-    return dict(efficiency=value / (1 + alpha), patterns=tuple(pats), policy=policy, budget=None,
-                adversaries_per_agent=spent, adversaries_used=None, certificate=cert)
+    return dict(
+        efficiency=value / (1 + alpha),
+        patterns=tuple(pats),
+        policy=policy,
+        budget=None,
+        adversaries_per_agent=spent,
+        adversaries_used=None,
+        certificate=cert,
+    )
 
 
 def _finite(model, alpha, gamma, n, ties, method, time_limit, cross_check) -> dict:
@@ -352,11 +426,29 @@ def _finite_result(res, n: int, b: int, cert: Certificate | None) -> dict:
         held = res.adversaries - offensive
         pats = (Pattern("long-y", None, None, held, 0, held, Fraction(held, n), repetitions=1),)
     else:
-        pats = tuple(Pattern("pattern", pc.lx, pc.ly, pc.adversaries, pc.x_adversaries, pc.y_adversaries,
-                             Fraction(pc.adversaries, pc.length), repetitions=r) for pc, r in res.patterns)
-    return dict(efficiency=res.efficiency, patterns=pats, policy=res.policy, budget=b,
-                adversaries_per_agent=Fraction(res.adversaries, n), adversaries_used=res.adversaries,
-                offensive_adversaries=offensive, certificate=cert)
+        pats = tuple(
+            Pattern(
+                "pattern",
+                pc.lx,
+                pc.ly,
+                pc.adversaries,
+                pc.x_adversaries,
+                pc.y_adversaries,
+                Fraction(pc.adversaries, pc.length),
+                repetitions=r,
+            )
+            for pc, r in res.patterns
+        )
+    return dict(
+        efficiency=res.efficiency,
+        patterns=pats,
+        policy=res.policy,
+        budget=b,
+        adversaries_per_agent=Fraction(res.adversaries, n),
+        adversaries_used=res.adversaries,
+        offensive_adversaries=offensive,
+        certificate=cert,
+    )
 
 
 @dataclass(frozen=True)
@@ -374,8 +466,17 @@ class Curve:
     unproven: tuple[int, ...] = ()  # indices of points an explicit method="milp" did not prove
 
 
-def curve(model: str, *, alpha: object, gammas: Iterable[object], k: int = 1, n: int | None = None,
-          ties: str = "adversary", method: str = "exact", offensive: str = "counted") -> Curve:
+def curve(
+    model: str,
+    *,
+    alpha: object,
+    gammas: Iterable[object],
+    k: int = 1,
+    n: int | None = None,
+    ties: str = "adversary",
+    method: str = "exact",
+    offensive: str = "counted",
+) -> Curve:
     """``worst_case(...).efficiency`` at every γ of ``gammas`` (at most MAX_CURVE_POINTS).
 
     The default method is "exact": one envelope per (model, α, ties) serves every γ, and on
@@ -398,7 +499,17 @@ def curve(model: str, *, alpha: object, gammas: Iterable[object], k: int = 1, n:
     if method == "exact" and n is not None:
         effs = finite_efficiencies(model, alpha, [budget(g, n) for g in parsed], n, ties, offensive)
         return Curve(model, alpha, k, n, ties, "exact", tuple(parsed), tuple(effs))
-    results = [worst_case(model, alpha=alpha, gamma=g, k=k, n=n, ties=ties, method=method, offensive=offensive)
-               for g in parsed]
-    return Curve(model, alpha, k, n, ties, method, tuple(parsed), tuple(r.efficiency for r in results),
-                 tuple(i for i, r in enumerate(results) if not r.proven))
+    results = [
+        worst_case(model, alpha=alpha, gamma=g, k=k, n=n, ties=ties, method=method, offensive=offensive) for g in parsed
+    ]
+    return Curve(
+        model,
+        alpha,
+        k,
+        n,
+        ties,
+        method,
+        tuple(parsed),
+        tuple(r.efficiency for r in results),
+        tuple(i for i, r in enumerate(results) if not r.proven),
+    )

@@ -70,8 +70,16 @@ def curve_seconds(model: str, alpha: Fraction, n: int | None, method: str, point
 
 def figure_seconds(models, alpha: Fraction, n: int | None, points: int) -> float:
     """Estimated seconds of the figure: one exact curve per model, plus drawing."""
-    return 0.3 + sum(curve_seconds(m, alpha, n if m in ("SI", "DI") else None, "exact",
-                                   n + 1 if n is not None and m in ("SI", "DI") else points) for m in models)
+    return 0.3 + sum(
+        curve_seconds(
+            m,
+            alpha,
+            n if m in ("SI", "DI") else None,
+            "exact",
+            n + 1 if n is not None and m in ("SI", "DI") else points,
+        )
+        for m in models
+    )
 
 
 def check_time(estimate: float, limit: float, field: str, hint: str) -> None:

@@ -25,10 +25,16 @@ __all__ = ["MAX_EXACT_COEFFICIENT", "HighsSolve", "HighsModel", "silence_highs_b
 
 MAX_EXACT_COEFFICIENT = 2**53  # doubles hold every integer up to here
 
-_OPTIONS = {"output_flag": False, "threads": 1, "presolve": "off", "mip_rel_gap": 0.0,
-            "mip_abs_gap": 0.5, "random_seed": 0,
-            # the feasibility-jump heuristic costs ~8 ms a solve on these 4-variable models
-            "mip_heuristic_run_feasibility_jump": False}
+_OPTIONS = {
+    "output_flag": False,
+    "threads": 1,
+    "presolve": "off",
+    "mip_rel_gap": 0.0,
+    "mip_abs_gap": 0.5,
+    "random_seed": 0,
+    # the feasibility-jump heuristic costs ~8 ms a solve on these 4-variable models
+    "mip_heuristic_run_feasibility_jump": False,
+}
 
 
 @dataclass(frozen=True)
@@ -60,8 +66,10 @@ class HighsModel:
         upper = [inf if v.ub is None else float(v.ub) for v in self.columns]
         count = len(self.columns)
         self.highs.addVars(count, np.array(lower), np.array(upper))
-        kinds = [highspy.HighsVarType.kInteger if v.is_integer() or v.is_binary()
-                 else highspy.HighsVarType.kContinuous for v in self.columns]
+        kinds = [
+            highspy.HighsVarType.kInteger if v.is_integer() or v.is_binary() else highspy.HighsVarType.kContinuous
+            for v in self.columns
+        ]
         self.highs.changeColsIntegrality(count, np.arange(count, dtype=np.int32), np.array(kinds))
 
     def _add_row(self, con) -> None:

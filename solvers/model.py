@@ -81,8 +81,9 @@ def parse_alpha(value: object) -> Fraction:
     if not 0 <= alpha < 1:
         raise InvalidInput("alpha", f"must satisfy 0 <= alpha < 1, got {alpha}")
     if alpha.denominator > MAX_ALPHA_DENOMINATOR:
-        raise InvalidInput("alpha", f"denominator at most {MAX_ALPHA_DENOMINATOR} (exact work grows with it), "
-                           f"got {alpha}")
+        raise InvalidInput(
+            "alpha", f"denominator at most {MAX_ALPHA_DENOMINATOR} (exact work grows with it), got {alpha}"
+        )
     return alpha
 
 
@@ -144,8 +145,9 @@ def efficiency(profile: str, alpha: object) -> Fraction:
     return half_welfare(p, a) / ((1 + a) * len(p))
 
 
-def potential(profile: str, alpha: object, *, x_adversaries: Iterable[int] = (),
-              y_adversaries: Iterable[int] = ()) -> Fraction:
+def potential(
+    profile: str, alpha: object, *, x_adversaries: Iterable[int] = (), y_adversaries: Iterable[int] = ()
+) -> Fraction:
     """φ(a;S) = W(a)/2 + Σ_{S_x} V(a_i,x) + Σ_{S_y} V(a_i,y) (§4), S_x ∩ S_y = ∅."""
     a = parse_alpha(alpha)
     p = parse_profile(profile)

@@ -18,9 +18,22 @@ if TYPE_CHECKING:  # the JSON shapes need no solver loaded
     from .ring.stability import Validation
     from .simulation import SimulationResult
 
-__all__ = ["rational_json", "certificate_json", "worst_case_json", "saturation_json", "curve_json",
-           "policy_json", "ring_attack_json", "simulation_json", "validation_json", "table1_cell_json",
-           "protection_json", "protection_curve_json", "figure_data_json", "layout_json"]
+__all__ = [
+    "rational_json",
+    "certificate_json",
+    "worst_case_json",
+    "saturation_json",
+    "curve_json",
+    "policy_json",
+    "ring_attack_json",
+    "simulation_json",
+    "validation_json",
+    "table1_cell_json",
+    "protection_json",
+    "protection_curve_json",
+    "figure_data_json",
+    "layout_json",
+]
 
 
 def rational_json(value: Fraction) -> dict:
@@ -40,10 +53,15 @@ def _float_or_none(x: float) -> float | None:
 
 
 def certificate_json(cert: Certificate) -> dict:
-    rounds = [{"mu": rational_json(r.mu), "pi": rational_json(r.pi),
-               "entering": None if r.entering is None else {"lx": r.entering[0], "ly": r.entering[1]},
-               "trace": [_step_json(s) for s in r.trace]}
-              for r in cert.rounds]
+    rounds = [
+        {
+            "mu": rational_json(r.mu),
+            "pi": rational_json(r.pi),
+            "entering": None if r.entering is None else {"lx": r.entering[0], "ly": r.entering[1]},
+            "trace": [_step_json(s) for s in r.trace],
+        }
+        for r in cert.rounds
+    ]
     return {
         "method": cert.method,
         "status": cert.status.value,
@@ -104,78 +122,161 @@ def _labels_json(labels) -> list:
 
 
 def graph_info_json(info) -> dict:
-    return {"name": info.name, "agents": info.agents, "edges": info.edges, "labels": _labels_json(info.labels),
-            "weighted": info.weighted}
+    return {
+        "name": info.name,
+        "agents": info.agents,
+        "edges": info.edges,
+        "labels": _labels_json(info.labels),
+        "weighted": info.weighted,
+    }
 
 
 def graph_attack_json(att) -> dict:
-    return {"profile": att.profile, "x_adversaries": _labels_json(att.x_adversaries),
-            "y_adversaries": _labels_json(att.y_adversaries),
-            "efficiency": rational_json(att.efficiency), "unique": att.unique}
+    return {
+        "profile": att.profile,
+        "x_adversaries": _labels_json(att.x_adversaries),
+        "y_adversaries": _labels_json(att.y_adversaries),
+        "efficiency": rational_json(att.efficiency),
+        "unique": att.unique,
+    }
 
 
 def saturation_json(s: Saturation) -> dict:
-    return {"alpha": rational_json(s.alpha), "ell_star": s.ell_star, "value": rational_json(s.value),
-            "gamma_sat_si": rational_json(s.gamma_sat_si), "gamma_sat_di": rational_json(s.gamma_sat_di)}
+    return {
+        "alpha": rational_json(s.alpha),
+        "ell_star": s.ell_star,
+        "value": rational_json(s.value),
+        "gamma_sat_si": rational_json(s.gamma_sat_si),
+        "gamma_sat_di": rational_json(s.gamma_sat_di),
+    }
 
 
 def curve_json(c: Curve) -> dict:
     unproven = set(c.unproven)
-    return {"model": c.model, "alpha": rational_json(c.alpha), "k": c.k, "n": c.n, "ties": c.ties,
-            "method": c.method,
-            "points": [{"gamma": rational_json(g), "efficiency": rational_json(e), "proven": i not in unproven}
-                       for i, (g, e) in enumerate(zip(c.gammas, c.efficiencies))]}
+    return {
+        "model": c.model,
+        "alpha": rational_json(c.alpha),
+        "k": c.k,
+        "n": c.n,
+        "ties": c.ties,
+        "method": c.method,
+        "points": [
+            {"gamma": rational_json(g), "efficiency": rational_json(e), "proven": i not in unproven}
+            for i, (g, e) in enumerate(zip(c.gammas, c.efficiencies))
+        ],
+    }
 
 
 def policy_json(p: Policy) -> dict:
-    return {"kind": p.kind, "n": p.n, "x_adversaries": list(p.x_adversaries), "y_adversaries": list(p.y_adversaries),
-            "target": p.target, "defend": list(p.defend), "random_count": p.random_count, "budget": p.budget}
+    return {
+        "kind": p.kind,
+        "n": p.n,
+        "x_adversaries": list(p.x_adversaries),
+        "y_adversaries": list(p.y_adversaries),
+        "target": p.target,
+        "defend": list(p.defend),
+        "random_count": p.random_count,
+        "budget": p.budget,
+    }
 
 
 def ring_attack_json(a: RingAttack) -> dict:
-    return {"model": a.model, "alpha": rational_json(a.alpha), "gamma": rational_json(a.gamma), "n": a.n,
-            "ties": a.ties, "offensive": a.offensive, "profile": a.profile,
-            "placement_at_target": {"x_adversaries": list(a.x_at_target), "y_adversaries": list(a.y_at_target)},
-            "policy": policy_json(a.policy), "budget": a.budget,
-            "adversaries_used": a.adversaries_used, "efficiency": rational_json(a.efficiency)}
+    return {
+        "model": a.model,
+        "alpha": rational_json(a.alpha),
+        "gamma": rational_json(a.gamma),
+        "n": a.n,
+        "ties": a.ties,
+        "offensive": a.offensive,
+        "profile": a.profile,
+        "placement_at_target": {"x_adversaries": list(a.x_at_target), "y_adversaries": list(a.y_at_target)},
+        "policy": policy_json(a.policy),
+        "budget": a.budget,
+        "adversaries_used": a.adversaries_used,
+        "efficiency": rational_json(a.efficiency),
+    }
 
 
 def simulation_json(r: SimulationResult) -> dict:
-    out = {k: getattr(r, k) for k in ("mean_efficiency", "stderr", "time_at_target", "steps_per_second", "flips_per_second",
-                                       "flips", "steps", "replicas", "beta", "seed")}
+    out = {
+        k: getattr(r, k)
+        for k in (
+            "mean_efficiency",
+            "stderr",
+            "time_at_target",
+            "steps_per_second",
+            "flips_per_second",
+            "flips",
+            "steps",
+            "replicas",
+            "beta",
+            "seed",
+        )
+    }
     out["replica_means"] = list(r.replica_means)
-    out["trace"] = None if r.trace is None else [{"start": w.start, "end": w.end, "efficiency": w.efficiency}
-                                                 for w in r.trace]
+    out["trace"] = (
+        None if r.trace is None else [{"start": w.start, "end": w.end, "efficiency": w.efficiency} for w in r.trace]
+    )
     return out
 
 
 def validation_json(v: Validation) -> dict:
-    return {"method": v.method, "efficiency": rational_json(v.efficiency), "target_stable": v.target_stable,
-            "target_unique": v.target_unique, "stable_states": v.stable_states, "worst_profile": v.worst_profile}
+    return {
+        "method": v.method,
+        "efficiency": rational_json(v.efficiency),
+        "target_stable": v.target_stable,
+        "target_unique": v.target_unique,
+        "stable_states": v.stable_states,
+        "worst_profile": v.worst_profile,
+    }
 
 
 def table1_cell_json(c) -> dict:
-    return {"model": c.model, "alpha": rational_json(c.alpha), "n": c.n, "simulated": simulation_json(c.simulated),
-            "exact": rational_json(c.exact), "exact_offensive_free": _optional(c.exact_free),
-            "bound": rational_json(c.bound), "paper": c.paper, "reproduces_paper": list(c.reproduces)}
+    return {
+        "model": c.model,
+        "alpha": rational_json(c.alpha),
+        "n": c.n,
+        "simulated": simulation_json(c.simulated),
+        "exact": rational_json(c.exact),
+        "exact_offensive_free": _optional(c.exact_free),
+        "bound": rational_json(c.bound),
+        "paper": c.paper,
+        "reproduces_paper": list(c.reproduces),
+    }
 
 
 def _protection_step_json(r) -> dict:
-    return {"protected": _labels_json(r.protected), "upper_bound": rational_json(r.upper_bound),
-            "response": _optional(r.response), "lower_bound": rational_json(r.lower_bound),
-            "attacks": r.attacks, "seconds": r.seconds}
+    return {
+        "protected": _labels_json(r.protected),
+        "upper_bound": rational_json(r.upper_bound),
+        "response": _optional(r.response),
+        "lower_bound": rational_json(r.lower_bound),
+        "attacks": r.attacks,
+        "seconds": r.seconds,
+    }
 
 
 def protection_json(p) -> dict:
     """A :class:`~solvers.graph.protect.api.Protection` as JSON."""
     return {
-        "graph": graph_info_json(p.graph), "alpha": rational_json(p.alpha), "gamma": rational_json(p.gamma),
-        "budget": p.budget, "protect": p.protect, "ties": p.ties, "protected": _labels_json(p.protected),
-        "efficiency": rational_json(p.efficiency), "upper_bound": rational_json(p.upper_bound),
-        "gap": rational_json(p.gap), "proven": p.proven, "status": p.status.value,
-        "unprotected": rational_json(p.unprotected), "unprotected_proven": p.unprotected_proven,
-        "attack": graph_attack_json(p.attack), "rounds": [_protection_step_json(r) for r in p.rounds],
-        "seconds": p.seconds, "note": p.note,
+        "graph": graph_info_json(p.graph),
+        "alpha": rational_json(p.alpha),
+        "gamma": rational_json(p.gamma),
+        "budget": p.budget,
+        "protect": p.protect,
+        "ties": p.ties,
+        "protected": _labels_json(p.protected),
+        "efficiency": rational_json(p.efficiency),
+        "upper_bound": rational_json(p.upper_bound),
+        "gap": rational_json(p.gap),
+        "proven": p.proven,
+        "status": p.status.value,
+        "unprotected": rational_json(p.unprotected),
+        "unprotected_proven": p.unprotected_proven,
+        "attack": graph_attack_json(p.attack),
+        "rounds": [_protection_step_json(r) for r in p.rounds],
+        "seconds": p.seconds,
+        "note": p.note,
     }
 
 
@@ -185,25 +286,40 @@ def protection_curve_json(c) -> dict:
 
 
 def _series_json(s) -> dict:
-    jump = None if s.jump_from is None else {"gamma": "0", "value": rational_json(s.jump_from),
-                                             "limit": rational_json(s.points[0][1])}
-    return {"model": s.model, "label": s.label, "steps": s.steps, "jump": jump,
-            "points": [{"gamma": rational_json(g), "efficiency": rational_json(e)} for g, e in s.points]}
+    jump = (
+        None
+        if s.jump_from is None
+        else {"gamma": "0", "value": rational_json(s.jump_from), "limit": rational_json(s.points[0][1])}
+    )
+    return {
+        "model": s.model,
+        "label": s.label,
+        "steps": s.steps,
+        "jump": jump,
+        "points": [{"gamma": rational_json(g), "efficiency": rational_json(e)} for g, e in s.points],
+    }
 
 
 def figure_data_json(series, *, alpha: Fraction, n: int | None, k: int, ties: str) -> dict:
     """Figure 1's data (``solvers.ring.figure.figure_series``), with γ_sat when ties count."""
     from .ring.closed_form import saturation
 
-    return {"alpha": rational_json(alpha), "n": n, "k": k, "ties": ties,
-            "saturation": saturation_json(saturation(alpha)) if ties == "adversary" else None,
-            "series": [_series_json(s) for s in series]}
+    return {
+        "alpha": rational_json(alpha),
+        "n": n,
+        "k": k,
+        "ties": ties,
+        "saturation": saturation_json(saturation(alpha)) if ties == "adversary" else None,
+        "series": [_series_json(s) for s in series],
+    }
 
 
 def layout_json(graph, positions) -> dict:
     """Agents' positions (in agent order) and the edges by agent index."""
     from .graph.api import GraphInfo
 
-    return {"graph": graph_info_json(GraphInfo(graph.name, graph.n, graph.m, graph.labels, graph.weighted)),
-            "positions": [[round(float(x), 6), round(float(y), 6)] for x, y in positions],
-            "edges": [[int(u), int(v)] for u, v in graph.edges]}
+    return {
+        "graph": graph_info_json(GraphInfo(graph.name, graph.n, graph.m, graph.labels, graph.weighted)),
+        "positions": [[round(float(x), 6), round(float(y), 6)] for x, y in positions],
+        "edges": [[int(u), int(v)] for u, v in graph.edges],
+    }

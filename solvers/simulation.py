@@ -13,9 +13,21 @@ import numpy as np
 from .errors import InvalidInput
 from .model import to_rational
 
-__all__ = ["MAX_STEPS", "MAX_REPLICAS", "MAX_TOTAL_STEPS", "MAX_BETA", "MAX_TRACE", "TraceWindow",
-           "SimulationResult", "SimulationTooLong", "Clock", "trace_ends", "trace_windows", "check_int",
-           "check_beta"]
+__all__ = [
+    "MAX_STEPS",
+    "MAX_REPLICAS",
+    "MAX_TOTAL_STEPS",
+    "MAX_BETA",
+    "MAX_TRACE",
+    "TraceWindow",
+    "SimulationResult",
+    "SimulationTooLong",
+    "Clock",
+    "trace_ends",
+    "trace_windows",
+    "check_int",
+    "check_beta",
+]
 
 MAX_STEPS = 10**18  # skipped steps cost nothing; the work grows with the number of flips
 MAX_REPLICAS = 1000
@@ -102,6 +114,9 @@ class Clock:
             return
         projected = elapsed * self.total / max(self.done, 1)
         if projected > self.limit:
-            raise SimulationTooLong("steps", f"estimated {projected:.3g} s for {self.total} steps × replicas "
-                                    f"(measured {self.done / elapsed:.3g} steps/s), over the {self.limit:g} s "
-                                    "limit; lower steps or replicas, or submit it as a long job")
+            raise SimulationTooLong(
+                "steps",
+                f"estimated {projected:.3g} s for {self.total} steps × replicas "
+                f"(measured {self.done / elapsed:.3g} steps/s), over the {self.limit:g} s "
+                "limit; lower steps or replicas, or submit it as a long job",
+            )

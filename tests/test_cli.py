@@ -20,8 +20,20 @@ def test_worst_case_json_shape(capsys):
 
 
 def test_worst_case_milp_json_prints_the_certificate(capsys):
-    code, out, _ = run(capsys, "worst-case", "--model", "DI", "--alpha", "3/10", "--gamma", "3/5",
-                       "--method", "milp", "--cross-check", "--json")
+    code, out, _ = run(
+        capsys,
+        "worst-case",
+        "--model",
+        "DI",
+        "--alpha",
+        "3/10",
+        "--gamma",
+        "3/5",
+        "--method",
+        "milp",
+        "--cross-check",
+        "--json",
+    )
     cert = json.loads(out)["certificate"]
     assert code == 0 and cert["status"] == "optimal" and cert["cross_check"]["exact"] == "37/65"
     trace = cert["dinkelbach_trace"]
@@ -29,14 +41,16 @@ def test_worst_case_milp_json_prints_the_certificate(capsys):
 
 
 def test_worst_case_exact_method_has_no_certificate(capsys):
-    code, out, _ = run(capsys, "worst-case", "--model", "SI", "--alpha", "0.3", "--gamma", "0.6", "--method",
-                       "exact", "--json")
+    code, out, _ = run(
+        capsys, "worst-case", "--model", "SI", "--alpha", "0.3", "--gamma", "0.6", "--method", "exact", "--json"
+    )
     assert code == 0 and json.loads(out)["certificate"] is None
 
 
 def test_worst_case_finite_text(capsys):
-    code, out, _ = run(capsys, "worst-case", "--model", "DI", "--alpha", "0.5", "--gamma", "0.6", "--n", "10",
-                       "--ties", "strict")
+    code, out, _ = run(
+        capsys, "worst-case", "--model", "DI", "--alpha", "0.5", "--gamma", "0.6", "--n", "10", "--ties", "strict"
+    )
     assert code == 0 and "efficiency = 17/30" in out and "budget ⌊γn⌋ = 6" in out
 
 
@@ -52,17 +66,20 @@ def test_curve_csv(capsys):
     assert code == 0 and len(rows) == 6 and rows[-1].endswith(",11/21")
 
 
-@pytest.mark.parametrize("argv, field", [
-    (["--model", "SI", "--alpha", "1", "--gamma", "0.5"], "alpha"),
-    (["--model", "SI", "--alpha", "-0.1", "--gamma", "0.5"], "alpha"),
-    (["--model", "SI", "--alpha", "0.3", "--gamma", "1.5"], "gamma"),
-    (["--model", "SI", "--alpha", "abc", "--gamma", "0.5"], "alpha"),
-    (["--model", "SI", "--alpha", "0.3", "--gamma", "0.5", "--n", "2"], "n"),
-    (["--model", "SU", "--alpha", "0.3", "--gamma", "0.5", "--k", "0"], "k"),
-    (["--model", "XX", "--alpha", "0.3", "--gamma", "0.5"], "model"),
-    (["--model", "DI", "--alpha", "0.3", "--gamma", "0.5", "--k", "2"], "k"),
-    (["--model", "SI", "--alpha", "0.3", "--gamma", "0.5", "--method", "magic"], "method"),
-])
+@pytest.mark.parametrize(
+    "argv, field",
+    [
+        (["--model", "SI", "--alpha", "1", "--gamma", "0.5"], "alpha"),
+        (["--model", "SI", "--alpha", "-0.1", "--gamma", "0.5"], "alpha"),
+        (["--model", "SI", "--alpha", "0.3", "--gamma", "1.5"], "gamma"),
+        (["--model", "SI", "--alpha", "abc", "--gamma", "0.5"], "alpha"),
+        (["--model", "SI", "--alpha", "0.3", "--gamma", "0.5", "--n", "2"], "n"),
+        (["--model", "SU", "--alpha", "0.3", "--gamma", "0.5", "--k", "0"], "k"),
+        (["--model", "XX", "--alpha", "0.3", "--gamma", "0.5"], "model"),
+        (["--model", "DI", "--alpha", "0.3", "--gamma", "0.5", "--k", "2"], "k"),
+        (["--model", "SI", "--alpha", "0.3", "--gamma", "0.5", "--method", "magic"], "method"),
+    ],
+)
 def test_bad_input_exits_2_naming_the_field(capsys, argv, field):
     code, out, err = run(capsys, "worst-case", *argv)
     assert code == 2 and out == "" and err.startswith(f"advcoord: error: {field}: ")
@@ -74,16 +91,34 @@ def test_bad_points(capsys):
 
 
 def test_simulate_json_round_trip(capsys):
-    code, out, _ = run(capsys, "simulate", "--model", "DI", "--alpha", "0.5", "--gamma", "0.6", "--n", "10",
-                       "--ties", "strict", "--steps", "100000", "--replicas", "3", "--json")
+    code, out, _ = run(
+        capsys,
+        "simulate",
+        "--model",
+        "DI",
+        "--alpha",
+        "0.5",
+        "--gamma",
+        "0.6",
+        "--n",
+        "10",
+        "--ties",
+        "strict",
+        "--steps",
+        "100000",
+        "--replicas",
+        "3",
+        "--json",
+    )
     data = json.loads(out)
     assert code == 0 and data["attack"]["efficiency"]["exact"] == "17/30"
     assert abs(data["simulation"]["mean_efficiency"] - 17 / 30) < 1e-3 and data["simulation"]["replicas"] == 3
 
 
 def test_simulate_bad_beta(capsys):
-    code, _, err = run(capsys, "simulate", "--model", "SI", "--alpha", "0.5", "--gamma", "0.6", "--n", "10",
-                       "--beta", "0")
+    code, _, err = run(
+        capsys, "simulate", "--model", "SI", "--alpha", "0.5", "--gamma", "0.6", "--n", "10", "--beta", "0"
+    )
     assert code == 2 and "beta: " in err
 
 
@@ -97,11 +132,36 @@ def test_table1_layout_and_exact_columns(capsys):
 
 
 def test_not_proven_prints_so_and_exits_3(capsys):
-    code, out, _ = run(capsys, "worst-case", "--model", "SI", "--alpha", "1234/9999", "--gamma", "5/9",
-                       "--method", "milp", "--time-limit", "0.000001")
+    code, out, _ = run(
+        capsys,
+        "worst-case",
+        "--model",
+        "SI",
+        "--alpha",
+        "1234/9999",
+        "--gamma",
+        "5/9",
+        "--method",
+        "milp",
+        "--time-limit",
+        "0.000001",
+    )
     assert code == 3 and out.startswith("NOT PROVEN") and "status time_limit" in out
-    code, out, _ = run(capsys, "worst-case", "--model", "SI", "--alpha", "1234/9999", "--gamma", "5/9",
-                       "--method", "milp", "--time-limit", "0.000001", "--json")
+    code, out, _ = run(
+        capsys,
+        "worst-case",
+        "--model",
+        "SI",
+        "--alpha",
+        "1234/9999",
+        "--gamma",
+        "5/9",
+        "--method",
+        "milp",
+        "--time-limit",
+        "0.000001",
+        "--json",
+    )
     data = json.loads(out)
     assert code == 3 and data["proven"] is False and data["certificate"]["status"] == "time_limit"
 
@@ -119,8 +179,21 @@ def test_version(capsys):
 def test_realize_json_validates_through_the_pipe(capsys, monkeypatch):
     import io
 
-    code, out, _ = run(capsys, "realize", "--model", "DI", "--alpha", "0.5", "--gamma", "0.6", "--n", "10",
-                       "--ties", "strict", "--json")
+    code, out, _ = run(
+        capsys,
+        "realize",
+        "--model",
+        "DI",
+        "--alpha",
+        "0.5",
+        "--gamma",
+        "0.6",
+        "--n",
+        "10",
+        "--ties",
+        "strict",
+        "--json",
+    )
     attack = json.loads(out)
     assert code == 0 and attack["placement_at_target"]["x_adversaries"] == [0, 1]
     monkeypatch.setattr("sys.stdin", io.StringIO(out))
@@ -153,8 +226,22 @@ def test_plain_curve_has_a_header_and_csv_help_names_its_columns(capsys):
 
 
 def test_progress_in_a_log_is_plain_lines(capsys):
-    code, _, err = run(capsys, "simulate", "--model", "SI", "--alpha", "0.5", "--gamma", "0.6", "--n", "10",
-                       "--steps", "1000", "--replicas", "2")
+    code, _, err = run(
+        capsys,
+        "simulate",
+        "--model",
+        "SI",
+        "--alpha",
+        "0.5",
+        "--gamma",
+        "0.6",
+        "--n",
+        "10",
+        "--steps",
+        "1000",
+        "--replicas",
+        "2",
+    )
     assert code == 0 and "\r" not in err and "simulate: 2000/2000 steps (100 %)" in err
 
 
@@ -165,38 +252,100 @@ def test_argparse_errors_use_the_product_format(capsys):
 
 def test_graph_worst_case_picture_and_validation(capsys, tmp_path):
     pic = tmp_path / "attack.png"
-    code, out, _ = run(capsys, "worst-case", "--model", "SI", "--alpha", "3/10", "--budget", "12", "--family", "ring",
-                       "--param", "n=20", "--picture", str(pic), "--json")
+    code, out, _ = run(
+        capsys,
+        "worst-case",
+        "--model",
+        "SI",
+        "--alpha",
+        "3/10",
+        "--budget",
+        "12",
+        "--family",
+        "ring",
+        "--param",
+        "n=20",
+        "--picture",
+        str(pic),
+        "--json",
+    )
     data = json.loads(out)
     assert code == 0 and data["efficiency"]["exact"] == "43/65" and pic.read_bytes().startswith(b"\x89PNG")
     (tmp_path / "wc.json").write_text(out)
-    code, out, _ = run(capsys, "validate", "--alpha", "3/10", "--family", "ring", "--param", "n=20",
-                       "--attack", str(tmp_path / "wc.json"), "--json")
+    code, out, _ = run(
+        capsys,
+        "validate",
+        "--alpha",
+        "3/10",
+        "--family",
+        "ring",
+        "--param",
+        "n=20",
+        "--attack",
+        str(tmp_path / "wc.json"),
+        "--json",
+    )
     assert code == 0 and json.loads(out)["efficiency"]["exact"] == "43/65"
 
 
 def test_graph_files_and_bad_graph_options(capsys, tmp_path):
     (tmp_path / "sq.txt").write_text("a b\nb c\nc d\nd a\na c\n")
-    code, out, _ = run(capsys, "worst-case", "--model", "SI", "--alpha", "1/2", "--budget", "3", "--graph",
-                       str(tmp_path / "sq.txt"))
+    code, out, _ = run(
+        capsys, "worst-case", "--model", "SI", "--alpha", "1/2", "--budget", "3", "--graph", str(tmp_path / "sq.txt")
+    )
     assert code == 0 and "efficiency = 2/3" in out and "y-adversaries (3)" in out
     code, _, err = run(capsys, "worst-case", "--model", "SI", "--alpha", "1/2", "--budget", "3", "--family", "nope")
     assert code == 2 and err.startswith("advcoord: error: graph.family: ")
-    code, _, err = run(capsys, "worst-case", "--model", "SI", "--alpha", "1/2", "--budget", "3", "--family", "ring",
-                       "--param", "n")
+    code, _, err = run(
+        capsys, "worst-case", "--model", "SI", "--alpha", "1/2", "--budget", "3", "--family", "ring", "--param", "n"
+    )
     assert code == 2 and err.startswith("advcoord: error: param: ")
 
 
 def test_simulate_on_a_graph(capsys):
-    code, out, _ = run(capsys, "simulate", "--model", "SI", "--alpha", "1/2", "--gamma", "3/5", "--family", "ring",
-                       "--param", "n=15", "--ties", "strict", "--steps", "100000", "--json")
+    code, out, _ = run(
+        capsys,
+        "simulate",
+        "--model",
+        "SI",
+        "--alpha",
+        "1/2",
+        "--gamma",
+        "3/5",
+        "--family",
+        "ring",
+        "--param",
+        "n=15",
+        "--ties",
+        "strict",
+        "--steps",
+        "100000",
+        "--json",
+    )
     data = json.loads(out)
     assert code == 0 and abs(data["simulation"]["mean_efficiency"] - data["graph_attack"]["efficiency"]["value"]) < 1e-3
 
 
 def test_an_unproven_graph_worst_case_prints_its_interval(capsys):
-    code = main(["worst-case", "--model", "SI", "--alpha", "3/10", "--gamma", "3/5", "--family", "grid",
-                 "--param", "rows=20", "--param", "cols=20", "--time-limit", "0.5"])
+    code = main(
+        [
+            "worst-case",
+            "--model",
+            "SI",
+            "--alpha",
+            "3/10",
+            "--gamma",
+            "3/5",
+            "--family",
+            "grid",
+            "--param",
+            "rows=20",
+            "--param",
+            "cols=20",
+            "--time-limit",
+            "0.5",
+        ]
+    )
     out = capsys.readouterr().out
     assert code == 3 and "efficiency ∈ [" in out and "NOT PROVEN" in out
 
@@ -204,8 +353,25 @@ def test_an_unproven_graph_worst_case_prints_its_interval(capsys):
 def test_weights_from_an_edge_list_file_with_weight(capsys, tmp_path):
     path = tmp_path / "w.txt"
     path.write_text("a b 3/2\nb c 1/2\nc a 2\nc d 1\n")
-    assert main(["worst-case", "--model", "SI", "--alpha", "1/2", "--budget", "2", "--graph", str(path),
-                 "--weight", "weight", "--json"]) == 0
+    assert (
+        main(
+            [
+                "worst-case",
+                "--model",
+                "SI",
+                "--alpha",
+                "1/2",
+                "--budget",
+                "2",
+                "--graph",
+                str(path),
+                "--weight",
+                "weight",
+                "--json",
+            ]
+        )
+        == 0
+    )
     out = json.loads(capsys.readouterr().out)
     assert out["graph"]["weighted"] and out["proven"]
     assert main(["worst-case", "--model", "SI", "--alpha", "1/2", "--budget", "2", "--graph", str(path)]) == 2
@@ -217,7 +383,14 @@ def test_grid_labels_can_be_named_one_flag_each_or_as_a_json_list(capsys):
     grid = ["--family", "grid", "--param", "rows=4", "--param", "cols=4"]
     code, out, _ = run(capsys, "worst-case", "--model", "SI", "--alpha", "3/10", "--budget", "8", *grid)
     assert code == 0 and 'y-adversaries (8): "0,1" "0,2" "1,0"' in out
-    holders = ["--y-adversary", "0,1", "--y-adversary", "0,2", "--y-adversaries", '["1,0","1,1","1,2","1,3","2,1","2,2"]']
+    holders = [
+        "--y-adversary",
+        "0,1",
+        "--y-adversary",
+        "0,2",
+        "--y-adversaries",
+        '["1,0","1,1","1,2","1,3","2,1","2,2"]',
+    ]
     code, out, _ = run(capsys, "validate", "--alpha", "3/10", "--profile", "y" * 16, *holders, *grid)
     assert code == 0 and out.startswith("y" * 16 + ": the unique stable state") and "η = 10/13" in out
     code, _, err = run(capsys, "validate", "--alpha", "3/10", "--profile", "y" * 16, "--y-adversary", "9,9", *grid)
@@ -225,8 +398,16 @@ def test_grid_labels_can_be_named_one_flag_each_or_as_a_json_list(capsys):
 
 
 def test_long_profiles_are_abbreviated_and_printed_once(capsys):
-    code, out, _ = run(capsys, "validate", "--alpha", "1/2", "--profile", "y" * 200, "--y-adversaries",
-                       ",".join(map(str, range(0, 200, 2))))
+    code, out, _ = run(
+        capsys,
+        "validate",
+        "--alpha",
+        "1/2",
+        "--profile",
+        "y" * 200,
+        "--y-adversaries",
+        ",".join(map(str, range(0, 200, 2))),
+    )
     first, second = out.splitlines()[:2]
     assert code == 0 and first.startswith("y" * 60 + "… (200 agents; --json prints them all)")
     assert second.endswith("least-welfare stable state the same")

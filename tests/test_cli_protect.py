@@ -30,8 +30,20 @@ def test_protect_json_is_the_http_shape(capsys):
 
 def test_up_to_writes_csv_figure_and_picture(capsys, tmp_path):
     csv, fig, pic = tmp_path / "v.csv", tmp_path / "v.png", tmp_path / "g.svg"
-    code, out, _ = run(capsys, "protect", *RING, "--protect", "3", "--up-to", "--csv", str(csv),
-                       "--figure", str(fig), "--picture", str(pic))
+    code, out, _ = run(
+        capsys,
+        "protect",
+        *RING,
+        "--protect",
+        "3",
+        "--up-to",
+        "--csv",
+        str(csv),
+        "--figure",
+        str(fig),
+        "--picture",
+        str(pic),
+    )
     assert code == 0 and out.count("(proven)") == 4
     rows = csv.read_text().splitlines()
     assert [r.split(",")[1] for r in rows[1:]] == ["13/18", "13/18", "13/18", "1"]
@@ -39,17 +51,34 @@ def test_up_to_writes_csv_figure_and_picture(capsys, tmp_path):
 
 
 def test_not_proven_exits_3(capsys):
-    code, out, _ = run(capsys, "protect", "--family", "ring", "--param", "n=30", "--alpha", "1/2", "--budget", "18",
-                       "--protect", "5", "--time-limit", "0.05")
+    code, out, _ = run(
+        capsys,
+        "protect",
+        "--family",
+        "ring",
+        "--param",
+        "n=30",
+        "--alpha",
+        "1/2",
+        "--budget",
+        "18",
+        "--protect",
+        "5",
+        "--time-limit",
+        "0.05",
+    )
     assert code == 3 and "NOT PROVEN" in out
 
 
-@pytest.mark.parametrize("argv, field", [
-    (["--alpha", "1/2", "--budget", "2"], "graph"),
-    ([*RING, "--protect", "13"], "protect"),
-    ([*RING, "--figure", "x.png"], "figure"),
-    ([*RING, "--up-to", "--figure", "x.gif"], "figure"),
-])
+@pytest.mark.parametrize(
+    "argv, field",
+    [
+        (["--alpha", "1/2", "--budget", "2"], "graph"),
+        ([*RING, "--protect", "13"], "protect"),
+        ([*RING, "--figure", "x.png"], "figure"),
+        ([*RING, "--up-to", "--figure", "x.gif"], "figure"),
+    ],
+)
 def test_bad_input_exits_2(capsys, argv, field):
     code, _, err = run(capsys, "protect", *argv)
     assert code == 2 and f"error: {field}:" in err, err

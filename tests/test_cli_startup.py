@@ -17,11 +17,14 @@ def _loaded_after(code: str) -> set[str]:
     return set(json.loads(out.splitlines()[-1])) & set(HEAVY)
 
 
-@pytest.mark.parametrize("argv", [["--help"], ["worst-case", "--help"], ["worst-case", "--model", "XX", "--alpha", "0"],
-                                  ["--version"]])
+@pytest.mark.parametrize(
+    "argv", [["--help"], ["worst-case", "--help"], ["worst-case", "--model", "XX", "--alpha", "0"], ["--version"]]
+)
 def test_help_and_bad_arguments_load_no_solver(argv):
-    code = f"import contextlib, io\nfrom solvers.cli import main\nwith contextlib.redirect_stdout(io.StringIO()), " \
-           f"contextlib.redirect_stderr(io.StringIO()):\n    main({argv!r})"
+    code = (
+        f"import contextlib, io\nfrom solvers.cli import main\nwith contextlib.redirect_stdout(io.StringIO()), "
+        f"contextlib.redirect_stderr(io.StringIO()):\n    main({argv!r})"
+    )
     assert _loaded_after(code) == set()
 
 
@@ -31,8 +34,10 @@ def test_import_solvers_loads_no_solver():
 
 def test_a_finite_ring_query_loads_only_highs():
     """The finite ring ILP goes to HiGHS as rows: no Pyomo, numba, scipy or networkx."""
-    code = "from solvers.cli import main\nmain(['worst-case', '--model', 'SI', '--alpha', '3/10', '--n', '10', " \
-           "'--gamma', '1/2', '--json'])"
+    code = (
+        "from solvers.cli import main\nmain(['worst-case', '--model', 'SI', '--alpha', '3/10', '--n', '10', "
+        "'--gamma', '1/2', '--json'])"
+    )
     assert _loaded_after(code) == {"highspy"}
 
 

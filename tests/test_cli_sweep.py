@@ -35,21 +35,34 @@ def test_sweep_writes_one_csv_row_per_case_and_a_figure(tmp_path, capsys):
 
 def test_sweep_json_lines_keep_the_full_results(tmp_path):
     spec = tmp_path / "spec.json"
-    spec.write_text(json.dumps({"operation": "realize", "cases": [{"model": "DI", "alpha": "1/2", "gamma": "3/5",
-                                                                   "n": 10, "ties": "strict"}]}))
+    spec.write_text(
+        json.dumps(
+            {
+                "operation": "realize",
+                "cases": [{"model": "DI", "alpha": "1/2", "gamma": "3/5", "n": 10, "ties": "strict"}],
+            }
+        )
+    )
     out = tmp_path / "r.jsonl"
     assert main(["sweep", str(spec), "--out", str(out)]) == 0
     (record,) = [json.loads(line) for line in out.read_text().splitlines()]
     assert record["status"] == "ok" and record["result"]["n"] == 10 and len(record["result"]["profile"]) == 10
 
 
-@pytest.mark.parametrize("text, message", [
-    ('{"operation": "worst-case", "cases": [{"model": "SI", "alpha": "5/4", "gamma": "0"}]}',
-     "advcoord: error: cases[0].alpha: "),
-    ('{"operation": "worst-case", "cases": [{"model": "SI", "alpha": "1/2", "colour": 3}]}',
-     "advcoord: error: cases[0].colour: unknown field for worst-case"),
-    ("{not json", "advcoord: error: spec: "),
-])
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        (
+            '{"operation": "worst-case", "cases": [{"model": "SI", "alpha": "5/4", "gamma": "0"}]}',
+            "advcoord: error: cases[0].alpha: ",
+        ),
+        (
+            '{"operation": "worst-case", "cases": [{"model": "SI", "alpha": "1/2", "colour": 3}]}',
+            "advcoord: error: cases[0].colour: unknown field for worst-case",
+        ),
+        ("{not json", "advcoord: error: spec: "),
+    ],
+)
 def test_a_bad_sweep_spec_exits_2_naming_the_field(tmp_path, capsys, text, message):
     spec = tmp_path / "spec.json"
     spec.write_text(text)
@@ -70,8 +83,15 @@ def test_jobs_list_follow_and_results_talk_to_a_running_service(tmp_path, capsys
         _wait_up(base, proc)
         assert main(["jobs", "list", "--url", base]) == 0
         assert capsys.readouterr().out == f"no jobs on {base}\n"
-        job_id = _call("POST", f"{base}/v1/jobs", {"operation": "worst-case", "base": {"model": "SI"},
-                                                    "grid": {"alpha": ["3/10", "1/2"], "gamma": ["0", "3/5"]}})["id"]
+        job_id = _call(
+            "POST",
+            f"{base}/v1/jobs",
+            {
+                "operation": "worst-case",
+                "base": {"model": "SI"},
+                "grid": {"alpha": ["3/10", "1/2"], "gamma": ["0", "3/5"]},
+            },
+        )["id"]
         assert main(["jobs", "follow", job_id, "--url", base]) == 0
         assert main(["jobs", "list", "--url", base]) == 0
         out = tmp_path / "r.csv"

@@ -28,8 +28,11 @@ def test_every_package_is_installed_by_a_non_editable_install():
 
     include = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"]["find"]["include"]
     found = set(find_packages(str(ROOT), include=include))
-    on_disk = {str(p.parent.relative_to(ROOT)).replace("/", ".") for top in ("app", "solvers")
-               for p in (ROOT / top).rglob("__init__.py")}
+    on_disk = {
+        str(p.parent.relative_to(ROOT)).replace("/", ".")
+        for top in ("app", "solvers")
+        for p in (ROOT / top).rglob("__init__.py")
+    }
     assert on_disk <= found and {"app.routes", "app.schemas"} <= found
 
 
@@ -55,9 +58,11 @@ def test_check_image_names_missing_prerequisites_before_writing_anything(tmp_pat
 
 def test_check_image_help_and_unknown_options(tmp_path):
     env = {"PATH": _bare_path(tmp_path)}
-    helped = subprocess.run(["bash", str(ROOT / "scripts/check-image.sh"), "--help"], capture_output=True,
-                            text=True, env=env)
+    helped = subprocess.run(
+        ["bash", str(ROOT / "scripts/check-image.sh"), "--help"], capture_output=True, text=True, env=env
+    )
     assert helped.returncode == 0 and "--clean" in helped.stdout and "1.5 GB" in helped.stdout
-    bad = subprocess.run(["bash", str(ROOT / "scripts/check-image.sh"), "--bogus"], capture_output=True, text=True,
-                         env=env)
+    bad = subprocess.run(
+        ["bash", str(ROOT / "scripts/check-image.sh"), "--bogus"], capture_output=True, text=True, env=env
+    )
     assert bad.returncode == 2 and "unknown option --bogus" in bad.stderr

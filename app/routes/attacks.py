@@ -9,8 +9,17 @@ from fastapi import APIRouter, Request
 from solvers import InvalidInput
 from solvers.cost import simulation_seconds, worst_case_seconds
 
-from ..dispatch import (Limits, Prepared, alpha_text, check_ring, gamma_text, graph_spec, refuse_if_too_long,
-                        run_prepared, sync_limits)
+from ..dispatch import (
+    Limits,
+    Prepared,
+    alpha_text,
+    check_ring,
+    gamma_text,
+    graph_spec,
+    refuse_if_too_long,
+    run_prepared,
+    sync_limits,
+)
 from ..errors import PROBLEM_RESPONSES
 from ..schemas.requests import PolicyIn, RealizeRequest, SimulateRequest, ValidateRequest
 from ..schemas.responses import RingAttackResponse, SimulateResponse, ValidationResponse
@@ -31,10 +40,16 @@ def prepare_realize(body: RealizeRequest, lim: Limits) -> Prepared:
     return Prepared("realize", payload, estimate)
 
 
-@router.post("/realize", operation_id="realizeAttack", response_model=RingAttackResponse,
-             summary="The worst-case attack on an n-ring, built explicitly",
-             responses={200: {"description": "Target profile, adversary placement or dynamic policy, exact η"},
-                        **PROBLEM_RESPONSES})
+@router.post(
+    "/realize",
+    operation_id="realizeAttack",
+    response_model=RingAttackResponse,
+    summary="The worst-case attack on an n-ring, built explicitly",
+    responses={
+        200: {"description": "Target profile, adversary placement or dynamic policy, exact η"},
+        **PROBLEM_RESPONSES,
+    },
+)
 async def post_realize(body: RealizeRequest, request: Request) -> dict:
     """The profile the worst case describes, laid out from agent 0 in the order of its
     patterns, with the placement (static) or the policy (dynamic) that holds it."""
@@ -50,8 +65,12 @@ def prepare_validate(body: ValidateRequest, lim: Limits) -> Prepared:
     if body.graph is not None:
         if body.policy.kind != "static":
             raise InvalidInput("policy.kind", "on a graph only static placements are validated")
-        payload = {"alpha": alpha_text(lim, body.alpha), "profile": body.profile, "graph": graph_spec(lim, body.graph),
-                   "policy": {"x_adversaries": body.policy.x_adversaries, "y_adversaries": body.policy.y_adversaries}}
+        payload = {
+            "alpha": alpha_text(lim, body.alpha),
+            "profile": body.profile,
+            "graph": graph_spec(lim, body.graph),
+            "policy": {"x_adversaries": body.policy.x_adversaries, "y_adversaries": body.policy.y_adversaries},
+        }
         return Prepared("validate_graph", payload, estimate)
     most = lim.settings.max_profile_n
     if len(body.profile) > most:
@@ -59,15 +78,24 @@ def prepare_validate(body: ValidateRequest, lim: Limits) -> Prepared:
     for field in ("x_adversaries", "y_adversaries"):
         if any(not isinstance(a, int) for a in getattr(body.policy, field)):
             raise InvalidInput(f"policy.{field}", "on a ring agents are indices 0..n−1 (labels are for graphs)")
-    payload = {"alpha": alpha_text(lim, body.alpha), "profile": body.profile,
-               "policy": _policy_payload(body.policy, len(body.profile))}
+    payload = {
+        "alpha": alpha_text(lim, body.alpha),
+        "profile": body.profile,
+        "policy": _policy_payload(body.policy, len(body.profile)),
+    }
     return Prepared("validate", payload, estimate)
 
 
-@router.post("/validate", operation_id="validateAttack", response_model=ValidationResponse,
-             summary="Exact stochastic stability of a profile under a policy",
-             responses={200: {"description": "Whether the profile is stochastically stable (and unique), and η"},
-                        **PROBLEM_RESPONSES})
+@router.post(
+    "/validate",
+    operation_id="validateAttack",
+    response_model=ValidationResponse,
+    summary="Exact stochastic stability of a profile under a policy",
+    responses={
+        200: {"description": "Whether the profile is stochastically stable (and unique), and η"},
+        **PROBLEM_RESPONSES,
+    },
+)
 async def post_validate(body: ValidateRequest, request: Request) -> dict:
     """Static placements by the potential's dynamic program (any n), dynamic policies by
     resistance trees (n ≤ 14)."""
@@ -103,10 +131,13 @@ def prepare_simulate(body: SimulateRequest, lim: Limits) -> Prepared:
     return Prepared("simulate", payload, estimate, cacheable=False)
 
 
-@router.post("/simulate", operation_id="simulateAttack", response_model=SimulateResponse,
-             summary="Log-linear learning simulated under an attack",
-             responses={200: {"description": "Mean efficiency over time and replicas, and the speed"},
-                        **PROBLEM_RESPONSES})
+@router.post(
+    "/simulate",
+    operation_id="simulateAttack",
+    response_model=SimulateResponse,
+    summary="Log-linear learning simulated under an attack",
+    responses={200: {"description": "Mean efficiency over time and replicas, and the speed"}, **PROBLEM_RESPONSES},
+)
 async def post_simulate(body: SimulateRequest, request: Request) -> dict:
     """Simulate a realized worst-case `attack`, or an explicit `policy` (exactly one).  A
     run whose measured pace projects past the time limit is stopped within the first
@@ -117,9 +148,17 @@ async def post_simulate(body: SimulateRequest, request: Request) -> dict:
 def _simulate_graph(body: SimulateRequest, lim: Limits) -> dict:
     if body.n is not None:
         raise InvalidInput("n", "does not apply to a graph (the graph gives the agents)")
-    payload = {"alpha": alpha_text(lim, body.alpha), "beta": body.beta, "steps": body.steps,
-               "replicas": body.replicas, "seed": body.seed, "initial": body.initial, "trace": body.trace,
-               "graph": graph_spec(lim, body.graph, agents_limit="max_sim_n"), "time_limit": _sim_time_limit(lim)}
+    payload = {
+        "alpha": alpha_text(lim, body.alpha),
+        "beta": body.beta,
+        "steps": body.steps,
+        "replicas": body.replicas,
+        "seed": body.seed,
+        "initial": body.initial,
+        "trace": body.trace,
+        "graph": graph_spec(lim, body.graph, agents_limit="max_sim_n"),
+        "time_limit": _sim_time_limit(lim),
+    }
     if body.attack is not None:
         if body.attack.model != "SI":
             raise InvalidInput("attack.model", "on a graph only SI attacks are solved so far")

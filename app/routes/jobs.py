@@ -33,10 +33,15 @@ from .solve import prepare_curve, prepare_worst_case
 
 router = APIRouter(prefix="/v1", tags=["jobs"])
 
-_OPERATIONS = {"worst-case": (WorstCaseRequest, prepare_worst_case), "curve": (CurveRequest, prepare_curve),
-               "realize": (RealizeRequest, prepare_realize), "validate": (ValidateRequest, prepare_validate),
-               "simulate": (SimulateRequest, prepare_simulate), "protect": (ProtectRequest, prepare_protect),
-               "protection-curve": (ProtectionCurveRequest, prepare_protection_curve)}
+_OPERATIONS = {
+    "worst-case": (WorstCaseRequest, prepare_worst_case),
+    "curve": (CurveRequest, prepare_curve),
+    "realize": (RealizeRequest, prepare_realize),
+    "validate": (ValidateRequest, prepare_validate),
+    "simulate": (SimulateRequest, prepare_simulate),
+    "protect": (ProtectRequest, prepare_protect),
+    "protection-curve": (ProtectionCurveRequest, prepare_protection_curve),
+}
 _NOT_FOUND = {**PROBLEM_RESPONSES[413], "description": "No such job"}
 _JobId = Path(pattern="^[0-9a-f]{16}$", description="the job's id", examples=["3f2a9c0d1e4b5a6c"])
 
@@ -79,14 +84,27 @@ def _job_json(rec, store, runner) -> dict:
     elif rec.state == "done":
         eta = 0.0
     best = store.best(rec.id)
-    return {"id": rec.id, "operation": rec.operation, "state": rec.state,
-            "progress": {"done": rec.done, "total": rec.total, "failed": rec.failed,
-                         "fraction": rec.done / rec.total if rec.total else 1.0},
-            "estimate_s": rec.estimate_s, "created": rec.created, "started": rec.started, "finished": rec.finished,
-            "elapsed_s": elapsed, "eta_s": eta, "error": rec.error,
-            "best": None if best is None else {"case": best[0], "efficiency": rational_json(best[1])},
-            "live": runner.live(rec.id) if rec.state == "running" else None,
-            "results_url": f"/v1/jobs/{rec.id}/results"}
+    return {
+        "id": rec.id,
+        "operation": rec.operation,
+        "state": rec.state,
+        "progress": {
+            "done": rec.done,
+            "total": rec.total,
+            "failed": rec.failed,
+            "fraction": rec.done / rec.total if rec.total else 1.0,
+        },
+        "estimate_s": rec.estimate_s,
+        "created": rec.created,
+        "started": rec.started,
+        "finished": rec.finished,
+        "elapsed_s": elapsed,
+        "eta_s": eta,
+        "error": rec.error,
+        "best": None if best is None else {"case": best[0], "efficiency": rational_json(best[1])},
+        "live": runner.live(rec.id) if rec.state == "running" else None,
+        "results_url": f"/v1/jobs/{rec.id}/results",
+    }
 
 
 def _record(request: Request, job_id: str):
@@ -96,10 +114,20 @@ def _record(request: Request, job_id: str):
     return rec
 
 
-@router.post("/jobs", operation_id="submitJob", status_code=202, response_model=JobResponse,
-             summary="Submit long work: one operation over many cases, run in the background",
-             responses={202: {"description": "Accepted: the job, queued; `Location` is its URL",
-                              "headers": {"Location": {"schema": {"type": "string"}}}}, **PROBLEM_RESPONSES})
+@router.post(
+    "/jobs",
+    operation_id="submitJob",
+    status_code=202,
+    response_model=JobResponse,
+    summary="Submit long work: one operation over many cases, run in the background",
+    responses={
+        202: {
+            "description": "Accepted: the job, queued; `Location` is its URL",
+            "headers": {"Location": {"schema": {"type": "string"}}},
+        },
+        **PROBLEM_RESPONSES,
+    },
+)
 async def post_job(body: JobRequest, request: Request, response: Response) -> dict:
     """Every case is checked first (422 naming `cases[i].field`, or `grid.field` and the
     case); the job is then stored and run on the Dask cluster, results kept as they come."""
@@ -112,27 +140,46 @@ async def post_job(body: JobRequest, request: Request, response: Response) -> di
     return _job_json(store.get(job_id), store, runner)
 
 
-@router.get("/jobs", operation_id="listJobs", response_model=JobList, summary="The jobs, newest first",
-            responses={200: {"description": "A page of jobs"}, **PROBLEM_RESPONSES})
-def list_jobs(request: Request, offset: int = Query(0, ge=0, le=2**62, description="jobs to skip"),
-              limit: int = Query(50, ge=1, le=500, description="page size")) -> dict:
+@router.get(
+    "/jobs",
+    operation_id="listJobs",
+    response_model=JobList,
+    summary="The jobs, newest first",
+    responses={200: {"description": "A page of jobs"}, **PROBLEM_RESPONSES},
+)
+def list_jobs(
+    request: Request,
+    offset: int = Query(0, ge=0, le=2**62, description="jobs to skip"),
+    limit: int = Query(50, ge=1, le=500, description="page size"),
+) -> dict:
     store, runner = request.app.state.store, request.app.state.runner
     jobs = [_job_json(r, store, runner) for r in store.list(limit=limit, offset=offset)]
     return {"jobs": jobs, "total": store.count(), "offset": offset, "limit": limit}
 
 
-@router.get("/jobs/{job_id}", operation_id="getJob", response_model=JobResponse,
-            summary="A job's state, progress and timings",
-            responses={200: {"description": "The job"}, 404: _NOT_FOUND,
-                       **PROBLEM_RESPONSES})
+@router.get(
+    "/jobs/{job_id}",
+    operation_id="getJob",
+    response_model=JobResponse,
+    summary="A job's state, progress and timings",
+    responses={200: {"description": "The job"}, 404: _NOT_FOUND, **PROBLEM_RESPONSES},
+)
 def get_job(request: Request, job_id: str = _JobId) -> dict:
     return _job_json(_record(request, job_id), request.app.state.store, request.app.state.runner)
 
 
-@router.delete("/jobs/{job_id}", operation_id="cancelJob", response_model=JobResponse,
-               summary="Cancel a job: its running solves stop within 2 s; results so far are kept",
-               responses={200: {"description": "The job, cancelled"}, 404: _NOT_FOUND,
-                          409: {**_NOT_FOUND, "description": "The job had already ended"}, **PROBLEM_RESPONSES})
+@router.delete(
+    "/jobs/{job_id}",
+    operation_id="cancelJob",
+    response_model=JobResponse,
+    summary="Cancel a job: its running solves stop within 2 s; results so far are kept",
+    responses={
+        200: {"description": "The job, cancelled"},
+        404: _NOT_FOUND,
+        409: {**_NOT_FOUND, "description": "The job had already ended"},
+        **PROBLEM_RESPONSES,
+    },
+)
 async def cancel_job(request: Request, job_id: str = _JobId) -> dict:
     rec = _record(request, job_id)
     if not await asyncio.to_thread(request.app.state.runner.cancel, job_id):
@@ -140,16 +187,27 @@ async def cancel_job(request: Request, job_id: str = _JobId) -> dict:
     return _job_json(_record(request, job_id), request.app.state.store, request.app.state.runner)
 
 
-@router.get("/jobs/{job_id}/results", operation_id="getJobResults", response_model=JobResults,
-            summary="A job's results so far, in case order (JSON, JSON Lines or CSV)",
-            responses={200: {"description": "A page of results; CSV and JSON Lines have one line per case",
-                             "content": {"text/csv": {}, "application/x-ndjson": {}}},
-                       404: _NOT_FOUND, **PROBLEM_RESPONSES})
-async def get_results(request: Request, job_id: str = _JobId,
-                      format: Literal["json", "jsonl", "csv"] = Query("json", description="json (paginated), "
-                                                                          "jsonl or csv"),
-                      offset: int = Query(0, ge=0, le=2**62, description="results to skip"),
-                      limit: int = Query(1000, ge=1, le=100_000, description="page size")):
+@router.get(
+    "/jobs/{job_id}/results",
+    operation_id="getJobResults",
+    response_model=JobResults,
+    summary="A job's results so far, in case order (JSON, JSON Lines or CSV)",
+    responses={
+        200: {
+            "description": "A page of results; CSV and JSON Lines have one line per case",
+            "content": {"text/csv": {}, "application/x-ndjson": {}},
+        },
+        404: _NOT_FOUND,
+        **PROBLEM_RESPONSES,
+    },
+)
+async def get_results(
+    request: Request,
+    job_id: str = _JobId,
+    format: Literal["json", "jsonl", "csv"] = Query("json", description="json (paginated), jsonl or csv"),
+    offset: int = Query(0, ge=0, le=2**62, description="results to skip"),
+    limit: int = Query(1000, ge=1, le=100_000, description="page size"),
+):
     rec = _record(request, job_id)
     store = request.app.state.store
     results = await asyncio.to_thread(store.results, job_id, offset=offset, limit=limit)
@@ -159,22 +217,39 @@ async def get_results(request: Request, job_id: str = _JobId,
     if format == "jsonl":
         return PlainTextResponse(rows_jsonl([json_record(*a) for a in args]), media_type="application/x-ndjson")
     more = offset + len(results) < rec.done
-    return {"job": job_id, "state": rec.state, "offset": offset, "limit": limit, "total": rec.done,
-            "next": f"/v1/jobs/{job_id}/results?offset={offset + limit}&limit={limit}" if more else None,
-            "results": [json_record(*a) for a in args]}
+    return {
+        "job": job_id,
+        "state": rec.state,
+        "offset": offset,
+        "limit": limit,
+        "total": rec.done,
+        "next": f"/v1/jobs/{job_id}/results?offset={offset + limit}&limit={limit}" if more else None,
+        "results": [json_record(*a) for a in args],
+    }
 
 
-@router.get("/jobs/{job_id}/figure.{fmt}", operation_id="drawJobResults", response_class=Response,
-            summary="A job's results plotted: one column against another, a line per value of a third",
-            responses={200: {"content": {media: {"schema": {"type": "string", "format": "binary"}}
-                                         for media in FORMATS.values()}, "description": "The figure"},
-                       404: _NOT_FOUND, **PROBLEM_RESPONSES})
-async def get_job_figure(request: Request, job_id: str = _JobId,
-                         fmt: Literal["png", "svg", "pdf"] = Path(description="png, svg or pdf"),
-                         x: str = Query(..., max_length=200, description="the CSV column along x", examples=["gamma"]),
-                         y: str = Query("efficiency", max_length=200, description="the CSV column along y"),
-                         by: str | None = Query(None, max_length=200, description="one line per value of this "
-                                                                                   "column", examples=["model"])):
+@router.get(
+    "/jobs/{job_id}/figure.{fmt}",
+    operation_id="drawJobResults",
+    response_class=Response,
+    summary="A job's results plotted: one column against another, a line per value of a third",
+    responses={
+        200: {
+            "content": {media: {"schema": {"type": "string", "format": "binary"}} for media in FORMATS.values()},
+            "description": "The figure",
+        },
+        404: _NOT_FOUND,
+        **PROBLEM_RESPONSES,
+    },
+)
+async def get_job_figure(
+    request: Request,
+    job_id: str = _JobId,
+    fmt: Literal["png", "svg", "pdf"] = Path(description="png, svg or pdf"),
+    x: str = Query(..., max_length=200, description="the CSV column along x", examples=["gamma"]),
+    y: str = Query("efficiency", max_length=200, description="the CSV column along y"),
+    by: str | None = Query(None, max_length=200, description="one line per value of this column", examples=["model"]),
+):
     _record(request, job_id)
     results = await asyncio.to_thread(request.app.state.store.results, job_id)
     rows = [flat_row(r.index, r.body, r.ok, r.result, r.error, r.seconds) for r in results]

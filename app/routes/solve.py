@@ -10,8 +10,19 @@ from solvers import InvalidInput, saturation
 from solvers.cost import curve_seconds, worst_case_seconds
 from solvers.report import saturation_json
 
-from ..dispatch import (Limits, Prepared, alpha_text, cap_time_limit, check_ring, gamma_text, graph_spec,
-                        refuse_if_too_long, run_prepared, search_seconds, sync_limits)
+from ..dispatch import (
+    Limits,
+    Prepared,
+    alpha_text,
+    cap_time_limit,
+    check_ring,
+    gamma_text,
+    graph_spec,
+    refuse_if_too_long,
+    run_prepared,
+    search_seconds,
+    sync_limits,
+)
 from ..errors import PROBLEM_RESPONSES
 from ..schemas.requests import CurveRequest, WorstCaseRequest
 from ..schemas.responses import CurveResponse, SaturationResponse, WorstCaseResponse
@@ -39,28 +50,45 @@ def prepare_worst_case(body: WorstCaseRequest, lim: Limits) -> Prepared:
     if body.gamma is None:
         raise InvalidInput("gamma", "required on a ring (budget is for graphs)")
     estimate = worst_case_seconds(body.model, Fraction(payload["alpha"]), body.n, body.method, body.cross_check)
-    refuse_if_too_long(lim, estimate, "cross_check" if body.cross_check else "alpha",
-                       "use a smaller denominator or leave cross_check off")
+    refuse_if_too_long(
+        lim,
+        estimate,
+        "cross_check" if body.cross_check else "alpha",
+        "use a smaller denominator or leave cross_check off",
+    )
     return Prepared("worst_case", payload, estimate, keep=_proven)
 
 
-@router.post("/worst-case", operation_id="computeWorstCase", response_model=WorstCaseResponse,
-             summary="Worst-case efficiency under attack, with the attack and its proof",
-             responses={200: {"description": "The worst case, its patterns and (MILP) certificate; "
-                                             "`proven` says whether the number is proven"}, **PROBLEM_RESPONSES})
+@router.post(
+    "/worst-case",
+    operation_id="computeWorstCase",
+    response_model=WorstCaseResponse,
+    summary="Worst-case efficiency under attack, with the attack and its proof",
+    responses={
+        200: {
+            "description": "The worst case, its patterns and (MILP) certificate; "
+            "`proven` says whether the number is proven"
+        },
+        **PROBLEM_RESPONSES,
+    },
+)
 async def post_worst_case(body: WorstCaseRequest, request: Request) -> dict:
     """The least efficiency an adversary of `model` can force (n → ∞, or on an n-ring with
     budget ⌊γn⌋).  The default method `auto` never returns an unproven number."""
     return await run_prepared(request, prepare_worst_case(body, sync_limits(request)))
 
 
-@router.get("/saturation", operation_id="getSaturation", response_model=SaturationResponse,
-            summary="Saturation of the informed adversaries (Theorem 3.4)",
-            responses={200: {"description": "ℓ*, the saturation value and γ_sat for SI and DI"},
-                       **PROBLEM_RESPONSES})
-def get_saturation(request: Request,
-                   alpha: str = Query(..., max_length=64, examples=["1/2"],
-                                      description="payoff bonus α ∈ [0, 1), e.g. 1/2 or 0.5")) -> dict:
+@router.get(
+    "/saturation",
+    operation_id="getSaturation",
+    response_model=SaturationResponse,
+    summary="Saturation of the informed adversaries (Theorem 3.4)",
+    responses={200: {"description": "ℓ*, the saturation value and γ_sat for SI and DI"}, **PROBLEM_RESPONSES},
+)
+def get_saturation(
+    request: Request,
+    alpha: str = Query(..., max_length=64, examples=["1/2"], description="payoff bonus α ∈ [0, 1), e.g. 1/2 or 0.5"),
+) -> dict:
     """ℓ*, the saturation value and γ_sat for SI and DI (Theorem 3.4, with the DI
     correction at α = 1/2); computed in-process, it takes microseconds."""
     return saturation_json(saturation(alpha_text(sync_limits(request), alpha)))
@@ -79,8 +107,10 @@ def prepare_curve(body: CurveRequest, lim: Limits) -> Prepared:
     cfg = lim.settings
     gammas = _curve_gammas(body)
     if len(gammas) > cfg.max_curve_points:
-        raise InvalidInput("points" if body.points else "gammas",
-                           f"at most {cfg.max_curve_points} points in this service, got {len(gammas)}")
+        raise InvalidInput(
+            "points" if body.points else "gammas",
+            f"at most {cfg.max_curve_points} points in this service, got {len(gammas)}",
+        )
     check_ring(lim, body.n)
     payload = body.model_dump(exclude={"points"})
     payload["alpha"], payload["gammas"] = alpha_text(lim, body.alpha), gammas
@@ -89,9 +119,13 @@ def prepare_curve(body: CurveRequest, lim: Limits) -> Prepared:
     return Prepared("curve", payload, estimate)
 
 
-@router.post("/curve", operation_id="computeCurve", response_model=CurveResponse,
-             summary="Worst-case efficiency along γ (Figure 1's data)",
-             responses={200: {"description": "Worst-case efficiency at every γ asked"}, **PROBLEM_RESPONSES})
+@router.post(
+    "/curve",
+    operation_id="computeCurve",
+    response_model=CurveResponse,
+    summary="Worst-case efficiency along γ (Figure 1's data)",
+    responses={200: {"description": "Worst-case efficiency at every γ asked"}, **PROBLEM_RESPONSES},
+)
 async def post_curve(body: CurveRequest, request: Request) -> dict:
     """`worst_case(...).efficiency` at every γ of `gammas`, or of an even grid of `points`."""
     return await run_prepared(request, prepare_curve(body, sync_limits(request)))

@@ -12,8 +12,9 @@ __all__ = ["FigureDataResponse", "LayoutRequest", "LayoutResponse"]
 
 class SeriesPoint(BaseModel):
     gamma: RationalOut = _f("γ, exact", {"exact": "1/2", "value": 0.5})
-    efficiency: RationalOut = _f("worst-case η at γ (for a jump at γ = 0: the limit η(0+))",
-                                 {"exact": "2/3", "value": 0.6667})
+    efficiency: RationalOut = _f(
+        "worst-case η at γ (for a jump at γ = 0: the limit η(0+))", {"exact": "2/3", "value": 0.6667}
+    )
 
 
 class JumpOut(BaseModel):
@@ -27,8 +28,11 @@ class SeriesOut(BaseModel):
     label: str = _f("the legend's text", "DI: dynamic informed")
     steps: bool = _f("a finite-n step function: each value holds on [γ, next γ)", False)
     jump: JumpOut | None = Field(None, description="a jump at γ = 0 (DI, DU), or null")
-    points: list[SeriesPoint] = _f("the exact (γ, η) samples: a grid plus every breakpoint, so the polyline "
-                                   "through them is the exact piecewise-linear curve (n → ∞)", [])
+    points: list[SeriesPoint] = _f(
+        "the exact (γ, η) samples: a grid plus every breakpoint, so the polyline "
+        "through them is the exact piecewise-linear curve (n → ∞)",
+        [],
+    )
 
 
 class FigureDataResponse(BaseModel):
@@ -36,8 +40,9 @@ class FigureDataResponse(BaseModel):
     n: int | None = _f("ring size of SI and DI (None: n → ∞)", None)
     k: int = _f("ring connectivity of SU and DU", 1)
     ties: str = _f("tie convention", "adversary")
-    saturation: SaturationResponse | None = Field(None, description="Theorem 3.4's γ_sat (ties counted; null "
-                                                                     "for strict ties)")
+    saturation: SaturationResponse | None = Field(
+        None, description="Theorem 3.4's γ_sat (ties counted; null for strict ties)"
+    )
     series: list[SeriesOut] = _f("one per model, in the order asked", [])
 
 
@@ -49,7 +54,9 @@ class LayoutRequest(BaseModel):
 
 class LayoutResponse(BaseModel):
     graph: GraphInfoOut = Field(description="the graph's name, size and agent labels")
-    positions: list[list[float]] = _f("[x, y] in [−1, 1]² per agent, in agent order: a circle for a ring (in cycle "
-                                      "order), a seeded Fruchterman–Reingold force layout otherwise",
-                                      [[1.0, 0.0], [0.31, 0.95]])
+    positions: list[list[float]] = _f(
+        "[x, y] in [−1, 1]² per agent, in agent order: a circle for a ring (in cycle "
+        "order), a seeded Fruchterman–Reingold force layout otherwise",
+        [[1.0, 0.0], [0.31, 0.95]],
+    )
     edges: list[list[int]] = _f("the edges as [i, j] agent indices (i < j)", [[0, 1], [1, 2]])

@@ -16,25 +16,45 @@ OPERATION_NAMES = ("worst-case", "curve", "realize", "validate", "simulate", "pr
 class JobRequest(BaseModel):
     """One operation over a list of cases, or over the Cartesian product of a grid."""
 
-    model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [
-        {"operation": "worst-case", "base": {"model": "SI"},
-         "grid": {"alpha": ["1/10", "3/10", "1/2"], "gamma": ["1/5", "2/5", "3/5"]}},
-        {"operation": "simulate", "cases": [
-            {"alpha": "1/2", "n": 30, "steps": 100000, "seed": 1, "attack": {"model": "SI", "gamma": "3/5"}}]}]})
+    model_config = ConfigDict(
+        extra="forbid",
+        json_schema_extra={
+            "examples": [
+                {
+                    "operation": "worst-case",
+                    "base": {"model": "SI"},
+                    "grid": {"alpha": ["1/10", "3/10", "1/2"], "gamma": ["1/5", "2/5", "3/5"]},
+                },
+                {
+                    "operation": "simulate",
+                    "cases": [
+                        {"alpha": "1/2", "n": 30, "steps": 100000, "seed": 1, "attack": {"model": "SI", "gamma": "3/5"}}
+                    ],
+                },
+            ]
+        },
+    )
 
     operation: Literal[OPERATION_NAMES] = Field(
         description="the endpoint each case is a request body of: worst-case, curve, realize, validate, simulate, "
-                    "protect or protection-curve (POST /v1/<operation>)", examples=["worst-case"])
-    cases: list[dict[str, Any]] | None = Field(None, description="the cases: request bodies of that endpoint "
-                                               "(give cases, or base and grid)", examples=[[{"model": "SI",
-                                                                                              "alpha": "3/10",
-                                                                                              "gamma": "3/5"}]])
-    base: dict[str, Any] | None = Field(None, description="the fields every case of the grid shares",
-                                        examples=[{"model": "SI"}])
-    grid: dict[str, list[Any]] | None = Field(None, description="field: [values]; the cases are the Cartesian "
-                                              "product (first field slowest; a dotted field such as attack.gamma "
-                                              "sets a nested value)", examples=[{"alpha": ["1/10", "1/2"],
-                                                                                 "gamma": ["1/5", "3/5"]}])
+        "protect or protection-curve (POST /v1/<operation>)",
+        examples=["worst-case"],
+    )
+    cases: list[dict[str, Any]] | None = Field(
+        None,
+        description="the cases: request bodies of that endpoint (give cases, or base and grid)",
+        examples=[[{"model": "SI", "alpha": "3/10", "gamma": "3/5"}]],
+    )
+    base: dict[str, Any] | None = Field(
+        None, description="the fields every case of the grid shares", examples=[{"model": "SI"}]
+    )
+    grid: dict[str, list[Any]] | None = Field(
+        None,
+        description="field: [values]; the cases are the Cartesian "
+        "product (first field slowest; a dotted field such as attack.gamma "
+        "sets a nested value)",
+        examples=[{"alpha": ["1/10", "1/2"], "gamma": ["1/5", "3/5"]}],
+    )
 
 
 class JobProgress(BaseModel):
@@ -58,7 +78,8 @@ class JobResponse(BaseModel):
     id: str = _f("the job's id", "3f2a9c0d1e4b5a6c")
     operation: str = _f("the operation of every case", "worst-case")
     state: Literal["queued", "running", "done", "failed", "cancelled"] = _f(
-        "queued, running, done (every case has a result), failed (the job could not run) or cancelled", "running")
+        "queued, running, done (every case has a result), failed (the job could not run) or cancelled", "running"
+    )
     progress: JobProgress = Field(description="how far it is")
     estimate_s: float = _f("the up-front estimate of the work, in CPU seconds (an upper guess)", 12.5)
     created: float = _f("Unix time of submission", 1781500000.0)
@@ -67,11 +88,15 @@ class JobResponse(BaseModel):
     elapsed_s: float = _f("seconds since it started (to its end once finished)", 3.2)
     eta_s: float | None = _f("seconds left at the pace so far; null before the first result", 2.1)
     error: str = _f("why the job failed (cases' own errors are in their results)", "")
-    best: dict[str, Any] | None = _f("worst-case and protection jobs: the least efficiency proven over the cases "
-                                     "so far, and the case giving it", {"case": 3, "efficiency": {"exact": "43/65",
-                                                                                                  "value": 0.66}})
-    live: JobLive | None = _f("a graph MILP of the job running now: HiGHS's incumbent and bound, live; null when "
-                              "none runs or none has reported yet", None)
+    best: dict[str, Any] | None = _f(
+        "worst-case and protection jobs: the least efficiency proven over the cases so far, and the case giving it",
+        {"case": 3, "efficiency": {"exact": "43/65", "value": 0.66}},
+    )
+    live: JobLive | None = _f(
+        "a graph MILP of the job running now: HiGHS's incumbent and bound, live; null when "
+        "none runs or none has reported yet",
+        None,
+    )
     results_url: str = _f("where the results are", "/v1/jobs/3f2a9c0d1e4b5a6c/results")
 
 

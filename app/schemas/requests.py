@@ -8,8 +8,18 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, PlainValidator, StrictBool, StrictInt, StrictStr, WithJsonSchema
 
-__all__ = ["Rational", "GraphIn", "AttackFigureRequest", "WorstCaseRequest", "CurveRequest", "RealizeRequest", "PolicyIn", "ValidateRequest",
-           "AttackSpec", "SimulateRequest"]
+__all__ = [
+    "Rational",
+    "GraphIn",
+    "AttackFigureRequest",
+    "WorstCaseRequest",
+    "CurveRequest",
+    "RealizeRequest",
+    "PolicyIn",
+    "ValidateRequest",
+    "AttackSpec",
+    "SimulateRequest",
+]
 
 
 def _rational(value):
@@ -30,75 +40,170 @@ def _positive_number(maximum: float):
         if not math.isfinite(value) or not 0 < value <= maximum:
             raise ValueError(f"must satisfy 0 < value <= {maximum:g}")
         return value
+
     return check
 
 
 def _rational_type(description: str, example: str):
-    return Annotated[int | float | str, PlainValidator(_rational), WithJsonSchema({
-        "anyOf": [{"type": "integer"}, {"type": "number"}, {"type": "string", "maxLength": 64}],
-        "description": f'{description}; a rational: "3/10", "0.3", 0.3 or an integer', "examples": [example]})]
+    return Annotated[
+        int | float | str,
+        PlainValidator(_rational),
+        WithJsonSchema(
+            {
+                "anyOf": [{"type": "integer"}, {"type": "number"}, {"type": "string", "maxLength": 64}],
+                "description": f'{description}; a rational: "3/10", "0.3", 0.3 or an integer',
+                "examples": [example],
+            }
+        ),
+    ]
 
 
 def _positive(maximum: float, description: str, example: float):
-    return Annotated[float | int, PlainValidator(_positive_number(maximum)),
-                     WithJsonSchema({"type": "number", "exclusiveMinimum": 0, "maximum": maximum,
-                                     "description": description, "examples": [example]})]
+    return Annotated[
+        float | int,
+        PlainValidator(_positive_number(maximum)),
+        WithJsonSchema(
+            {
+                "type": "number",
+                "exclusiveMinimum": 0,
+                "maximum": maximum,
+                "description": description,
+                "examples": [example],
+            }
+        ),
+    ]
 
 
 Rational = _rational_type("a rational number", "3/10")
 Alpha = _rational_type("payoff bonus α ∈ [0, 1) of an x–x link (x–x pays 1+α, y–y pays 1)", "3/10")
 Gamma = _rational_type("budget: the fraction γ ∈ [0, 1] of agents the adversary may influence", "3/5")
-Model = Annotated[Literal["SI", "DI", "SU", "DU"], Field(
-    description="adversary class: static/dynamic × informed/uninformed (SI, DI, SU, DU); upper case",
-    examples=["SI"])]
-Ties = Annotated[Literal["adversary", "strict"], Field(
-    description="adversary: a target tied with another stochastically stable state counts (the paper's η); "
-                "strict: the target must be the unique one", examples=["adversary"])]
-Offensive = Annotated[Literal["counted", "free"], Field(
-    description="DI on a finite ring: count Definition 3's offensive adversary in ⌊γn⌋ (counted) or give it "
-                "for free (free, the reading of the paper's Table 1 cell DI α = 0.3, n = 20)", examples=["counted"])]
-RingN = Annotated[StrictInt, Field(ge=3, le=2000, description="ring size n (finite worst case, budget ⌊γn⌋); "
-                                                              "omit for n → ∞", examples=[30])]
-K = Annotated[StrictInt, Field(ge=1, le=1000, description="ring connectivity k (SU and DU; SI and DI need 1)",
-                               examples=[1])]
-Profile = Annotated[StrictStr, Field(pattern="^[xy]+$", min_length=3, max_length=20_000,
-                                     description="one letter per agent around the ring, x or y", examples=["xxyyyyyyyy"])]
+Model = Annotated[
+    Literal["SI", "DI", "SU", "DU"],
+    Field(
+        description="adversary class: static/dynamic × informed/uninformed (SI, DI, SU, DU); upper case",
+        examples=["SI"],
+    ),
+]
+Ties = Annotated[
+    Literal["adversary", "strict"],
+    Field(
+        description="adversary: a target tied with another stochastically stable state counts (the paper's η); "
+        "strict: the target must be the unique one",
+        examples=["adversary"],
+    ),
+]
+Offensive = Annotated[
+    Literal["counted", "free"],
+    Field(
+        description="DI on a finite ring: count Definition 3's offensive adversary in ⌊γn⌋ (counted) or give it "
+        "for free (free, the reading of the paper's Table 1 cell DI α = 0.3, n = 20)",
+        examples=["counted"],
+    ),
+]
+RingN = Annotated[
+    StrictInt,
+    Field(ge=3, le=2000, description="ring size n (finite worst case, budget ⌊γn⌋); omit for n → ∞", examples=[30]),
+]
+K = Annotated[
+    StrictInt, Field(ge=1, le=1000, description="ring connectivity k (SU and DU; SI and DI need 1)", examples=[1])
+]
+Profile = Annotated[
+    StrictStr,
+    Field(
+        pattern="^[xy]+$",
+        min_length=3,
+        max_length=20_000,
+        description="one letter per agent around the ring, x or y",
+        examples=["xxyyyyyyyy"],
+    ),
+]
 Agent = Annotated[StrictInt, Field(ge=0, le=999_999, description="agent index, 0-based", examples=[2])]
-Label = Annotated[StrictInt | Annotated[StrictStr, Field(min_length=1, max_length=200)], Field(
-    description="an agent: its index on a ring, its label on a graph", examples=[2])]
-_FAMILIES = ("ring", "k-ring", "path", "grid", "torus", "random-regular", "erdos-renyi", "watts-strogatz",
-             "barabasi-albert", "karate", "florentine", "davis", "les-miserables", "tutte")
+Label = Annotated[
+    StrictInt | Annotated[StrictStr, Field(min_length=1, max_length=200)],
+    Field(description="an agent: its index on a ring, its label on a graph", examples=[2]),
+]
+_FAMILIES = (
+    "ring",
+    "k-ring",
+    "path",
+    "grid",
+    "torus",
+    "random-regular",
+    "erdos-renyi",
+    "watts-strogatz",
+    "barabasi-albert",
+    "karate",
+    "florentine",
+    "davis",
+    "les-miserables",
+    "tutte",
+)
 
 
 class GraphIn(BaseModel):
     """A graph: an edge list (labels kept), or a named family with its parameters."""
 
-    model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [
-        {"family": "karate"}, {"family": "ring", "n": 20}, {"edges": [["a", "b"], ["b", "c"], ["c", "a"]]},
-        {"edges": [["a", "b", "3/2"], ["b", "c", 1]]}, {"family": "les-miserables", "weight": "weight"}]})
+    model_config = ConfigDict(
+        extra="forbid",
+        json_schema_extra={
+            "examples": [
+                {"family": "karate"},
+                {"family": "ring", "n": 20},
+                {"edges": [["a", "b"], ["b", "c"], ["c", "a"]]},
+                {"edges": [["a", "b", "3/2"], ["b", "c", 1]]},
+                {"family": "les-miserables", "weight": "weight"},
+            ]
+        },
+    )
 
-    edges: Annotated[list[Annotated[list[Label | float], Field(min_length=2, max_length=3)]], Field(
-        max_length=300_000, description="the edges as [u, v] pairs of agent labels (no self-loops, no repeats), or "
-        "all as [u, v, w] with a positive rational weight w (\"3/2\", 0.5, 2): an x–x edge then pays w·(1+α), "
-        "y–y w", examples=[[["a", "b"], ["b", "c"]]])] | None = None
-    nodes: Annotated[list[Label], Field(max_length=100_000, description="agents, first in agent order (isolated "
-                                        "ones included); the edges add the others as they name them",
-                                        examples=[["a", "b", "c"]])] | None = None
+    edges: (
+        Annotated[
+            list[Annotated[list[Label | float], Field(min_length=2, max_length=3)]],
+            Field(
+                max_length=300_000,
+                description="the edges as [u, v] pairs of agent labels (no self-loops, no repeats), or "
+                'all as [u, v, w] with a positive rational weight w ("3/2", 0.5, 2): an x–x edge then pays w·(1+α), '
+                "y–y w",
+                examples=[[["a", "b"], ["b", "c"]]],
+            ),
+        ]
+        | None
+    ) = None
+    nodes: (
+        Annotated[
+            list[Label],
+            Field(
+                max_length=100_000,
+                description="agents, first in agent order (isolated "
+                "ones included); the edges add the others as they name them",
+                examples=[["a", "b", "c"]],
+            ),
+        ]
+        | None
+    ) = None
     family: Literal[_FAMILIES] | None = Field(None, description="a named graph instead of edges", examples=["karate"])
-    n: StrictInt | None = Field(None, description="family size (ring, k-ring, path, random-regular, erdos-renyi, "
-                                                  "watts-strogatz, barabasi-albert)", examples=[30])
-    k: StrictInt | None = Field(None, description="k-ring: neighbours on each side; watts-strogatz: nearest "
-                                                  "neighbours", examples=[2])
+    n: StrictInt | None = Field(
+        None,
+        description="family size (ring, k-ring, path, random-regular, erdos-renyi, watts-strogatz, barabasi-albert)",
+        examples=[30],
+    )
+    k: StrictInt | None = Field(
+        None, description="k-ring: neighbours on each side; watts-strogatz: nearest neighbours", examples=[2]
+    )
     d: StrictInt | None = Field(None, description="random-regular: degree", examples=[3])
     m: StrictInt | None = Field(None, description="barabasi-albert: edges per new agent", examples=[2])
     p: _rational_type("erdos-renyi: edge probability; watts-strogatz: rewiring probability", "1/10") | None = None
     rows: StrictInt | None = Field(None, description="grid, torus: rows", examples=[6])
     cols: StrictInt | None = Field(None, description="grid, torus: columns", examples=[6])
-    seed: StrictInt | None = Field(None, description="random families: the seed (a graph is reproducible)",
-                                   examples=[1])
+    seed: StrictInt | None = Field(
+        None, description="random families: the seed (a graph is reproducible)", examples=[1]
+    )
     weight: Annotated[str, Field(min_length=1, max_length=100)] | None = Field(
-        None, description="a family's edge attribute to read as weights (les-miserables and karate carry "
-                          "'weight'); left out, the game is unweighted", examples=["weight"])
+        None,
+        description="a family's edge attribute to read as weights (les-miserables and karate carry "
+        "'weight'); left out, the game is unweighted",
+        examples=["weight"],
+    )
 
     def spec(self) -> dict:
         """The solver's graph specification (None fields dropped)."""
@@ -112,50 +217,107 @@ class _Strict(BaseModel):
 class WorstCaseRequest(_Strict):
     model: Model
     alpha: Alpha
-    gamma: Gamma | None = Field(None, description="the budget as a fraction of the agents (give gamma, or budget "
-                                                  "on a graph)")
-    budget: Annotated[StrictInt, Field(ge=0, le=1_000_000, description="on a graph: the number of adversaries "
-                                       "(instead of gamma)", examples=[5])] | None = None
+    gamma: Gamma | None = Field(
+        None, description="the budget as a fraction of the agents (give gamma, or budget on a graph)"
+    )
+    budget: (
+        Annotated[
+            StrictInt,
+            Field(
+                ge=0, le=1_000_000, description="on a graph: the number of adversaries (instead of gamma)", examples=[5]
+            ),
+        ]
+        | None
+    ) = None
     graph: GraphIn | None = Field(None, description="solve SI on this graph instead of a ring")
-    protected: Annotated[list[Label], Field(max_length=100_000, description="on a graph: agents no adversary may "
-                                            "take (the defender protects them): the worst case that is left, "
-                                            "/v1/protect's V for this set", examples=[["Medici"]])] | None = None
+    protected: (
+        Annotated[
+            list[Label],
+            Field(
+                max_length=100_000,
+                description="on a graph: agents no adversary may "
+                "take (the defender protects them): the worst case that is left, "
+                "/v1/protect's V for this set",
+                examples=[["Medici"]],
+            ),
+        ]
+        | None
+    ) = None
     k: K = 1
     n: RingN | None = None
     ties: Ties = "adversary"
     method: Literal["auto", "milp", "exact"] = Field(
-        "auto", description="auto: the MILP, answered by the exact method if the MILP does not prove optimality "
-                            "(note says why); milp: the MILP as it is (proven=false when not optimal); exact: the "
-                            "envelope / dynamic program only", examples=["auto"])
-    time_limit: _positive(600, "seconds for the MILP; at most the service's request time limit (30 s by default)",
-                          10) = 10.0
-    cross_check: StrictBool = Field(False, description="also run the exact method and record its value in the "
-                                                       "certificate", examples=[False])
+        "auto",
+        description="auto: the MILP, answered by the exact method if the MILP does not prove optimality "
+        "(note says why); milp: the MILP as it is (proven=false when not optimal); exact: the "
+        "envelope / dynamic program only",
+        examples=["auto"],
+    )
+    time_limit: _positive(
+        600, "seconds for the MILP; at most the service's request time limit (30 s by default)", 10
+    ) = 10.0
+    cross_check: StrictBool = Field(
+        False, description="also run the exact method and record its value in the certificate", examples=[False]
+    )
     offensive: Offensive = "counted"
 
-    model_config = ConfigDict(extra="forbid", json_schema_extra={
-        "examples": [{"model": "SI", "alpha": "3/10", "gamma": "3/5"},
-                     {"model": "DI", "alpha": 0.5, "gamma": 0.6, "n": 30, "ties": "strict"}]})
+    model_config = ConfigDict(
+        extra="forbid",
+        json_schema_extra={
+            "examples": [
+                {"model": "SI", "alpha": "3/10", "gamma": "3/5"},
+                {"model": "DI", "alpha": 0.5, "gamma": 0.6, "n": 30, "ties": "strict"},
+            ]
+        },
+    )
 
 
 class CurveRequest(_Strict):
     model: Model
     alpha: Alpha
-    gammas: Annotated[list[Rational], Field(min_length=1, max_length=10_001, description="the budgets γ to solve "
-                                            "(give gammas or points)", examples=[["0", "1/4", "1/2"]])] | None = None
-    points: Annotated[StrictInt, Field(ge=2, le=10_001, description="an even grid γ = 0, 1/(P−1), …, 1 of P "
-                                       "points (give gammas or points)", examples=[11])] | None = None
+    gammas: (
+        Annotated[
+            list[Rational],
+            Field(
+                min_length=1,
+                max_length=10_001,
+                description="the budgets γ to solve (give gammas or points)",
+                examples=[["0", "1/4", "1/2"]],
+            ),
+        ]
+        | None
+    ) = None
+    points: (
+        Annotated[
+            StrictInt,
+            Field(
+                ge=2,
+                le=10_001,
+                description="an even grid γ = 0, 1/(P−1), …, 1 of P points (give gammas or points)",
+                examples=[11],
+            ),
+        ]
+        | None
+    ) = None
     k: K = 1
     n: RingN | None = None
     ties: Ties = "adversary"
     method: Literal["auto", "milp", "exact"] = Field(
-        "exact", description="exact (one envelope or one set of DP tables for every γ), milp or auto "
-                             "(one MILP per point)", examples=["exact"])
+        "exact",
+        description="exact (one envelope or one set of DP tables for every γ), milp or auto (one MILP per point)",
+        examples=["exact"],
+    )
     offensive: Offensive = "counted"
 
-    model_config = ConfigDict(extra="forbid", json_schema_extra={
-        "examples": [{"model": "DI", "alpha": "1/2", "points": 11}, {"model": "SI", "alpha": "3/10",
-                                                                     "gammas": ["0", "1/2", "1"], "n": 20}]})
+    model_config = ConfigDict(
+        extra="forbid",
+        json_schema_extra={
+            "examples": [
+                {"model": "DI", "alpha": "1/2", "points": 11},
+                {"model": "SI", "alpha": "3/10", "gammas": ["0", "1/2", "1"], "n": 20},
+            ]
+        },
+    )
 
 
 class RealizeRequest(_Strict):
@@ -166,8 +328,10 @@ class RealizeRequest(_Strict):
     ties: Ties = "adversary"
     offensive: Offensive = "counted"
 
-    model_config = ConfigDict(extra="forbid", json_schema_extra={
-        "examples": [{"model": "DI", "alpha": "1/2", "gamma": "3/5", "n": 10, "ties": "strict"}]})
+    model_config = ConfigDict(
+        extra="forbid",
+        json_schema_extra={"examples": [{"model": "DI", "alpha": "1/2", "gamma": "3/5", "n": 10, "ties": "strict"}]},
+    )
 
 
 class PolicyIn(_Strict):
@@ -175,32 +339,73 @@ class PolicyIn(_Strict):
     static placement on the request's graph (agents by label)."""
 
     kind: Literal["static", "aggressive", "frontier", "aggressive-all-y", "random-uninformed"] = Field(
-        "static", description="static (the default): fixed placement; aggressive: Definition 3 aimed at target; frontier / "
-                    "aggressive-all-y: the dynamic all-y policies; random-uninformed: y_adversaries plus "
-                    "random_count drawn each step", examples=["static"])
-    x_adversaries: Annotated[list[Label], Field(max_length=100_000, description="agents with an x-adversary "
-                                                "(static only)", examples=[[0, 1]])] = []
-    y_adversaries: Annotated[list[Label], Field(max_length=100_000, description="agents with a y-adversary "
-                                                "(static; random-uninformed: the fixed set)", examples=[[2, 9]])] = []
+        "static",
+        description="static (the default): fixed placement; aggressive: Definition 3 aimed at target; frontier / "
+        "aggressive-all-y: the dynamic all-y policies; random-uninformed: y_adversaries plus "
+        "random_count drawn each step",
+        examples=["static"],
+    )
+    x_adversaries: Annotated[
+        list[Label],
+        Field(max_length=100_000, description="agents with an x-adversary (static only)", examples=[[0, 1]]),
+    ] = []
+    y_adversaries: Annotated[
+        list[Label],
+        Field(
+            max_length=100_000,
+            description="agents with a y-adversary (static; random-uninformed: the fixed set)",
+            examples=[[2, 9]],
+        ),
+    ] = []
     target: Profile | None = Field(None, description="the profile a dynamic policy aims at")
-    defend: Annotated[list[StrictBool], Field(max_length=20_000, description="aggressive: one flag per target "
-                                              "segment (from the first agent whose left neighbour differs): "
-                                              "defend that x-segment", examples=[[True, False]])] = []
-    random_count: Annotated[StrictInt, Field(ge=0, le=1_000_000, description="random-uninformed: adversaries "
-                                             "drawn uniformly among the other agents each step", examples=[1])] = 0
+    defend: Annotated[
+        list[StrictBool],
+        Field(
+            max_length=20_000,
+            description="aggressive: one flag per target "
+            "segment (from the first agent whose left neighbour differs): "
+            "defend that x-segment",
+            examples=[[True, False]],
+        ),
+    ] = []
+    random_count: Annotated[
+        StrictInt,
+        Field(
+            ge=0,
+            le=1_000_000,
+            description="random-uninformed: adversaries drawn uniformly among the other agents each step",
+            examples=[1],
+        ),
+    ] = 0
 
 
 class ValidateRequest(_Strict):
     alpha: Alpha
-    profile: Annotated[StrictStr, Field(pattern="^[xy]+$", min_length=2, max_length=100_000,
-                                        description="one letter x or y per agent, in agent order (a ring's agents "
-                                                    "0..n−1, or the graph's)", examples=["xxyyyyyyyy"])]
+    profile: Annotated[
+        StrictStr,
+        Field(
+            pattern="^[xy]+$",
+            min_length=2,
+            max_length=100_000,
+            description="one letter x or y per agent, in agent order (a ring's agents 0..n−1, or the graph's)",
+            examples=["xxyyyyyyyy"],
+        ),
+    ]
     policy: PolicyIn = Field(description="the policy under which the profile is judged")
     graph: GraphIn | None = Field(None, description="judge the profile on this graph (static policies only)")
 
-    model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [
-        {"alpha": "1/2", "profile": "xxyyyyyyyy",
-         "policy": {"kind": "aggressive", "target": "xxyyyyyyyy", "defend": [True, False]}}]})
+    model_config = ConfigDict(
+        extra="forbid",
+        json_schema_extra={
+            "examples": [
+                {
+                    "alpha": "1/2",
+                    "profile": "xxyyyyyyyy",
+                    "policy": {"kind": "aggressive", "target": "xxyyyyyyyy", "defend": [True, False]},
+                }
+            ]
+        },
+    )
 
 
 class AttackSpec(_Strict):
@@ -215,41 +420,98 @@ class AttackSpec(_Strict):
 class SimulateRequest(_Strict):
     alpha: Alpha
     beta: _positive(10**6, "log-linear learning parameter β (large: near best response)", 25) = 25
-    n: Annotated[StrictInt, Field(ge=3, le=1_000_000, description="ring size (omit with graph)",
-                                  examples=[30])] | None = None
-    graph: GraphIn | None = Field(None, description="simulate on this graph (static attacks: policy with labels, or "
-                                                    "attack with model SI) instead of a ring")
-    steps: Annotated[StrictInt, Field(ge=1, le=10**18, description="revision steps per replica (steps where no "
-                                      "one changes are skipped exactly: the work grows with the flips)",
-                                      examples=[1_000_000])] = 1_000_000
-    replicas: Annotated[StrictInt, Field(ge=1, le=1000, description="independent runs; replica r uses seed+r",
-                                         examples=[30])] = 1
+    n: (
+        Annotated[StrictInt, Field(ge=3, le=1_000_000, description="ring size (omit with graph)", examples=[30])] | None
+    ) = None
+    graph: GraphIn | None = Field(
+        None,
+        description="simulate on this graph (static attacks: policy with labels, or "
+        "attack with model SI) instead of a ring",
+    )
+    steps: Annotated[
+        StrictInt,
+        Field(
+            ge=1,
+            le=10**18,
+            description="revision steps per replica (steps where no "
+            "one changes are skipped exactly: the work grows with the flips)",
+            examples=[1_000_000],
+        ),
+    ] = 1_000_000
+    replicas: Annotated[
+        StrictInt, Field(ge=1, le=1000, description="independent runs; replica r uses seed+r", examples=[30])
+    ] = 1
     seed: Annotated[StrictInt, Field(ge=0, le=2**31 - 1001, description="random seed", examples=[0])] = 0
-    initial: Annotated[StrictStr, Field(max_length=20_000, description="target, random, all-x, all-y or a "
-                                        "profile (default: target; DU: random)", examples=["target"])] | None = None
-    trace: Annotated[StrictInt, Field(ge=0, le=1000, description="also return the efficiency over time: the run "
-                                      "cut into min(trace, steps) equal windows, each window's mean efficiency "
-                                      "averaged over the replicas (0: none)", examples=[100])] = 0
+    initial: (
+        Annotated[
+            StrictStr,
+            Field(
+                max_length=20_000,
+                description="target, random, all-x, all-y or a profile (default: target; DU: random)",
+                examples=["target"],
+            ),
+        ]
+        | None
+    ) = None
+    trace: Annotated[
+        StrictInt,
+        Field(
+            ge=0,
+            le=1000,
+            description="also return the efficiency over time: the run "
+            "cut into min(trace, steps) equal windows, each window's mean efficiency "
+            "averaged over the replicas (0: none)",
+            examples=[100],
+        ),
+    ] = 0
     attack: AttackSpec | None = Field(None, description="simulate this worst-case attack (give attack or policy)")
     policy: PolicyIn | None = Field(None, description="simulate this explicit policy (give attack or policy)")
 
-    model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [
-        {"alpha": "1/2", "beta": 25, "n": 30, "steps": 1000000, "replicas": 30,
-         "attack": {"model": "DI", "gamma": "3/5", "ties": "strict"}}]})
+    model_config = ConfigDict(
+        extra="forbid",
+        json_schema_extra={
+            "examples": [
+                {
+                    "alpha": "1/2",
+                    "beta": 25,
+                    "n": 30,
+                    "steps": 1000000,
+                    "replicas": 30,
+                    "attack": {"model": "DI", "gamma": "3/5", "ties": "strict"},
+                }
+            ]
+        },
+    )
 
 
 class AttackFigureRequest(_Strict):
     """Draw a static attack on a graph."""
 
     graph: GraphIn = Field(description="the graph")
-    profile: Annotated[StrictStr, Field(pattern="^[xy]+$", min_length=2, max_length=100_000,
-                                        description="x or y per agent, in agent order", examples=["xxyy"])]
-    x_adversaries: Annotated[list[Label], Field(max_length=100_000, description="agents with an x-adversary",
-                                                examples=[["a"]])] = []
-    y_adversaries: Annotated[list[Label], Field(max_length=100_000, description="agents with a y-adversary",
-                                                examples=[["c"]])] = []
-    protected: Annotated[list[Label], Field(max_length=100_000, description="agents the defender protects (ringed "
-                                            "in green), e.g. a /v1/protect answer's protected", examples=[["b"]])] = []
+    profile: Annotated[
+        StrictStr,
+        Field(
+            pattern="^[xy]+$",
+            min_length=2,
+            max_length=100_000,
+            description="x or y per agent, in agent order",
+            examples=["xxyy"],
+        ),
+    ]
+    x_adversaries: Annotated[
+        list[Label], Field(max_length=100_000, description="agents with an x-adversary", examples=[["a"]])
+    ] = []
+    y_adversaries: Annotated[
+        list[Label], Field(max_length=100_000, description="agents with a y-adversary", examples=[["c"]])
+    ] = []
+    protected: Annotated[
+        list[Label],
+        Field(
+            max_length=100_000,
+            description="agents the defender protects (ringed in green), e.g. a /v1/protect answer's protected",
+            examples=[["b"]],
+        ),
+    ] = []
     title: Annotated[StrictStr, Field(max_length=200, description="the picture's title", examples=["my attack"])] = ""
     labels: StrictBool = Field(False, description="write each agent's label beside it (graphs of at most 500 agents)")
     width: Annotated[StrictInt, Field(ge=200, le=4000, description="pixels at 100 dpi", examples=[800])] = 800

@@ -5,8 +5,18 @@ from __future__ import annotations
 
 from pydantic import BaseModel, ConfigDict, Field
 
-__all__ = ["RationalOut", "Problem", "WorstCaseResponse", "SaturationResponse", "CurveResponse",
-           "RingAttackResponse", "ValidationResponse", "SimulateResponse", "Readiness", "Health"]
+__all__ = [
+    "RationalOut",
+    "Problem",
+    "WorstCaseResponse",
+    "SaturationResponse",
+    "CurveResponse",
+    "RingAttackResponse",
+    "ValidationResponse",
+    "SimulateResponse",
+    "Readiness",
+    "Health",
+]
 
 
 def _f(description: str, example, **kw):
@@ -37,22 +47,26 @@ class Problem(BaseModel):
     title: str = _f("short summary of the status", "Invalid request")
     status: int = _f("the HTTP status code", 422)
     detail: str = _f("what went wrong, starting with the field's name", "alpha: must satisfy 0 <= alpha < 1, got 1")
-    errors: list[FieldError] | None = _f("every invalid field (422)", [{"field": "alpha", "message": "must satisfy "
-                                                                       "0 <= alpha < 1, got 1"}], default=None)
+    errors: list[FieldError] | None = _f(
+        "every invalid field (422)", [{"field": "alpha", "message": "must satisfy 0 <= alpha < 1, got 1"}], default=None
+    )
 
 
 class PatternOut(BaseModel):
-    kind: str = _f('"pattern" (an x-segment of lx agents then a y-segment of ly), or a limit: "long-x" / '
-                   '"long-y" (n → ∞: arbitrarily long segments; finite n: the all-x / all-y ring)', "pattern")
+    kind: str = _f(
+        '"pattern" (an x-segment of lx agents then a y-segment of ly), or a limit: "long-x" / '
+        '"long-y" (n → ∞: arbitrarily long segments; finite n: the all-x / all-y ring)',
+        "pattern",
+    )
     lx: int | None = _f("x-segment length (patterns only)", 4)
     ly: int | None = _f("y-segment length (patterns only)", 9)
     adversaries: int | None = _f("adversaries one occurrence needs (None for an n → ∞ limit)", 6)
     x_adversaries: int | None = _f("of which on the x-segment", 1)
     y_adversaries: int | None = _f("of which on the y-segment", 5)
-    cost_per_agent: RationalOut = _f("adversaries per agent this ingredient spends", {"exact": "6/13",
-                                                                                     "value": 0.4615})
-    share: RationalOut | None = _f("n → ∞: the fraction of agents in this ingredient", {"exact": "13/20",
-                                                                                      "value": 0.65})
+    cost_per_agent: RationalOut = _f("adversaries per agent this ingredient spends", {"exact": "6/13", "value": 0.4615})
+    share: RationalOut | None = _f(
+        "n → ∞: the fraction of agents in this ingredient", {"exact": "13/20", "value": 0.65}
+    )
     repetitions: int | None = _f("finite n: how many times it occurs around the ring", 3)
 
 
@@ -61,8 +75,11 @@ class DinkelbachStepOut(BaseModel):
 
     lambda_: RationalOut = _f("λ_k, the ratio of the last point", {"exact": "1", "value": 1.0}, alias="lambda")
     F: RationalOut = _f("N − λ_k·D at the point found; 0 ends the loop (proven)", {"exact": "0", "value": 0.0})
-    source: str = _f('who found the point: "highs" (the MILP) or "exact" (the exact rational pricing oracle, '
-                     'which decides every F = 0)', "exact")
+    source: str = _f(
+        'who found the point: "highs" (the MILP) or "exact" (the exact rational pricing oracle, '
+        "which decides every F = 0)",
+        "exact",
+    )
 
 
 class RoundOut(BaseModel):
@@ -74,8 +91,7 @@ class RoundOut(BaseModel):
 
 class CertificateOut(BaseModel):
     method: str = _f("milp", "milp")
-    status: str = _f("optimal, infeasible, time_limit or failed (HiGHS's model status, unknown ones failed)",
-                     "optimal")
+    status: str = _f("optimal, infeasible, time_limit or failed (HiGHS's model status, unknown ones failed)", "optimal")
     message: str = _f("why the status is not optimal, or a remark", "")
     dinkelbach_trace: list[DinkelbachStepOut] = _f("the last round's iterations (the proving one)", [])
     rounds: list[RoundOut] = _f("every column-generation round (n → ∞)", [])
@@ -85,8 +101,9 @@ class CertificateOut(BaseModel):
     build_seconds: float = _f("model building time", 0.004)
     solve_seconds: float = _f("HiGHS time", 0.006)
     cross_check: RationalOut | None = _f("the exact method's efficiency (cross_check=true)", None)
-    lower_bound: RationalOut | None = _f("a proven lower bound on the efficiency (equal to it when optimal)",
-                                         {"exact": "43/65", "value": 0.6615})
+    lower_bound: RationalOut | None = _f(
+        "a proven lower bound on the efficiency (equal to it when optimal)", {"exact": "43/65", "value": 0.6615}
+    )
 
 
 class GraphInfoOut(BaseModel):
@@ -109,8 +126,9 @@ class IntervalOut(BaseModel):
     """Where the worst case lies: [lower, upper], one point when proven."""
 
     lower: RationalOut | None = _f("a proven lower bound on η (None: none known)", {"exact": "7/13", "value": 0.5385})
-    upper: RationalOut = _f("η of the attack shown: an upper bound on the worst case", {"exact": "10/13",
-                                                                                         "value": 0.7692})
+    upper: RationalOut = _f(
+        "η of the attack shown: an upper bound on the worst case", {"exact": "10/13", "value": 0.7692}
+    )
 
 
 class WorstCaseResponse(BaseModel):
@@ -120,26 +138,39 @@ class WorstCaseResponse(BaseModel):
     k: int = _f("ring connectivity", 1)
     n: int | None = _f("ring size (None: n → ∞)", None)
     ties: str = _f("tie convention", "adversary")
-    method: str = _f("the method that gave the answer: milp, exact (the ring's envelope or dynamic program, a "
-                     "forest's dynamic program), portfolio (a graph too large for the MILP in its time) or "
-                     "closed-form (SU, DU)", "milp")
-    proven: bool = _f("whether efficiency is the worst case; when false (method milp asked for on a ring, or a "
-                      "graph not solved in its time) efficiency is the best attack found, an upper bound, and the "
-                      "worst case lies in interval", True)
+    method: str = _f(
+        "the method that gave the answer: milp, exact (the ring's envelope or dynamic program, a "
+        "forest's dynamic program), portfolio (a graph too large for the MILP in its time) or "
+        "closed-form (SU, DU)",
+        "milp",
+    )
+    proven: bool = _f(
+        "whether efficiency is the worst case; when false (method milp asked for on a ring, or a "
+        "graph not solved in its time) efficiency is the best attack found, an upper bound, and the "
+        "worst case lies in interval",
+        True,
+    )
     note: str = _f("why the method differs from the one asked for, or why the answer is not proven", "")
-    efficiency: RationalOut = _f("the worst-case efficiency η: the least W/W_opt the adversary can force",
-                                 {"exact": "43/65", "value": 0.6615384615384615})
-    lower_bound: RationalOut | None = _f("a proven lower bound on η (η itself when proven)", {"exact": "43/65",
-                                                                                             "value": 0.6615})
-    interval: IntervalOut = _f("[lower_bound, efficiency]: the worst case lies in it (one point when proven)",
-                               {"lower": {"exact": "43/65", "value": 0.6615}, "upper": {"exact": "43/65",
-                                                                                      "value": 0.6615}})
-    policy: str = _f("how the adversary acts: static, aggressive (Definition 3), frontier, su-arrangement, "
-                     "random-uninformed, none", "static")
+    efficiency: RationalOut = _f(
+        "the worst-case efficiency η: the least W/W_opt the adversary can force",
+        {"exact": "43/65", "value": 0.6615384615384615},
+    )
+    lower_bound: RationalOut | None = _f(
+        "a proven lower bound on η (η itself when proven)", {"exact": "43/65", "value": 0.6615}
+    )
+    interval: IntervalOut = _f(
+        "[lower_bound, efficiency]: the worst case lies in it (one point when proven)",
+        {"lower": {"exact": "43/65", "value": 0.6615}, "upper": {"exact": "43/65", "value": 0.6615}},
+    )
+    policy: str = _f(
+        "how the adversary acts: static, aggressive (Definition 3), frontier, su-arrangement, random-uninformed, none",
+        "static",
+    )
     budget: int | None = _f("finite n: ⌊γn⌋ adversaries", None)
     offensive: str = _f("counted or free (DI on a ring)", "counted")
-    adversaries_per_agent: RationalOut = _f("adversaries spent per agent (finite n: adversaries_used / n)",
-                                            {"exact": "3/5", "value": 0.6})
+    adversaries_per_agent: RationalOut = _f(
+        "adversaries spent per agent (finite n: adversaries_used / n)", {"exact": "3/5", "value": 0.6}
+    )
     adversaries_used: int | None = _f("finite n: adversaries used, offensive included (None for n → ∞)", None)
     offensive_adversaries: int = _f("finite DI aggressive: Definition 3's offensive adversary, not in the patterns", 0)
     patterns: list[PatternOut] = _f("the worst profile's ingredients", [])
@@ -154,8 +185,9 @@ class SaturationResponse(BaseModel):
     ell_star: int = _f("ℓ* = ⌈(2+α)/(1−α)⌉, the shortest y-segment that can be held", 5)
     value: RationalOut = _f("the saturation efficiency (ℓ*+α)/((1+α)(ℓ*+2))", {"exact": "11/21", "value": 0.5238})
     gamma_sat_si: RationalOut = _f("least γ at which SI reaches it", {"exact": "6/7", "value": 0.857})
-    gamma_sat_di: RationalOut = _f("least γ at which DI reaches it (4/7 at α = 1/2: see docs/model.md)",
-                                   {"exact": "4/7", "value": 0.571})
+    gamma_sat_di: RationalOut = _f(
+        "least γ at which DI reaches it (4/7 at α = 1/2: see docs/model.md)", {"exact": "4/7", "value": 0.571}
+    )
 
 
 class CurvePoint(BaseModel):
@@ -198,9 +230,12 @@ class RingAttackResponse(BaseModel):
     ties: str = _f("tie convention", "strict")
     offensive: str = _f("counted or free (DI)", "counted")
     profile: str = _f("the target: the worst case's patterns laid out in their order from agent 0", "xxyyyyyyyy")
-    placement_at_target: PlacementOut = _f("where the policy's adversaries sit when the ring is at the target "
-                                           "(a snapshot for a dynamic policy; validate and simulate take the "
-                                           "policy, not this)", {"x_adversaries": [0, 1], "y_adversaries": [2, 9]})
+    placement_at_target: PlacementOut = _f(
+        "where the policy's adversaries sit when the ring is at the target "
+        "(a snapshot for a dynamic policy; validate and simulate take the "
+        "policy, not this)",
+        {"x_adversaries": [0, 1], "y_adversaries": [2, 9]},
+    )
     policy: PolicyOut = _d("the policy to pass to /v1/validate or /v1/simulate")
     budget: int = _f("⌊γn⌋", 6)
     adversaries_used: int = _f("adversaries the attack uses (DI offensive free: up to budget + 1)", 5)
@@ -208,10 +243,12 @@ class RingAttackResponse(BaseModel):
 
 
 class ValidationResponse(BaseModel):
-    method: str = _f("potential-dp (static placements, any n) or resistance-trees (dynamic, n ≤ 14)",
-                     "resistance-trees")
-    efficiency: RationalOut = _f("η: least efficiency over the stochastically stable states",
-                                 {"exact": "17/30", "value": 0.5667})
+    method: str = _f(
+        "potential-dp (static placements, any n) or resistance-trees (dynamic, n ≤ 14)", "resistance-trees"
+    )
+    efficiency: RationalOut = _f(
+        "η: least efficiency over the stochastically stable states", {"exact": "17/30", "value": 0.5667}
+    )
     target_stable: bool = _f("the profile is stochastically stable", True)
     target_unique: bool = _f("... and the only stochastically stable state", True)
     stable_states: int | None = _f("number of stochastically stable states (null: too many to count)", 1)

@@ -11,8 +11,15 @@ from typing import TYPE_CHECKING
 from ..api import curve, worst_case
 from ..defaults import MAX_CURVE_POINTS
 from ..errors import InvalidInput
-from ..report import (curve_json, ring_attack_json, saturation_json, simulation_json, table1_cell_json,
-                      validation_json, worst_case_json)
+from ..report import (
+    curve_json,
+    ring_attack_json,
+    saturation_json,
+    simulation_json,
+    table1_cell_json,
+    validation_json,
+    worst_case_json,
+)
 from ..ring.closed_form import saturation
 from .exits import EXIT_NOT_PROVEN
 from .progress import Progress
@@ -22,8 +29,17 @@ if TYPE_CHECKING:
 
 # Realizing, validating and simulating load numba kernels: those commands import them when they run.
 
-__all__ = ["worst_case_command", "saturation_command", "curve_command", "realize_command", "validate_command",
-           "simulate_command", "table1_command", "figure_command", "graph_from_args"]
+__all__ = [
+    "worst_case_command",
+    "saturation_command",
+    "curve_command",
+    "realize_command",
+    "validate_command",
+    "simulate_command",
+    "table1_command",
+    "figure_command",
+    "graph_from_args",
+]
 
 
 def _dump(data) -> None:
@@ -61,9 +77,21 @@ def worst_case_command(args) -> int:
     if args.protected is not None and graph is None:
         raise InvalidInput("protected", "protected agents apply to a graph (give --graph or --family)")
     protected = None if args.protected is None else _labels(graph, args.protected, "protected")
-    wc = worst_case(args.model, alpha=args.alpha, gamma=args.gamma, k=args.k, n=args.n, ties=args.ties,
-                    method=args.method, time_limit=args.time_limit, cross_check=args.cross_check,
-                    offensive=args.offensive, graph=graph, budget=args.budget, protected=protected)
+    wc = worst_case(
+        args.model,
+        alpha=args.alpha,
+        gamma=args.gamma,
+        k=args.k,
+        n=args.n,
+        ties=args.ties,
+        method=args.method,
+        time_limit=args.time_limit,
+        cross_check=args.cross_check,
+        offensive=args.offensive,
+        graph=graph,
+        budget=args.budget,
+        protected=protected,
+    )
     code = 0 if wc.proven else EXIT_NOT_PROVEN
     if args.picture:
         _picture(args.picture, graph, wc, args.labels)
@@ -84,15 +112,20 @@ def worst_case_command(args) -> int:
         print(f"  {shape:<14} {amount}{need}")
     if wc.offensive_adversaries:
         print(f"  + {wc.offensive_adversaries} offensive adversary (Definition 3)")
-    used = (f"{wc.adversaries_used} of {wc.budget} adversaries" if wc.adversaries_used is not None
-            else f"{wc.adversaries_per_agent} adversaries per agent")
+    used = (
+        f"{wc.adversaries_used} of {wc.budget} adversaries"
+        if wc.adversaries_used is not None
+        else f"{wc.adversaries_per_agent} adversaries per agent"
+    )
     print(f"uses {used}" + (" (offensive one not counted)" if wc.offensive == "free" else ""))
     cert = wc.certificate
     if cert is not None:
         exact_steps = sum(s.source == "exact" for r in cert.rounds for s in r.trace)
         check = "" if cert.cross_check is None else f", exact method: {cert.cross_check}"
-        print(f"certificate: {cert.status.value} ({cert.solves} HiGHS solves, {exact_steps} exact pricing steps, "
-              f"{len(cert.rounds)} rounds, {cert.nodes} nodes{check}) {cert.message}".rstrip())
+        print(
+            f"certificate: {cert.status.value} ({cert.solves} HiGHS solves, {exact_steps} exact pricing steps, "
+            f"{len(cert.rounds)} rounds, {cert.nodes} nodes{check}) {cert.message}".rstrip()
+        )
     return _with_note(wc, code)
 
 
@@ -106,20 +139,27 @@ def _picture(path: str, graph, wc, labels: bool = False) -> None:
     from ..graph.draw.pictures import render_attack
 
     if graph is None:
-        raise InvalidInput("picture", "pictures of an attack are drawn on graphs (give --graph or --family); "
-                                      "for rings use `advcoord figure`")
+        raise InvalidInput(
+            "picture",
+            "pictures of an attack are drawn on graphs (give --graph or --family); for rings use `advcoord figure`",
+        )
     fmt = Path(path).suffix.lstrip(".").lower()
     att = wc.attack
-    data = render_attack(graph, att.profile, [graph.index(x) for x in att.x_adversaries],
-                         [graph.index(y) for y in att.y_adversaries], fmt=fmt, labels=labels,
-                         title=f"{graph.name}: SI, α = {wc.alpha}, {wc.budget} adversaries: η "
-                               + (f"= {wc.efficiency}" if wc.proven else
-                                  f"∈ [{wc.lower_bound or 0}, {wc.efficiency}] (not proven)"))
+    data = render_attack(
+        graph,
+        att.profile,
+        [graph.index(x) for x in att.x_adversaries],
+        [graph.index(y) for y in att.y_adversaries],
+        fmt=fmt,
+        labels=labels,
+        title=f"{graph.name}: SI, α = {wc.alpha}, {wc.budget} adversaries: η "
+        + (f"= {wc.efficiency}" if wc.proven else f"∈ [{wc.lower_bound or 0}, {wc.efficiency}] (not proven)"),
+    )
     Path(path).write_bytes(data)
 
 
 def efficiency_text(value, lower, proven: bool) -> str:
-    """"efficiency = v ≈ …" when proven, else the interval [lower, v] it lies in."""
+    """ "efficiency = v ≈ …" when proven, else the interval [lower, v] it lies in."""
     if proven:
         return f"efficiency = {value}  ≈ {float(value):.6f}"
     low = Fraction(0) if lower is None else lower
@@ -137,8 +177,10 @@ def _print_graph_worst_case(wc, code: int) -> int:
     ys = [g.labels[i] for i, c in enumerate(att.profile) if c == "y"]
     print(f"agents at y in the target ({len(ys)}): {shown_labels(ys)}")
     bound = "-" if cert.lower_bound is None else f"{cert.lower_bound} ≈ {float(cert.lower_bound):.6f}"
-    print(f"certificate: {cert.status.value}, proven lower bound {bound}, {cert.nodes} nodes, "
-          f"{cert.solve_seconds:.2f} s {cert.message}".rstrip())
+    print(
+        f"certificate: {cert.status.value}, proven lower bound {bound}, {cert.nodes} nodes, "
+        f"{cert.solve_seconds:.2f} s {cert.message}".rstrip()
+    )
     return _with_note(wc, code)
 
 
@@ -148,8 +190,10 @@ def saturation_command(args) -> int:
         _dump(saturation_json(s))
         return 0
     print(f"α = {s.alpha}: ℓ* = {s.ell_star}, value = {s.value} ≈ {float(s.value):.6f}")
-    print(f"γ_sat SI = {s.gamma_sat_si} ≈ {float(s.gamma_sat_si):.6f}, "
-          f"γ_sat DI = {s.gamma_sat_di} ≈ {float(s.gamma_sat_di):.6f}")
+    print(
+        f"γ_sat SI = {s.gamma_sat_si} ≈ {float(s.gamma_sat_si):.6f}, "
+        f"γ_sat DI = {s.gamma_sat_di} ≈ {float(s.gamma_sat_di):.6f}"
+    )
     return 0
 
 
@@ -157,8 +201,16 @@ def curve_command(args) -> int:
     if not 2 <= args.points <= MAX_CURVE_POINTS:
         raise InvalidInput("points", f"must be between 2 and {MAX_CURVE_POINTS}, got {args.points}")
     grid = [Fraction(i, args.points - 1) for i in range(args.points)]
-    c = curve(args.model, alpha=args.alpha, gammas=grid, k=args.k, n=args.n, ties=args.ties, method=args.method,
-              offensive=args.offensive)
+    c = curve(
+        args.model,
+        alpha=args.alpha,
+        gammas=grid,
+        k=args.k,
+        n=args.n,
+        ties=args.ties,
+        method=args.method,
+        offensive=args.offensive,
+    )
     code = EXIT_NOT_PROVEN if c.unproven else 0
     if args.json:
         _dump(curve_json(c))
@@ -178,8 +230,10 @@ def realize_command(args) -> int:
     if args.json:
         _dump(ring_attack_json(at))
         return 0
-    print(f"{at.model}  α = {at.alpha}  γ = {at.gamma}  n = {at.n}  ({at.policy.kind} policy, "
-          f"{at.adversaries_used} of {at.budget} adversaries)")
+    print(
+        f"{at.model}  α = {at.alpha}  γ = {at.gamma}  n = {at.n}  ({at.policy.kind} policy, "
+        f"{at.adversaries_used} of {at.budget} adversaries)"
+    )
     print(f"target    {shown_profile(at.profile)}")
     marks = "".join("X" if i in at.x_at_target else "Y" if i in at.y_at_target else "." for i in range(at.n))
     print(f"at target {shown_profile(marks)}   (X/Y: an x/y-adversary on that agent)")
@@ -232,7 +286,7 @@ def shown_profile(profile: str) -> str:
     """A profile as printed: whole up to 80 agents, else its start and its length."""
     if len(profile) <= PROFILE_SHOWN:
         return profile
-    return f"{profile[:PROFILE_SHOWN - 20]}… ({len(profile)} agents; --json prints them all)"
+    return f"{profile[: PROFILE_SHOWN - 20]}… ({len(profile)} agents; --json prints them all)"
 
 
 def shown_labels(labels) -> str:
@@ -255,10 +309,12 @@ def _policy_from_args(args, n: int) -> Policy:
 
     defend = tuple(t.strip() == "1" for t in args.defend.split(",") if t.strip())
     target = args.target or (args.profile if args.kind != "static" else None)
-    xs = _indices(args.x_adversary, "x_adversary") + _indices(_tokens(args.x_adversaries, "x_adversaries"),
-                                                               "x_adversaries")
-    ys = _indices(args.y_adversary, "y_adversary") + _indices(_tokens(args.y_adversaries, "y_adversaries"),
-                                                               "y_adversaries")
+    xs = _indices(args.x_adversary, "x_adversary") + _indices(
+        _tokens(args.x_adversaries, "x_adversaries"), "x_adversaries"
+    )
+    ys = _indices(args.y_adversary, "y_adversary") + _indices(
+        _tokens(args.y_adversaries, "y_adversaries"), "y_adversaries"
+    )
     return Policy(args.kind, n, xs, ys, target, defend, args.random_count)
 
 
@@ -269,13 +325,22 @@ def _read_attack(source: str) -> tuple[str, Policy]:
     data = json.loads(text)
     if isinstance(data, dict) and isinstance(data.get("attack"), dict):  # worst-case --json on a graph
         att = data["attack"]
-        return att["profile"], Policy("static", len(att["profile"]), tuple(att["x_adversaries"]),
-                                      tuple(att["y_adversaries"]))
+        return att["profile"], Policy(
+            "static", len(att["profile"]), tuple(att["x_adversaries"]), tuple(att["y_adversaries"])
+        )
     pol = data.get("policy") if isinstance(data, dict) else None
     if not isinstance(pol, dict) or "profile" not in data:
         raise InvalidInput("attack", "expected the JSON printed by `advcoord realize --json`")
-    return data["profile"], Policy(pol["kind"], pol["n"], tuple(pol["x_adversaries"]), tuple(pol["y_adversaries"]),
-                                   pol.get("target"), tuple(pol["defend"]), pol["random_count"], pol.get("budget", 0))
+    return data["profile"], Policy(
+        pol["kind"],
+        pol["n"],
+        tuple(pol["x_adversaries"]),
+        tuple(pol["y_adversaries"]),
+        pol.get("target"),
+        tuple(pol["defend"]),
+        pol["random_count"],
+        pol.get("budget", 0),
+    )
 
 
 def validate_command(args) -> int:
@@ -290,9 +355,11 @@ def validate_command(args) -> int:
     elif graph is not None:
         profile = args.profile
         xs = _labels(graph, args.x_adversary, "x_adversary") + _labels(
-            graph, _tokens(args.x_adversaries, "x_adversaries"), "x_adversaries")
+            graph, _tokens(args.x_adversaries, "x_adversaries"), "x_adversaries"
+        )
         ys = _labels(graph, args.y_adversary, "y_adversary") + _labels(
-            graph, _tokens(args.y_adversaries, "y_adversaries"), "y_adversaries")
+            graph, _tokens(args.y_adversaries, "y_adversaries"), "y_adversaries"
+        )
         policy = Policy("static", graph.n, xs, ys)
     else:
         profile, policy = args.profile, _policy_from_args(args, len(args.profile))
@@ -313,16 +380,27 @@ def _simulate_graph_command(args, graph) -> int:
     wc = worst_case(args.model, alpha=args.alpha, gamma=args.gamma, budget=args.budget, ties=args.ties, graph=graph)
     bar = Progress("simulate")
     try:
-        res = simulate(alpha=args.alpha, beta=args.beta, graph=graph, policy=wc, steps=args.steps,
-                       replicas=args.replicas, seed=args.seed, initial=args.initial or "target",
-                       time_limit=args.time_limit, progress=bar.update)
+        res = simulate(
+            alpha=args.alpha,
+            beta=args.beta,
+            graph=graph,
+            policy=wc,
+            steps=args.steps,
+            replicas=args.replicas,
+            seed=args.seed,
+            initial=args.initial or "target",
+            time_limit=args.time_limit,
+            progress=bar.update,
+        )
     finally:
         bar.close()
     if args.json:
         _dump({"graph_attack": worst_case_json(wc), "simulation": simulation_json(res)})
         return 0
-    print(f"SI on {wc.graph.name}  α = {wc.alpha}  budget {wc.budget}: exact η = {wc.efficiency} ≈ "
-          f"{float(wc.efficiency):.4f}" + ("" if wc.proven else " (NOT PROVEN)"))
+    print(
+        f"SI on {wc.graph.name}  α = {wc.alpha}  budget {wc.budget}: exact η = {wc.efficiency} ≈ "
+        f"{float(wc.efficiency):.4f}" + ("" if wc.proven else " (NOT PROVEN)")
+    )
     err = "" if res.stderr is None else f" ± {res.stderr:.4f}"
     at = "" if res.time_at_target is None else f", at target {res.time_at_target:.4f} of the time"
     print(f"simulated η = {res.mean_efficiency:.4f}{err} (β = {res.beta:g}, {res.replicas} × {res.steps} steps{at})")
@@ -339,27 +417,39 @@ def simulate_command(args) -> int:
         return _simulate_graph_command(args, graph)
     if args.n is None or args.gamma is None:
         raise InvalidInput("n" if args.n is None else "gamma", "required on a ring (or give --graph/--family)")
-    attack = realize(args.model, alpha=args.alpha, gamma=args.gamma, n=args.n, ties=args.ties,
-                     offensive=args.offensive)
+    attack = realize(args.model, alpha=args.alpha, gamma=args.gamma, n=args.n, ties=args.ties, offensive=args.offensive)
     initial = args.initial or ("random" if attack.model == "DU" else "target")
     bar = Progress("simulate")
     try:
-        res = simulate(alpha=args.alpha, beta=args.beta, n=args.n, policy=attack, steps=args.steps,
-                       replicas=args.replicas, seed=args.seed, initial=initial, time_limit=args.time_limit,
-                       progress=bar.update)
+        res = simulate(
+            alpha=args.alpha,
+            beta=args.beta,
+            n=args.n,
+            policy=attack,
+            steps=args.steps,
+            replicas=args.replicas,
+            seed=args.seed,
+            initial=initial,
+            time_limit=args.time_limit,
+            progress=bar.update,
+        )
     finally:
         bar.close()
     if args.json:
         _dump({"attack": ring_attack_json(attack), "simulation": simulation_json(res)})
         return 0
-    print(f"{attack.model}  α = {attack.alpha}  γ = {attack.gamma}  n = {attack.n}  ({attack.policy.kind}, "
-          f"{attack.adversaries_used} of {attack.budget} adversaries)")
+    print(
+        f"{attack.model}  α = {attack.alpha}  γ = {attack.gamma}  n = {attack.n}  ({attack.policy.kind}, "
+        f"{attack.adversaries_used} of {attack.budget} adversaries)"
+    )
     print(f"target {shown_profile(attack.profile)}   exact η = {attack.efficiency} ≈ {float(attack.efficiency):.4f}")
     err = "" if res.stderr is None else f" ± {res.stderr:.4f}"
     at = "" if res.time_at_target is None else f", at target {res.time_at_target:.4f} of the time"
     print(f"simulated η = {res.mean_efficiency:.4f}{err} (β = {res.beta:g}, {res.replicas} × {res.steps} steps{at})")
-    print(f"speed: {res.steps_per_second:.3g} revision steps/s (skipped steps included), "
-          f"{res.flips_per_second:.3g} flips/s ({res.flips} flips)")
+    print(
+        f"speed: {res.steps_per_second:.3g} revision steps/s (skipped steps included), "
+        f"{res.flips_per_second:.3g} flips/s ({res.flips} flips)"
+    )
     return 0
 
 
@@ -368,8 +458,15 @@ def table1_command(args) -> int:
 
     bar = Progress("table1", unit="cell")
     try:
-        cells = table1(gamma=args.gamma, replicas=args.replicas, steps=args.steps, beta=args.beta, ties=args.ties,
-                       seed=args.seed, progress=bar.update)
+        cells = table1(
+            gamma=args.gamma,
+            replicas=args.replicas,
+            steps=args.steps,
+            beta=args.beta,
+            ties=args.ties,
+            seed=args.seed,
+            progress=bar.update,
+        )
     finally:
         bar.close()
     if args.json:
@@ -385,8 +482,17 @@ def figure_command(args) -> int:
     fmt = Path(args.out).suffix.lstrip(".").lower()
     if fmt not in FORMATS:
         raise InvalidInput("out", f"the file name must end in {', '.join('.' + f for f in FORMATS)}, got {args.out!r}")
-    data = render_figure(alpha=args.alpha, models=args.models.split(","), n=args.n, k=args.k, ties=args.ties,
-                         points=args.points, width=args.width, height=args.height, fmt=fmt)
+    data = render_figure(
+        alpha=args.alpha,
+        models=args.models.split(","),
+        n=args.n,
+        k=args.k,
+        ties=args.ties,
+        points=args.points,
+        width=args.width,
+        height=args.height,
+        fmt=fmt,
+    )
     Path(args.out).write_bytes(data)
     print(f"wrote {args.out} ({len(data)} bytes, {fmt})")
     return 0

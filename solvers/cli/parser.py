@@ -50,31 +50,62 @@ def _parser(sub, name: str, help_text: str) -> argparse.ArgumentParser:
 
 
 def _ring(p, *, n_required: bool = False, k: bool = True) -> None:
-    p.add_argument("--model", required=True, choices=["SI", "DI", "SU", "DU"],
-                   help="adversary class: static/dynamic × informed/uninformed")
+    p.add_argument(
+        "--model",
+        required=True,
+        choices=["SI", "DI", "SU", "DU"],
+        help="adversary class: static/dynamic × informed/uninformed",
+    )
     p.add_argument("--alpha", required=True, help="payoff bonus α ∈ [0,1) of x–x links, e.g. 3/10 or 0.3")
-    p.add_argument("--n", type=int, required=n_required, default=None,
-                   help="ring size" if n_required else "ring size (SI/DI; omitted: n → ∞)")
+    p.add_argument(
+        "--n",
+        type=int,
+        required=n_required,
+        default=None,
+        help="ring size" if n_required else "ring size (SI/DI; omitted: n → ∞)",
+    )
     if k:
         p.add_argument("--k", type=int, default=1, help="ring connectivity (SU/DU)")
-    p.add_argument("--ties", default="adversary", choices=_TIES,
-                   help="adversary: a target tied with another stable state counts (paper's η); "
-                        "strict: the target must be the unique stable state")
-    p.add_argument("--offensive", default="counted", choices=["counted", "free"],
-                   help="DI on a ring: count Definition 3's offensive adversary in ⌊γn⌋, or not")
+    p.add_argument(
+        "--ties",
+        default="adversary",
+        choices=_TIES,
+        help="adversary: a target tied with another stable state counts (paper's η); "
+        "strict: the target must be the unique stable state",
+    )
+    p.add_argument(
+        "--offensive",
+        default="counted",
+        choices=["counted", "free"],
+        help="DI on a ring: count Definition 3's offensive adversary in ⌊γn⌋, or not",
+    )
 
 
 def _graph_options(p) -> None:
     g = p.add_argument_group("any graph (instead of a ring)")
-    g.add_argument("--graph", help="a graph file: edge list (.txt/.edges/.edgelist/.el), GraphML (.graphml), GML "
-                                   "(.gml) or node-link JSON (.json)")
-    g.add_argument("--family", help="a named graph: ring, k-ring, path, grid, torus, random-regular, erdos-renyi, "
-                                    "watts-strogatz, barabasi-albert, karate, florentine, davis, les-miserables, tutte")
-    g.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
-                   help="a parameter of --family, e.g. --param n=30 --param seed=1 (repeat)")
-    g.add_argument("--weight", metavar="ATTR",
-                   help="weigh the edges by this attribute (GraphML, GML, JSON, a family's data); an edge list's "
-                        "third column is then its weight.  Left out: the unweighted game")
+    g.add_argument(
+        "--graph",
+        help="a graph file: edge list (.txt/.edges/.edgelist/.el), GraphML (.graphml), GML "
+        "(.gml) or node-link JSON (.json)",
+    )
+    g.add_argument(
+        "--family",
+        help="a named graph: ring, k-ring, path, grid, torus, random-regular, erdos-renyi, "
+        "watts-strogatz, barabasi-albert, karate, florentine, davis, les-miserables, tutte",
+    )
+    g.add_argument(
+        "--param",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="a parameter of --family, e.g. --param n=30 --param seed=1 (repeat)",
+    )
+    g.add_argument(
+        "--weight",
+        metavar="ATTR",
+        help="weigh the edges by this attribute (GraphML, GML, JSON, a family's data); an edge list's "
+        "third column is then its weight.  Left out: the unweighted game",
+    )
 
 
 def _worst_case_parser(sub) -> None:
@@ -83,17 +114,30 @@ def _worst_case_parser(sub) -> None:
     p.add_argument("--gamma", help="budget: fraction γ ∈ [0,1] of the agents, e.g. 3/5")
     p.add_argument("--budget", type=int, help="on a graph: the number of adversaries (instead of --gamma)")
     _graph_options(p)
-    p.add_argument("--protected", action="append", default=None, metavar="LABEL",
-                   help="on a graph: an agent no adversary may take (repeat): the worst case left when the "
-                        "defender protects these agents")
+    p.add_argument(
+        "--protected",
+        action="append",
+        default=None,
+        metavar="LABEL",
+        help="on a graph: an agent no adversary may take (repeat): the worst case left when the "
+        "defender protects these agents",
+    )
     p.add_argument("--picture", help="on a graph: write a picture of the attack (.png, .svg or .pdf)")
     p.add_argument("--labels", action="store_true", help="with --picture: write each agent's label beside it")
-    p.add_argument("--method", default="auto", choices=["auto", "milp", "exact"],
-                   help="auto: on a ring the MILP, the exact method if it does not prove its answer; on a graph "
-                        "a forest's or cycle's dynamic program, else attacks then the MILP; exact: the dynamic "
-                        "program only; milp: the MILP only")
-    p.add_argument("--time-limit", type=float, default=DEFAULT_TIME_LIMIT,
-                   help="seconds for a MILP solve (a graph: for the whole search)")
+    p.add_argument(
+        "--method",
+        default="auto",
+        choices=["auto", "milp", "exact"],
+        help="auto: on a ring the MILP, the exact method if it does not prove its answer; on a graph "
+        "a forest's or cycle's dynamic program, else attacks then the MILP; exact: the dynamic "
+        "program only; milp: the MILP only",
+    )
+    p.add_argument(
+        "--time-limit",
+        type=float,
+        default=DEFAULT_TIME_LIMIT,
+        help="seconds for a MILP solve (a graph: for the whole search)",
+    )
     p.add_argument("--cross-check", action="store_true", help="also run the exact method (milp)")
     p.add_argument("--json", action="store_true", help="print the result as JSON (the HTTP API's shape)")
 
@@ -104,8 +148,11 @@ def _curve_parser(sub) -> None:
     p.add_argument("--points", type=int, default=101, help=f"grid points P, 2..{MAX_CURVE_POINTS}")
     p.add_argument("--method", default="exact", choices=["auto", "milp", "exact"], help="solver per point")
     fmt = p.add_mutually_exclusive_group()
-    fmt.add_argument("--csv", action="store_true",
-                     help="print CSV: gamma (float), gamma_exact (p/q), efficiency (float), efficiency_exact (p/q)")
+    fmt.add_argument(
+        "--csv",
+        action="store_true",
+        help="print CSV: gamma (float), gamma_exact (p/q), efficiency (float), efficiency_exact (p/q)",
+    )
     fmt.add_argument("--json", action="store_true", help="print the result as JSON (the HTTP API's shape)")
 
 
@@ -117,19 +164,42 @@ def _attack_parsers(sub) -> None:
 
     v = _parser(sub, "validate", "exact stochastic stability of a profile under a policy")
     v.add_argument("--alpha", required=True, help="payoff bonus α ∈ [0,1)")
-    v.add_argument("--attack", help="a `realize --json` (ring) or `worst-case --json` (graph) output file "
-                                    "('-': standard input): validate its target under its placement or policy")
+    v.add_argument(
+        "--attack",
+        help="a `realize --json` (ring) or `worst-case --json` (graph) output file "
+        "('-': standard input): validate its target under its placement or policy",
+    )
     v.add_argument("--profile", help="the profile, e.g. xxyyyyyyyy (with --kind)")
-    v.add_argument("--kind", default="static", choices=["static", "aggressive", "frontier", "aggressive-all-y",
-                                                        "random-uninformed"], help="policy kind (with --profile)")
-    v.add_argument("--x-adversary", action="append", default=[], metavar="LABEL",
-                   help="an agent with an x-adversary (static; repeat; any label, e.g. a grid's 0,2)")
-    v.add_argument("--y-adversary", action="append", default=[], metavar="LABEL",
-                   help="an agent with a y-adversary (static; repeat)")
-    v.add_argument("--x-adversaries", default="", help="comma-separated agents with an x-adversary (static), or a "
-                                                       "JSON list of labels")
-    v.add_argument("--y-adversaries", default="", help="comma-separated agents with a y-adversary (static, "
-                                                       "random-uninformed: the fixed set)")
+    v.add_argument(
+        "--kind",
+        default="static",
+        choices=["static", "aggressive", "frontier", "aggressive-all-y", "random-uninformed"],
+        help="policy kind (with --profile)",
+    )
+    v.add_argument(
+        "--x-adversary",
+        action="append",
+        default=[],
+        metavar="LABEL",
+        help="an agent with an x-adversary (static; repeat; any label, e.g. a grid's 0,2)",
+    )
+    v.add_argument(
+        "--y-adversary",
+        action="append",
+        default=[],
+        metavar="LABEL",
+        help="an agent with a y-adversary (static; repeat)",
+    )
+    v.add_argument(
+        "--x-adversaries",
+        default="",
+        help="comma-separated agents with an x-adversary (static), or a JSON list of labels",
+    )
+    v.add_argument(
+        "--y-adversaries",
+        default="",
+        help="comma-separated agents with a y-adversary (static, random-uninformed: the fixed set)",
+    )
     v.add_argument("--target", help="target profile of a dynamic policy (default: --profile)")
     v.add_argument("--defend", default="", help="aggressive: 1/0 per target segment, comma-separated")
     v.add_argument("--random-count", type=int, default=0, help="random-uninformed: adversaries drawn each step")
@@ -145,15 +215,19 @@ def _simulation_options(p, *, replicas: int) -> None:
 
 
 def _simulation_parsers(sub) -> None:
-    p = _parser(sub, "simulate", "realize the worst-case attack (on an n-ring, or SI on a graph) and simulate "
-                                 "log-linear learning")
+    p = _parser(
+        sub,
+        "simulate",
+        "realize the worst-case attack (on an n-ring, or SI on a graph) and simulate log-linear learning",
+    )
     _ring(p, k=False)
     p.add_argument("--gamma", help="budget: fraction γ ∈ [0,1] of the agents")
     p.add_argument("--budget", type=int, help="on a graph: the number of adversaries (instead of --gamma)")
     _graph_options(p)
     _simulation_options(p, replicas=1)
-    p.add_argument("--initial", default=None,
-                   help="target, random, all-x, all-y or a profile (default: target; DU: random)")
+    p.add_argument(
+        "--initial", default=None, help="target, random, all-x, all-y or a profile (default: target; DU: random)"
+    )
     p.add_argument("--time-limit", type=float, default=None, help="stop early if the run projects past it (s)")
     p.add_argument("--json", action="store_true", help="print attack and simulation as JSON")
 
@@ -178,11 +252,14 @@ def _figure_parser(sub) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="advcoord", description="Exact worst cases of adversarial influence "
-                                     "on log-linear learning in coordination games on rings and any graph.",
-                                     epilog="Exit status: 0 done, 1 a sweep or job not finished, 2 bad input, "
-                                            "3 NOT PROVEN (an interval: a ring's method milp, a graph's search "
-                                            "cut by its time limit).")
+    parser = _Parser(
+        prog="advcoord",
+        description="Exact worst cases of adversarial influence "
+        "on log-linear learning in coordination games on rings and any graph.",
+        epilog="Exit status: 0 done, 1 a sweep or job not finished, 2 bad input, "
+        "3 NOT PROVEN (an interval: a ring's method milp, a graph's search "
+        "cut by its time limit).",
+    )
     parser.add_argument("--version", action="version", version=f"advcoord {_version()}")
     sub = parser.add_subparsers(dest="command", required=True)
     _worst_case_parser(sub)
@@ -199,15 +276,23 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _protect_parser(sub) -> None:
-    p = _parser(sub, "protect", "which K agents to protect (no adversary can take them) so that the informed "
-                                    "static adversary's worst case is best, proven")
+    p = _parser(
+        sub,
+        "protect",
+        "which K agents to protect (no adversary can take them) so that the informed "
+        "static adversary's worst case is best, proven",
+    )
     p.add_argument("--alpha", required=True, help="payoff bonus α ∈ [0,1), e.g. 3/10")
     p.add_argument("--gamma", help="adversary budget: fraction γ ∈ [0,1] of the agents, e.g. 2/5")
     p.add_argument("--budget", type=int, help="adversary budget as a number of agents (instead of --gamma)")
     p.add_argument("--protect", type=int, default=1, help="K, the number of agents the defender may protect")
     p.add_argument("--up-to", action="store_true", help="solve every K = 0..--protect: the price of protection")
-    p.add_argument("--ties", default="adversary", choices=["adversary", "strict"],
-                   help="adversary: a target tied with another stable state counts; strict: it must be unique")
+    p.add_argument(
+        "--ties",
+        default="adversary",
+        choices=["adversary", "strict"],
+        help="adversary: a target tied with another stable state counts; strict: it must be unique",
+    )
     p.add_argument("--time-limit", type=float, default=60.0, help="seconds for the whole call")
     _graph_options(p)
     p.add_argument("--picture", help="write the graph with the protected agents and the attack left (.png/.svg/.pdf)")

@@ -34,8 +34,14 @@ class Progress:
         if self.bar is None:
             from tqdm import tqdm
 
-            self.bar = tqdm(total=total, desc=self.description, unit=self.unit, unit_scale=True,
-                            file=self.stream, dynamic_ncols=True)
+            self.bar = tqdm(
+                total=total,
+                desc=self.description,
+                unit=self.unit,
+                unit_scale=True,
+                file=self.stream,
+                dynamic_ncols=True,
+            )
         if elapsed is not None:
             self.bar.start_t = self.bar._time() - elapsed
         self.bar.set_postfix_str(label, refresh=False)
@@ -50,8 +56,12 @@ class Progress:
         elapsed = now - self.start
         eta = f", ETA {elapsed * (total - done) / done:.1f} s" if 0 < done < total else ""
         extra = f" {label}" if label else ""
-        print(f"{self.description}: {done}/{total} {self.unit}s ({100 * done / max(total, 1):.0f} %), "
-              f"{elapsed:.1f} s elapsed{eta}{extra}", file=self.stream, flush=True)
+        print(
+            f"{self.description}: {done}/{total} {self.unit}s ({100 * done / max(total, 1):.0f} %), "
+            f"{elapsed:.1f} s elapsed{eta}{extra}",
+            file=self.stream,
+            flush=True,
+        )
 
     def close(self) -> None:
         if self.bar is not None:

@@ -22,10 +22,16 @@ _FINAL = ("done", "failed", "cancelled")
 
 def add_sweep_parsers(sub, make_parser) -> None:
     p = make_parser(sub, "sweep", "run a sweep (one operation over many cases, or a grid) on a Dask cluster")
-    p.add_argument("spec", help="the sweep: a .toml or .json file with operation, and cases or base and grid "
-                                "(the body of POST /v1/jobs)")
-    p.add_argument("--out", required=True, help="results file: .csv (one row per case, exact p/q beside floats), "
-                                                ".jsonl (one JSON object per case) or .json")
+    p.add_argument(
+        "spec",
+        help="the sweep: a .toml or .json file with operation, and cases or base and grid (the body of POST /v1/jobs)",
+    )
+    p.add_argument(
+        "--out",
+        required=True,
+        help="results file: .csv (one row per case, exact p/q beside floats), "
+        ".jsonl (one JSON object per case) or .json",
+    )
     p.add_argument("--scheduler", help="a Dask scheduler address, tcp://host:8786 (default: a local cluster)")
     p.add_argument("--workers", type=int, default=2, help="worker processes of the local cluster")
     p.add_argument("--store", help="keep the job in this SQLite store (default: a temporary one)")
@@ -36,8 +42,11 @@ def add_sweep_parsers(sub, make_parser) -> None:
     p.add_argument("--by", help="one line per value of this column (with --figure), e.g. model")
 
     j = make_parser(sub, "jobs", "the durable jobs of a running advcoord service")
-    j.add_argument("action", choices=["list", "show", "follow", "cancel", "results"],
-                   help="list; show, follow (until it ends), cancel or results of the job ID")
+    j.add_argument(
+        "action",
+        choices=["list", "show", "follow", "cancel", "results"],
+        help="list; show, follow (until it ends), cancel or results of the job ID",
+    )
     j.add_argument("id", nargs="?", help="the job's id (all but list)")
     j.add_argument("--url", default="http://127.0.0.1:8000", help="the service's base URL")
     j.add_argument("--format", default="csv", choices=["csv", "jsonl", "json"], help="results: format")
@@ -49,7 +58,9 @@ def _load_spec(path: str) -> dict:
     try:
         return tomllib.loads(text) if path.endswith(".toml") else json.loads(text)
     except (tomllib.TOMLDecodeError, json.JSONDecodeError) as err:
-        raise InvalidInput("spec", f"{path} is not valid {'TOML' if path.endswith('.toml') else 'JSON'}: {err}") from None
+        raise InvalidInput(
+            "spec", f"{path} is not valid {'TOML' if path.endswith('.toml') else 'JSON'}: {err}"
+        ) from None
 
 
 _OUT_SUFFIXES = (".csv", ".jsonl", ".json")
@@ -77,14 +88,23 @@ def sweep_command(args) -> int:
     spec = _load_spec(args.spec)
     bar = Progress("sweep", unit="case")
     try:
-        outcome = run_sweep(spec, store_path=args.store, scheduler=args.scheduler, workers=args.workers,
-                            batch_seconds=args.batch_seconds, on_progress=lambda d, t: bar.update(d, t))
+        outcome = run_sweep(
+            spec,
+            store_path=args.store,
+            scheduler=args.scheduler,
+            workers=args.workers,
+            batch_seconds=args.batch_seconds,
+            on_progress=lambda d, t: bar.update(d, t),
+        )
     finally:
         bar.close()
     _write_results(args.out, outcome)
     errors = sum(r["status"] == "error" for r in outcome.rows)
-    print(f"{outcome.state}: {len(outcome.rows)} of {outcome.total} cases ({errors} errors) in "
-          f"{outcome.seconds:.1f} s; results in {args.out}", file=sys.stderr)
+    print(
+        f"{outcome.state}: {len(outcome.rows)} of {outcome.total} cases ({errors} errors) in "
+        f"{outcome.seconds:.1f} s; results in {args.out}",
+        file=sys.stderr,
+    )
     if args.figure:
         fmt = Path(args.figure).suffix.lstrip(".").lower()
         Path(args.figure).write_bytes(plot_rows(list(outcome.rows), x=args.x, y=args.y, by=args.by, fmt=fmt))
@@ -116,8 +136,10 @@ def _line(job: dict) -> str:
     p = job["progress"]
     eta = f", ETA {job['eta_s']:.0f} s" if job["state"] == "running" and job.get("eta_s") is not None else ""
     ran = f", {job['elapsed_s']:.1f} s" if job.get("started") is not None else ""
-    return (f"{job['id']}  {job['state']:<9} {job['operation']:<16} {p['done']}/{p['total']} "
-            f"({p['failed']} errors){ran}{eta}")
+    return (
+        f"{job['id']}  {job['state']:<9} {job['operation']:<16} {p['done']}/{p['total']} "
+        f"({p['failed']} errors){ran}{eta}"
+    )
 
 
 def _follow(base: str, job_id: str) -> int:
@@ -125,8 +147,11 @@ def _follow(base: str, job_id: str) -> int:
     try:
         while True:
             job = json.loads(_http("GET", f"{base}/v1/jobs/{job_id}")[1])
-            bar.update(job["progress"]["done"], job["progress"]["total"],
-                       elapsed=job["elapsed_s"] if job.get("started") is not None else None)
+            bar.update(
+                job["progress"]["done"],
+                job["progress"]["total"],
+                elapsed=job["elapsed_s"] if job.get("started") is not None else None,
+            )
             if job["state"] in _FINAL:
                 break
             time.sleep(0.5)

@@ -18,8 +18,16 @@ from .exact.cycle import ring_cycle
 from .exact.forest import is_forest
 from .solve import solve_si
 
-__all__ = ["GraphInfo", "LabelledAttack", "GraphValidation", "graph_budget", "labelled_attack", "graph_worst_case",
-           "validate_on_graph", "with_weight_note"]
+__all__ = [
+    "GraphInfo",
+    "LabelledAttack",
+    "GraphValidation",
+    "graph_budget",
+    "labelled_attack",
+    "graph_worst_case",
+    "validate_on_graph",
+    "with_weight_note",
+]
 
 
 @dataclass(frozen=True)
@@ -66,12 +74,18 @@ def graph_budget(gamma: object, budget: object, graph: Graph) -> tuple[Fraction,
 
 def labelled_attack(graph: Graph, att) -> LabelledAttack:
     labels = graph.labels
-    return LabelledAttack("".join(att.profile), tuple(labels[i] for i in att.x_adversaries),
-                          tuple(labels[i] for i in att.y_adversaries), att.efficiency, att.unique)
+    return LabelledAttack(
+        "".join(att.profile),
+        tuple(labels[i] for i in att.x_adversaries),
+        tuple(labels[i] for i in att.y_adversaries),
+        att.efficiency,
+        att.unique,
+    )
 
 
-def graph_worst_case(alpha: Fraction, gamma, budget, graph, ties: str, method: str, time_limit: float,
-                     protected=None) -> dict:
+def graph_worst_case(
+    alpha: Fraction, gamma, budget, graph, ties: str, method: str, time_limit: float, protected=None
+) -> dict:
     """The fields of a WorstCase for SI on ``graph`` (model and options already checked);
     ``protected``: labels of agents no adversary may take."""
     g = parse_graph(graph)
@@ -83,9 +97,12 @@ def graph_worst_case(alpha: Fraction, gamma, budget, graph, ties: str, method: s
         mask = g.indicator(list(protected), "protected")
     cycle_ok = ring_cycle(g) and mask is None
     if method == "exact" and not (is_forest(g) or cycle_ok):
-        raise InvalidInput("method", "exact on a graph is a dynamic program for forests and single unweighted cycles "
-                                     f"of at most {MAX_FINITE_N} agents (with protected agents: forests), and this "
-                                     "graph is neither: use auto or milp")
+        raise InvalidInput(
+            "method",
+            "exact on a graph is a dynamic program for forests and single unweighted cycles "
+            f"of at most {MAX_FINITE_N} agents (with protected agents: forests), and this "
+            "graph is neither: use auto or milp",
+        )
     sol = solve_si(g, alpha, b, ties, time_limit=time_limit, method=method, protected=mask)
     cert, att = sol.certificate, sol.attack
     proven = cert.status is Status.OPTIMAL
@@ -94,25 +111,39 @@ def graph_worst_case(alpha: Fraction, gamma, budget, graph, ties: str, method: s
     if not proven:
         bound = "none" if cert.lower_bound is None else f"{cert.lower_bound} ≈ {float(cert.lower_bound):.6f}"
         solver = {"forest-dp": "dynamic program", "portfolio": "search (no MILP fits the time left)"}.get(
-            cert.method, "MILP")
-        note = (f"NOT PROVEN: the {solver} stopped with status {cert.status.value}; the attack shown is the best found "
-                f"(validated by a minimum cut), its efficiency an upper bound on the worst case; proven lower "
-                f"bound: {bound}")
+            cert.method, "MILP"
+        )
+        note = (
+            f"NOT PROVEN: the {solver} stopped with status {cert.status.value}; the attack shown is the best found "
+            f"(validated by a minimum cut), its efficiency an upper bound on the worst case; proven lower "
+            f"bound: {bound}"
+        )
     method = {"forest-dp": "exact", "ring-dp": "exact", "portfolio": "portfolio"}.get(cert.method, "milp")
     note = with_weight_note(note, g)
-    return dict(method=method, gamma=gam, efficiency=att.efficiency,
-                budget=b, adversaries_used=used,
-                adversaries_per_agent=Fraction(used, g.n), certificate=cert, proven=proven, note=note,
-                graph=GraphInfo(g.name, g.n, g.m, g.labels, g.weighted), attack=labelled_attack(g, att),
-                protected=None if mask is None else tuple(g.labels[i] for i in np.flatnonzero(mask)))
+    return dict(
+        method=method,
+        gamma=gam,
+        efficiency=att.efficiency,
+        budget=b,
+        adversaries_used=used,
+        adversaries_per_agent=Fraction(used, g.n),
+        certificate=cert,
+        proven=proven,
+        note=note,
+        graph=GraphInfo(g.name, g.n, g.m, g.labels, g.weighted),
+        attack=labelled_attack(g, att),
+        protected=None if mask is None else tuple(g.labels[i] for i in np.flatnonzero(mask)),
+    )
 
 
 def with_weight_note(note: str, graph: Graph) -> str:
     """``note``, plus a remark when the graph's edges carry weights the call did not use."""
     if graph.unused_weight is None:
         return note
-    extra = (f"the edges carry a {graph.unused_weight!r} attribute that this unweighted call does not use (pass "
-             f"weight={graph.unused_weight!r} to weigh the edges)")
+    extra = (
+        f"the edges carry a {graph.unused_weight!r} attribute that this unweighted call does not use (pass "
+        f"weight={graph.unused_weight!r} to weigh the edges)"
+    )
     return f"{note}; {extra}" if note else extra
 
 

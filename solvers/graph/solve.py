@@ -87,9 +87,20 @@ def milp_fits(graph: Graph, seconds: float) -> bool:
     return 5 * graph.m + 8 * graph.n <= MILP_ROWS_PER_SECOND * max(seconds, 0.0)
 
 
-def solve_si(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_limit: float, method: str = "auto",
-             protected: np.ndarray | None = None, cutoff: Fraction | None = None, target: Fraction | None = None,
-             collect: bool = False, max_evaluations: int | None = None) -> GraphSolution:
+def solve_si(
+    graph: Graph,
+    alpha: Fraction,
+    budget: int,
+    ties: str,
+    *,
+    time_limit: float,
+    method: str = "auto",
+    protected: np.ndarray | None = None,
+    cutoff: Fraction | None = None,
+    target: Fraction | None = None,
+    collect: bool = False,
+    max_evaluations: int | None = None,
+) -> GraphSolution:
     """The worst-case SI attack on ``graph`` with its certificate (arguments checked).
 
     ``protected``, ``cutoff``, ``target`` and ``collect`` are those of
@@ -99,9 +110,21 @@ def solve_si(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_limi
     t0 = time.perf_counter()
     reduced = _without_lone_agents(graph, alpha, budget, ties, protected)
     if reduced is not None:
-        return reduced(lambda sub, b, prot: solve_si(sub, alpha, b, ties, time_limit=time_limit, method=method,
-                                                     protected=prot, cutoff=cutoff, target=target, collect=collect,
-                                                     max_evaluations=max_evaluations))
+        return reduced(
+            lambda sub, b, prot: solve_si(
+                sub,
+                alpha,
+                b,
+                ties,
+                time_limit=time_limit,
+                method=method,
+                protected=prot,
+                cutoff=cutoff,
+                target=target,
+                collect=collect,
+                max_evaluations=max_evaluations,
+            )
+        )
     if method != "milp" and protected is None and (ring := _cycle(graph, alpha, budget, ties)) is not None:
         return ring
     if (method == "exact" and is_forest(graph)) or (method == "auto" and forest_fits(graph, alpha, budget, time_limit)):
@@ -145,8 +168,16 @@ def _search(graph, alpha, budget, ties, t0, time_limit, protected, cutoff, targe
     share = _portfolio_seconds(graph, time_limit, left)
     if not milp_fits(graph, 0.95 * left - share):  # no MILP will run: the portfolio takes the time
         share = 0.9 * left
-    found = heuristic_attack(graph, alpha, budget, ties, time_limit=share, max_evaluations=evaluations,
-                             protected=protected, tilings=graph.n >= SMALL_GRAPH)
+    found = heuristic_attack(
+        graph,
+        alpha,
+        budget,
+        ties,
+        time_limit=share,
+        max_evaluations=evaluations,
+        protected=protected,
+        tilings=graph.n >= SMALL_GRAPH,
+    )
     trivial = all_x_bound(graph, alpha, budget, ties)
     left = time_limit - (time.perf_counter() - t0)
     reserve = 0.05 * time_limit
@@ -154,8 +185,18 @@ def _search(graph, alpha, budget, ties, t0, time_limit, protected, cutoff, targe
         nobody = protected is not None and np.all(protected)
         return _without_milp(found, trivial, time.perf_counter() - t0, 0 if nobody else budget)
     limit = found.efficiency if cutoff is None else min(cutoff, found.efficiency)
-    sol = solve_graph(graph, alpha, budget, ties, time_limit=max(left - reserve, 1e-3), warm=found,
-                      protected=protected, cutoff=limit, target=target, collect=collect)
+    sol = solve_graph(
+        graph,
+        alpha,
+        budget,
+        ties,
+        time_limit=max(left - reserve, 1e-3),
+        warm=found,
+        protected=protected,
+        cutoff=limit,
+        target=target,
+        collect=collect,
+    )
     if cutoff is None and sol.certificate.message.startswith("no attack below the cutoff"):
         sol = replace(sol, certificate=replace(sol.certificate, message=""))  # the cutoff was the portfolio's own
     return _with_bound(sol, trivial)
@@ -180,8 +221,18 @@ def _without_milp(found, trivial: Fraction, seconds: float, budget: int) -> Grap
     proven = found.efficiency == trivial or budget == 0
     status = Status.OPTIMAL if proven else Status.TIME_LIMIT
     message = "" if proven else "the model is too large for the time left: the portfolio's attack and the all-x bound"
-    cert = Certificate("portfolio", status, (), float("inf") if not proven else 0.0, 0, 0, 0.0, seconds, message,
-                       lower_bound=found.efficiency if budget == 0 else trivial)
+    cert = Certificate(
+        "portfolio",
+        status,
+        (),
+        float("inf") if not proven else 0.0,
+        0,
+        0,
+        0.0,
+        seconds,
+        message,
+        lower_bound=found.efficiency if budget == 0 else trivial,
+    )
     return GraphSolution(found, cert)
 
 
@@ -195,15 +246,32 @@ def _without_lone_agents(graph: Graph, alpha: Fraction, budget: int, ties: str, 
     keep = np.flatnonzero(~alone)
     index = np.full(graph.n, -1, dtype=np.int64)
     index[keep] = np.arange(keep.size)
-    sub = Graph(tuple(graph.labels[i] for i in keep), index[graph.edges], graph.name, weights=graph.weights,
-                weight_scale=graph.weight_scale)
+    sub = Graph(
+        tuple(graph.labels[i] for i in keep),
+        index[graph.edges],
+        graph.name,
+        weights=graph.weights,
+        weight_scale=graph.weight_scale,
+    )
     strict = ties == "strict"
     need = int(alone.sum()) if strict else 0
     if strict and (need > budget or (protected is not None and np.any(np.asarray(protected)[alone]))):
         base = no_attack(graph, alpha, ties)  # some lone agent stays undecided: no unique maximizer
-        return lambda solver: GraphSolution(base, Certificate("milp", Status.OPTIMAL, (), 0.0, 0, 0, 0.0, 0.0,
-                                                              "agents without edges cannot all be decided",
-                                                              lower_bound=base.efficiency))
+        return lambda solver: GraphSolution(
+            base,
+            Certificate(
+                "milp",
+                Status.OPTIMAL,
+                (),
+                0.0,
+                0,
+                0,
+                0.0,
+                0.0,
+                "agents without edges cannot all be decided",
+                lower_bound=base.efficiency,
+            ),
+        )
 
     def lift(solver):
         sol = solver(sub, budget - need, None if protected is None else np.asarray(protected)[keep])
@@ -215,8 +283,12 @@ def _without_lone_agents(graph: Graph, alpha: Fraction, budget: int, ties: str, 
             sy[alone] = 1
         attack = no_attack(graph, alpha, ties) if empty else attack_from(graph, alpha, sx, sy, ties)
         if attack is None or attack.efficiency != sol.attack.efficiency:
-            cert = replace(sol.certificate, status=Status.FAILED, lower_bound=None,
-                           message="the attack lifted from the graph without its lone agents changed its value")
+            cert = replace(
+                sol.certificate,
+                status=Status.FAILED,
+                lower_bound=None,
+                message="the attack lifted from the graph without its lone agents changed its value",
+            )
             return GraphSolution(better(attack, no_attack(graph, alpha, ties)), cert)
         return GraphSolution(attack, sol.certificate)
 
@@ -234,15 +306,15 @@ def _cycle(graph, alpha, budget, ties) -> GraphSolution | None:
 
 def _exact_solution(graph, alpha, ties, sx, sy, value, method: str, seconds: float) -> GraphSolution:
     """An exact method's placement re-validated by a minimum cut (``failed`` if its value differs)."""
-    attack = no_attack(graph, alpha, ties) if not sx.any() and not sy.any() else attack_from(graph, alpha, sx, sy,
-                                                                                              ties)
+    attack = no_attack(graph, alpha, ties) if not sx.any() and not sy.any() else attack_from(graph, alpha, sx, sy, ties)
     status, message = Status.OPTIMAL, ""
     if attack is None or attack.efficiency != value:
         got = "no unique maximizer" if attack is None else attack.efficiency
         status, message = Status.FAILED, f"the exact method's value {value} differs from its attack's ({got})"
         attack = better(attack, no_attack(graph, alpha, ties))
-    cert = Certificate(method, status, (), 0.0, 0, 0, 0.0, seconds, message,
-                       lower_bound=value if status is Status.OPTIMAL else None)
+    cert = Certificate(
+        method, status, (), 0.0, 0, 0, 0.0, seconds, message, lower_bound=value if status is Status.OPTIMAL else None
+    )
     return GraphSolution(attack, cert)
 
 
@@ -250,15 +322,34 @@ def _forest(graph, alpha, budget, ties, protected, deadline) -> GraphSolution | 
     """The forest DP's answer as a solution (None when it ran out of time)."""
     start = time.perf_counter()
     weights = graph.edge_weights if graph.weighted else None
-    found = solve_forest_dp(graph, alpha, budget, ties, weights=weights, denominator=graph.weight_scale,
-                            protected=protected, deadline=deadline)
+    found = solve_forest_dp(
+        graph,
+        alpha,
+        budget,
+        ties,
+        weights=weights,
+        denominator=graph.weight_scale,
+        protected=protected,
+        deadline=deadline,
+    )
     if found is None:
         return None
-    return _exact_solution(graph, alpha, ties, found.sx, found.sy, found.efficiency, "forest-dp",
-                           time.perf_counter() - start)
+    return _exact_solution(
+        graph, alpha, ties, found.sx, found.sy, found.efficiency, "forest-dp", time.perf_counter() - start
+    )
 
 
 def _out_of_time(graph, alpha, ties, seconds) -> GraphSolution:
-    cert = Certificate("forest-dp", Status.TIME_LIMIT, (), float("inf"), 0, 0, 0.0, seconds,
-                       "the dynamic program did not finish within the time limit", lower_bound=None)
+    cert = Certificate(
+        "forest-dp",
+        Status.TIME_LIMIT,
+        (),
+        float("inf"),
+        0,
+        0,
+        0.0,
+        seconds,
+        "the dynamic program did not finish within the time limit",
+        lower_bound=None,
+    )
     return GraphSolution(no_attack(graph, alpha, ties), cert)

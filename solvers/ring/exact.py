@@ -144,8 +144,14 @@ def _near_lower_hull(cost: np.ndarray, value: np.ndarray) -> np.ndarray:
     idx = np.sort(hull.vertices)
     chain: list[int] = []
     for i in idx:  # lower chain of the float hull vertices, by cost
-        while len(chain) >= 2 and ((c[chain[-1]] - c[chain[-2]]) * (v[i] - v[chain[-2]])
-                                   - (v[chain[-1]] - v[chain[-2]]) * (c[i] - c[chain[-2]])) <= 0:
+        while (
+            len(chain) >= 2
+            and (
+                (c[chain[-1]] - c[chain[-2]]) * (v[i] - v[chain[-2]])
+                - (v[chain[-1]] - v[chain[-2]]) * (c[i] - c[chain[-2]])
+            )
+            <= 0
+        ):
             chain.pop()
         chain.append(int(i))
     envelope = np.interp(c, c[chain], v[chain])
@@ -172,10 +178,12 @@ def _sorted_by_cost_then_value(points_h: list[tuple[int, int, int, object]]) -> 
 
 def _homogeneous(points_h: list[tuple[int, int, int, object]]) -> list[tuple[int, int, int, object]]:
     """Lower hull of points given as (c, G, l): the point (c/l, G/l), l > 0, exact."""
+
     def cross(o, a, b) -> int:
         # sign of the 2-D cross product (a−o)×(b−o), scaled by the positive l_o·l_a·l_b
-        return (o[0] * (a[1] * b[2] - a[2] * b[1]) - o[1] * (a[0] * b[2] - a[2] * b[0])
-                + o[2] * (a[0] * b[1] - a[1] * b[0]))
+        return (
+            o[0] * (a[1] * b[2] - a[2] * b[1]) - o[1] * (a[0] * b[2] - a[2] * b[0]) + o[2] * (a[0] * b[1] - a[1] * b[0])
+        )
 
     pts = _sorted_by_cost_then_value(points_h)
     hull: list[tuple[int, int, int, object]] = []

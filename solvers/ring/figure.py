@@ -30,8 +30,12 @@ from ..model import parse_alpha  # noqa: E402
 __all__ = ["FORMATS", "MODEL_NAMES", "Series", "asymptotic_series", "figure_series", "finite_series", "render_figure"]
 
 FORMATS = {"png": "image/png", "svg": "image/svg+xml", "pdf": "application/pdf"}
-MODEL_NAMES = {"SI": "SI: static informed", "DI": "DI: dynamic informed",
-               "SU": "SU: static uninformed", "DU": "DU: dynamic uninformed"}
+MODEL_NAMES = {
+    "SI": "SI: static informed",
+    "DI": "DI: dynamic informed",
+    "SU": "SU: static uninformed",
+    "DU": "DU: dynamic uninformed",
+}
 _COLORS = {"SI": "#1f77b4", "DI": "#d62728", "SU": "#2ca02c", "DU": "#9467bd"}
 _TIES = {"adversary": "ties count (paper's η)", "strict": "unique SSS only"}
 
@@ -63,8 +67,7 @@ def asymptotic_series(model: str, alpha: Fraction, ties: str, k: int, points: in
     pts = tuple(zip(c.gammas, c.efficiencies))
     right = curve(model, alpha=alpha, gammas=[Fraction(1, 10**9)], k=k, ties=ties).efficiencies[0]
     if right < pts[0][1] and _limit_at_zero(model, alpha, k) is not None:
-        return Series(model, label, ((Fraction(0), _limit_at_zero(model, alpha, k)),) + pts[1:],
-                      jump_from=pts[0][1])
+        return Series(model, label, ((Fraction(0), _limit_at_zero(model, alpha, k)),) + pts[1:], jump_from=pts[0][1])
     return Series(model, label, pts)
 
 
@@ -106,8 +109,15 @@ def _check_int(field, value, low, high):
         raise InvalidInput(field, f"must be an integer between {low} and {high}, got {value!r}")
 
 
-def figure_series(*, alpha: object, models=("SI", "DI", "SU", "DU"), n: int | None = None, k: int = 1,
-                  ties: str = "adversary", points: int = 201) -> list[Series]:
+def figure_series(
+    *,
+    alpha: object,
+    models=("SI", "DI", "SU", "DU"),
+    n: int | None = None,
+    k: int = 1,
+    ties: str = "adversary",
+    points: int = 201,
+) -> list[Series]:
     """Figure 1's data: one exact series per model (SU and DU stay n → ∞ when ``n`` is given)."""
     a = parse_alpha(alpha)
     chosen = _check_models(models)
@@ -125,9 +135,18 @@ def figure_series(*, alpha: object, models=("SI", "DI", "SU", "DU"), n: int | No
     return out
 
 
-def render_figure(*, alpha: object, models=("SI", "DI", "SU", "DU"), n: int | None = None, k: int = 1,
-                  ties: str = "adversary", points: int = 201, width: int = 800, height: int = 500,
-                  fmt: str = "png") -> bytes:
+def render_figure(
+    *,
+    alpha: object,
+    models=("SI", "DI", "SU", "DU"),
+    n: int | None = None,
+    k: int = 1,
+    ties: str = "adversary",
+    points: int = 201,
+    width: int = 800,
+    height: int = 500,
+    fmt: str = "png",
+) -> bytes:
     """The figure as ``fmt`` bytes (png, svg or pdf); SU and DU stay n → ∞ when ``n`` is given."""
     a = parse_alpha(alpha)
     chosen = _check_models(models)
@@ -165,5 +184,11 @@ def _mark_saturation(ax, alpha: Fraction, informed: list[str]) -> None:
         g = sat.gamma_sat_si if model == "SI" else sat.gamma_sat_di
         if g <= 1:
             ax.axvline(float(g), color=_COLORS[model], linestyle=":", linewidth=1)
-            ax.annotate(f"γ_sat {model} = {g} (Thm 3.4)", (float(g), 0.04 if model == "SI" else 0.12), fontsize=7,
-                        color=_COLORS[model], xytext=(3, 0), textcoords="offset points")
+            ax.annotate(
+                f"γ_sat {model} = {g} (Thm 3.4)",
+                (float(g), 0.04 if model == "SI" else 0.12),
+                fontsize=7,
+                color=_COLORS[model],
+                xytext=(3, 0),
+                textcoords="offset points",
+            )

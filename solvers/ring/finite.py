@@ -40,11 +40,18 @@ from fractions import Fraction
 import numpy as np
 
 from ..errors import InvalidInput
-from .segments import (PatternCost, pattern_cost, pattern_half_welfare, si_all_y_cost, x_segment_cost,
-                       y_segment_cost)
+from .segments import PatternCost, pattern_cost, pattern_half_welfare, si_all_y_cost, x_segment_cost, y_segment_cost
 
-__all__ = ["MAX_FINITE_N", "OFFENSIVE", "FiniteWorstCase", "all_y_option", "dynamic_budget", "single_pair_option",
-           "finite_worst_case", "parse_offensive"]
+__all__ = [
+    "MAX_FINITE_N",
+    "OFFENSIVE",
+    "FiniteWorstCase",
+    "all_y_option",
+    "dynamic_budget",
+    "single_pair_option",
+    "finite_worst_case",
+    "parse_offensive",
+]
 
 OFFENSIVE = ("counted", "free")
 
@@ -83,8 +90,8 @@ def _x_step(prev: np.ndarray, runs, start: int) -> np.ndarray:
     new = np.full(n1, _INF, dtype=np.int64)
     for a, _b, v in runs:
         if start + a < n1:
-            seg = prev[start: n1 - a] + v
-            np.minimum(new[start + a:], seg, out=new[start + a:])
+            seg = prev[start : n1 - a] + v
+            np.minimum(new[start + a :], seg, out=new[start + a :])
     return new
 
 
@@ -97,7 +104,7 @@ def _y_step(prev: np.ndarray, runs, start: int) -> np.ndarray:
             continue
         total = np.arange(start + a, n1)
         cand = prev[np.maximum(total - b, start)] + v
-        np.minimum(new[start + a:], cand, out=new[start + a:])
+        np.minimum(new[start + a :], cand, out=new[start + a :])
     return new
 
 
@@ -113,7 +120,7 @@ def _tables(xr, yr, n: int, m_max: int) -> tuple[list[np.ndarray], list[np.ndarr
 def _run_array(runs, n: int) -> np.ndarray:
     arr = np.full(n + 1, _INF, dtype=np.int64)
     for a, b, v in runs:
-        arr[a: b + 1] = v
+        arr[a : b + 1] = v
     return arr
 
 
@@ -177,7 +184,7 @@ def _pattern_result(model, n, alpha, ties, avail, policy, extra) -> FiniteWorstC
     if found is None:
         return None
     score, used, lxs, lys = found
-    p, q = alpha.numerator, alpha.denominator
+    q = alpha.denominator
     eff = Fraction(q * n + score, q) / ((1 + alpha) * n)
     pairs = Counter(zip(sorted(lxs), sorted(lys)))
     pats = tuple((pattern_cost(model, lx, ly, alpha, ties), r) for (lx, ly), r in sorted(pairs.items()))
@@ -205,6 +212,7 @@ def single_pair_option(model, alpha, ties, n, avail, policy, extra) -> FiniteWor
 
 def _dynamic_all_y_options(n, alpha, ties) -> list[tuple[int, str]]:
     """(adversaries, policy) of the dynamic policies that hold all-y (module docstring)."""
+
     def holds(slack: Fraction) -> bool:  # leaving all-y costs slack more than entering it
         return slack >= 0 if ties == "adversary" else slack > 0
 
@@ -230,7 +238,7 @@ def all_y_option(model, n, alpha, ties, budget, dynamic_budget=None) -> FiniteWo
 
 
 def parse_offensive(offensive: object, model: str, n: int | None) -> str:
-    """"counted" (default) or "free"; "free" applies to DI on a finite ring only."""
+    """ "counted" (default) or "free"; "free" applies to DI on a finite ring only."""
     if offensive not in OFFENSIVE:
         raise InvalidInput("offensive", f"must be one of {', '.join(OFFENSIVE)}, got {offensive!r}")
     if offensive == "free" and (model != "DI" or n is None):
@@ -245,8 +253,9 @@ def dynamic_budget(budget: int, offensive: str) -> int:
     return budget + 1 if offensive == "free" and budget > 0 else budget
 
 
-def finite_worst_case(model: str, alpha: Fraction, budget: int, n: int, ties: str,
-                      offensive: str = "counted") -> FiniteWorstCase:
+def finite_worst_case(
+    model: str, alpha: Fraction, budget: int, n: int, ties: str, offensive: str = "counted"
+) -> FiniteWorstCase:
     """The exact minimum efficiency over every profile of the n-ring (arguments checked).
 
     ``offensive="free"`` (DI) lets the dynamic policies use one adversary beyond

@@ -65,8 +65,9 @@ def _single_pair_scores(model, alpha, ties, n, avail: np.ndarray) -> list[Fracti
     return [entries[i][0] / ((1 + alpha) * n) if i < len(entries) else None for i in first.tolist()]
 
 
-def finite_efficiencies(model: str, alpha: Fraction, budgets: list[int], n: int, ties: str,
-                        offensive: str = "counted") -> list[Fraction]:
+def finite_efficiencies(
+    model: str, alpha: Fraction, budgets: list[int], n: int, ties: str, offensive: str = "counted"
+) -> list[Fraction]:
     """``finite_worst_case(model, alpha, b, n, ties, offensive).efficiency`` for every b."""
     b = np.array(budgets, dtype=np.int64)
     dyn = np.array([dynamic_budget(x, offensive) for x in budgets], dtype=np.int64)

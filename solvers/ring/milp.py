@@ -187,8 +187,9 @@ def _dinkelbach(pricer, oracle, model, alpha, ties, mu, start, deadline, stats):
         lam, best = _ratio(pc, alpha, mu), pc
 
 
-def solve_asymptotic(model: str, alpha: Fraction, gamma: Fraction, ties: str, *,
-                     time_limit: float = DEFAULT_TIME_LIMIT) -> MilpSolution:
+def solve_asymptotic(
+    model: str, alpha: Fraction, gamma: Fraction, ties: str, *, time_limit: float = DEFAULT_TIME_LIMIT
+) -> MilpSolution:
     """E(γ) for SI or DI by column generation with Dinkelbach pricing (arguments checked).
 
     Every completed pricing round proves the lower bound min(λ*, π) − μγ on E(γ) (the
@@ -204,8 +205,9 @@ def solve_asymptotic(model: str, alpha: Fraction, gamma: Fraction, ties: str, *,
     seed = pattern_cost(model, box[1], box[2], alpha, ties)
     if seed is None:  # no pattern can be held (DI, α = 0, strict): the limits decide
         value, mix, _, _ = master.solve(gamma)
-        cert = Certificate("milp", Status.OPTIMAL, (), 0.0, 0, 0, build, 0.0, "no feasible pattern",
-                           lower_bound=value / (1 + alpha))
+        cert = Certificate(
+            "milp", Status.OPTIMAL, (), 0.0, 0, 0, build, 0.0, "no feasible pattern", lower_bound=value / (1 + alpha)
+        )
         return MilpSolution(value, mix, cert)
     status, message, bound = Status.OPTIMAL, "", None
     while True:
@@ -226,6 +228,16 @@ def solve_asymptotic(model: str, alpha: Fraction, gamma: Fraction, ties: str, *,
         status, message = Status.FAILED, "dual bound differs from the primal value"
     if status is Status.OPTIMAL and stats.slow:
         message = f"{stats.slow} pricing MILPs took HiGHS over {HIGHS_STEP_SECONDS:g} s and were decided exactly"
-    cert = Certificate("milp", status, tuple(rounds), stats.gap, stats.nodes, stats.solves,
-                       build, stats.seconds, message, lower_bound=None if bound is None else bound / (1 + alpha))
+    cert = Certificate(
+        "milp",
+        status,
+        tuple(rounds),
+        stats.gap,
+        stats.nodes,
+        stats.solves,
+        build,
+        stats.seconds,
+        message,
+        lower_bound=None if bound is None else bound / (1 + alpha),
+    )
     return MilpSolution(value, mix, cert)

@@ -34,9 +34,16 @@ from .segments import pattern_cost, x_segment_cost, y_segment_cost
 
 __all__ = ["solve_finite"]
 
-_HIGHS_OPTIONS = {"output_flag": False, "threads": 1, "mip_rel_gap": 0.0, "mip_abs_gap": 0.5, "random_seed": 0,
-                  # measured in bench/bench_milp.py: both only cost time on these ILPs
-                  "mip_heuristic_run_feasibility_jump": False, "presolve_rule_off": 1 << 15}  # probing
+_HIGHS_OPTIONS = {
+    "output_flag": False,
+    "threads": 1,
+    "mip_rel_gap": 0.0,
+    "mip_abs_gap": 0.5,
+    "random_seed": 0,
+    # measured in bench/bench_milp.py: both only cost time on these ILPs
+    "mip_heuristic_run_feasibility_jump": False,
+    "presolve_rule_off": 1 << 15,
+}  # probing
 
 
 def _runs(cost_of, n: int) -> np.ndarray:
@@ -103,8 +110,8 @@ def _segments_ilp(model, alpha, ties, n, avail, time_limit):
         return status, gap, int(info.mip_node_count), seconds, None
     values = np.rint(np.asarray(h.getSolution().col_value)).astype(np.int64)
     lengths = []
-    for r, block in ((xr, values[: 2 * len(xr)]), (yr, values[2 * len(xr):])):
-        ks, ls = block[: len(r)], block[len(r):]
+    for r, block in ((xr, values[: 2 * len(xr)]), (yr, values[2 * len(xr) :])):
+        ks, ls = block[: len(r)], block[len(r) :]
         lengths.append([x for i in range(len(r)) for x in _split(int(ls[i]), int(ks[i]), int(r[i, 0]))])
     return status, gap, int(info.mip_node_count), seconds, tuple(lengths)
 
@@ -124,8 +131,10 @@ def _highs(a_eq, b_eq, a_ub, b_ub, cost, time_limit: float) -> highspy.Highs:
     starts = np.searchsorted(row, np.arange(mat.shape[0])).astype(np.int32)
     lower = np.concatenate([b_eq, np.full(len(b_ub), -inf)]).astype(np.float64)
     upper = np.concatenate([b_eq, b_ub]).astype(np.float64)
-    if h.addRows(mat.shape[0], lower, upper, row.size, starts, col.astype(np.int32),
-                 mat[row, col].astype(np.float64)) != highspy.HighsStatus.kOk:
+    if (
+        h.addRows(mat.shape[0], lower, upper, row.size, starts, col.astype(np.int32), mat[row, col].astype(np.float64))
+        != highspy.HighsStatus.kOk
+    ):
         raise SolverFailure("HiGHS refused the finite ring ILP's rows")
     return h
 
@@ -141,8 +150,9 @@ def _as_result(model, alpha, ties, n, avail, lxs, lys, policy, extra) -> FiniteW
     return FiniteWorstCase(half / ((1 + alpha) * n), "patterns", pats, used + extra, policy)
 
 
-def solve_finite(model: str, alpha: Fraction, budget: int, n: int, ties: str, *,
-                 time_limit: float = 10.0, offensive: str = "counted") -> tuple[FiniteWorstCase, Certificate]:
+def solve_finite(
+    model: str, alpha: Fraction, budget: int, n: int, ties: str, *, time_limit: float = 10.0, offensive: str = "counted"
+) -> tuple[FiniteWorstCase, Certificate]:
     """The exact finite-n worst case by ILP, with its certificate (arguments checked)."""
     t0 = time.perf_counter()
     options = [FiniteWorstCase(Fraction(1), "all-x", (), 0, "none")]
@@ -171,6 +181,7 @@ def solve_finite(model: str, alpha: Fraction, budget: int, n: int, ties: str, *,
     best = min(options, key=lambda o: (o.efficiency, o.adversaries))
     total = time.perf_counter() - t0
     bound = best.efficiency if status is Status.OPTIMAL else None
-    cert = Certificate("milp", status, (), gap, nodes, len(runs), total - solve_seconds, solve_seconds, message,
-                       lower_bound=bound)
+    cert = Certificate(
+        "milp", status, (), gap, nodes, len(runs), total - solve_seconds, solve_seconds, message, lower_bound=bound
+    )
     return best, cert

@@ -29,8 +29,7 @@ class Master:
     def __init__(self, model: str, alpha: Fraction):
         self.alpha = alpha
         long_y_cost = alpha if model == "SI" else Fraction(0)
-        self.columns = [HullPoint("long-x", Fraction(0), 1 + alpha),
-                        HullPoint("long-y", long_y_cost, Fraction(1))]
+        self.columns = [HullPoint("long-x", Fraction(0), 1 + alpha), HullPoint("long-y", long_y_cost, Fraction(1))]
         self._seen: set[tuple[int, int]] = set()
 
     def patterns(self) -> list[PatternCost]:

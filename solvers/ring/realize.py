@@ -59,8 +59,9 @@ def _di_policy(alpha, n, ties, res) -> tuple[str, Policy]:
     profile, _ = layout_patterns(res.patterns)
     segments = target_segments(profile)
     single = sum(t == 0 for *_, t in segments) == 1
-    defend = tuple(t == 0 and x_segment_cost("DI", length, alpha, ties, single=single) == 2
-                   for _, length, t in segments)
+    defend = tuple(
+        t == 0 and x_segment_cost("DI", length, alpha, ties, single=single) == 2 for _, length, t in segments
+    )
     return profile, Policy("aggressive", n, target=profile, defend=defend, budget=res.adversaries)
 
 
@@ -85,8 +86,9 @@ def _du(alpha, n, b, ties) -> tuple[str, Policy, Fraction]:
     return ("y" * n, policy, 1 / (1 + alpha)) if holds else ("x" * n, policy, Fraction(1))
 
 
-def realize(model: str, *, alpha: object, gamma: object, n: int, ties: str = "adversary",
-            offensive: str = "counted") -> RingAttack:
+def realize(
+    model: str, *, alpha: object, gamma: object, n: int, ties: str = "adversary", offensive: str = "counted"
+) -> RingAttack:
     """The worst-case attack on the n-ring, built explicitly (see the module docstring);
     ``offensive="free"`` (DI) lets the dynamic policy use ⌊γn⌋ + 1 adversaries."""
     model = parse_model(model)
@@ -98,23 +100,50 @@ def realize(model: str, *, alpha: object, gamma: object, n: int, ties: str = "ad
     head = dict(model=model, alpha=a, gamma=g, n=n, ties=ties, budget=b, offensive=offensive)
     if model == "SU":
         profile, policy, eff = _su(a, n, b)
-        return RingAttack(**head, profile=profile, x_at_target=(), y_at_target=policy.y_adversaries,
-                          policy=policy, adversaries_used=b, efficiency=eff)
+        return RingAttack(
+            **head,
+            profile=profile,
+            x_at_target=(),
+            y_at_target=policy.y_adversaries,
+            policy=policy,
+            adversaries_used=b,
+            efficiency=eff,
+        )
     if model == "DU":
         profile, policy, eff = _du(a, n, b, ties)
-        return RingAttack(**head, profile=profile, x_at_target=(), y_at_target=policy.y_adversaries,
-                          policy=policy, adversaries_used=policy.budget, efficiency=eff)
+        return RingAttack(
+            **head,
+            profile=profile,
+            x_at_target=(),
+            y_at_target=policy.y_adversaries,
+            policy=policy,
+            adversaries_used=policy.budget,
+            efficiency=eff,
+        )
     res = _as_finite(worst_case(model, alpha=a, gamma=g, n=n, ties=ties, offensive=offensive))
     if model == "SI" or res.policy in ("static", "none"):
-        family = "SI" if res.policy in ("static", "none") else model
         profile, xs, ys = static_placement(a, n, ties, res)
         policy = Policy("static", n, tuple(xs), tuple(ys), budget=len(xs) + len(ys))
-        return RingAttack(**head, profile=profile, x_at_target=tuple(xs), y_at_target=tuple(ys),
-                          policy=policy, adversaries_used=len(xs) + len(ys), efficiency=res.efficiency)
+        return RingAttack(
+            **head,
+            profile=profile,
+            x_at_target=tuple(xs),
+            y_at_target=tuple(ys),
+            policy=policy,
+            adversaries_used=len(xs) + len(ys),
+            efficiency=res.efficiency,
+        )
     profile, policy = _di_policy(a, n, ties, res)
     xs, ys = _placement_at(profile, policy)
-    return RingAttack(**head, profile=profile, x_at_target=xs, y_at_target=ys, policy=policy,
-                      adversaries_used=res.adversaries, efficiency=res.efficiency)
+    return RingAttack(
+        **head,
+        profile=profile,
+        x_at_target=xs,
+        y_at_target=ys,
+        policy=policy,
+        adversaries_used=res.adversaries,
+        efficiency=res.efficiency,
+    )
 
 
 def _as_finite(wc) -> FiniteWorstCase:

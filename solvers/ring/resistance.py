@@ -85,7 +85,7 @@ def _recurrent_classes(res: np.ndarray) -> list[np.ndarray]:
     size, n = res.shape
     zero = res == 0
     src = np.repeat(np.arange(size), n)[zero.ravel()]
-    dst = (src ^ (1 << np.tile(np.arange(n), size)[zero.ravel()]))
+    dst = src ^ (1 << np.tile(np.arange(n), size)[zero.ravel()])
     graph = csr_array((np.ones(src.size), (src, dst)), shape=(size, size))
     count, label = connected_components(graph, directed=True, connection="strong")
     leaves = np.ones(count, bool)
@@ -147,7 +147,7 @@ def _find_cycle(best_out, root):
             path.append(u)
             u = best_out[u][1]
         if u != root and color[u] == 1 and u in path:
-            return path[path.index(u):]
+            return path[path.index(u) :]
         for v in path:
             color[v] = 2
     return None
@@ -173,9 +173,14 @@ def dynamic_stability(alpha: Fraction, profile: str, policy: Policy):
     worst_w, worst_s = min(effs)
     target = sum(1 << i for i, c in enumerate(profile) if c == "y")
     target_stable = bool(np.isin(target, states))
-    return Validation("resistance-trees", Fraction(worst_w, (q + p) * n), target_stable,
-                      target_stable and states.size == 1, int(states.size),
-                      "".join("y" if (worst_s >> i) & 1 else "x" for i in range(n)))
+    return Validation(
+        "resistance-trees",
+        Fraction(worst_w, (q + p) * n),
+        target_stable,
+        target_stable and states.size == 1,
+        int(states.size),
+        "".join("y" if (worst_s >> i) & 1 else "x" for i in range(n)),
+    )
 
 
 def _half_welfare_scaled(s: int, n: int, p: int, q: int) -> int:

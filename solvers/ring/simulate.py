@@ -8,22 +8,42 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
-from fractions import Fraction
 
 import numpy as np
 
 from ..errors import InvalidInput
 from ..model import parse_alpha, parse_profile, parse_ring_size
-from ..simulation import (MAX_REPLICAS, MAX_STEPS, MAX_TOTAL_STEPS, MAX_TRACE, Clock, SimulationResult,
-                          SimulationTooLong, TraceWindow, check_beta, check_int, trace_ends, trace_windows)
+from ..simulation import (
+    MAX_REPLICAS,
+    MAX_STEPS,
+    MAX_TOTAL_STEPS,
+    MAX_TRACE,
+    Clock,
+    SimulationResult,
+    SimulationTooLong,
+    TraceWindow,
+    check_beta,
+    check_int,
+    trace_ends,
+    trace_windows,
+)
 from .policies import Policy, policy_arrays
 from .realize import RingAttack
 from .simulate_kernel import run_replica
 from .stability import check_policy
 
-__all__ = ["MAX_SIM_N", "MAX_STEPS", "MAX_REPLICAS", "MAX_TOTAL_STEPS", "MAX_TRACE", "INITIALS", "SimulationResult",
-           "SimulationTooLong", "TraceWindow", "simulate"]
+__all__ = [
+    "MAX_SIM_N",
+    "MAX_STEPS",
+    "MAX_REPLICAS",
+    "MAX_TOTAL_STEPS",
+    "MAX_TRACE",
+    "INITIALS",
+    "SimulationResult",
+    "SimulationTooLong",
+    "TraceWindow",
+    "simulate",
+]
 
 MAX_SIM_N = 1_000_000
 INITIALS = ("target", "random", "all-x", "all-y")
@@ -67,8 +87,21 @@ def _run(state, ends, b, a, arrays, share, tgt, seed, occ, clock):
     for end in ends:
         while done_total < end:
             t0 = time.perf_counter()
-            eff, h, k, done = run_replica(state, end - done_total, b, a.numerator, a.denominator, *arrays, share,
-                                          tgt, seed, occ, chunk, eff, first)
+            eff, h, k, done = run_replica(
+                state,
+                end - done_total,
+                b,
+                a.numerator,
+                a.denominator,
+                *arrays,
+                share,
+                tgt,
+                seed,
+                occ,
+                chunk,
+                eff,
+                first,
+            )
             first, done_total, hits, flips = False, done_total + done, hits + h, flips + k
             clock.advance(done)
             spent = time.perf_counter() - t0
@@ -77,10 +110,23 @@ def _run(state, ends, b, a, arrays, share, tgt, seed, occ, clock):
     return sums, hits, flips
 
 
-def simulate(*, alpha: object, beta: object, n: int | None = None, policy, steps: int,
-             replicas: int = 1, seed: int = 0, initial: str = "target", occupancy: bool = False,
-             time_limit: float | None = None, progress=None, graph=None, trace: int = 0,
-             weight: str | None = None) -> SimulationResult:
+def simulate(
+    *,
+    alpha: object,
+    beta: object,
+    n: int | None = None,
+    policy,
+    steps: int,
+    replicas: int = 1,
+    seed: int = 0,
+    initial: str = "target",
+    occupancy: bool = False,
+    time_limit: float | None = None,
+    progress=None,
+    graph=None,
+    trace: int = 0,
+    weight: str | None = None,
+) -> SimulationResult:
     """Mean efficiency of log-linear learning at ``beta`` under ``policy`` (see module doc).
 
     ``progress(done, total)`` is called between chunks with the steps simulated so far
@@ -98,8 +144,21 @@ def simulate(*, alpha: object, beta: object, n: int | None = None, policy, steps
     if graph is not None:
         from ..graph.read.graphs import parse_graph
 
-        return _simulate_graph(alpha, beta, n, policy, steps, replicas, seed, initial, occupancy, time_limit,
-                               progress, parse_graph(graph, weight=weight), trace)
+        return _simulate_graph(
+            alpha,
+            beta,
+            n,
+            policy,
+            steps,
+            replicas,
+            seed,
+            initial,
+            occupancy,
+            time_limit,
+            progress,
+            parse_graph(graph, weight=weight),
+            trace,
+        )
     if weight is not None:
         raise InvalidInput("weight", "edge weights apply to a graph (give graph=)")
     a = parse_alpha(alpha)
@@ -135,13 +194,26 @@ def simulate(*, alpha: object, beta: object, n: int | None = None, policy, steps
     wall = max(time.perf_counter() - clock.start, 1e-9)
     mean = float(np.mean(means))
     stderr = float(np.std(means, ddof=1) / math.sqrt(replicas)) if replicas > 1 else None
-    return SimulationResult(mean, stderr, at_target / (steps * replicas) if target else None,
-                            steps * replicas / wall, flips / wall, tuple(means), flips, steps, replicas, b, seed,
-                            tuple(occ / occ.sum()) if occupancy else None, trace_windows(ends, sums, trace > 0))
+    return SimulationResult(
+        mean,
+        stderr,
+        at_target / (steps * replicas) if target else None,
+        steps * replicas / wall,
+        flips / wall,
+        tuple(means),
+        flips,
+        steps,
+        replicas,
+        b,
+        seed,
+        tuple(occ / occ.sum()) if occupancy else None,
+        trace_windows(ends, sums, trace > 0),
+    )
 
 
-def _simulate_graph(alpha, beta, n, policy, steps, replicas, seed, initial, occupancy, time_limit, progress, graph,
-                    trace):
+def _simulate_graph(
+    alpha, beta, n, policy, steps, replicas, seed, initial, occupancy, time_limit, progress, graph, trace
+):
     from ..graph.simulate.engine import simulate_on_graph
 
     if n is not None:
@@ -157,10 +229,23 @@ def _simulate_graph(alpha, beta, n, policy, steps, replicas, seed, initial, occu
             raise InvalidInput(f"policy.{sorted(unknown)[0]}", "on a graph a policy is a static placement")
         xs, ys, target = policy.get("x_adversaries", ()), policy.get("y_adversaries", ()), None
     else:
-        raise InvalidInput("policy", "on a graph: a graph worst case, or {'x_adversaries': [...], "
-                                     "'y_adversaries': [...]}")
+        raise InvalidInput(
+            "policy", "on a graph: a graph worst case, or {'x_adversaries': [...], 'y_adversaries': [...]}"
+        )
     if target is None and initial == "target":
         initial = "random"
-    return simulate_on_graph(alpha=alpha, beta=beta, graph=graph, x_adversaries=xs, y_adversaries=ys, steps=steps,
-                             replicas=replicas, seed=seed, initial=initial, target=target, time_limit=time_limit,
-                             progress=progress, trace=trace)
+    return simulate_on_graph(
+        alpha=alpha,
+        beta=beta,
+        graph=graph,
+        x_adversaries=xs,
+        y_adversaries=ys,
+        steps=steps,
+        replicas=replicas,
+        seed=seed,
+        initial=initial,
+        target=target,
+        time_limit=time_limit,
+        progress=progress,
+        trace=trace,
+    )

@@ -89,8 +89,28 @@ def _half_welfare(state, p, q):
 
 
 @nb.njit(cache=True)
-def run_replica(state, steps, beta, p, q, code, sx, sy, s0, s1, st, sd, nseg, rand_share,
-                target, seed, occupancy, max_flips, eff_sum, reseed):
+def run_replica(
+    state,
+    steps,
+    beta,
+    p,
+    q,
+    code,
+    sx,
+    sy,
+    s0,
+    s1,
+    st,
+    sd,
+    nseg,
+    rand_share,
+    target,
+    seed,
+    occupancy,
+    max_flips,
+    eff_sum,
+    reseed,
+):
     """Simulate up to ``steps`` steps from ``state`` (modified in place), stopping early
     after ``max_flips`` flips; ``eff_sum`` is the running Σ_t W_t/W_opt to add to.
 

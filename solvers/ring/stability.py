@@ -129,8 +129,11 @@ def check_policy(policy: Policy, n: int) -> Policy:
     if policy.kind in ("aggressive", "frontier", "aggressive-all-y") and policy.target is None:
         raise InvalidInput("policy.target", f"a {policy.kind} policy needs its target profile")
     if policy.kind not in ("static", "random-uninformed") and (policy.x_adversaries or policy.y_adversaries):
-        raise InvalidInput("policy.x_adversaries", f"a {policy.kind} policy places its adversaries itself; "
-                           "give fixed adversaries only with kind static or random-uninformed (y)")
+        raise InvalidInput(
+            "policy.x_adversaries",
+            f"a {policy.kind} policy places its adversaries itself; "
+            "give fixed adversaries only with kind static or random-uninformed (y)",
+        )
     if policy.kind == "random-uninformed" and policy.x_adversaries:
         raise InvalidInput("policy.x_adversaries", "a random-uninformed policy has y-adversaries only")
     _check_defend(policy)
@@ -138,8 +141,9 @@ def check_policy(policy: Policy, n: int) -> Policy:
     if policy.kind != "random-uninformed" and policy.random_count:
         raise InvalidInput("policy.random_count", "only a random-uninformed policy draws random adversaries")
     if policy.random_count > free:
-        raise InvalidInput("policy.random_count", f"at most {free} (the agents without a fixed adversary), "
-                           f"got {policy.random_count}")
+        raise InvalidInput(
+            "policy.random_count", f"at most {free} (the agents without a fixed adversary), got {policy.random_count}"
+        )
     return policy
 
 
@@ -151,8 +155,11 @@ def _check_defend(policy: Policy) -> None:
         return
     segments = len(target_segments(policy.target))
     if len(policy.defend) != segments:
-        raise InvalidInput("policy.defend", f"one flag per segment of the target ({segments} segments, "
-                           f"starting at the first agent whose left neighbour differs), got {len(policy.defend)}")
+        raise InvalidInput(
+            "policy.defend",
+            f"one flag per segment of the target ({segments} segments, "
+            f"starting at the first agent whose left neighbour differs), got {len(policy.defend)}",
+        )
 
 
 def validate(*, alpha: object, profile, policy: Policy, method: str = "exact", graph=None, weight: str | None = None):
@@ -179,13 +186,15 @@ def validate(*, alpha: object, profile, policy: Policy, method: str = "exact", g
         st = static_stability(len(prof), a, pol.x_adversaries, pol.y_adversaries)
         phi = potential(prof, a, x_adversaries=pol.x_adversaries, y_adversaries=pol.y_adversaries)
         stable = phi == st.maximum
-        return Validation("potential-dp", st.efficiency, stable, stable and st.maximizers == 1,
-                          st.maximizers, st.worst_profile)
+        return Validation(
+            "potential-dp", st.efficiency, stable, stable and st.maximizers == 1, st.maximizers, st.worst_profile
+        )
     if len(prof) > MAX_DYNAMIC_N:
-        raise InvalidInput("profile", f"state-dependent policies are checked on rings of at most "
-                           f"{MAX_DYNAMIC_N} agents, got {len(prof)}")
+        raise InvalidInput(
+            "profile",
+            f"state-dependent policies are checked on rings of at most {MAX_DYNAMIC_N} agents, got {len(prof)}",
+        )
     return dynamic_stability(a, prof, pol)
-
 
 
 def _validate_graph(alpha, profile, policy, method, graph):

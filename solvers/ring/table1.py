@@ -52,13 +52,24 @@ class Cell:
         "counted" (⌊γn⌋ adversaries in all) and, for DI, "free" (one more, offensive)."""
         if self.paper is None:
             return ()
-        out = [name for name, value in (("counted", self.exact), ("free", self.exact_free))
-               if value is not None and abs(float(value) - self.paper) < PAPER_TOLERANCE]
+        out = [
+            name
+            for name, value in (("counted", self.exact), ("free", self.exact_free))
+            if value is not None and abs(float(value) - self.paper) < PAPER_TOLERANCE
+        ]
         return tuple(out)
 
 
-def table1(*, gamma: object = "0.6", replicas: int = 30, steps: int = 10**6, beta: float = 25, ties: str = "strict",
-           seed: int = 0, progress: Callable[[int, int, str], None] | None = None) -> list[Cell]:
+def table1(
+    *,
+    gamma: object = "0.6",
+    replicas: int = 30,
+    steps: int = 10**6,
+    beta: float = 25,
+    ties: str = "strict",
+    seed: int = 0,
+    progress: Callable[[int, int, str], None] | None = None,
+) -> list[Cell]:
     """All 36 cells, in the order model, α, n."""
     cells, total = [], len(MODELS) * len(ALPHAS) * len(SIZES)
     gamma = parse_gamma(gamma)
@@ -70,11 +81,24 @@ def table1(*, gamma: object = "0.6", replicas: int = 30, steps: int = 10**6, bet
                 if progress:
                     progress(len(cells), total, f"{model} α={alpha} n={n}")
                 attack = realize(model, alpha=alpha, gamma=gamma, n=n, ties=ties)
-                sim = simulate(alpha=alpha, beta=beta, n=n, policy=attack, steps=steps, replicas=replicas,
-                               seed=seed, initial="random" if model == "DU" else "target")
+                sim = simulate(
+                    alpha=alpha,
+                    beta=beta,
+                    n=n,
+                    policy=attack,
+                    steps=steps,
+                    replicas=replicas,
+                    seed=seed,
+                    initial="random" if model == "DU" else "target",
+                )
                 paper = PAPER[model][ni][ai] if paper_gamma else None
-                free = (worst_case("DI", alpha=alpha, gamma=gamma, n=n, ties=ties, offensive="free",
-                                   method="exact").efficiency if model == "DI" else None)
+                free = (
+                    worst_case(
+                        "DI", alpha=alpha, gamma=gamma, n=n, ties=ties, offensive="free", method="exact"
+                    ).efficiency
+                    if model == "DI"
+                    else None
+                )
                 cells.append(Cell(model, alpha, n, sim, attack.efficiency, bound, paper, free))
     if progress:
         progress(total, total, "done")
@@ -83,9 +107,11 @@ def table1(*, gamma: object = "0.6", replicas: int = 30, steps: int = 10**6, bet
 
 def render_table1(cells: list[Cell], args) -> str:
     """Text layout: one block per model, rows n, columns α: simulated ± se | exact [paper]."""
-    lines = [f"Table 1: γ = {args.gamma}, β = {args.beta:g}, {args.replicas} × {args.steps} steps, ties = {args.ties}",
-             "cell: simulated mean ± stderr | exact η on the ring [paper, = the convention that reproduces it:",
-             "      c = offensive adversary counted in ⌊γn⌋, f = not counted (DI); ≠ neither]"]
+    lines = [
+        f"Table 1: γ = {args.gamma}, β = {args.beta:g}, {args.replicas} × {args.steps} steps, ties = {args.ties}",
+        "cell: simulated mean ± stderr | exact η on the ring [paper, = the convention that reproduces it:",
+        "      c = offensive adversary counted in ⌊γn⌋, f = not counted (DI); ≠ neither]",
+    ]
     for model in MODELS:
         lines.append(f"\n{model:<4}" + "".join(f"{'α = ' + str(float(a)):^38}" for a in ALPHAS))
         rows = [c for c in cells if c.model == model]

@@ -14,6 +14,22 @@ from .runner import SweepRunner, make_batches
 from .spec import OPERATIONS, case_count, expand
 from .store import SCHEMA_VERSION, JobStore, StoreError
 
-__all__ = ["SweepOutcome", "prepare_sweep", "run_sweep", "flat_row", "json_record", "plot_rows", "rows_csv",
-           "rows_jsonl", "without_timings", "SweepRunner", "make_batches", "OPERATIONS", "case_count", "expand", "SCHEMA_VERSION",
-           "JobStore", "StoreError"]
+__all__ = [
+    "SweepOutcome",
+    "prepare_sweep",
+    "run_sweep",
+    "flat_row",
+    "json_record",
+    "plot_rows",
+    "rows_csv",
+    "rows_jsonl",
+    "without_timings",
+    "SweepRunner",
+    "make_batches",
+    "OPERATIONS",
+    "case_count",
+    "expand",
+    "SCHEMA_VERSION",
+    "JobStore",
+    "StoreError",
+]

@@ -45,17 +45,29 @@ def prepare_sweep(spec, *, time_limit: float = 600.0) -> tuple[str, list[tuple[s
     return op, prepared
 
 
-def run_sweep(spec, *, store_path: str | None = None, scheduler: str | None = None, workers: int = 2,
-              batch_seconds: float = 1.0, on_progress: Callable[[int, int], None] | None = None,
-              poll_s: float = 0.2) -> SweepOutcome:
+def run_sweep(
+    spec,
+    *,
+    store_path: str | None = None,
+    scheduler: str | None = None,
+    workers: int = 2,
+    batch_seconds: float = 1.0,
+    on_progress: Callable[[int, int], None] | None = None,
+    poll_s: float = 0.2,
+) -> SweepOutcome:
     """Run every case of ``spec`` on Dask and return the results (see :mod:`.spec`)."""
     op, cases = prepare_sweep(spec)
     if store_path is None:
         store_path = os.path.join(tempfile.mkdtemp(prefix="advcoord-sweep-"), "jobs.sqlite3")
     store = JobStore(store_path)
     job_id = store.create(op, spec, cases)
-    runner = SweepRunner(store, scheduler=scheduler, workers=workers, batch_seconds=batch_seconds,
-                         dashboard=os.environ.get("ADVCOORD_DASK_DASHBOARD"))
+    runner = SweepRunner(
+        store,
+        scheduler=scheduler,
+        workers=workers,
+        batch_seconds=batch_seconds,
+        dashboard=os.environ.get("ADVCOORD_DASK_DASHBOARD"),
+    )
     start = time.perf_counter()
     try:
         runner.submit(job_id)
@@ -74,5 +86,12 @@ def run_sweep(spec, *, store_path: str | None = None, scheduler: str | None = No
     results = store.results(job_id)
     args = [(r.index, r.body, r.ok, r.result, r.error, r.seconds) for r in results]
     store.close()
-    return SweepOutcome(job_id, store_path, rec.state, rec.total, tuple(flat_row(*a) for a in args),
-                        tuple(json_record(*a) for a in args), time.perf_counter() - start)
+    return SweepOutcome(
+        job_id,
+        store_path,
+        rec.state,
+        rec.total,
+        tuple(flat_row(*a) for a in args),
+        tuple(json_record(*a) for a in args),
+        time.perf_counter() - start,
+    )

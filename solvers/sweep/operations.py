@@ -33,8 +33,16 @@ def _realize(p: dict) -> dict:
 
 
 def _policy(p: dict) -> Policy:
-    return Policy(p["kind"], p["n"], tuple(p["x_adversaries"]), tuple(p["y_adversaries"]), p.get("target"),
-                  tuple(p["defend"]), p["random_count"], p.get("budget", 0))
+    return Policy(
+        p["kind"],
+        p["n"],
+        tuple(p["x_adversaries"]),
+        tuple(p["y_adversaries"]),
+        p.get("target"),
+        tuple(p["defend"]),
+        p["random_count"],
+        p.get("budget", 0),
+    )
 
 
 def _validate_graph(p: dict) -> dict:
@@ -50,9 +58,20 @@ def _attack_figure(p: dict) -> dict:
         raise InvalidInput("profile", f"expected {g.n} letters x or y (one per agent), got {len(p['profile'])}")
     xs = [g.index(a) for a in p["x_adversaries"]]
     ys = [g.index(a) for a in p["y_adversaries"]]
-    return {"data": render_attack(g, p["profile"], xs, ys, title=p["title"], fmt=p["fmt"], width=p["width"],
-                                  height=p["height"], protected=[g.index(a) for a in p["protected"]],
-                                  labels=p.get("labels", False))}
+    return {
+        "data": render_attack(
+            g,
+            p["profile"],
+            xs,
+            ys,
+            title=p["title"],
+            fmt=p["fmt"],
+            width=p["width"],
+            height=p["height"],
+            protected=[g.index(a) for a in p["protected"]],
+            labels=p.get("labels", False),
+        )
+    }
 
 
 def _simulate_graph(p: dict) -> dict:
@@ -60,16 +79,34 @@ def _simulate_graph(p: dict) -> dict:
     wc = None
     limit = p["time_limit"]
     if "attack" in p:
-        wc = worst_case("SI", alpha=p["alpha"], gamma=p["attack"]["gamma"], ties=p["attack"]["ties"],
-                        graph=p["graph"], time_limit=max(limit / 2, 0.5))
+        wc = worst_case(
+            "SI",
+            alpha=p["alpha"],
+            gamma=p["attack"]["gamma"],
+            ties=p["attack"]["ties"],
+            graph=p["graph"],
+            time_limit=max(limit / 2, 0.5),
+        )
         policy, limit = wc, limit / 2
     else:
         policy = p["policy"]
-    res = simulate(alpha=p["alpha"], beta=p["beta"], graph=p["graph"], policy=policy, steps=p["steps"],
-                   replicas=p["replicas"], seed=p["seed"], initial=p["initial"] or "target", time_limit=limit,
-                   trace=p.get("trace", 0))
-    return {"attack": None, "graph_attack": None if wc is None else worst_case_json(wc),
-            "simulation": simulation_json(res)}
+    res = simulate(
+        alpha=p["alpha"],
+        beta=p["beta"],
+        graph=p["graph"],
+        policy=policy,
+        steps=p["steps"],
+        replicas=p["replicas"],
+        seed=p["seed"],
+        initial=p["initial"] or "target",
+        time_limit=limit,
+        trace=p.get("trace", 0),
+    )
+    return {
+        "attack": None,
+        "graph_attack": None if wc is None else worst_case_json(wc),
+        "simulation": simulation_json(res),
+    }
 
 
 def _validate(p: dict) -> dict:
@@ -80,17 +117,35 @@ def _simulate(p: dict) -> dict:
     attack = None
     if p.get("attack") is not None:
         spec = p["attack"]
-        attack = realize(spec["model"], alpha=p["alpha"], gamma=spec["gamma"], n=p["n"], ties=spec["ties"],
-                         offensive=spec["offensive"])
+        attack = realize(
+            spec["model"],
+            alpha=p["alpha"],
+            gamma=spec["gamma"],
+            n=p["n"],
+            ties=spec["ties"],
+            offensive=spec["offensive"],
+        )
         policy = attack
     else:
         policy = _policy(p["policy"])
     initial = p["initial"] or ("random" if attack is not None and attack.model == "DU" else "target")
-    res = simulate(alpha=p["alpha"], beta=p["beta"], n=p["n"], policy=policy, steps=p["steps"],
-                   replicas=p["replicas"], seed=p["seed"], initial=initial, time_limit=p["time_limit"],
-                   trace=p.get("trace", 0))
-    return {"attack": None if attack is None else ring_attack_json(attack), "graph_attack": None,
-            "simulation": simulation_json(res)}
+    res = simulate(
+        alpha=p["alpha"],
+        beta=p["beta"],
+        n=p["n"],
+        policy=policy,
+        steps=p["steps"],
+        replicas=p["replicas"],
+        seed=p["seed"],
+        initial=initial,
+        time_limit=p["time_limit"],
+        trace=p.get("trace", 0),
+    )
+    return {
+        "attack": None if attack is None else ring_attack_json(attack),
+        "graph_attack": None,
+        "simulation": simulation_json(res),
+    }
 
 
 def _protect(p: dict) -> dict:
@@ -138,10 +193,22 @@ def _layout(p: dict) -> dict:
     return layout_json(g, layout(g))
 
 
-JOBS = {"worst_case": _worst_case, "curve": _curve, "realize": _realize, "validate": _validate,
-        "validate_graph": _validate_graph, "simulate": _simulate, "simulate_graph": _simulate_graph, "figure": _figure, "attack_figure": _attack_figure,
-        "figure_data": _figure_data, "layout": _layout,
-        "protect": _protect, "protection_curve": _protection_curve, "protection_figure": _protection_figure}
+JOBS = {
+    "worst_case": _worst_case,
+    "curve": _curve,
+    "realize": _realize,
+    "validate": _validate,
+    "validate_graph": _validate_graph,
+    "simulate": _simulate,
+    "simulate_graph": _simulate_graph,
+    "figure": _figure,
+    "attack_figure": _attack_figure,
+    "figure_data": _figure_data,
+    "layout": _layout,
+    "protect": _protect,
+    "protection_curve": _protection_curve,
+    "protection_figure": _protection_figure,
+}
 
 
 def warm_up() -> None:
@@ -188,8 +255,9 @@ def _run_watched(tag: str | None, index: int, job: str, payload: dict):
         MILP_PROGRESS.reset(token)
 
 
-def run_batch(cases: list[tuple[int, str, dict]], tag: str | None = None
-              ) -> list[tuple[int, bool, dict | None, str, float]]:
+def run_batch(
+    cases: list[tuple[int, str, dict]], tag: str | None = None
+) -> list[tuple[int, bool, dict | None, str, float]]:
     """A sweep task: every (index, job, payload) of the batch, in order.  With ``tag`` (run
     on a Dask worker) a graph worst case reports its MILP's incumbent and bound as it goes
     (events on ``PROGRESS_TOPIC``, tagged)."""

@@ -51,8 +51,14 @@ def flat_row(index: int, body: dict, ok: bool, result: dict | None, error: str, 
 
 def json_record(index: int, body: dict, ok: bool, result: dict | None, error: str, seconds: float) -> dict:
     """The JSON Lines record of one case: the case, its status and the full result."""
-    return {"case": index, "input": body, "status": "ok" if ok else "error", "error": error,
-            "seconds": round(seconds, 6), "result": result}
+    return {
+        "case": index,
+        "input": body,
+        "status": "ok" if ok else "error",
+        "error": error,
+        "seconds": round(seconds, 6),
+        "result": result,
+    }
 
 
 def without_timings(value):
@@ -113,8 +119,9 @@ def _series(rows: list[dict], x: str, y: str, by: str | None) -> dict[str, list[
     return groups
 
 
-def plot_rows(rows: list[dict], *, x: str, y: str = "efficiency", by: str | None = None, fmt: str = "png",
-              title: str = "") -> bytes:
+def plot_rows(
+    rows: list[dict], *, x: str, y: str = "efficiency", by: str | None = None, fmt: str = "png", title: str = ""
+) -> bytes:
     """``y`` against ``x`` over the rows that succeeded, one line per value of ``by``.  An
     unproven efficiency is drawn as its interval [lower bound, attack] (a bar with an open
     marker at the attack), never as a point of the line."""
@@ -130,15 +137,24 @@ def plot_rows(rows: list[dict], *, x: str, y: str = "efficiency", by: str | None
     for label, points in sorted(_series(ok, x, y, by).items(), key=lambda kv: _sort_key(kv[0])):
         points.sort()
         proven = [p for p in points if p[2] is None]
-        line = ax.plot([p[0] for p in proven], [p[1] for p in proven], marker="o", ms=3,
-                       label=f"{by} = {label}" if by else None)[0]
+        line = ax.plot(
+            [p[0] for p in proven], [p[1] for p in proven], marker="o", ms=3, label=f"{by} = {label}" if by else None
+        )[0]
         cut = [p for p in points if p[2] is not None]
         if cut:
             unproven = True
-            ax.vlines([p[0] for p in cut], [p[2] for p in cut], [p[1] for p in cut], colors=line.get_color(), lw=2,
-                      alpha=0.6)
-            ax.plot([p[0] for p in cut], [p[1] for p in cut], ls="none", marker="o", ms=5, mfc="white",
-                    color=line.get_color())
+            ax.vlines(
+                [p[0] for p in cut], [p[2] for p in cut], [p[1] for p in cut], colors=line.get_color(), lw=2, alpha=0.6
+            )
+            ax.plot(
+                [p[0] for p in cut],
+                [p[1] for p in cut],
+                ls="none",
+                marker="o",
+                ms=5,
+                mfc="white",
+                color=line.get_color(),
+            )
     ax.set_xlabel(x)
     ax.set_ylabel(y)
     ax.set_title(title or f"{y} against {x}")

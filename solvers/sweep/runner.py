@@ -54,8 +54,9 @@ def _batch_end(cases, start: int, target: float, max_cases: int, scale: float = 
     return end
 
 
-def make_batches(cases: list[tuple[int, str, dict, float]], *, batch_seconds: float, workers: int,
-                 max_cases: int = 1000) -> list[list[tuple[int, str, dict, float]]]:
+def make_batches(
+    cases: list[tuple[int, str, dict, float]], *, batch_seconds: float, workers: int, max_cases: int = 1000
+) -> list[list[tuple[int, str, dict, float]]]:
     """Consecutive cases grouped into tasks of about ``batch_seconds`` of estimated work,
     smaller when the job is small (at least about four tasks per worker, so that every
     worker has work), never more than ``max_cases`` cases."""
@@ -91,7 +92,7 @@ class _Feed:
             return []
         target = _target(self.ratio * self.left, self.batch_seconds, self.workers)
         end = _batch_end(self.cases, self.at, target, 1000, self.ratio)
-        batch = self.cases[self.at:end]
+        batch = self.cases[self.at : end]
         self.at, self.left = end, self.left - sum(c[3] for c in batch)
         return batch
 
@@ -107,8 +108,15 @@ class SweepRunner:
     processes (one thread each) started on first use, or the scheduler at ``scheduler``.
     The local cluster has no dashboard unless ``dashboard`` gives its address (``:8787``)."""
 
-    def __init__(self, store: JobStore, *, scheduler: str | None = None, workers: int = 2,
-                 batch_seconds: float = 1.0, dashboard: str | None = None):
+    def __init__(
+        self,
+        store: JobStore,
+        *,
+        scheduler: str | None = None,
+        workers: int = 2,
+        batch_seconds: float = 1.0,
+        dashboard: str | None = None,
+    ):
         self.store, self.scheduler, self.workers, self.batch_seconds = store, scheduler, workers, batch_seconds
         self.dashboard = dashboard or None
         self._cluster = None
@@ -136,8 +144,14 @@ class SweepRunner:
             client = Client(self.scheduler, timeout=30)
         else:
             with dask.config.set(_WORKER_CONFIG):
-                self._cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
-                                             dashboard_address=self.dashboard, silence_logs=logging.ERROR, scheduler_port=0)
+                self._cluster = LocalCluster(
+                    n_workers=self.workers,
+                    threads_per_worker=1,
+                    processes=True,
+                    dashboard_address=self.dashboard,
+                    silence_logs=logging.ERROR,
+                    scheduler_port=0,
+                )
             client = Client(self._cluster)
             client.run(warm_up)
         client.subscribe_topic(PROGRESS_TOPIC, self._on_progress)
@@ -191,8 +205,9 @@ class SweepRunner:
             if self._closed or job_id in self._cancelled:
                 return
             log.exception("job %s failed", job_id)
-            self.store.set_state(job_id, "failed", error=f"{type(err).__name__}: {err}",
-                                 only_from=("queued", "running"))
+            self.store.set_state(
+                job_id, "failed", error=f"{type(err).__name__}: {err}", only_from=("queued", "running")
+            )
         finally:
             with self._lock:
                 self._threads.pop(job_id, None)
@@ -212,11 +227,9 @@ class SweepRunner:
         submitted: dict = {}
 
         def submit_more():
-            while (job_id not in self._cancelled and len(running.futures) < 2 * feed.workers
-                   and (batch := feed.next())):
+            while job_id not in self._cancelled and len(running.futures) < 2 * feed.workers and (batch := feed.next()):
                 key = f"{_KEY_PREFIX}{job_id}-{batch[0][0]}-{uuid.uuid4().hex[:8]}"
-                fut = client.submit(run_batch, [(i, kind, p) for i, kind, p, _ in batch], job_id, key=key,
-                                    pure=False)
+                fut = client.submit(run_batch, [(i, kind, p) for i, kind, p, _ in batch], job_id, key=key, pure=False)
                 submitted[fut.key] = batch
                 futures.append(fut)
                 running.add(fut)
@@ -265,8 +278,7 @@ class SweepRunner:
             try:  # the nanny kills its worker process and starts a fresh one
                 self._client.run(_kill_worker_process, workers=busy, nanny=True)
             except Exception:  # noqa: BLE001 - a worker without a nanny cannot be stopped this way
-                log.warning("could not stop workers %s after a cancel; their tasks run to the end", busy,
-                            exc_info=True)
+                log.warning("could not stop workers %s after a cancel; their tasks run to the end", busy, exc_info=True)
 
     def close(self) -> None:
         """Stop waiting on jobs (they stay queued or running in the store) and the cluster."""

@@ -28,16 +28,22 @@ MAX_SWEEP_CASES = 1_000_000
 
 # operation: (required fields, optional fields) of its request body
 OPERATIONS: dict[str, tuple[frozenset, frozenset]] = {
-    "worst-case": (frozenset({"model", "alpha"}), frozenset({"gamma", "budget", "graph", "k", "n", "ties", "method",
-                                                             "time_limit", "cross_check", "offensive"})),
+    "worst-case": (
+        frozenset({"model", "alpha"}),
+        frozenset({"gamma", "budget", "graph", "k", "n", "ties", "method", "time_limit", "cross_check", "offensive"}),
+    ),
     "curve": (frozenset({"model", "alpha"}), frozenset({"gammas", "points", "k", "n", "ties", "method", "offensive"})),
     "realize": (frozenset({"model", "alpha", "gamma", "n"}), frozenset({"ties", "offensive"})),
     "validate": (frozenset({"alpha", "profile", "policy"}), frozenset({"graph"})),
-    "simulate": (frozenset({"alpha"}), frozenset({"beta", "n", "graph", "steps", "replicas", "seed", "initial",
-                                                  "attack", "policy"})),
+    "simulate": (
+        frozenset({"alpha"}),
+        frozenset({"beta", "n", "graph", "steps", "replicas", "seed", "initial", "attack", "policy"}),
+    ),
     "protect": (frozenset({"alpha", "graph"}), frozenset({"gamma", "budget", "ties", "time_limit", "protect"})),
-    "protection-curve": (frozenset({"alpha", "graph"}), frozenset({"gamma", "budget", "ties", "time_limit",
-                                                                   "max_protect"})),
+    "protection-curve": (
+        frozenset({"alpha", "graph"}),
+        frozenset({"gamma", "budget", "ties", "time_limit", "max_protect"}),
+    ),
 }
 
 
@@ -134,16 +140,24 @@ def _check_fields(op: str, body: dict) -> None:
 
 def _policy(p: dict, n: int | None) -> dict:
     if not isinstance(p, dict) or "kind" not in p:
-        raise InvalidInput("policy.kind", "required (static, aggressive, frontier, aggressive-all-y, "
-                                          "random-uninformed)")
+        raise InvalidInput(
+            "policy.kind", "required (static, aggressive, frontier, aggressive-all-y, random-uninformed)"
+        )
     return {"x_adversaries": [], "y_adversaries": [], "target": None, "defend": [], "random_count": 0, **p, "n": n}
 
 
 def _simulate(body: dict, time_limit: float) -> tuple[str, dict, float]:
     if ("attack" in body) == ("policy" in body):
         raise InvalidInput("attack", "give exactly one of 'attack' and 'policy'")
-    payload = {"beta": 25, "steps": 1_000_000, "replicas": 1, "seed": 0, "initial": None, **body,
-               "time_limit": time_limit}
+    payload = {
+        "beta": 25,
+        "steps": 1_000_000,
+        "replicas": 1,
+        "seed": 0,
+        "initial": None,
+        **body,
+        "time_limit": time_limit,
+    }
     estimate = simulation_seconds(payload["steps"], payload["replicas"])
     if "graph" in body:
         if "policy" in body:

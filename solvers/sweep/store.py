@@ -24,8 +24,16 @@ from fractions import Fraction
 
 from ..errors import AdvcoordError
 
-__all__ = ["JobStore", "JobRecord", "ResultRecord", "StoreError", "STATES", "FINAL_STATES", "SCHEMA_VERSION",
-           "MIGRATIONS"]
+__all__ = [
+    "JobStore",
+    "JobRecord",
+    "ResultRecord",
+    "StoreError",
+    "STATES",
+    "FINAL_STATES",
+    "SCHEMA_VERSION",
+    "MIGRATIONS",
+]
 
 STATES = ("queued", "running", "done", "failed", "cancelled")
 FINAL_STATES = ("done", "failed", "cancelled")
@@ -109,8 +117,10 @@ class JobStore:
         except sqlite3.DatabaseError as err:
             raise StoreError(f"{self.path} is not a job store: {err}") from None
         if found > SCHEMA_VERSION:
-            raise StoreError(f"{self.path} has schema version {found}, newer than this advcoord's "
-                             f"{SCHEMA_VERSION}; upgrade advcoord or use another store")
+            raise StoreError(
+                f"{self.path} has schema version {found}, newer than this advcoord's "
+                f"{SCHEMA_VERSION}; upgrade advcoord or use another store"
+            )
         for version in range(found, SCHEMA_VERSION):
             db.executescript(f"BEGIN; {MIGRATIONS[version]} PRAGMA user_version = {version + 1}; COMMIT;")
 
@@ -125,12 +135,18 @@ class JobStore:
         db = self._db()
         db.execute("BEGIN IMMEDIATE")
         try:
-            db.execute("INSERT INTO jobs (id, operation, spec, state, total, estimate_s, created) "
-                       "VALUES (?, ?, ?, 'queued', ?, ?, ?)",
-                       (job_id, operation, json.dumps(spec), len(cases), sum(c[2] for c in cases), time.time()))
-            db.executemany("INSERT INTO cases (job, idx, kind, payload, estimate_s, body) VALUES (?, ?, ?, ?, ?, ?)",
-                           [(job_id, i, kind, json.dumps(p), est, json.dumps(body))
-                            for i, (kind, p, est, body) in enumerate(cases)])
+            db.execute(
+                "INSERT INTO jobs (id, operation, spec, state, total, estimate_s, created) "
+                "VALUES (?, ?, ?, 'queued', ?, ?, ?)",
+                (job_id, operation, json.dumps(spec), len(cases), sum(c[2] for c in cases), time.time()),
+            )
+            db.executemany(
+                "INSERT INTO cases (job, idx, kind, payload, estimate_s, body) VALUES (?, ?, ?, ?, ?, ?)",
+                [
+                    (job_id, i, kind, json.dumps(p), est, json.dumps(body))
+                    for i, (kind, p, est, body) in enumerate(cases)
+                ],
+            )
             db.execute("COMMIT")
         except BaseException:
             db.execute("ROLLBACK")
@@ -142,8 +158,11 @@ class JobStore:
         return None if row is None else _job(row)
 
     def list(self, *, limit: int = 100, offset: int = 0) -> list[JobRecord]:
-        rows = self._db().execute("SELECT * FROM jobs ORDER BY created DESC, rowid DESC LIMIT ? OFFSET ?",
-                                  (limit, offset)).fetchall()
+        rows = (
+            self._db()
+            .execute("SELECT * FROM jobs ORDER BY created DESC, rowid DESC LIMIT ? OFFSET ?", (limit, offset))
+            .fetchall()
+        )
         return [_job(r) for r in rows]
 
     def count(self) -> int:
@@ -151,15 +170,24 @@ class JobStore:
 
     def unfinished(self) -> list[str]:
         """Jobs queued or running, oldest first (to resume after a restart)."""
-        rows = self._db().execute("SELECT id FROM jobs WHERE state IN ('queued', 'running') "
-                                  "ORDER BY created, rowid").fetchall()
+        rows = (
+            self._db()
+            .execute("SELECT id FROM jobs WHERE state IN ('queued', 'running') ORDER BY created, rowid")
+            .fetchall()
+        )
         return [r[0] for r in rows]
 
     def pending_cases(self, job_id: str) -> list[tuple[int, str, dict, float]]:
         """The cases of a job without a result: (index, worker job name, payload, estimate)."""
-        rows = self._db().execute(
-            "SELECT idx, kind, payload, estimate_s FROM cases WHERE job = ? AND idx NOT IN "
-            "(SELECT idx FROM results WHERE job = ?) ORDER BY idx", (job_id, job_id)).fetchall()
+        rows = (
+            self._db()
+            .execute(
+                "SELECT idx, kind, payload, estimate_s FROM cases WHERE job = ? AND idx NOT IN "
+                "(SELECT idx FROM results WHERE job = ?) ORDER BY idx",
+                (job_id, job_id),
+            )
+            .fetchall()
+        )
         return [(i, kind, json.loads(p), est) for i, kind, p, est in rows]
 
     def set_state(self, job_id: str, state: str, *, error: str = "", only_from: tuple[str, ...] = STATES) -> bool:
@@ -168,8 +196,10 @@ class JobStore:
         marks = {"running": ", started = COALESCE(started, ?)", **{s: ", finished = ?" for s in FINAL_STATES}}
         mark = marks.get(state, "")
         params = [state, error, *([now] if mark else []), job_id, *only_from]
-        cur = self._db().execute(f"UPDATE jobs SET state = ?, error = ?{mark} WHERE id = ? AND state IN "
-                                 f"({', '.join('?' * len(only_from))})", params)
+        cur = self._db().execute(
+            f"UPDATE jobs SET state = ?, error = ?{mark} WHERE id = ? AND state IN ({', '.join('?' * len(only_from))})",
+            params,
+        )
         return cur.rowcount == 1
 
     def add_results(self, job_id: str, rows: list[tuple[int, bool, dict | None, str, float]]) -> int:
@@ -180,14 +210,20 @@ class JobStore:
         db.execute("BEGIN IMMEDIATE")
         try:
             before = db.total_changes
-            db.executemany("INSERT OR IGNORE INTO results (job, idx, ok, result, error, seconds, finished, "
-                           "efficiency, efficiency_float) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
-                           [(job_id, i, int(ok), None if r is None else json.dumps(r), err, s, now, *_proven(r))
-                            for i, ok, r, err, s in rows])
+            db.executemany(
+                "INSERT OR IGNORE INTO results (job, idx, ok, result, error, seconds, finished, "
+                "efficiency, efficiency_float) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                [
+                    (job_id, i, int(ok), None if r is None else json.dumps(r), err, s, now, *_proven(r))
+                    for i, ok, r, err, s in rows
+                ],
+            )
             added = db.total_changes - before
-            db.execute("UPDATE jobs SET done = (SELECT COUNT(*) FROM results WHERE job = :id), "
-                       "failed = (SELECT COUNT(*) FROM results WHERE job = :id AND ok = 0) WHERE id = :id",
-                       {"id": job_id})
+            db.execute(
+                "UPDATE jobs SET done = (SELECT COUNT(*) FROM results WHERE job = :id), "
+                "failed = (SELECT COUNT(*) FROM results WHERE job = :id AND ok = 0) WHERE id = :id",
+                {"id": job_id},
+            )
             db.execute("COMMIT")
         except BaseException:
             db.execute("ROLLBACK")
@@ -196,12 +232,19 @@ class JobStore:
 
     def results(self, job_id: str, *, offset: int = 0, limit: int | None = None) -> list[ResultRecord]:
         """The job's results in case order, each with its case's body as submitted."""
-        rows = self._db().execute(
-            "SELECT r.idx, r.ok, r.result, r.error, r.seconds, c.body FROM results r JOIN cases c "
-            "ON c.job = r.job AND c.idx = r.idx WHERE r.job = ? ORDER BY r.idx LIMIT ? OFFSET ?",
-            (job_id, -1 if limit is None else limit, offset)).fetchall()
-        return [ResultRecord(i, bool(ok), None if r is None else json.loads(r), err, s, json.loads(body))
-                for i, ok, r, err, s, body in rows]
+        rows = (
+            self._db()
+            .execute(
+                "SELECT r.idx, r.ok, r.result, r.error, r.seconds, c.body FROM results r JOIN cases c "
+                "ON c.job = r.job AND c.idx = r.idx WHERE r.job = ? ORDER BY r.idx LIMIT ? OFFSET ?",
+                (job_id, -1 if limit is None else limit, offset),
+            )
+            .fetchall()
+        )
+        return [
+            ResultRecord(i, bool(ok), None if r is None else json.loads(r), err, s, json.loads(body))
+            for i, ok, r, err, s, body in rows
+        ]
 
     def best(self, job_id: str) -> tuple[int, Fraction] | None:
         """(case, efficiency) of the least proven efficiency among the job's results: the
@@ -210,8 +253,9 @@ class JobStore:
         low = db.execute("SELECT MIN(efficiency_float) FROM results WHERE job = ?", (job_id,)).fetchone()[0]
         if low is None:
             return None
-        rows = db.execute("SELECT idx, efficiency FROM results WHERE job = ? AND efficiency_float <= ?",
-                          (job_id, low + 1e-9)).fetchall()
+        rows = db.execute(
+            "SELECT idx, efficiency FROM results WHERE job = ? AND efficiency_float <= ?", (job_id, low + 1e-9)
+        ).fetchall()
         return min(((i, Fraction(e)) for i, e in rows), key=lambda r: (r[1], r[0]))
 
     def close(self) -> None:
@@ -231,5 +275,6 @@ def _proven(result: dict | None) -> tuple[str | None, float | None]:
 
 def _job(row) -> JobRecord:
     (job_id, operation, spec, state, total, done, failed, estimate_s, created, started, finished, error) = row
-    return JobRecord(job_id, operation, json.loads(spec), state, total, done, failed, estimate_s, created, started,
-                     finished, error)
+    return JobRecord(
+        job_id, operation, json.loads(spec), state, total, done, failed, estimate_s, created, started, finished, error
+    )

@@ -1,6 +1,5 @@
 """The HTTP service (issue 5): exact happy paths, problem+json errors, limits, time-outs."""
 
-import io
 import struct
 import threading
 import time
@@ -45,17 +44,28 @@ def test_saturation_and_curve(client):
 
 
 def test_realize_validate_simulate_round_trip(client):
-    at = client.post("/v1/realize", json={"model": "DI", "alpha": "1/2", "gamma": "3/5", "n": 10, "ties": "strict"}).json()
+    at = client.post(
+        "/v1/realize", json={"model": "DI", "alpha": "1/2", "gamma": "3/5", "n": 10, "ties": "strict"}
+    ).json()
     assert at["efficiency"]["exact"] == "17/30" and at["policy"]["kind"] == "aggressive"
     assert at["placement_at_target"] == {"x_adversaries": [0, 1], "y_adversaries": [2, 9]}
     pol = {k: at["policy"][k] for k in ("kind", "target", "defend")}
     v = client.post("/v1/validate", json={"alpha": "1/2", "profile": at["profile"], "policy": pol}).json()
     assert v["target_unique"] and v["efficiency"]["exact"] == "17/30"
-    s = client.post("/v1/simulate", json={"alpha": "1/2", "n": 10, "steps": 100_000, "replicas": 4,
-                                          "attack": {"model": "DI", "gamma": "3/5", "ties": "strict"}}).json()
+    s = client.post(
+        "/v1/simulate",
+        json={
+            "alpha": "1/2",
+            "n": 10,
+            "steps": 100_000,
+            "replicas": 4,
+            "attack": {"model": "DI", "gamma": "3/5", "ties": "strict"},
+        },
+    ).json()
     assert abs(s["simulation"]["mean_efficiency"] - 17 / 30) < 1e-3 and s["attack"]["profile"] == at["profile"]
-    s = client.post("/v1/simulate", json={"alpha": "1/2", "n": 10, "steps": 1000, "policy": {"kind": "static"},
-                                          "initial": "all-x"}).json()
+    s = client.post(
+        "/v1/simulate", json={"alpha": "1/2", "n": 10, "steps": 1000, "policy": {"kind": "static"}, "initial": "all-x"}
+    ).json()
     assert s["attack"] is None and s["simulation"]["steps"] == 1000
 
 
@@ -71,17 +81,20 @@ def test_figure_is_a_png_of_the_requested_size(client):
     _problem(client.get("/v1/figure.png", params={"alpha": "1/2", "models": "SI,XX"}), 422, "models")
 
 
-@pytest.mark.parametrize("body, field", [
-    ({"model": "SI", "alpha": 1, "gamma": "0.5"}, "alpha"),
-    ({"model": "SI", "alpha": "0.3", "gamma": "abc"}, "gamma"),
-    ({"model": "SI", "alpha": "0.3", "gamma": "0.5", "colour": "red"}, "colour"),
-    ({"model": "SI", "alpha": "0.3", "gamma": "0.5", "n": 10**9}, "n"),
-    ({"model": "SI", "alpha": True, "gamma": "0.5"}, "alpha"),
-    ({"model": "SI", "alpha": "0.3", "gamma": "0.5", "k": 2}, "k"),
-    ({"model": "SI", "alpha": "1/1000003", "gamma": "0.5"}, "alpha"),
-    ({"model": "SI", "alpha": "0.3", "gamma": "0.5", "time_limit": 100}, "time_limit"),
-    ({"model": "XX", "alpha": "0.3", "gamma": "0.5"}, "model"),
-])
+@pytest.mark.parametrize(
+    "body, field",
+    [
+        ({"model": "SI", "alpha": 1, "gamma": "0.5"}, "alpha"),
+        ({"model": "SI", "alpha": "0.3", "gamma": "abc"}, "gamma"),
+        ({"model": "SI", "alpha": "0.3", "gamma": "0.5", "colour": "red"}, "colour"),
+        ({"model": "SI", "alpha": "0.3", "gamma": "0.5", "n": 10**9}, "n"),
+        ({"model": "SI", "alpha": True, "gamma": "0.5"}, "alpha"),
+        ({"model": "SI", "alpha": "0.3", "gamma": "0.5", "k": 2}, "k"),
+        ({"model": "SI", "alpha": "1/1000003", "gamma": "0.5"}, "alpha"),
+        ({"model": "SI", "alpha": "0.3", "gamma": "0.5", "time_limit": 100}, "time_limit"),
+        ({"model": "XX", "alpha": "0.3", "gamma": "0.5"}, "model"),
+    ],
+)
 def test_bad_worst_case_input_is_a_422_naming_the_field(client, body, field):
     _problem(client.post("/v1/worst-case", json=body), 422, field)
 
@@ -89,7 +102,9 @@ def test_bad_worst_case_input_is_a_422_naming_the_field(client, body, field):
 def test_nan_malformed_oversized_and_unknown(client):
     raw = b'{"model": "SI", "alpha": NaN, "gamma": 0.5}'
     _problem(client.post("/v1/worst-case", content=raw, headers={"content-type": "application/json"}), 422)
-    bad = client.post("/v1/worst-case", content=b'{\n  "model": "SI",\n  oops}', headers={"content-type": "application/json"})
+    bad = client.post(
+        "/v1/worst-case", content=b'{\n  "model": "SI",\n  oops}', headers={"content-type": "application/json"}
+    )
     body = _problem(bad, 400)
     assert body["errors"][0]["field"] == "body" and body["detail"].startswith("body: invalid JSON at line 3, column 3")
     big = b'{"model": "SI", "alpha": "0.3", "gamma": "' + b"1" * 2_000_000 + b'"}'
@@ -107,8 +122,14 @@ def test_simulation_limits(client):
 
 
 def test_a_simulation_projected_past_the_limit_is_a_422_with_the_estimate_not_a_504(client):
-    body = {"alpha": "1/2", "beta": 0.5, "n": 2000, "steps": 10**15, "initial": "random",
-            "policy": {"kind": "static", "y_adversaries": [1, 5, 9]}}
+    body = {
+        "alpha": "1/2",
+        "beta": 0.5,
+        "n": 2000,
+        "steps": 10**15,
+        "initial": "random",
+        "policy": {"kind": "static", "y_adversaries": [1, 5, 9]},
+    }
     start = time.perf_counter()
     r = client.post("/v1/simulate", json=body)
     assert time.perf_counter() - start < 3 / 2  # TEST_SETTINGS.request_timeout_s = 3

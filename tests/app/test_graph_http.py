@@ -9,68 +9,112 @@ def test_worst_case_then_validate_then_draw(client):
     wc = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "budget": 3, "graph": SQUARE}).json()
     att = wc["attack"]
     assert wc["proven"] and wc["graph"]["labels"] == ["a", "b", "c", "d"] and wc["efficiency"]["exact"] == "2/3"
-    v = client.post("/v1/validate", json={"alpha": "1/2", "profile": att["profile"], "graph": SQUARE, "policy": {
-        "kind": "static", "x_adversaries": att["x_adversaries"], "y_adversaries": att["y_adversaries"]}}).json()
+    v = client.post(
+        "/v1/validate",
+        json={
+            "alpha": "1/2",
+            "profile": att["profile"],
+            "graph": SQUARE,
+            "policy": {"kind": "static", "x_adversaries": att["x_adversaries"], "y_adversaries": att["y_adversaries"]},
+        },
+    ).json()
     assert v["method"] == "min-cut" and v["target_stable"] and v["efficiency"] == wc["efficiency"]
-    pic = client.post("/v1/attack-figure.svg", json={"graph": SQUARE, "profile": att["profile"],
-                                                     "y_adversaries": att["y_adversaries"]})
+    pic = client.post(
+        "/v1/attack-figure.svg",
+        json={"graph": SQUARE, "profile": att["profile"], "y_adversaries": att["y_adversaries"]},
+    )
     assert pic.status_code == 200 and pic.content.startswith(b"<?xml")
 
 
 def test_a_family_graph_equals_the_ring_solver(client):
-    r = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "gamma": "3/5",
-                                            "graph": {"family": "ring", "n": 15}}).json()
+    r = client.post(
+        "/v1/worst-case", json={"model": "SI", "alpha": "1/2", "gamma": "3/5", "graph": {"family": "ring", "n": 15}}
+    ).json()
     ring = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "gamma": "3/5", "n": 15}).json()
     assert r["efficiency"] == ring["efficiency"] and r["budget"] == 9 and r["certificate"]["status"] == "optimal"
 
 
-@pytest.mark.parametrize("body, field", [
-    ({"model": "DI", "alpha": "1/2", "gamma": "1/2", "graph": SQUARE}, "model"),
-    ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {"family": "ring", "n": 10**6}}, "graph"),
-    ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {"edges": [[1, 1]]}}, "graph.edges[0]"),
-    ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {"family": "ring"}}, "graph.n"),
-    ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {}}, "graph"),
-    ({"model": "SI", "alpha": "1/2", "graph": SQUARE}, "budget"),
-    ({"model": "SI", "alpha": "1/2", "budget": 3}, "gamma"),
-])
+@pytest.mark.parametrize(
+    "body, field",
+    [
+        ({"model": "DI", "alpha": "1/2", "gamma": "1/2", "graph": SQUARE}, "model"),
+        ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {"family": "ring", "n": 10**6}}, "graph"),
+        ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {"edges": [[1, 1]]}}, "graph.edges[0]"),
+        ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {"family": "ring"}}, "graph.n"),
+        ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {}}, "graph"),
+        ({"model": "SI", "alpha": "1/2", "graph": SQUARE}, "budget"),
+        ({"model": "SI", "alpha": "1/2", "budget": 3}, "gamma"),
+    ],
+)
 def test_bad_graph_requests_name_the_field(client, body, field):
     r = client.post("/v1/worst-case", json=body)
     assert r.status_code == 422 and r.json()["errors"][0]["field"] == field, r.text
 
 
 def test_ring_validation_refuses_labels(client):
-    r = client.post("/v1/validate", json={"alpha": "1/2", "profile": "xxyy", "policy": {"kind": "static",
-                                                                                        "y_adversaries": ["a"]}})
+    r = client.post(
+        "/v1/validate", json={"alpha": "1/2", "profile": "xxyy", "policy": {"kind": "static", "y_adversaries": ["a"]}}
+    )
     assert r.status_code == 422 and r.json()["errors"][0]["field"] == "policy.y_adversaries"
 
 
 def test_simulate_on_a_graph(client):
-    r = client.post("/v1/simulate", json={"alpha": "1/2", "beta": 25, "steps": 10**6, "graph": {"family": "ring", "n": 15},
-                                          "attack": {"model": "SI", "gamma": "3/5", "ties": "strict"}}).json()
+    r = client.post(
+        "/v1/simulate",
+        json={
+            "alpha": "1/2",
+            "beta": 25,
+            "steps": 10**6,
+            "graph": {"family": "ring", "n": 15},
+            "attack": {"model": "SI", "gamma": "3/5", "ties": "strict"},
+        },
+    ).json()
     assert abs(r["simulation"]["mean_efficiency"] - r["graph_attack"]["efficiency"]["value"]) < 1e-3
-    r = client.post("/v1/simulate", json={"alpha": "1/2", "beta": 1, "steps": 10**5, "graph": SQUARE,
-                                          "policy": {"kind": "static", "y_adversaries": ["a"]}})
+    r = client.post(
+        "/v1/simulate",
+        json={
+            "alpha": "1/2",
+            "beta": 1,
+            "steps": 10**5,
+            "graph": SQUARE,
+            "policy": {"kind": "static", "y_adversaries": ["a"]},
+        },
+    )
     assert r.status_code == 200 and r.json()["attack"] is None and 0 < r.json()["simulation"]["mean_efficiency"] <= 1
-    bad = client.post("/v1/simulate", json={"alpha": "1/2", "steps": 10, "graph": SQUARE, "n": 4,
-                                            "policy": {"kind": "static"}})
+    bad = client.post(
+        "/v1/simulate", json={"alpha": "1/2", "steps": 10, "graph": SQUARE, "n": 4, "policy": {"kind": "static"}}
+    )
     assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "n"
 
 
 def test_the_worst_case_is_an_interval_one_point_when_proven(client):
-    tree = client.post("/v1/worst-case", json={"model": "SI", "alpha": "3/10", "budget": 12,
-                                               "graph": {"family": "path", "n": 30}}).json()
+    tree = client.post(
+        "/v1/worst-case", json={"model": "SI", "alpha": "3/10", "budget": 12, "graph": {"family": "path", "n": 30}}
+    ).json()
     assert tree["proven"] and tree["method"] == "exact" and tree["certificate"]["method"] == "forest-dp"
     assert tree["interval"]["lower"] == tree["interval"]["upper"] == tree["efficiency"]
-    cut = client.post("/v1/worst-case", json={"model": "SI", "alpha": "3/10", "gamma": "3/5", "time_limit": 0.5,
-                                              "graph": {"family": "grid", "rows": 20, "cols": 20}}).json()
+    cut = client.post(
+        "/v1/worst-case",
+        json={
+            "model": "SI",
+            "alpha": "3/10",
+            "gamma": "3/5",
+            "time_limit": 0.5,
+            "graph": {"family": "grid", "rows": 20, "cols": 20},
+        },
+    ).json()
     assert not cut["proven"] and "NOT PROVEN" in cut["note"]
     assert cut["interval"] == {"lower": cut["lower_bound"], "upper": cut["efficiency"]}
     assert cut["interval"]["lower"]["value"] < cut["interval"]["upper"]["value"]
 
 
 def test_weighted_edges_over_http(client):
-    body = {"model": "SI", "alpha": "1/2", "budget": 2,
-            "graph": {"edges": [["a", "b", "3/2"], ["b", "c", 0.5], ["c", "a", 2], ["c", "d", "1"]]}}
+    body = {
+        "model": "SI",
+        "alpha": "1/2",
+        "budget": 2,
+        "graph": {"edges": [["a", "b", "3/2"], ["b", "c", 0.5], ["c", "a", 2], ["c", "d", "1"]]},
+    }
     r = client.post("/v1/worst-case", json=body)
     assert r.status_code == 200, r.text
     out = r.json()
@@ -80,28 +124,39 @@ def test_weighted_edges_over_http(client):
     assert out["efficiency"]["exact"] == str(worst_case(**{k: v for k, v in body.items()}).efficiency)
     bad = client.post("/v1/worst-case", json={**body, "graph": {"edges": [["a", "b", "-2"], ["b", "c", "1"]]}})
     assert bad.status_code == 422 and bad.json()["detail"].startswith("graph.edges[0]: weight must be positive")
-    fam = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "budget": 8,
-                                              "graph": {"family": "les-miserables", "weight": "weight"}}).json()
+    fam = client.post(
+        "/v1/worst-case",
+        json={"model": "SI", "alpha": "1/2", "budget": 8, "graph": {"family": "les-miserables", "weight": "weight"}},
+    ).json()
     assert fam["graph"]["weighted"] and "does not use" not in fam["note"]
-    plain = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "budget": 8,
-                                                "graph": {"family": "les-miserables"}}).json()
-    assert not plain["graph"]["weighted"] and "'weight' attribute that this unweighted call does not use" in plain["note"]
+    plain = client.post(
+        "/v1/worst-case", json={"model": "SI", "alpha": "1/2", "budget": 8, "graph": {"family": "les-miserables"}}
+    ).json()
+    assert (
+        not plain["graph"]["weighted"] and "'weight' attribute that this unweighted call does not use" in plain["note"]
+    )
 
 
 def test_validate_takes_a_plain_static_placement(client):
     """Issue 21: {x_adversaries, y_adversaries} is a static placement; kind defaults to static."""
     grid = {"family": "grid", "rows": 4, "cols": 4}
     holders = ["0,1", "0,2", "1,0", "1,1", "1,2", "1,3", "2,1", "2,2"]
-    v = client.post("/v1/validate", json={"alpha": "3/10", "profile": "y" * 16, "graph": grid,
-                                          "policy": {"y_adversaries": holders}})
+    v = client.post(
+        "/v1/validate", json={"alpha": "3/10", "profile": "y" * 16, "graph": grid, "policy": {"y_adversaries": holders}}
+    )
     assert v.status_code == 200, v.text
     assert v.json()["target_unique"] and v.json()["efficiency"]["exact"] == "10/13"
 
 
-@pytest.mark.parametrize("extra, words", [
-    ({"n": 4}, "the graph gives the agents"), ({"k": 2}, "k is a ring's connectivity"),
-    ({"offensive": "free"}, "offensive adversary of DI"), ({"cross_check": True}, "re-validated by a minimum cut"),
-])
+@pytest.mark.parametrize(
+    "extra, words",
+    [
+        ({"n": 4}, "the graph gives the agents"),
+        ({"k": 2}, "k is a ring's connectivity"),
+        ({"offensive": "free"}, "offensive adversary of DI"),
+        ({"cross_check": True}, "re-validated by a minimum cut"),
+    ],
+)
 def test_each_ring_option_refused_on_a_graph_says_why(client, extra, words):
     r = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "budget": 2, "graph": SQUARE, **extra})
     err = r.json()["errors"][0]
@@ -109,16 +164,18 @@ def test_each_ring_option_refused_on_a_graph_says_why(client, extra, words):
 
 
 def test_a_graph_over_the_size_limit_names_the_setting_and_the_surfaces_that_take_more(client):
-    r = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "budget": 2,
-                                            "graph": {"family": "ring", "n": 5000}})
+    r = client.post(
+        "/v1/worst-case", json={"model": "SI", "alpha": "1/2", "budget": 2, "graph": {"family": "ring", "n": 5000}}
+    )
     reason = r.json()["errors"][0]["message"]
     assert r.status_code == 422 and "ADVCOORD_MAX_GRAPH_MILP_AGENTS" in reason and "command line" in reason
 
 
 def test_worst_case_with_protected_agents_over_http(client):
     body = {"model": "SI", "alpha": "1/2", "budget": 5, "graph": {"family": "ring", "n": 12}}
-    p = client.post("/v1/protect", json={"alpha": "1/2", "budget": 5, "graph": {"family": "ring", "n": 12},
-                                         "protect": 3}).json()
+    p = client.post(
+        "/v1/protect", json={"alpha": "1/2", "budget": 5, "graph": {"family": "ring", "n": 12}, "protect": 3}
+    ).json()
     wc = client.post("/v1/worst-case", json={**body, "protected": p["protected"]}).json()
     assert wc["proven"] and wc["protected"] == p["protected"] and wc["efficiency"] == p["efficiency"]
     plain = client.post("/v1/worst-case", json=body).json()

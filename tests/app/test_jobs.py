@@ -22,10 +22,15 @@ def client(tmp_path_factory):
     store = tmp_path_factory.mktemp("jobs") / "jobs.sqlite3"
     with started(create_app(TEST_SETTINGS.model_copy(update={"job_store": str(store)}))) as c:
         yield c
-_SYNC = {"worst-case": "/v1/worst-case", "realize": "/v1/realize", "simulate": "/v1/simulate",
-         "validate": "/v1/validate", "curve": "/v1/curve"}
 
 
+_SYNC = {
+    "worst-case": "/v1/worst-case",
+    "realize": "/v1/realize",
+    "simulate": "/v1/simulate",
+    "validate": "/v1/validate",
+    "curve": "/v1/curve",
+}
 
 
 def wait(client, job_id, timeout=240, seen=None):
@@ -46,21 +51,43 @@ def all_results(client, job_id):
 
 
 def mixed_specs():
-    worst = {"operation": "worst-case", "base": {},
-             "grid": {"model": ["SI", "DI", "SU", "DU"], "alpha": ["1/10", "3/10", "1/2", "7/10"],
-                      "gamma": ["0", "1/5", "2/5", "3/5", "4/5"], "n": [None, 12]}}
-    realize = {"operation": "realize", "cases": [{"model": m, "alpha": a, "gamma": "3/5", "n": 10}
-                                                 for m, a in itertools.product(["SI", "DI", "SU", "DU"],
-                                                                               ["1/10", "3/10", "1/2", "7/10", "0"])]}
-    simulate = {"operation": "simulate", "base": {"alpha": "1/2", "n": 20, "steps": 20000, "beta": 5,
-                                                  "attack": {"model": "SI", "gamma": "3/5"}},
-                "grid": {"seed": [0, 1, 2, 3, 4], "attack.model": ["SI", "DI"]}}
-    graph = {"operation": "worst-case", "cases": [{"model": "SI", "alpha": a, "budget": b,
-                                                    "graph": {"family": "florentine"}}
-                                                   for a in ("3/10", "1/2") for b in (1, 2, 3, 4, 6)]}
-    validate = {"operation": "validate", "cases": [{"alpha": "1/2", "profile": p, "policy": {"kind": "static",
-                                                                                               "y_adversaries": [2]}}
-                                                   for p in ("xxyyy", "yyyyy", "xxxxx", "xyxyx", "yyxxy")]}
+    worst = {
+        "operation": "worst-case",
+        "base": {},
+        "grid": {
+            "model": ["SI", "DI", "SU", "DU"],
+            "alpha": ["1/10", "3/10", "1/2", "7/10"],
+            "gamma": ["0", "1/5", "2/5", "3/5", "4/5"],
+            "n": [None, 12],
+        },
+    }
+    realize = {
+        "operation": "realize",
+        "cases": [
+            {"model": m, "alpha": a, "gamma": "3/5", "n": 10}
+            for m, a in itertools.product(["SI", "DI", "SU", "DU"], ["1/10", "3/10", "1/2", "7/10", "0"])
+        ],
+    }
+    simulate = {
+        "operation": "simulate",
+        "base": {"alpha": "1/2", "n": 20, "steps": 20000, "beta": 5, "attack": {"model": "SI", "gamma": "3/5"}},
+        "grid": {"seed": [0, 1, 2, 3, 4], "attack.model": ["SI", "DI"]},
+    }
+    graph = {
+        "operation": "worst-case",
+        "cases": [
+            {"model": "SI", "alpha": a, "budget": b, "graph": {"family": "florentine"}}
+            for a in ("3/10", "1/2")
+            for b in (1, 2, 3, 4, 6)
+        ],
+    }
+    validate = {
+        "operation": "validate",
+        "cases": [
+            {"alpha": "1/2", "profile": p, "policy": {"kind": "static", "y_adversaries": [2]}}
+            for p in ("xxyyy", "yyyyy", "xxxxx", "xyxyx", "yyxxy")
+        ],
+    }
     return [worst, realize, simulate, graph, validate]
 
 
@@ -94,8 +121,11 @@ def test_a_sweep_of_200_mixed_cases_equals_the_cases_solved_one_by_one(client):
 
 
 def test_results_come_as_pages_csv_and_json_lines(client):
-    spec = {"operation": "worst-case", "base": {"model": "SI"}, "grid": {"alpha": ["1/2"],
-                                                                        "gamma": ["0", "1/5", "2/5", "3/5"]}}
+    spec = {
+        "operation": "worst-case",
+        "base": {"model": "SI"},
+        "grid": {"alpha": ["1/2"], "gamma": ["0", "1/5", "2/5", "3/5"]},
+    }
     job_id = client.post("/v1/jobs", json=spec).json()["id"]
     job = wait(client, job_id)
     assert job["best"] == {"case": 3, "efficiency": {"exact": "47/75", "value": 47 / 75}}
@@ -118,21 +148,39 @@ def test_results_come_as_pages_csv_and_json_lines(client):
     assert listed["jobs"][0]["id"] == job_id and listed["total"] >= 1
 
 
-@pytest.mark.parametrize("spec, detail", [
-    ({"operation": "worst-case", "cases": [{"model": "SI", "alpha": "1/2", "gamma": "1/5"},
-                                           {"model": "SI", "alpha": "3/2", "gamma": "1/5"}]},
-     "cases[1].alpha: must satisfy 0 <= alpha < 1, got 3/2"),
-    ({"operation": "worst-case", "base": {"model": "SI", "alpha": "1/2"}, "grid": {"gamma": ["1/5", "7"]}},
-     "grid.gamma: "),
-    ({"operation": "worst-case", "base": {"model": "XX", "alpha": "1/2"}, "grid": {"gamma": ["1/5"]}},
-     "base.model: "),
-    ({"operation": "realize", "cases": [{"model": "SI", "alpha": "1/2", "gamma": "1/5", "n": 10, "hue": 1}]},
-     "cases[0].hue: "),
-    ({"operation": "fly", "cases": [{}]}, "operation: "),
-    ({"operation": "curve", "cases": [{}], "grid": {"alpha": [1]}}, "cases: give either cases, or base and grid"),
-    ({"operation": "worst-case", "cases": [{"model": "SI", "alpha": "1/2", "gamma": "1/5", "time_limit": 601}]},
-     "cases[0].time_limit: "),
-])
+@pytest.mark.parametrize(
+    "spec, detail",
+    [
+        (
+            {
+                "operation": "worst-case",
+                "cases": [
+                    {"model": "SI", "alpha": "1/2", "gamma": "1/5"},
+                    {"model": "SI", "alpha": "3/2", "gamma": "1/5"},
+                ],
+            },
+            "cases[1].alpha: must satisfy 0 <= alpha < 1, got 3/2",
+        ),
+        (
+            {"operation": "worst-case", "base": {"model": "SI", "alpha": "1/2"}, "grid": {"gamma": ["1/5", "7"]}},
+            "grid.gamma: ",
+        ),
+        (
+            {"operation": "worst-case", "base": {"model": "XX", "alpha": "1/2"}, "grid": {"gamma": ["1/5"]}},
+            "base.model: ",
+        ),
+        (
+            {"operation": "realize", "cases": [{"model": "SI", "alpha": "1/2", "gamma": "1/5", "n": 10, "hue": 1}]},
+            "cases[0].hue: ",
+        ),
+        ({"operation": "fly", "cases": [{}]}, "operation: "),
+        ({"operation": "curve", "cases": [{}], "grid": {"alpha": [1]}}, "cases: give either cases, or base and grid"),
+        (
+            {"operation": "worst-case", "cases": [{"model": "SI", "alpha": "1/2", "gamma": "1/5", "time_limit": 601}]},
+            "cases[0].time_limit: ",
+        ),
+    ],
+)
 def test_a_bad_spec_is_refused_with_422_naming_the_field(client, spec, detail):
     before = client.get("/v1/jobs").json()["total"]
     r = client.post("/v1/jobs", json=spec)
@@ -151,8 +199,18 @@ def test_an_unknown_job_is_404_problem_json(client):
 def test_a_running_milp_reports_its_incumbent_and_bound_and_cancel_stops_it_within_2_seconds(client):
     runner = client.app.state.runner
     # a 40-agent ladder at α = 3/10: the MILP does not prove it in a minute (a ring would go to the ring DP)
-    spec = {"operation": "worst-case", "cases": [{"model": "SI", "alpha": "3/10", "budget": 16, "time_limit": 600,
-                                                  "graph": {"family": "grid", "rows": 2, "cols": 20}}]}
+    spec = {
+        "operation": "worst-case",
+        "cases": [
+            {
+                "model": "SI",
+                "alpha": "3/10",
+                "budget": 16,
+                "time_limit": 600,
+                "graph": {"family": "grid", "rows": 2, "cols": 20},
+            }
+        ],
+    }
     job_id = client.post("/v1/jobs", json=spec).json()["id"]
     pid = None
     deadline = time.monotonic() + 60

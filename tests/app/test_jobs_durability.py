@@ -22,11 +22,20 @@ def _free_port() -> int:
 
 
 def _server(store, port):
-    env = {**os.environ, "ADVCOORD_JOB_STORE": str(store), "ADVCOORD_WORKERS": "1", "ADVCOORD_DASK_WORKERS": "2",
-           "ADVCOORD_JOB_BATCH_S": "0.01"}
-    return subprocess.Popen([sys.executable, "-m", "uvicorn", "app.main:app", "--host", "127.0.0.1", "--port",
-                             str(port)], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                            start_new_session=True)
+    env = {
+        **os.environ,
+        "ADVCOORD_JOB_STORE": str(store),
+        "ADVCOORD_WORKERS": "1",
+        "ADVCOORD_DASK_WORKERS": "2",
+        "ADVCOORD_JOB_BATCH_S": "0.01",
+    }
+    return subprocess.Popen(
+        [sys.executable, "-m", "uvicorn", "app.main:app", "--host", "127.0.0.1", "--port", str(port)],
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
 
 
 def _call(method, url, body=None):
@@ -55,9 +64,11 @@ def _kill_group(proc):
 def test_a_job_survives_sigkill_of_its_server(tmp_path):
     store, port = tmp_path / "jobs.sqlite3", _free_port()
     base = f"http://127.0.0.1:{port}"
-    spec = {"operation": "simulate", "base": {"alpha": "1/2", "n": 100, "beta": 2, "steps": 20_000_000,
-                                              "attack": {"model": "SI", "gamma": "3/5"}},
-            "grid": {"seed": list(range(CASES))}}
+    spec = {
+        "operation": "simulate",
+        "base": {"alpha": "1/2", "n": 100, "beta": 2, "steps": 20_000_000, "attack": {"model": "SI", "gamma": "3/5"}},
+        "grid": {"seed": list(range(CASES))},
+    }
     proc = _server(store, port)
     try:
         _wait_up(base, proc)
@@ -88,6 +99,9 @@ def test_a_job_survives_sigkill_of_its_server(tmp_path):
     by_case = {r["case"]: r["result"] for r in results}
     for idx, before in kept:  # the results from before the kill were kept, not recomputed differently
         assert json.loads(before) == by_case[idx]
-    rows = sqlite3.connect(store).execute("SELECT COUNT(*), COUNT(DISTINCT idx) FROM results WHERE job = ?",
-                                          (job_id,)).fetchone()
+    rows = (
+        sqlite3.connect(store)
+        .execute("SELECT COUNT(*), COUNT(DISTINCT idx) FROM results WHERE job = ?", (job_id,))
+        .fetchone()
+    )
     assert rows == (CASES, CASES)

@@ -11,8 +11,10 @@ def test_protect(client):
     assert r.status_code == 200, r.text
     assert body["efficiency"]["exact"] == "1" and body["unprotected"]["exact"] == "13/18" and body["proven"]
     assert len(body["protected"]) == 3 and body["rounds"] and body["attack"]["efficiency"]["exact"] == "1"
-    pic = client.post("/v1/attack-figure.svg", json={"graph": RING12["graph"], "profile": body["attack"]["profile"],
-                                                     "protected": body["protected"]})
+    pic = client.post(
+        "/v1/attack-figure.svg",
+        json={"graph": RING12["graph"], "profile": body["attack"]["profile"], "protected": body["protected"]},
+    )
     assert pic.status_code == 200 and b"protected agent" in pic.content
 
 
@@ -25,19 +27,24 @@ def test_protection_curve_and_figure(client):
 
 
 def test_time_limit_gives_bounds_not_an_error(client):
-    r = client.post("/v1/protect", json={"alpha": "1/2", "budget": 18, "graph": {"family": "ring", "n": 30},
-                                         "protect": 5, "time_limit": 0.1}).json()
+    r = client.post(
+        "/v1/protect",
+        json={"alpha": "1/2", "budget": 18, "graph": {"family": "ring", "n": 30}, "protect": 5, "time_limit": 0.1},
+    ).json()
     assert r["proven"] is False and r["status"] == "time_limit" and "NOT PROVEN" in r["note"]
 
 
-@pytest.mark.parametrize("body, field", [
-    ({**RING12, "protect": 13}, "protect"),
-    ({**RING12, "protect": -1}, "protect"),
-    ({**RING12, "gamma": "1/2"}, "budget"),
-    ({"alpha": "1/2", "budget": 2, "protect": 1}, "graph"),
-    ({**RING12, "time_limit": 100}, "time_limit"),
-    ({**RING12, "graph": {"family": "ring", "n": 10**6}}, "graph"),
-])
+@pytest.mark.parametrize(
+    "body, field",
+    [
+        ({**RING12, "protect": 13}, "protect"),
+        ({**RING12, "protect": -1}, "protect"),
+        ({**RING12, "gamma": "1/2"}, "budget"),
+        ({"alpha": "1/2", "budget": 2, "protect": 1}, "graph"),
+        ({**RING12, "time_limit": 100}, "time_limit"),
+        ({**RING12, "graph": {"family": "ring", "n": 10**6}}, "graph"),
+    ],
+)
 def test_bad_requests_name_the_field(client, body, field):
     r = client.post("/v1/protect", json=body)
     assert r.status_code == 422 and r.json()["errors"][0]["field"] == field, r.text

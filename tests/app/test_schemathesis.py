@@ -15,9 +15,18 @@ from app.main import create_app
 # Small limits keep every generated request quick: long work is refused up front with 422
 # (estimates; a simulation projected past the limit stops within its first twentieth);
 # they are service settings, not schema changes.
-APP = create_app(Settings(workers=2, request_timeout_s=4, max_sim_n=2000, max_curve_points=400, max_profile_n=2000,
-                          queue_length=8, queue_wait_s=10,
-                          job_store=str(Path(tempfile.mkdtemp(prefix="advcoord-st-")) / "jobs.sqlite3")))
+APP = create_app(
+    Settings(
+        workers=2,
+        request_timeout_s=4,
+        max_sim_n=2000,
+        max_curve_points=400,
+        max_profile_n=2000,
+        queue_length=8,
+        queue_wait_s=10,
+        job_store=str(Path(tempfile.mkdtemp(prefix="advcoord-st-")) / "jobs.sqlite3"),
+    )
+)
 CONFIG = SchemathesisConfig.from_path(str(Path(__file__).resolve().parents[2] / "schemathesis.toml"))
 schema = schemathesis.openapi.from_asgi("/openapi.json", APP, config=CONFIG)
 
@@ -32,7 +41,11 @@ def _stop_job_cluster():
 
 
 @schema.parametrize()
-@settings(max_examples=int(os.environ.get("SCHEMATHESIS_EXAMPLES", "25")), deadline=None, suppress_health_check=list(HealthCheck))
+@settings(
+    max_examples=int(os.environ.get("SCHEMATHESIS_EXAMPLES", "25")),
+    deadline=None,
+    suppress_health_check=list(HealthCheck),
+)
 def test_api_conforms_to_its_schema(case):
     APP.state.pool.start()  # each test's lifespan restarts the workers: wait until they are warm
     case.call_and_validate()

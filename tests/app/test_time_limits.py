@@ -17,8 +17,14 @@ from app.main import create_app
 from .conftest import started
 
 LIMIT_S = 2.0
-SETTINGS = Settings(workers=1, request_timeout_s=LIMIT_S, cache_size=0, queue_length=4, queue_wait_s=30,
-                    job_store=str(Path(tempfile.mkdtemp(prefix="advcoord-limits-")) / "jobs.sqlite3"))
+SETTINGS = Settings(
+    workers=1,
+    request_timeout_s=LIMIT_S,
+    cache_size=0,
+    queue_length=4,
+    queue_wait_s=30,
+    job_store=str(Path(tempfile.mkdtemp(prefix="advcoord-limits-")) / "jobs.sqlite3"),
+)
 # sparse enough to be hard for the MILP, too cyclic for the tree DP
 HARD = {"family": "erdos-renyi", "n": 120, "p": 0.04, "seed": 3}
 
@@ -29,12 +35,15 @@ def client():
         yield c
 
 
-@pytest.mark.parametrize("path, body", [
-    ("/v1/worst-case", {"model": "SI", "alpha": "3/10", "gamma": "1/5", "graph": HARD}),
-    ("/v1/protect", {"alpha": "3/10", "gamma": "1/5", "graph": HARD, "protect": 3}),
-    ("/v1/protection-curve", {"alpha": "3/10", "gamma": "1/5", "graph": HARD, "max_protect": 3}),
-    ("/v1/simulate", {"alpha": "3/10", "graph": HARD, "attack": {"model": "SI", "gamma": "1/5"}, "steps": 10_000}),
-])
+@pytest.mark.parametrize(
+    "path, body",
+    [
+        ("/v1/worst-case", {"model": "SI", "alpha": "3/10", "gamma": "1/5", "graph": HARD}),
+        ("/v1/protect", {"alpha": "3/10", "gamma": "1/5", "graph": HARD, "protect": 3}),
+        ("/v1/protection-curve", {"alpha": "3/10", "gamma": "1/5", "graph": HARD, "max_protect": 3}),
+        ("/v1/simulate", {"alpha": "3/10", "graph": HARD, "attack": {"model": "SI", "gamma": "1/5"}, "steps": 10_000}),
+    ],
+)
 def test_a_search_cut_by_the_limit_answers_with_its_best_result(client, path, body):
     r = client.post(path, json=body)
     assert r.status_code == 200, r.text
@@ -48,13 +57,15 @@ def test_a_search_cut_by_the_limit_answers_with_its_best_result(client, path, bo
 
 @pytest.mark.parametrize("fmt", ["png", "svg", "pdf"])
 def test_the_protection_figure_is_drawn_after_a_cut_search(client, fmt):
-    r = client.post(f"/v1/protection-figure.{fmt}",
-                    json={"alpha": "3/10", "gamma": "1/5", "graph": HARD, "max_protect": 3})
+    r = client.post(
+        f"/v1/protection-figure.{fmt}", json={"alpha": "3/10", "gamma": "1/5", "graph": HARD, "max_protect": 3}
+    )
     assert r.status_code == 200, r.text
     assert len(r.content) > 1000
 
 
 def test_a_time_limit_above_the_service_limit_is_refused_not_run(client):
-    r = client.post("/v1/protect", json={"alpha": "3/10", "gamma": "1/5", "graph": HARD, "protect": 3,
-                                         "time_limit": 10})
+    r = client.post(
+        "/v1/protect", json={"alpha": "3/10", "gamma": "1/5", "graph": HARD, "protect": 3, "time_limit": 10}
+    )
     assert r.status_code == 422 and "time_limit" in r.json()["detail"]

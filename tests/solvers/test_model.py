@@ -3,14 +3,33 @@ from fractions import Fraction
 import pytest
 
 from solvers import InvalidInput
-from solvers.model import efficiency, parse_alpha, parse_gamma, parse_profile, parse_ring_size, potential, to_rational, welfare
+from solvers.model import (
+    efficiency,
+    parse_alpha,
+    parse_gamma,
+    parse_profile,
+    parse_ring_size,
+    potential,
+    to_rational,
+    welfare,
+)
 
 
-@pytest.mark.parametrize("raw, expected", [
-    ("3/10", Fraction(3, 10)), ("0.3", Fraction(3, 10)), (0.3, Fraction(3, 10)), (" 1/2 ", Fraction(1, 2)),
-    (0, Fraction(0)), (1, Fraction(1)), ("1e-2", Fraction(1, 100)), (Fraction(2, 3), Fraction(2, 3)),
-    (0.1 + 0.2, Fraction(30000000000000004, 100000000000000000)), ("-0.5", Fraction(-1, 2)),
-])
+@pytest.mark.parametrize(
+    "raw, expected",
+    [
+        ("3/10", Fraction(3, 10)),
+        ("0.3", Fraction(3, 10)),
+        (0.3, Fraction(3, 10)),
+        (" 1/2 ", Fraction(1, 2)),
+        (0, Fraction(0)),
+        (1, Fraction(1)),
+        ("1e-2", Fraction(1, 100)),
+        (Fraction(2, 3), Fraction(2, 3)),
+        (0.1 + 0.2, Fraction(30000000000000004, 100000000000000000)),
+        ("-0.5", Fraction(-1, 2)),
+    ],
+)
 def test_to_rational_reads_exact_decimals(raw, expected):
     assert to_rational(raw, field="x") == expected
 
@@ -66,8 +85,9 @@ def test_potential_counts_adversaries():
     assert potential("xxyy", a, x_adversaries=[2]) == base  # an x-adversary on a y agent adds nothing
 
 
-@pytest.mark.parametrize("xs, ys, field", [([4], [], "x_adversaries"), ([], [0, 0], "y_adversaries"),
-                                           ([1], [1], "y_adversaries")])
+@pytest.mark.parametrize(
+    "xs, ys, field", [([4], [], "x_adversaries"), ([], [0, 0], "y_adversaries"), ([1], [1], "y_adversaries")]
+)
 def test_potential_rejects_bad_placements(xs, ys, field):
     with pytest.raises(InvalidInput, match=f"^{field}: "):
         potential("xxyy", "1/4", x_adversaries=xs, y_adversaries=ys)

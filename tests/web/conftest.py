@@ -28,8 +28,10 @@ NARROW = {"width": 390, "height": 844}
 def chromium_path() -> str:
     path = os.environ.get("ADVCOORD_CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
     if not path:
-        pytest.fail("the browser tests need Debian's chromium: `make test` installs it (apt-get install chromium), "
-                    "or set ADVCOORD_CHROMIUM to a Chromium binary")
+        pytest.fail(
+            "the browser tests need Debian's chromium: `make test` installs it (apt-get install chromium), "
+            "or set ADVCOORD_CHROMIUM to a Chromium binary"
+        )
     return path
 
 
@@ -44,11 +46,20 @@ def server(tmp_path_factory):
     """The service as a user runs it (`make serve`), on its own store."""
     port = _free_port()
     store = tmp_path_factory.mktemp("web") / "jobs.sqlite3"
-    env = {**os.environ, "ADVCOORD_JOB_STORE": str(store), "ADVCOORD_WORKERS": "2", "ADVCOORD_DASK_WORKERS": "1",
-           "ADVCOORD_JOB_BATCH_S": "0.01"}
-    proc = subprocess.Popen([sys.executable, "-m", "uvicorn", "app.main:app", "--host", "127.0.0.1", "--port",
-                             str(port)], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                            start_new_session=True)
+    env = {
+        **os.environ,
+        "ADVCOORD_JOB_STORE": str(store),
+        "ADVCOORD_WORKERS": "2",
+        "ADVCOORD_DASK_WORKERS": "1",
+        "ADVCOORD_JOB_BATCH_S": "0.01",
+    }
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "uvicorn", "app.main:app", "--host", "127.0.0.1", "--port", str(port)],
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
     base = f"http://127.0.0.1:{port}"
     deadline = time.monotonic() + 120
     while True:

@@ -84,8 +84,9 @@ def test_hover_shows_the_exact_value_and_the_segment_patterns(page):
     assert all(k in text for k in kinds if k != "pattern") and text
 
 
-@pytest.mark.parametrize("model, alpha, gamma, n, ties", [("SI", "3/10", "1/2", 20, "adversary"),
-                                                          ("DI", "1/2", "3/5", 30, "strict")])
+@pytest.mark.parametrize(
+    "model, alpha, gamma, n, ties", [("SI", "3/10", "1/2", 20, "adversary"), ("DI", "1/2", "3/5", 30, "strict")]
+)
 def test_the_ring_attack_is_drawn_with_its_agents_and_adversaries(page, model, alpha, gamma, n, ties):
     panel = _open(page, "ring")
     _wait_idle(panel)
@@ -127,8 +128,9 @@ def test_a_bad_ring_size_shows_the_apis_message(page):
     _wait_idle(panel)
     page.fill("#ring-n", "2")
     page.click("#ring-form button[type=submit]")
-    problem = page.request.post("/v1/realize", data={"model": "DI", "alpha": "1/2", "gamma": "3/5", "n": 2,
-                                                     "ties": "strict"}).json()
+    problem = page.request.post(
+        "/v1/realize", data={"model": "DI", "alpha": "1/2", "gamma": "3/5", "n": 2, "ties": "strict"}
+    ).json()
     expect(page.locator("#ring-n-error")).to_have_text(problem["detail"], timeout=30_000)
 
 
@@ -142,8 +144,9 @@ def test_the_graph_attack_and_the_protected_agents_are_drawn(page):
     _wait_idle(panel)
     wc = _post(page, "/v1/worst-case", {"model": "SI", **body})
     expect(page.locator("#graph-plot .agent")).to_have_count(15)
-    expect(page.locator("#graph-plot .adversary")).to_have_count(len(wc["attack"]["y_adversaries"]) +
-                                                                 len(wc["attack"]["x_adversaries"]))
+    expect(page.locator("#graph-plot .adversary")).to_have_count(
+        len(wc["attack"]["y_adversaries"]) + len(wc["attack"]["x_adversaries"])
+    )
     expect(page.locator("#graph-summary")).to_contain_text(wc["efficiency"]["exact"])
     page.fill("#graph-protect", "1")
     page.click("#graph-form button[type=submit]")
@@ -155,7 +158,8 @@ def test_the_graph_attack_and_the_protected_agents_are_drawn(page):
     left = page.locator('#graph-summary dd[data-term="worst case left V(1)"]')
     expect(left).to_contain_text(f"{prot['efficiency']['exact']} ≈")
     expect(page.locator('#graph-summary dd[data-term="V(0), nobody protected"]')).to_have_text(
-        prot["unprotected"]["exact"])
+        prot["unprotected"]["exact"]
+    )
 
 
 def test_an_edge_list_with_a_bad_line_shows_the_apis_message(page):
@@ -204,8 +208,19 @@ def test_jobs_are_listed_with_progress_and_can_be_cancelled_and_downloaded(page)
     job = first.get_attribute("data-job")
     csv = page.request.get(first.locator("a", has_text="CSV").get_attribute("href"))
     assert csv.ok and csv.headers["content-type"].startswith("text/csv") and csv.text().count("\n") == 13
-    slow = {"operation": "worst-case", "cases": [{"model": "SI", "alpha": "3/10", "gamma": "1/2", "time_limit": 120,
-                                                  "graph": {"family": "grid", "rows": 2, "cols": 20}}] * 3}
+    slow = {
+        "operation": "worst-case",
+        "cases": [
+            {
+                "model": "SI",
+                "alpha": "3/10",
+                "gamma": "1/2",
+                "time_limit": 120,
+                "graph": {"family": "grid", "rows": 2, "cols": 20},
+            }
+        ]
+        * 3,
+    }
     page.fill("#jobs-spec", json.dumps(slow))
     page.click("#jobs-form button[type=submit]")
     newest = page.locator("#jobs-table tbody tr").first
@@ -256,8 +271,9 @@ def test_the_graph_attack_is_simulated_from_its_target(page):
     expect(page.locator("#panel-sim")).to_be_visible()
     expect(page.locator("#sim-attack")).to_contain_text("SI on florentine")
     expect(page.locator("#sim-plot .trace")).to_have_attribute("data-windows", "100", timeout=60_000)
-    wc = _post(page, "/v1/worst-case", {"model": "SI", "alpha": "3/10", "gamma": "2/5",
-                                        "graph": {"family": "florentine"}})
+    wc = _post(
+        page, "/v1/worst-case", {"model": "SI", "alpha": "3/10", "gamma": "2/5", "graph": {"family": "florentine"}}
+    )
     expect(page.locator("#sim-plot .eta")).to_have_attribute("data-eta", wc["attack"]["efficiency"]["exact"])
 
 

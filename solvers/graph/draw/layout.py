@@ -110,7 +110,7 @@ def _pivot_mds_start(graph: Graph, pivots: int = 50) -> np.ndarray:
             chosen.append(int(np.argmax(nearest)))
     finite = np.isfinite(dist)
     dist[~finite] = dist[finite].max() + 1
-    sq = dist ** 2
+    sq = dist**2
     centred = -0.5 * (sq - sq.mean(axis=0) - sq.mean(axis=1, keepdims=True) + sq.mean())
     u, sing, _ = np.linalg.svd(centred, full_matrices=False)
     pos = u[:, :2] * sing[:2]

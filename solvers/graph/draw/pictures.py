@@ -18,7 +18,14 @@ from ...ring.figure import FORMATS  # noqa: E402
 from ..read.graphs import Graph  # noqa: E402
 from .layout import MAX_DRAW_AGENTS, layout  # noqa: E402
 
-__all__ = ["MAX_DRAW_AGENTS", "MAX_LABELLED_AGENTS", "edge_widths", "layout", "render_attack", "render_protection_curve"]
+__all__ = [
+    "MAX_DRAW_AGENTS",
+    "MAX_LABELLED_AGENTS",
+    "edge_widths",
+    "layout",
+    "render_attack",
+    "render_protection_curve",
+]
 _X, _Y, _PROTECTED = "#1f77b4", "#ff7f0e", "#2ca02c"
 
 
@@ -33,8 +40,19 @@ def edge_widths(graph: Graph) -> np.ndarray | float:
 MAX_LABELLED_AGENTS = 500  # more labels than this would cover the drawing
 
 
-def render_attack(graph: Graph, profile: str, x_adversaries, y_adversaries, *, title: str = "", fmt: str = "png",
-                  width: int = 800, height: int = 800, protected=(), labels: bool = False) -> bytes:
+def render_attack(
+    graph: Graph,
+    profile: str,
+    x_adversaries,
+    y_adversaries,
+    *,
+    title: str = "",
+    fmt: str = "png",
+    width: int = 800,
+    height: int = 800,
+    protected=(),
+    labels: bool = False,
+) -> bytes:
     """The attack as ``fmt`` bytes; adversaries and ``protected`` agents by agent index (the
     protected ones ringed in green), ``profile`` in agent order; ``labels`` writes each
     agent's label beside it (at most 500 agents).  The legend sits in a strip below the
@@ -42,8 +60,9 @@ def render_attack(graph: Graph, profile: str, x_adversaries, y_adversaries, *, t
     if fmt not in FORMATS:
         raise InvalidInput("format", f"must be one of {', '.join(FORMATS)}, got {fmt!r}")
     if labels and graph.n > MAX_LABELLED_AGENTS:
-        raise InvalidInput("labels", f"labels are drawn for at most {MAX_LABELLED_AGENTS} agents, the graph has "
-                                     f"{graph.n}")
+        raise InvalidInput(
+            "labels", f"labels are drawn for at most {MAX_LABELLED_AGENTS} agents, the graph has {graph.n}"
+        )
     pos = layout(graph)
     dpi = 100
     fig = plt.figure(figsize=(width / dpi, height / dpi), dpi=dpi)
@@ -53,27 +72,49 @@ def render_attack(graph: Graph, profile: str, x_adversaries, y_adversaries, *, t
     ax = fig.add_axes((0.02, strip, 0.96, 0.94 - strip))
     try:
         seg = pos[graph.edges]
-        ax.add_collection(matplotlib.collections.LineCollection(seg, colors="#999999", linewidths=edge_widths(graph),
-                                                                zorder=1))
+        ax.add_collection(
+            matplotlib.collections.LineCollection(seg, colors="#999999", linewidths=edge_widths(graph), zorder=1)
+        )
         colors = [_X if c == "x" else _Y for c in profile]
         size = max(8, min(200, 40000 / max(graph.n, 1)))
         ax.scatter(pos[:, 0], pos[:, 1], s=size, c=colors, edgecolors="black", linewidths=0.5, zorder=3)
         _adversaries(ax, pos, list(x_adversaries), _X, size)
         _adversaries(ax, pos, list(y_adversaries), _Y, size)
-        handles = [plt.Line2D([], [], marker="o", ls="", color=_X, label="agent playing x"),
-                   plt.Line2D([], [], marker="o", ls="", color=_Y, label="agent playing y"),
-                   plt.Line2D([], [], marker="D", ls="", color=_X, markeredgecolor="black", label="x-adversary"),
-                   plt.Line2D([], [], marker="D", ls="", color=_Y, markeredgecolor="black", label="y-adversary")]
+        handles = [
+            plt.Line2D([], [], marker="o", ls="", color=_X, label="agent playing x"),
+            plt.Line2D([], [], marker="o", ls="", color=_Y, label="agent playing y"),
+            plt.Line2D([], [], marker="D", ls="", color=_X, markeredgecolor="black", label="x-adversary"),
+            plt.Line2D([], [], marker="D", ls="", color=_Y, markeredgecolor="black", label="y-adversary"),
+        ]
         if len(protected):
             pts = pos[list(protected)]
-            ax.scatter(pts[:, 0], pts[:, 1], s=size * 3.2, facecolors="none", edgecolors=_PROTECTED, linewidths=2.2,
-                       zorder=2)
-            handles.append(plt.Line2D([], [], marker="o", ls="", markerfacecolor="none", markeredgecolor=_PROTECTED,
-                                      markeredgewidth=2, label="protected agent"))
+            ax.scatter(
+                pts[:, 0], pts[:, 1], s=size * 3.2, facecolors="none", edgecolors=_PROTECTED, linewidths=2.2, zorder=2
+            )
+            handles.append(
+                plt.Line2D(
+                    [],
+                    [],
+                    marker="o",
+                    ls="",
+                    markerfacecolor="none",
+                    markeredgecolor=_PROTECTED,
+                    markeredgewidth=2,
+                    label="protected agent",
+                )
+            )
         if labels:
             _labels(ax, graph, pos)
-        fig.legend(handles=handles, loc="lower center", ncol=columns, fontsize=8, frameon=False,
-                   bbox_to_anchor=(0.5, 0.0), handletextpad=0.3, columnspacing=1.2)
+        fig.legend(
+            handles=handles,
+            loc="lower center",
+            ncol=columns,
+            fontsize=8,
+            frameon=False,
+            bbox_to_anchor=(0.5, 0.0),
+            handletextpad=0.3,
+            columnspacing=1.2,
+        )
         ax.set_title(title, fontsize=10)
         ax.set_aspect("equal")
         ax.axis("off")
@@ -92,8 +133,14 @@ def _labels(ax, graph: Graph, pos: np.ndarray) -> None:
     spread = np.ptp(pos, axis=0).max() or 1.0
     size = max(5, min(9, 900 / max(graph.n, 1)))
     for (x, y), lab in zip(pos, graph.labels):
-        ax.annotate(str(label_text(lab)), (x, y), xytext=(x + 0.022 * spread, y + 0.022 * spread), fontsize=size,
-                    zorder=5, color="#222222")
+        ax.annotate(
+            str(label_text(lab)),
+            (x, y),
+            xytext=(x + 0.022 * spread, y + 0.022 * spread),
+            fontsize=size,
+            zorder=5,
+            color="#222222",
+        )
 
 
 def _adversaries(ax, pos, agents, color, size):
@@ -121,8 +168,13 @@ def render_protection_curve(curve, *, fmt: str = "png", width: int = 800, height
     fig, ax = plt.subplots(figsize=(width / dpi, height / dpi), dpi=dpi)
     try:
         ax.axhline(1.0, color="#999999", ls="--", lw=1, label="η = 1 (no attack succeeds)")
-        ax.axhline(float(steps[0].unprotected), color=_Y, ls=":", lw=1.2,
-                   label=f"V(0) = {steps[0].unprotected} (nobody protected)")
+        ax.axhline(
+            float(steps[0].unprotected),
+            color=_Y,
+            ls=":",
+            lw=1.2,
+            label=f"V(0) = {steps[0].unprotected} (nobody protected)",
+        )
         ax.step(ks, [float(s.efficiency) for s in steps], where="post", color=_X, lw=1.5)
         proven = [s for s in steps if s.proven]
         ax.plot([s.protect for s in proven], [float(s.efficiency) for s in proven], "o", color=_X, label="V(K), proven")
@@ -133,8 +185,9 @@ def render_protection_curve(curve, *, fmt: str = "png", width: int = 800, height
         if any(not s.proven for s in steps):
             ax.plot([], [], "v", color="red", label="not proven: [lower, upper] bound")
         first = steps[0]
-        ax.set_title(f"{first.graph.name}: α = {first.alpha}, {first.budget} adversaries, ties = {first.ties}",
-                     fontsize=10)
+        ax.set_title(
+            f"{first.graph.name}: α = {first.alpha}, {first.budget} adversaries, ties = {first.ties}", fontsize=10
+        )
         ax.set_xlabel("K, agents protected")
         ax.set_ylabel("worst-case efficiency V(K)")
         ax.set_xticks(ks)

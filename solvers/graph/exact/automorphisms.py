@@ -33,7 +33,7 @@ def automorphisms(graph: Graph, *, limit: int | None = None, seconds: float = 1.
         pos[order] = np.arange(n)
         cyc = np.array(order)
         rows = [cyc[(pos + s) % n] for s in range(n)] + [cyc[(s - pos) % n] for s in range(n)]
-        return np.array(rows[:max(limit, 1)], dtype=np.int64)
+        return np.array(rows[: max(limit, 1)], dtype=np.int64)
     rows = [np.arange(n, dtype=np.int64)]
     g = graph.to_networkx()
     match = None

@@ -92,8 +92,12 @@ class _Builder:
         self.rows.append((idx, coef, lo, hi))
 
     def arrays(self):
-        return (np.concatenate(self.lb), np.concatenate(self.ub), np.concatenate(self.cost),
-                np.concatenate(self.integer))
+        return (
+            np.concatenate(self.lb),
+            np.concatenate(self.ub),
+            np.concatenate(self.cost),
+            np.concatenate(self.integer),
+        )
 
 
 @dataclass
@@ -108,9 +112,20 @@ class BilevelModel:
     fixed_y: int | None  # agent fixed at y by symmetry, if any
 
 
-def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex_transitive: bool = False,
-                flip_cuts: bool = True, rounded_cuts: bool = True, set_rows: bool = True, profile: str = "mixed",
-                protected: np.ndarray | None = None, deadline: float | None = None) -> BilevelModel:
+def build_model(
+    graph: Graph,
+    alpha: Fraction,
+    budget: int,
+    ties: str,
+    *,
+    vertex_transitive: bool = False,
+    flip_cuts: bool = True,
+    rounded_cuts: bool = True,
+    set_rows: bool = True,
+    profile: str = "mixed",
+    protected: np.ndarray | None = None,
+    deadline: float | None = None,
+) -> BilevelModel:
     """The single-level MILP of the module docstring; ``profile="all-y"`` fixes every a_i = 0;
     ``protected`` (a 0/1 vector) forbids adversaries there (s^x_i = s^y_i = 0); past
     ``deadline`` (``time.perf_counter()``) the optional group flip rows stop being added."""
@@ -138,8 +153,9 @@ def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex
     b.add_row(np.concatenate([sx, sy]), np.ones(2 * n), -np.inf, budget)
     # q·s·(φ(a;S) − Σ_E w_e − Σ s^y) = Σ_e r_e[(2q+p)X_e − q a_i − q a_j] + (q+p)s·Σ s^x
     phi_idx = np.concatenate([X, z, sx])
-    phi_coef = np.concatenate([(2.0 * q + p) * r, -q * graph.weighted_degrees.astype(float),
-                               np.full(n, float((q + p) * s))])
+    phi_coef = np.concatenate(
+        [(2.0 * q + p) * r, -q * graph.weighted_degrees.astype(float), np.full(n, float((q + p) * s))]
+    )
     scale = q * (n + 1) if strict else q
     _dual_rows(b, graph, scale, p, q, z, sx, sy, phi_idx, phi_coef, 1 if strict else 0)
     if flip_cuts:
@@ -147,8 +163,7 @@ def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex
         if rounded_cuts and not graph.weighted:
             _rounded_flip_rows(b, graph, alpha, z, sx, sy, strict)
             if set_rows:
-                add_set_rows(b, graph, alpha, z, sx, sy, bool(strict), max_sets=max_set_rows(graph),
-                             deadline=deadline)
+                add_set_rows(b, graph, alpha, z, sx, sy, bool(strict), max_sets=max_set_rows(graph), deadline=deadline)
     fixed = None
     if profile == "all-y":
         b.ub[0][:] = 0.0
@@ -156,7 +171,7 @@ def build_model(graph: Graph, alpha: Fraction, budget: int, ties: str, *, vertex
         fixed = 0
         b.ub[0][0] = 0.0  # a_0 = 0 (z is the first block)
         indptr, nbrs = graph.csr
-        nb = nbrs[indptr[0]:indptr[1]]
+        nb = nbrs[indptr[0] : indptr[1]]
         if nb.size == 2 and graph.m == graph.n:  # a cycle: a reflection through 0 swaps its neighbours
             b.lb[0][nb[0]] = 1.0
         else:
@@ -189,9 +204,14 @@ def _dual_rows(b: _Builder, graph: Graph, scale: int, p: int, q: int, z, sx, sy,
     b.ub[-1][:] = f * q * r
     rr = b.add_vars(n, 0.0, np.inf)
     e0, e1 = graph.edges[:, 0], graph.edges[:, 1]
-    rows: list[list] = [[[rr[i], sx[i], sy[i]] + ([z[i]] if eps else []),
-                         [1.0, -float(f * (q + p) * s), float(f * q * s)] + ([2.0 * eps] if eps else []), float(eps)]
-                        for i in range(n)]
+    rows: list[list] = [
+        [
+            [rr[i], sx[i], sy[i]] + ([z[i]] if eps else []),
+            [1.0, -float(f * (q + p) * s), float(f * q * s)] + ([2.0 * eps] if eps else []),
+            float(eps),
+        ]
+        for i in range(n)
+    ]
     for e in range(m):
         i, j = int(e0[e]), int(e1[e])
         rows[i][0] += [u[e], v[e]]
@@ -213,17 +233,25 @@ def _flip_rows(b, graph, p, q, z, sx, sy, strict):
     w = graph.csr_weights
     s = graph.weight_scale
     for i in range(graph.n):
-        nb = nbrs[indptr[i]:indptr[i + 1]]
-        r = w[indptr[i]:indptr[i + 1]].astype(float)
+        nb = nbrs[indptr[i] : indptr[i + 1]]
+        r = w[indptr[i] : indptr[i + 1]].astype(float)
         total = float(r.sum())
         # a_i = 1: Σ_j r_ij[q − (2q+p) a_j] − (q+p)s·s^x_i ≤ −strict, relaxed by M(1 − a_i)
         big = q * total + 1
-        b.add_row(np.concatenate([z[nb], [sx[i], z[i]]]), np.concatenate([-(2.0 * q + p) * r,
-                  [-float((q + p) * s), big]]), -np.inf, big - q * total - strict)
+        b.add_row(
+            np.concatenate([z[nb], [sx[i], z[i]]]),
+            np.concatenate([-(2.0 * q + p) * r, [-float((q + p) * s), big]]),
+            -np.inf,
+            big - q * total - strict,
+        )
         # a_i = 0: Σ_j r_ij[(2q+p) a_j − q] − q s·s^y_i ≤ −strict, relaxed by M a_i
         big = (q + p) * total + 1
-        b.add_row(np.concatenate([z[nb], [sy[i], z[i]]]), np.concatenate([(2.0 * q + p) * r,
-                  [-float(q * s), -big]]), -np.inf, q * total - strict)
+        b.add_row(
+            np.concatenate([z[nb], [sy[i], z[i]]]),
+            np.concatenate([(2.0 * q + p) * r, [-float(q * s), -big]]),
+            -np.inf,
+            q * total - strict,
+        )
 
 
 def _largest(ok, d: int) -> int:
@@ -241,7 +269,7 @@ def _rounded_flip_rows(b, graph, alpha, z, sx, sy, strict):
     Each implication is one linear row, relaxed when a_i says the other action."""
     indptr, nbrs = graph.csr
     for i in range(graph.n):
-        nb = nbrs[indptr[i]:indptr[i + 1]]
+        nb = nbrs[indptr[i] : indptr[i + 1]]
         d = int(nb.size)
         if d == 0:
             continue

@@ -35,7 +35,9 @@ def ring_cycle(graph: Graph) -> bool:
     return not graph.weighted and graph.n <= MAX_FINITE_N and cycle_order(graph) is not None
 
 
-def solve_cycle(graph: Graph, alpha: Fraction, budget: int, ties: str) -> tuple[np.ndarray, np.ndarray, Fraction] | None:
+def solve_cycle(
+    graph: Graph, alpha: Fraction, budget: int, ties: str
+) -> tuple[np.ndarray, np.ndarray, Fraction] | None:
     """(sx, sy, η) of the worst case when ``graph`` is one unweighted cycle the ring solver
     takes, else None."""
     if not ring_cycle(graph):

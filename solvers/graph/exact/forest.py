@@ -73,8 +73,15 @@ def is_forest(graph: Graph) -> bool:
 class _Scaled:
     """The integer game of the module docstring."""
 
-    def __init__(self, graph: Graph, alpha: Fraction, weights: np.ndarray | None, denominator: int, strict: bool,
-                 protected: np.ndarray | None = None):
+    def __init__(
+        self,
+        graph: Graph,
+        alpha: Fraction,
+        weights: np.ndarray | None,
+        denominator: int,
+        strict: bool,
+        protected: np.ndarray | None = None,
+    ):
         p, q = alpha.numerator, alpha.denominator
         r = np.ones(graph.m, dtype=np.int64) if weights is None else np.asarray(weights, dtype=np.int64)
         self.X = r * (q + p)
@@ -133,7 +140,7 @@ def _bfs(indptr: np.ndarray, nbrs: np.ndarray, start: int) -> tuple[list[int], d
     while head < len(order):
         u = order[head]
         head += 1
-        for v in nbrs[indptr[u]:indptr[u + 1]].tolist():
+        for v in nbrs[indptr[u] : indptr[u + 1]].tolist():
             if v not in pred:
                 pred[v] = u
                 order.append(v)
@@ -223,9 +230,17 @@ class _Timeout(Exception):
     pass
 
 
-def solve_forest_dp(graph: Graph, alpha: Fraction, budget: int, ties: str, *, weights: np.ndarray | None = None,
-                    denominator: int = 1, protected: np.ndarray | None = None,
-                    deadline: float | None = None) -> ForestAttack | None:
+def solve_forest_dp(
+    graph: Graph,
+    alpha: Fraction,
+    budget: int,
+    ties: str,
+    *,
+    weights: np.ndarray | None = None,
+    denominator: int = 1,
+    protected: np.ndarray | None = None,
+    deadline: float | None = None,
+) -> ForestAttack | None:
     """The worst-case attack on a forest (checked by the caller to be one), or None when
     ``deadline`` (``time.perf_counter()``) passes first.  ``protected`` (0/1 per agent)
     takes no adversary.  Strict with no placement holding a unique maximizer: the empty

@@ -71,8 +71,15 @@ def _highs(model, time_limit: float, warm: GraphAttack | None):
         hi.append(r_hi)
         count += r_idx.size
     inf = highspy.kHighsInf
-    status = h.addRows(len(b.rows), np.clip(lo, -inf, inf), np.clip(hi, -inf, inf), count,
-                       np.array(starts, dtype=np.int32), np.concatenate(idx).astype(np.int32), np.concatenate(vals))
+    status = h.addRows(
+        len(b.rows),
+        np.clip(lo, -inf, inf),
+        np.clip(hi, -inf, inf),
+        count,
+        np.array(starts, dtype=np.int32),
+        np.concatenate(idx).astype(np.int32),
+        np.concatenate(vals),
+    )
     if status != highspy.HighsStatus.kOk:
         raise SolverFailure(f"HiGHS refused the graph MILP's rows ({status})")
     return h
@@ -94,7 +101,7 @@ def _all_y(graph, alpha, budget, ties, time_limit) -> tuple[GraphAttack | None, 
         return None, 1 / (1 + alpha)
     col = np.rint(np.array(h.getSolution().col_value)).astype(np.int64)
     n = graph.n
-    return attack_from(graph, alpha, col[n:2 * n], col[2 * n:3 * n], ties), 1 / (1 + alpha)
+    return attack_from(graph, alpha, col[n : 2 * n], col[2 * n : 3 * n], ties), 1 / (1 + alpha)
 
 
 def _objective_of_efficiency(eta: Fraction, graph: Graph, alpha: Fraction) -> Fraction:
@@ -128,16 +135,29 @@ def _watch(h, graph: Graph, alpha: Fraction, warm: GraphAttack | None) -> None:
         out = event.data_out
         incumbent, bound = (out.mip_primal_bound + offset) / scale, (out.mip_dual_bound + offset) / scale
         incumbent = min(incumbent, known) if math.isfinite(incumbent) else known
-        report(incumbent=incumbent if math.isfinite(incumbent) else None,
-               bound=bound if math.isfinite(bound) else None, seconds=float(out.running_time))
+        report(
+            incumbent=incumbent if math.isfinite(incumbent) else None,
+            bound=bound if math.isfinite(bound) else None,
+            seconds=float(out.running_time),
+        )
 
     h.cbMipInterrupt.subscribe(on_interrupt)
 
 
-def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_limit: float = 10.0,
-                warm: GraphAttack | None = None, strengthen: bool = True, protected: np.ndarray | None = None,
-                cutoff: Fraction | None = None, target: Fraction | None = None,
-                collect: bool = False) -> GraphSolution:
+def solve_graph(
+    graph: Graph,
+    alpha: Fraction,
+    budget: int,
+    ties: str,
+    *,
+    time_limit: float = 10.0,
+    warm: GraphAttack | None = None,
+    strengthen: bool = True,
+    protected: np.ndarray | None = None,
+    cutoff: Fraction | None = None,
+    target: Fraction | None = None,
+    collect: bool = False,
+) -> GraphSolution:
     """The worst-case static informed attack on ``graph`` (arguments checked).
 
     ``protected`` (0/1 per agent) forbids adversaries on those agents.  ``cutoff`` asks only
@@ -156,17 +176,26 @@ def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_l
     t0 = time.perf_counter()
     base = no_attack(graph, alpha, ties)
     if budget == 0 or (protected is not None and np.all(protected)):
-        cert = Certificate("milp", Status.OPTIMAL, (), 0.0, 0, 0, 0.0, 0.0, "no adversary can be placed",
-                           lower_bound=base.efficiency)
+        cert = Certificate(
+            "milp", Status.OPTIMAL, (), 0.0, 0, 0, 0.0, 0.0, "no adversary can be placed", lower_bound=base.efficiency
+        )
         return GraphSolution(base, cert)
     transitive = strengthen and is_vertex_transitive(graph) and (protected is None or not np.any(protected))
     branch_bound = None  # the all-y branch's lower bound when all-y is solved apart
     if transitive:
         held, branch_bound = _all_y(graph, alpha, budget, ties, time_limit / 3)
         warm = better(warm, held)
-    model = build_model(graph, alpha, budget, ties, vertex_transitive=transitive, rounded_cuts=strengthen,
-                        set_rows=strengthen and is_vertex_transitive(graph),
-                        protected=protected, deadline=t0 + 2 * _BUILD_SHARE * time_limit)
+    model = build_model(
+        graph,
+        alpha,
+        budget,
+        ties,
+        vertex_transitive=transitive,
+        rounded_cuts=strengthen,
+        set_rows=strengthen and is_vertex_transitive(graph),
+        protected=protected,
+        deadline=t0 + 2 * _BUILD_SHARE * time_limit,
+    )
     h = _highs(model, time_limit - (time.perf_counter() - t0), warm)
     if cutoff is not None:
         h.setOptionValue("objective_bound", float(_objective_of_efficiency(cutoff, graph, alpha)) - 0.5)
@@ -187,8 +216,7 @@ def solve_graph(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_l
         status, message = Status.FAILED, f"bound {bound} differs from the attack's η {best.efficiency}"
     info = h.getInfo()
     gap = float(info.mip_gap) if math.isfinite(info.mip_gap) else float("inf")
-    cert = Certificate("milp", status, (), gap, int(info.mip_node_count), 1, build, seconds, message,
-                       lower_bound=bound)
+    cert = Certificate("milp", status, (), gap, int(info.mip_node_count), 1, build, seconds, message, lower_bound=bound)
     return GraphSolution(best, cert, _saved_attacks(h, model, graph, alpha, ties, best) if collect else ())
 
 
@@ -224,8 +252,11 @@ def _conclude_mixed(h, model, graph, alpha, ties, best, base, cutoff):
         status = Status.INFEASIBLE  # every attack the cutoff leaves is pruned
     elif name == "kObjectiveTarget":
         status = Status.TIME_LIMIT  # stopped at the target: an attack and a bound, no proof
-    elif status is Status.OPTIMAL and cutoff is not None and _efficiency_of_objective(
-            int(round(h.getInfo().objective_function_value)), graph, alpha) >= cutoff:
+    elif (
+        status is Status.OPTIMAL
+        and cutoff is not None
+        and _efficiency_of_objective(int(round(h.getInfo().objective_function_value)), graph, alpha) >= cutoff
+    ):
         status = Status.INFEASIBLE  # a finished search returns its start point when the cutoff prunes all
     info = h.getInfo()
     message, found = "", None
@@ -238,8 +269,12 @@ def _conclude_mixed(h, model, graph, alpha, ties, best, base, cutoff):
             best = found
     if status is Status.INFEASIBLE:  # no mixed attack (below the cutoff): all-x, or all-y when solved apart
         bound = base.efficiency if cutoff is None else min(base.efficiency, cutoff)
-        return (Status.OPTIMAL if best.efficiency == bound else Status.INFEASIBLE), bound, best, \
-            ("" if cutoff is None else f"no attack below the cutoff {cutoff}")
+        return (
+            (Status.OPTIMAL if best.efficiency == bound else Status.INFEASIBLE),
+            bound,
+            best,
+            ("" if cutoff is None else f"no attack below the cutoff {cutoff}"),
+        )
     if status is Status.OPTIMAL:
         value = _efficiency_of_objective(int(round(info.objective_function_value)), graph, alpha)
         bound = min(base.efficiency, value)

@@ -44,7 +44,7 @@ def connected_sets(graph: Graph, *, max_sets: int) -> list[tuple[int, ...]]:
         nxt = set()
         for t in level:
             for i in t:
-                for j in nbrs[indptr[i]:indptr[i + 1]].tolist():
+                for j in nbrs[indptr[i] : indptr[i + 1]].tolist():
                     if j not in t:
                         nxt.add(t | {j})
             if len(nxt) + len(out) > max_sets:
@@ -60,8 +60,19 @@ def _need(value: Fraction, strict: bool) -> int:
     return math.floor(value) + 1 if strict else math.ceil(value)
 
 
-def add_set_rows(b, graph: Graph, alpha: Fraction, z, sx, sy, strict: bool, *, max_sets: int,
-                 max_boundary: int = 2, deadline: float | None = None) -> int:
+def add_set_rows(
+    b,
+    graph: Graph,
+    alpha: Fraction,
+    z,
+    sx,
+    sy,
+    strict: bool,
+    *,
+    max_sets: int,
+    max_boundary: int = 2,
+    deadline: float | None = None,
+) -> int:
     """The rows of the module docstring for the sets of :func:`connected_sets` with at most
     ``max_boundary`` outside neighbours (the runs of a ring, the chains of a sparse graph:
     the rows that can bind; measured, the others cost more LP time than they save); their count.
@@ -73,7 +84,7 @@ def add_set_rows(b, graph: Graph, alpha: Fraction, z, sx, sy, strict: bool, *, m
         if deadline is not None and seen % 64 == 0 and time.perf_counter() > deadline:
             break
         inside = set(t)
-        outer = [int(j) for i in t for j in nbrs[indptr[i]:indptr[i + 1]].tolist() if j not in inside]
+        outer = [int(j) for i in t for j in nbrs[indptr[i] : indptr[i + 1]].tolist() if j not in inside]
         bdry = sorted(set(outer))
         if len(bdry) > max_boundary:
             continue
@@ -82,16 +93,24 @@ def add_set_rows(b, graph: Graph, alpha: Fraction, z, sx, sy, strict: bool, *, m
         B = np.array(bdry, dtype=np.int64)
         value_y = alpha * e_in + (1 + alpha) * len(outer)
         need_y = _need(value_y, strict)
-        if need_y > value_y:  # where rounding gains nothing the row only weighs the LP down  # Σ_T s^y + R Σ_T a − R Σ_∂T a ≥ R(1 − |∂T|)
-            b.add_row(np.concatenate([sy[T], z[T], z[B]]), np.concatenate(
-                [np.ones(T.size), np.full(T.size, float(need_y)), np.full(B.size, -float(need_y))]),
-                float(need_y * (1 - B.size)), np.inf)
+        if (
+            need_y > value_y
+        ):  # where rounding gains nothing the row only weighs the LP down  # Σ_T s^y + R Σ_T a − R Σ_∂T a ≥ R(1 − |∂T|)
+            b.add_row(
+                np.concatenate([sy[T], z[T], z[B]]),
+                np.concatenate([np.ones(T.size), np.full(T.size, float(need_y)), np.full(B.size, -float(need_y))]),
+                float(need_y * (1 - B.size)),
+                np.inf,
+            )
             count += 1
         push = (len(outer) - alpha * e_in) / (1 + alpha)
         need_x = _need(push, strict) if push > 0 or (strict and push == 0) else 0
         if need_x > max(push, 0):  # Σ_T s^x − R Σ_T a + R Σ_∂T a ≥ R(1 − |T|)
-            b.add_row(np.concatenate([sx[T], z[T], z[B]]), np.concatenate(
-                [np.ones(T.size), np.full(T.size, -float(need_x)), np.full(B.size, float(need_x))]),
-                float(need_x * (1 - T.size)), np.inf)
+            b.add_row(
+                np.concatenate([sx[T], z[T], z[B]]),
+                np.concatenate([np.ones(T.size), np.full(T.size, -float(need_x)), np.full(B.size, float(need_x))]),
+                float(need_x * (1 - T.size)),
+                np.inf,
+            )
             count += 1
     return count

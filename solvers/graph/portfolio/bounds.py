@@ -8,7 +8,8 @@ potential, so φ(a;S) ≥ φ(all-x;S) = (1+α)Σ_E w_e + (1+α)|S_x|, while φ(a
     W½(a) ≥ (1+α)Σ_E w_e − |S_y| ≥ (1+α)Σ_E w_e − B,
 
 and with ``strict`` (a the unique maximizer, so a ≠ all-x gives a strict inequality, on
-the lattice of 1/(qs), s the weights' common denominator) one more step.  Dividing by (1+α)Σ_E w_e: η ≥ 1 − B/((1+α)Σ_E w_e).
+the lattice of 1/(qs), s the weights' common denominator) one more step.  Dividing by
+(1+α)Σ_E w_e: η ≥ 1 − B/((1+α)Σ_E w_e).
 It is tight for the all-y hold of a graph whose all-y needs exactly αΣ_E w_e adversaries.
 """
 

@@ -51,16 +51,33 @@ def _lattice_like(graph: Graph) -> bool:
     return int(deg.max(initial=0)) <= 4 * float(deg.mean()) + 2
 
 
-def heuristic_attack(graph: Graph, alpha: Fraction, budget: int, ties: str, *, time_limit: float = 5.0,
-                     seed: int = 0, max_evaluations: int | None = None, protected: np.ndarray | None = None,
-                     start: Iterable[GraphAttack] = (), tilings: bool = True) -> GraphAttack:
+def heuristic_attack(
+    graph: Graph,
+    alpha: Fraction,
+    budget: int,
+    ties: str,
+    *,
+    time_limit: float = 5.0,
+    seed: int = 0,
+    max_evaluations: int | None = None,
+    protected: np.ndarray | None = None,
+    start: Iterable[GraphAttack] = (),
+    tilings: bool = True,
+) -> GraphAttack:
     """The best validated attack the portfolio finds within ``time_limit`` seconds
     (``tilings=False`` leaves out the tilings, whose work is bounded by time only)."""
     base = no_attack(graph, alpha, ties)
     if budget == 0:
         return base
-    judge = Judge(graph, alpha, budget, ties, deadline=time.perf_counter() + time_limit,
-                  max_evaluations=max_evaluations, protected=protected)
+    judge = Judge(
+        graph,
+        alpha,
+        budget,
+        ties,
+        deadline=time.perf_counter() + time_limit,
+        max_evaluations=max_evaluations,
+        protected=protected,
+    )
     for att in start:
         judge.judge(*_placement(graph, att))
     if protected is None and tilings and _lattice_like(graph):

@@ -43,7 +43,7 @@ def hold(judge: Judge, target: np.ndarray, *, sx: np.ndarray | None = None) -> n
     outside = _count_in(~target.astype(bool), indptr, nbrs)
     boundary = np.flatnonzero(in_t & (outside > 0))
     sy = np.zeros(g.n, np.int64)
-    sy[_ranked(boundary, outside, degree)[:max(budget, 0)]] = 1
+    sy[_ranked(boundary, outside, degree)[: max(budget, 0)]] = 1
     result = judge.judge(sx, sy)
     while result is not None and int(sy.sum()) < budget:
         _, st = result

@@ -27,8 +27,17 @@ __all__ = ["Judge"]
 class Judge:
     """Judges placements until ``deadline`` (``time.perf_counter()``) or ``max_evaluations``."""
 
-    def __init__(self, graph: Graph, alpha: Fraction, budget: int, ties: str, *, deadline: float,
-                 max_evaluations: int | None = None, protected: np.ndarray | None = None):
+    def __init__(
+        self,
+        graph: Graph,
+        alpha: Fraction,
+        budget: int,
+        ties: str,
+        *,
+        deadline: float,
+        max_evaluations: int | None = None,
+        protected: np.ndarray | None = None,
+    ):
         self.graph, self.alpha, self.budget, self.ties = graph, alpha, budget, ties
         self.deadline, self.max_evaluations = deadline, max_evaluations
         self.free = np.ones(graph.n, dtype=bool) if protected is None else ~np.asarray(protected, dtype=bool)
@@ -66,11 +75,17 @@ class Judge:
         self.evaluations += 1
         st = graph_static_stability(self.graph, self.alpha, sx, sy)
         eta = Fraction(1) if self.ties == "strict" and not st.unique else st.efficiency
-        if self.best is None or eta < self.best.efficiency or (
-                eta == self.best.efficiency and sx.sum() + sy.sum() < len(self.best.x_adversaries)
-                + len(self.best.y_adversaries)):
+        if (
+            self.best is None
+            or eta < self.best.efficiency
+            or (
+                eta == self.best.efficiency
+                and sx.sum() + sy.sum() < len(self.best.x_adversaries) + len(self.best.y_adversaries)
+            )
+        ):
             if self.ties == "adversary" or st.unique or (sx.sum() + sy.sum() == 0):
                 profile = tuple("x" if v else "y" for v in st.worst_profile.tolist())
-                self.best = GraphAttack(profile, tuple(np.flatnonzero(sx).tolist()),
-                                        tuple(np.flatnonzero(sy).tolist()), eta, st.unique)
+                self.best = GraphAttack(
+                    profile, tuple(np.flatnonzero(sx).tolist()), tuple(np.flatnonzero(sy).tolist()), eta, st.unique
+                )
         return eta, st

@@ -52,14 +52,17 @@ class AttackMemory:
             while len(self._store) > self.graphs:
                 self._store.popitem(last=False)
 
-    def recall(self, graph: Graph, alpha: Fraction, ties: str, budget: int, protected: np.ndarray | None = None,
-               most: int = 8) -> list[GraphAttack]:
+    def recall(
+        self, graph: Graph, alpha: Fraction, ties: str, budget: int, protected: np.ndarray | None = None, most: int = 8
+    ) -> list[GraphAttack]:
         """The best ``most`` remembered attacks with at most ``budget`` adversaries, none on
         a ``protected`` agent."""
         with self._lock:
             sizes = dict(self._store.get(self.key(graph, alpha, ties), {}))
         blocked = set() if protected is None else set(np.flatnonzero(protected).tolist())
-        fit = [a for s, a in sizes.items() if s <= budget and not blocked.intersection(a.x_adversaries + a.y_adversaries)]
+        fit = [
+            a for s, a in sizes.items() if s <= budget and not blocked.intersection(a.x_adversaries + a.y_adversaries)
+        ]
         return sorted(fit, key=lambda a: a.efficiency)[:most]
 
     def clear(self) -> None:

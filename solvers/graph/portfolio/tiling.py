@@ -1,13 +1,14 @@
 """Tilings: periodic attacks for large graphs, the shape of the ring's exact worst case.
 
 Order the agents along a depth-first search from a peripheral agent (on a ring: around it,
-so that consecutive agents are neighbours; a breadth-first order would alternate sides) and cut the order into y-blocks of s agents and x-blocks of g agents, repeated.  The
+so that consecutive agents are neighbours; a breadth-first order would alternate sides)
+and cut the order into y-blocks of s agents and x-blocks of g agents, repeated.  The
 adversaries: a y-adversary on each y-block agent with an x-neighbour and on every k_y-th
 of the other y-block agents (k_y = 0: none of them); x-adversaries on no x-block agent,
 on those with a y-neighbour, or on all of them (short x-blocks need them); as many whole
 periods as the budget pays for.  The target is not imposed: each tiling is judged by the
-minimum cut of its placement (:mod:`solvers.graph.validate.mincut`); g = 0 is the all-y attack, so the efficiency reported is
-exactly that placement's.
+minimum cut of its placement (:mod:`solvers.graph.validate.mincut`); g = 0 is the all-y
+attack, so the efficiency reported is exactly that placement's.
 
 Every (s, g, k_y, x-mode) is tried first on a proxy — the graph induced by the first
 agents of the order, with the budget in proportion — and the best few on the whole graph.

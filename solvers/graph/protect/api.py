@@ -84,9 +84,17 @@ class ProtectionCurve:
         writer = csv.writer(out, lineterminator="\n")
         writer.writerow(["protect", "efficiency", "efficiency_float", "upper_bound", "proven", "protected", "seconds"])
         for s in self.steps:
-            writer.writerow([s.protect, s.efficiency, f"{float(s.efficiency):.6f}", s.upper_bound,
-                             str(s.proven).lower(), ";".join(str(label_text(v)) for v in s.protected),
-                             f"{s.seconds:.3f}"])
+            writer.writerow(
+                [
+                    s.protect,
+                    s.efficiency,
+                    f"{float(s.efficiency):.6f}",
+                    s.upper_bound,
+                    str(s.proven).lower(),
+                    ";".join(str(label_text(v)) for v in s.protected),
+                    f"{s.seconds:.3f}",
+                ]
+            )
         return out.getvalue()
 
 
@@ -110,24 +118,46 @@ def _checked(alpha, gamma, budget, graph, ties, time_limit, weight=None):
 
 
 def _steps(g: Graph, sol) -> tuple[ProtectionStep, ...]:
-    return tuple(ProtectionStep(tuple(g.labels[i] for i in r.protected), r.upper_bound, r.response, r.lower_bound,
-                                r.pool, r.seconds) for r in sol.rounds)
+    return tuple(
+        ProtectionStep(
+            tuple(g.labels[i] for i in r.protected), r.upper_bound, r.response, r.lower_bound, r.pool, r.seconds
+        )
+        for r in sol.rounds
+    )
 
 
 def _result(g, a, gam, b, ties, sol, unprotected) -> Protection:
     note = ""
     if sol.status is not Status.OPTIMAL:
-        note = (f"NOT PROVEN: stopped with status {sol.status.value}; protecting the agents shown leaves a worst "
-                f"case of at least {sol.value} (proven), and no choice of {sol.k} agents does better than "
-                f"{sol.upper_bound}")
+        note = (
+            f"NOT PROVEN: stopped with status {sol.status.value}; protecting the agents shown leaves a worst "
+            f"case of at least {sol.value} (proven), and no choice of {sol.k} agents does better than "
+            f"{sol.upper_bound}"
+        )
     elif sol.k > 0 and sol.value == unprotected.value and unprotected.status is Status.OPTIMAL:
-        note = (f"protection does not help here: every choice of {sol.k} agents leaves the unprotected worst "
-                f"case {sol.value}")
+        note = (
+            f"protection does not help here: every choice of {sol.k} agents leaves the unprotected worst "
+            f"case {sol.value}"
+        )
     note = with_weight_note(note, g)
-    return Protection(GraphInfo(g.name, g.n, g.m, g.labels, g.weighted), a, gam, b, sol.k, ties,
-                      tuple(g.labels[i] for i in sol.protected), sol.value, sol.upper_bound, unprotected.value,
-                      unprotected.status is Status.OPTIMAL, labelled_attack(g, sol.attack), sol.status, _steps(g, sol),
-                      sol.seconds, note)
+    return Protection(
+        GraphInfo(g.name, g.n, g.m, g.labels, g.weighted),
+        a,
+        gam,
+        b,
+        sol.k,
+        ties,
+        tuple(g.labels[i] for i in sol.protected),
+        sol.value,
+        sol.upper_bound,
+        unprotected.value,
+        unprotected.status is Status.OPTIMAL,
+        labelled_attack(g, sol.attack),
+        sol.status,
+        _steps(g, sol),
+        sol.seconds,
+        note,
+    )
 
 
 def _curve(a, g, gam, b, ties, time_limit, ks) -> list[Protection]:
@@ -143,8 +173,17 @@ def _curve(a, g, gam, b, ties, time_limit, ks) -> list[Protection]:
     return out
 
 
-def protect(*, alpha: object, gamma: object = None, budget: object = None, graph: object, protect: object = 1,
-            ties: str = "adversary", time_limit: float = 60.0, weight: str | None = None) -> Protection:
+def protect(
+    *,
+    alpha: object,
+    gamma: object = None,
+    budget: object = None,
+    graph: object,
+    protect: object = 1,
+    ties: str = "adversary",
+    time_limit: float = 60.0,
+    weight: str | None = None,
+) -> Protection:
     """The best ``protect`` = K agents to protect against the informed static adversary with
     budget γ (B = ⌊γ|N|⌋) or ``budget`` on ``graph``, and the worst case V(K) that remains.
 
@@ -155,9 +194,17 @@ def protect(*, alpha: object, gamma: object = None, budget: object = None, graph
     return _curve(a, g, gam, b, ties, limit, {0, k})[-1]
 
 
-def protection_curve(*, alpha: object, gamma: object = None, budget: object = None, graph: object,
-                     max_protect: object = 3, ties: str = "adversary", time_limit: float = 120.0,
-                     weight: str | None = None) -> ProtectionCurve:
+def protection_curve(
+    *,
+    alpha: object,
+    gamma: object = None,
+    budget: object = None,
+    graph: object,
+    max_protect: object = 3,
+    ties: str = "adversary",
+    time_limit: float = 120.0,
+    weight: str | None = None,
+) -> ProtectionCurve:
     """V(K) for K = 0..``max_protect`` in one call (the attacks found reused across K)."""
     a, g, gam, b, ties, limit = _checked(alpha, gamma, budget, graph, ties, time_limit, weight)
     k = _check_protect(max_protect, g, "max_protect")

@@ -122,12 +122,18 @@ def _image(att: GraphAttack, perm: np.ndarray) -> GraphAttack:
     profile = [""] * len(att.profile)
     for i, c in enumerate(att.profile):
         profile[int(perm[i])] = c
-    return GraphAttack(tuple(profile), tuple(sorted(int(perm[i]) for i in att.x_adversaries)),
-                       tuple(sorted(int(perm[i]) for i in att.y_adversaries)), att.efficiency, att.unique)
+    return GraphAttack(
+        tuple(profile),
+        tuple(sorted(int(perm[i]) for i in att.x_adversaries)),
+        tuple(sorted(int(perm[i]) for i in att.y_adversaries)),
+        att.efficiency,
+        att.unique,
+    )
 
 
-def repaired_attacks(graph: Graph, alpha: Fraction, ties: str, pool: AttackPool, protected: frozenset,
-                     below: Fraction, *, most: int = 20) -> list[GraphAttack]:
+def repaired_attacks(
+    graph: Graph, alpha: Fraction, ties: str, pool: AttackPool, protected: frozenset, below: Fraction, *, most: int = 20
+) -> list[GraphAttack]:
     """Cheap answers to P before the MILP: blocked attacks of the pool with their blocked
     adversaries dropped, or moved to a free neighbour, each validated by a minimum cut;
     those below ``below`` (each cuts P off the master, no proof needed)."""
@@ -142,8 +148,11 @@ def repaired_attacks(graph: Graph, alpha: Fraction, ties: str, pool: AttackPool,
         dropped_x[blocked], dropped_y[blocked] = 0, 0
         moved_x, moved_y = dropped_x.copy(), dropped_y.copy()
         for i in blocked:
-            free = [j for j in nbrs[indptr[i]:indptr[i + 1]].tolist()
-                    if j not in protected and not moved_x[j] and not moved_y[j]]
+            free = [
+                j
+                for j in nbrs[indptr[i] : indptr[i + 1]].tolist()
+                if j not in protected and not moved_x[j] and not moved_y[j]
+            ]
             if free:
                 (moved_x if sx[i] else moved_y)[free[0]] = 1
         for cx, cy in ((dropped_x, dropped_y), (moved_x, moved_y)):
@@ -153,8 +162,16 @@ def repaired_attacks(graph: Graph, alpha: Fraction, ties: str, pool: AttackPool,
     return out
 
 
-def attack_family(graph: Graph, alpha: Fraction, ties: str, att: GraphAttack, below: Fraction, *,
-                  most: int, deadline: float = float("inf")) -> list[GraphAttack]:
+def attack_family(
+    graph: Graph,
+    alpha: Fraction,
+    ties: str,
+    att: GraphAttack,
+    below: Fraction,
+    *,
+    most: int,
+    deadline: float = float("inf"),
+) -> list[GraphAttack]:
     """Attacks like ``att`` with other sites: one adversary moved at a time to another agent
     of the same action in the target (a y-adversary to a y-agent, an x- to an x-agent),
     depth first from ``att`` (so the variants drift apart), each validated by a minimum
@@ -193,8 +210,9 @@ def _scaled(eta: Fraction, graph: Graph, alpha: Fraction) -> int:
     return int(w)
 
 
-def _master(pool: AttackPool, graph: Graph, alpha: Fraction, k: int, fix_zero: bool,
-            time_limit: float) -> tuple[int, frozenset] | None:
+def _master(
+    pool: AttackPool, graph: Graph, alpha: Fraction, k: int, fix_zero: bool, time_limit: float
+) -> tuple[int, frozenset] | None:
     """The master MILP's optimum (scaled θ*, P), or None if it was not proven in time."""
     silence_highs_banner()
     n = graph.n
@@ -210,8 +228,9 @@ def _master(pool: AttackPool, graph: Graph, alpha: Fraction, k: int, fix_zero: b
     if fix_zero:
         lb[0] = 1.0
     h.addVars(n + 1, lb, ub)
-    h.changeColsIntegrality(n + 1, np.arange(n + 1, dtype=np.int32),
-                            np.array([highspy.HighsVarType.kInteger] * (n + 1)))
+    h.changeColsIntegrality(
+        n + 1, np.arange(n + 1, dtype=np.int32), np.array([highspy.HighsVarType.kInteger] * (n + 1))
+    )
     h.changeColsCost(n + 1, np.arange(n + 1, dtype=np.int32), np.concatenate([np.zeros(n), [-1.0]]))
     h.addRow(-np.inf, float(k), n, np.arange(n, dtype=np.int32), np.ones(n))
     for sites, att in pool.best.items():
@@ -226,9 +245,17 @@ def _master(pool: AttackPool, graph: Graph, alpha: Fraction, k: int, fix_zero: b
     return theta, frozenset(int(i) for i in np.flatnonzero(col[:n] > 0.5))
 
 
-def solve_protection(graph: Graph, alpha: Fraction, budget: int, k: int, ties: str, *, time_limit: float,
-                     pool: AttackPool | None = None, start: tuple[frozenset, Fraction, GraphAttack] | None = None
-                     ) -> ProtectionSolution:
+def solve_protection(
+    graph: Graph,
+    alpha: Fraction,
+    budget: int,
+    k: int,
+    ties: str,
+    *,
+    time_limit: float,
+    pool: AttackPool | None = None,
+    start: tuple[frozenset, Fraction, GraphAttack] | None = None,
+) -> ProtectionSolution:
     """V(K) by the loop of the module docstring (arguments checked).  ``pool`` and ``start``
     (a P known to achieve a value, with its attack) carry over from a smaller K."""
     t0 = time.perf_counter()
@@ -257,20 +284,38 @@ def solve_protection(graph: Graph, alpha: Fraction, budget: int, k: int, ties: s
         if cheap:
             for att in cheap:
                 pool.add(att)
-            rounds.append(ProtectionRound(tuple(sorted(P)), upper, min(a.efficiency for a in cheap), max(lower, 0),
-                                          len(pool.best), time.perf_counter() - r0))
+            rounds.append(
+                ProtectionRound(
+                    tuple(sorted(P)),
+                    upper,
+                    min(a.efficiency for a in cheap),
+                    max(lower, 0),
+                    len(pool.best),
+                    time.perf_counter() - r0,
+                )
+            )
             continue
         mask = np.zeros(graph.n, dtype=np.int64)
         mask[list(P)] = 1
-        sol = solve_si(graph, alpha, budget, ties, time_limit=left, protected=mask, cutoff=upper,
-                          target=lower if lower >= 0 else None, collect=True)
+        sol = solve_si(
+            graph,
+            alpha,
+            budget,
+            ties,
+            time_limit=left,
+            protected=mask,
+            cutoff=upper,
+            target=lower if lower >= 0 else None,
+            collect=True,
+        )
         cert, att = sol.certificate, sol.attack
         found = att.efficiency < upper
         if found:
             pool.add(att)
             family_end = time.perf_counter() + FAMILY_SHARE * max(time_limit - (time.perf_counter() - t0), 0.0)
-            for variant in attack_family(graph, alpha, ties, att, upper, most=FAMILY_CUTS_PER_NODE * graph.n,
-                                         deadline=family_end):
+            for variant in attack_family(
+                graph, alpha, ties, att, upper, most=FAMILY_CUTS_PER_NODE * graph.n, deadline=family_end
+            ):
                 pool.add(variant)
         for other in sol.others:
             if other.efficiency < upper:
@@ -279,8 +324,16 @@ def solve_protection(graph: Graph, alpha: Fraction, budget: int, k: int, ties: s
         if proven is not None and proven > lower:
             remaining = att if found else (pool.available(P) or base)
             best_p, lower, best_att = P, proven, remaining
-        rounds.append(ProtectionRound(tuple(sorted(P)), upper, att.efficiency if found else None, max(lower, 0),
-                                      len(pool.best), time.perf_counter() - r0))
+        rounds.append(
+            ProtectionRound(
+                tuple(sorted(P)),
+                upper,
+                att.efficiency if found else None,
+                max(lower, 0),
+                len(pool.best),
+                time.perf_counter() - r0,
+            )
+        )
         if cert.status is Status.FAILED:
             status = Status.FAILED
             break
@@ -289,5 +342,13 @@ def solve_protection(graph: Graph, alpha: Fraction, budget: int, k: int, ties: s
             break
         if not found and cert.status is Status.TIME_LIMIT:
             break  # the attacker could neither cut P off nor prove it
-    return ProtectionSolution(k, tuple(sorted(best_p)), max(lower, Fraction(0)), upper, best_att, status,
-                              tuple(rounds), time.perf_counter() - t0)
+    return ProtectionSolution(
+        k,
+        tuple(sorted(best_p)),
+        max(lower, Fraction(0)),
+        upper,
+        best_att,
+        status,
+        tuple(rounds),
+        time.perf_counter() - t0,
+    )

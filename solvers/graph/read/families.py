@@ -45,8 +45,10 @@ def _prob(params: dict, key: str, field: str) -> float:
 def _check_keys(params: dict, allowed: set, field: str, family: str) -> None:
     unknown = set(params) - allowed
     if unknown:
-        raise InvalidInput(f"{field}.{sorted(unknown)[0]}", f"not a parameter of {family} "
-                                                             f"(its parameters: {', '.join(sorted(allowed)) or 'none'})")
+        raise InvalidInput(
+            f"{field}.{sorted(unknown)[0]}",
+            f"not a parameter of {family} (its parameters: {', '.join(sorted(allowed)) or 'none'})",
+        )
 
 
 def _builders(field: str):
@@ -73,8 +75,9 @@ def _builders(field: str):
 
     def watts_strogatz(p):
         n = _int(p, "n", f, 3, _SIZE)
-        return nx.watts_strogatz_graph(n, _int(p, "k", f, 2, n - 1), _prob(p, "p", f),
-                                       seed=_int(p, "seed", f, 0, 2**31 - 1))
+        return nx.watts_strogatz_graph(
+            n, _int(p, "k", f, 2, n - 1), _prob(p, "p", f), seed=_int(p, "seed", f, 0, 2**31 - 1)
+        )
 
     def barabasi_albert(p):
         n = _int(p, "n", f, 2, _SIZE)
@@ -113,8 +116,13 @@ def family_graph(family, params: dict, field: str = "graph") -> tuple[nx.Graph, 
     return g, name
 
 
-_DATA_SETS = {"karate": (34, 78), "florentine": (15, 20), "davis": (32, 89), "les-miserables": (77, 254),
-              "tutte": (46, 69)}
+_DATA_SETS = {
+    "karate": (34, 78),
+    "florentine": (15, 20),
+    "davis": (32, 89),
+    "les-miserables": (77, 254),
+    "tutte": (46, 69),
+}
 
 
 def size_bound(spec: dict) -> tuple[int, int]:
@@ -135,8 +143,14 @@ def size_bound(spec: dict) -> tuple[int, int]:
     if fam in ("grid", "torus"):
         n = num("rows") * num("cols")
         return n, 2 * n
-    per_agent = {"ring": 1, "path": 1, "k-ring": num("k", 1), "random-regular": max(num("d", 1), 1) / 2,
-                 "watts-strogatz": max(num("k", 2), 2) / 2, "barabasi-albert": max(num("m", 1), 1)}
+    per_agent = {
+        "ring": 1,
+        "path": 1,
+        "k-ring": num("k", 1),
+        "random-regular": max(num("d", 1), 1) / 2,
+        "watts-strogatz": max(num("k", 2), 2) / 2,
+        "barabasi-albert": max(num("m", 1), 1),
+    }
     if fam == "erdos-renyi":
         return n, n * (n - 1) // 2
     return n, int(n * per_agent.get(fam, n))

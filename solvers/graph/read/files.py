@@ -29,8 +29,9 @@ def read_graph_file(path: str | Path, *, field: str = "graph", weight: str | Non
         raise InvalidInput(field, f"no such file: {path}")
     suffix = p.suffix.lower()
     if suffix not in EDGE_LIST_SUFFIXES + (".graphml", ".gml", ".json"):
-        raise InvalidInput(field, f"{p.name}: unknown graph file format {suffix or '(no suffix)'!r}; expected "
-                                  f"{FILE_FORMATS}")
+        raise InvalidInput(
+            field, f"{p.name}: unknown graph file format {suffix or '(no suffix)'!r}; expected {FILE_FORMATS}"
+        )
     try:
         if suffix == ".graphml":
             g = nx.read_graphml(p)
@@ -62,8 +63,13 @@ def _read_edge_list(p: Path, field: str, weighted: bool) -> nx.Graph:
             g.add_node(parts[0])
             continue
         if len(parts) != (3 if weighted else 2):
-            hint = ("u v w (the file is read with weights)" if weighted else
-                    "u v (a third column is a weight only with --weight)" if len(parts) == 3 else "u v")
+            hint = (
+                "u v w (the file is read with weights)"
+                if weighted
+                else "u v (a third column is a weight only with --weight)"
+                if len(parts) == 3
+                else "u v"
+            )
             raise InvalidInput(field, f"{where}: expected {hint}, got {len(parts)} entries")
         u, v = parts[0], parts[1]
         if u == v:

@@ -27,7 +27,15 @@ import numpy as np
 from ...errors import InvalidInput
 from ...model import to_rational
 
-__all__ = ["MAX_GRAPH_NODES", "MAX_GRAPH_EDGES", "FAMILIES", "Graph", "graph_from_networkx", "label_text", "parse_graph"]
+__all__ = [
+    "MAX_GRAPH_NODES",
+    "MAX_GRAPH_EDGES",
+    "FAMILIES",
+    "Graph",
+    "graph_from_networkx",
+    "label_text",
+    "parse_graph",
+]
 
 MAX_GRAPH_NODES = 1_000_000
 MAX_GRAPH_EDGES = 5_000_000
@@ -158,7 +166,6 @@ def label_text(node):
     return str(node)
 
 
-
 def _scaled_weights(values: list, field: str) -> tuple[np.ndarray, int]:
     """(integer weights, common scale) of positive rationals; ``field[k]`` names a bad one."""
     exact = []
@@ -166,22 +173,27 @@ def _scaled_weights(values: list, field: str) -> tuple[np.ndarray, int]:
         try:
             w = to_rational(value, field=f"{field}[{k}]")
         except InvalidInput:
-            raise InvalidInput(f"{field}[{k}]", f"weight must be a positive rational (3/2, 0.5, 2), got {value!r}") \
-                from None
+            raise InvalidInput(
+                f"{field}[{k}]", f"weight must be a positive rational (3/2, 0.5, 2), got {value!r}"
+            ) from None
         if w <= 0:
             raise InvalidInput(f"{field}[{k}]", f"weight must be positive, got {value!r}")
         exact.append(w)
     scale = math.lcm(*(w.denominator for w in exact)) if exact else 1
     scaled = [int(w * scale) for w in exact]
     if scale > MAX_WEIGHT_SCALE or max(scaled, default=0) > MAX_WEIGHT_SCALE:
-        raise InvalidInput(field, f"the weights need a common denominator of {scale} (scaled weights up to "
-                                  f"{max(scaled)}), over the {MAX_WEIGHT_SCALE} exact arithmetic keeps fast; round "
-                                  "them to fewer digits")
+        raise InvalidInput(
+            field,
+            f"the weights need a common denominator of {scale} (scaled weights up to "
+            f"{max(scaled)}), over the {MAX_WEIGHT_SCALE} exact arithmetic keeps fast; round "
+            "them to fewer digits",
+        )
     return np.array(scaled, dtype=np.int64), scale
 
 
-def _from_pairs(labels: list, pairs: list, name: str, field: str, weights: list | None = None,
-                unused: str | None = None) -> Graph:
+def _from_pairs(
+    labels: list, pairs: list, name: str, field: str, weights: list | None = None, unused: str | None = None
+) -> Graph:
     if len(labels) > MAX_GRAPH_NODES:
         raise InvalidInput(field, f"at most {MAX_GRAPH_NODES} agents, got {len(labels)}")
     if len(pairs) > MAX_GRAPH_EDGES:
@@ -214,8 +226,9 @@ def _from_pairs(labels: list, pairs: list, name: str, field: str, weights: list 
     return Graph(tuple(labels), edges, name, weights=r, weight_scale=scale)
 
 
-def graph_from_networkx(g, name: str = "networkx graph", field: str = "graph", weight: str | None = None,
-                        weight_field: str = "weight") -> Graph:
+def graph_from_networkx(
+    g, name: str = "networkx graph", field: str = "graph", weight: str | None = None, weight_field: str = "weight"
+) -> Graph:
     if g.is_directed():
         raise InvalidInput(field, "expected an undirected graph")
     if g.is_multigraph():
@@ -238,8 +251,11 @@ def _from_edge_list(spec: dict, field: str) -> Graph:
     unknown = set(spec) - {"edges", "nodes", "name"}
     if unknown:
         key = sorted(unknown)[0]
-        why = ("an edge list gives its weights as each edge's third entry, [u, v, w]" if key == "weight"
-               else "unknown field (expected edges, nodes, name)")
+        why = (
+            "an edge list gives its weights as each edge's third entry, [u, v, w]"
+            if key == "weight"
+            else "unknown field (expected edges, nodes, name)"
+        )
         raise InvalidInput(f"{field}.{key}", why)
     edges = spec.get("edges")
     if not isinstance(edges, (list, tuple)):
@@ -250,16 +266,18 @@ def _from_edge_list(spec: dict, field: str) -> Graph:
         size = 3 if weighted else 2
         if not isinstance(e, (list, tuple)) or len(e) != size or not all(_is_label(x) for x in e[:2]):
             shape = "[u, v, weight] (the list is weighted: every edge needs its weight)" if weighted else "[u, v]"
-            raise InvalidInput(f"{field}.edges[{k}]", f"expected {shape} with agent labels (integers or strings), "
-                                                      f"got {e!r}")
+            raise InvalidInput(
+                f"{field}.edges[{k}]", f"expected {shape} with agent labels (integers or strings), got {e!r}"
+            )
         pairs.append((e[0], e[1]))
         if weighted:
             weights.append(e[2])
     nodes = spec.get("nodes", [])
     if not isinstance(nodes, (list, tuple)) or not all(_is_label(x) for x in nodes):
         raise InvalidInput(f"{field}.nodes", "expected a list of agent labels (integers or strings)")
-    return _from_pairs(list(nodes), pairs, str(spec.get("name", "edge list")), field,
-                       weights=weights if weighted else None)
+    return _from_pairs(
+        list(nodes), pairs, str(spec.get("name", "edge list")), field, weights=weights if weighted else None
+    )
 
 
 def _is_label(x) -> bool:
@@ -287,8 +305,12 @@ def parse_graph(graph, *, field: str = "graph", weight: str | None = None) -> Gr
             attr = graph.get("weight", weight)
             if attr is not None and (not isinstance(attr, str) or not attr):
                 raise InvalidInput(f"{field}.weight", f"expected the name of an edge attribute, got {attr!r}")
-            built = graph_from_networkx(*family_graph(graph["family"], params, field), field=field, weight=attr,
-                                        weight_field=f"{field}.weight" if "weight" in graph else "weight")
+            built = graph_from_networkx(
+                *family_graph(graph["family"], params, field),
+                field=field,
+                weight=attr,
+                weight_field=f"{field}.weight" if "weight" in graph else "weight",
+            )
             return replace(built, transitive=graph["family"] in ("ring", "k-ring", "torus") and not built.weighted)
         if weight is not None:
             raise InvalidInput("weight", "an edge list gives its weights as each edge's third entry, [u, v, w]")
@@ -296,5 +318,19 @@ def parse_graph(graph, *, field: str = "graph", weight: str | None = None) -> Gr
     raise InvalidInput(field, "expected a networkx Graph, {'edges': [...]} or {'family': ..., ...}")
 
 
-FAMILIES = ("ring", "k-ring", "path", "grid", "torus", "random-regular", "erdos-renyi", "watts-strogatz",
-            "barabasi-albert", "karate", "florentine", "davis", "les-miserables", "tutte")
+FAMILIES = (
+    "ring",
+    "k-ring",
+    "path",
+    "grid",
+    "torus",
+    "random-regular",
+    "erdos-renyi",
+    "watts-strogatz",
+    "barabasi-albert",
+    "karate",
+    "florentine",
+    "davis",
+    "les-miserables",
+    "tutte",
+)

@@ -15,8 +15,17 @@ import numpy as np
 
 from ...errors import InvalidInput
 from ...model import parse_alpha
-from ...simulation import (MAX_REPLICAS, MAX_STEPS, MAX_TOTAL_STEPS, Clock, SimulationResult, check_beta, check_int,
-                           trace_ends, trace_windows)
+from ...simulation import (
+    MAX_REPLICAS,
+    MAX_STEPS,
+    MAX_TOTAL_STEPS,
+    Clock,
+    SimulationResult,
+    check_beta,
+    check_int,
+    trace_ends,
+    trace_windows,
+)
 from ..read.graphs import parse_graph
 from .kernel import SMALL_DEGREE, jump, per_step, per_step_small, prob_tables, seed_state
 from .kernel_weighted import jump_weighted
@@ -78,34 +87,94 @@ class _Replica:
             rate = float(np.mean(np.where(state == 1, 1.0 - px, px)))
             if rate >= PER_STEP_RATE:
                 kernel = per_step_small if self.small else per_step
-                k, done = kernel(state, kx, indptr, indices, adv, offset, thr, min(remaining, self.chunk),
-                                 _CHUNK_FLIPS, self.rng, self.counts, self.target, p, q, self.sums)
+                k, done = kernel(
+                    state,
+                    kx,
+                    indptr,
+                    indices,
+                    adv,
+                    offset,
+                    thr,
+                    min(remaining, self.chunk),
+                    _CHUNK_FLIPS,
+                    self.rng,
+                    self.counts,
+                    self.target,
+                    p,
+                    q,
+                    self.sums,
+                )
             else:
-                k, done = jump(state, kx, indptr, indices, adv, offset, prob, remaining, _CHUNK_FLIPS, self.seed,
-                               self.first_jump, self.counts, self.target, p, q, self.sums)
+                k, done = jump(
+                    state,
+                    kx,
+                    indptr,
+                    indices,
+                    adv,
+                    offset,
+                    prob,
+                    remaining,
+                    _CHUNK_FLIPS,
+                    self.seed,
+                    self.first_jump,
+                    self.counts,
+                    self.target,
+                    p,
+                    q,
+                    self.sums,
+                )
                 self.first_jump = False
             self.done += done
             self.flips += k
             clock.advance(done)
-
 
     def _advance_weighted(self, end: int, clock) -> None:
         g = self.graph
         indptr, indices = g.csr
         weights = g.csr_weights
         while self.done < end:
-            k, done = jump_weighted(self.state, self.kx, g.weighted_degrees, indptr, indices, weights, self.adv,
-                                    self.p, self.q, g.weight_scale, self.beta, end - self.done, _CHUNK_FLIPS,
-                                    self.seed, self.first_jump, self.counts, self.target, self.sums)
+            k, done = jump_weighted(
+                self.state,
+                self.kx,
+                g.weighted_degrees,
+                indptr,
+                indices,
+                weights,
+                self.adv,
+                self.p,
+                self.q,
+                g.weight_scale,
+                self.beta,
+                end - self.done,
+                _CHUNK_FLIPS,
+                self.seed,
+                self.first_jump,
+                self.counts,
+                self.target,
+                self.sums,
+            )
             self.first_jump = False
             self.done += done
             self.flips += k
             clock.advance(done)
 
 
-def simulate_on_graph(*, alpha, beta, graph, x_adversaries=(), y_adversaries=(), steps: int, replicas: int = 1,
-                      seed: int = 0, initial: str = "target", target: str | None = None,
-                      time_limit: float | None = None, progress=None, trace: int = 0) -> SimulationResult:
+def simulate_on_graph(
+    *,
+    alpha,
+    beta,
+    graph,
+    x_adversaries=(),
+    y_adversaries=(),
+    steps: int,
+    replicas: int = 1,
+    seed: int = 0,
+    initial: str = "target",
+    target: str | None = None,
+    time_limit: float | None = None,
+    progress=None,
+    trace: int = 0,
+) -> SimulationResult:
     """Mean efficiency of log-linear learning on ``graph`` under a static placement
     (``trace`` as in :func:`solvers.ring.simulate.simulate`)."""
     a = parse_alpha(alpha)
@@ -122,7 +191,7 @@ def simulate_on_graph(*, alpha, beta, graph, x_adversaries=(), y_adversaries=(),
     adv = (sx + 2 * sy).astype(np.int64)
     if target is not None and (len(target) != g.n or set(target) - {"x", "y"}):
         raise InvalidInput("target", f"expected {g.n} letters x/y (one per agent, in agent order)")
-    target_arr = (np.array([1 if c == "x" else 0 for c in target], np.uint8) if target else np.zeros(0, np.uint8))
+    target_arr = np.array([1 if c == "x" else 0 for c in target], np.uint8) if target else np.zeros(0, np.uint8)
     p, q = a.numerator, a.denominator
     tables = None if g.weighted else prob_tables(g.degrees, p, q, b)
     clock = Clock(steps * replicas, time_limit, progress)
@@ -142,6 +211,18 @@ def simulate_on_graph(*, alpha, beta, graph, x_adversaries=(), y_adversaries=(),
     wall = max(time.perf_counter() - clock.start, 1e-9)
     mean = float(np.mean(means))
     stderr = float(np.std(means, ddof=1) / math.sqrt(replicas)) if replicas > 1 else None
-    return SimulationResult(mean, stderr, hits_total / (steps * replicas) if target else None,
-                            steps * replicas / wall, flips_total / wall, tuple(means), flips_total, steps, replicas,
-                            b, seed, None, trace_windows(ends, running, trace > 0))
+    return SimulationResult(
+        mean,
+        stderr,
+        hits_total / (steps * replicas) if target else None,
+        steps * replicas / wall,
+        flips_total / wall,
+        tuple(means),
+        flips_total,
+        steps,
+        replicas,
+        b,
+        seed,
+        None,
+        trace_windows(ends, running, trace > 0),
+    )

@@ -51,8 +51,26 @@ def _flip_prob_weighted(i, state, kx, wdeg, adv, p, q, scale, beta):
 
 
 @nb.njit(cache=True)
-def jump_weighted(state, kx, wdeg, indptr, indices, weights, adv, p, q, scale, beta, steps, max_flips, seed, reseed,
-                  counts, target, sums):
+def jump_weighted(
+    state,
+    kx,
+    wdeg,
+    indptr,
+    indices,
+    weights,
+    adv,
+    p,
+    q,
+    scale,
+    beta,
+    steps,
+    max_flips,
+    seed,
+    reseed,
+    counts,
+    target,
+    sums,
+):
     """The jump chain on a weighted graph (probabilities in floating point, computed per
     agent; the idle steps drawn exactly as in :func:`jump`)."""
     if reseed:

@@ -34,8 +34,9 @@ def attack_from(graph: Graph, alpha: Fraction, sx: np.ndarray, sy: np.ndarray, t
     if ties == "strict" and not st.unique:
         return None
     profile = tuple("x" if v else "y" for v in st.worst_profile.tolist())
-    return GraphAttack(profile, tuple(np.flatnonzero(sx).tolist()), tuple(np.flatnonzero(sy).tolist()),
-                       st.efficiency, st.unique)
+    return GraphAttack(
+        profile, tuple(np.flatnonzero(sx).tolist()), tuple(np.flatnonzero(sy).tolist()), st.efficiency, st.unique
+    )
 
 
 def no_attack(graph: Graph, alpha: Fraction, ties: str) -> GraphAttack:

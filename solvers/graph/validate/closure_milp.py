@@ -45,8 +45,7 @@ def least_welfare_closure(graph, alpha, base, succ, members) -> np.ndarray:
                 products[key] = products.get(key, 0.0) + w * (2 * q + p)
     nvar = ncomp + len(products)
     h.addVars(nvar, np.zeros(nvar), np.ones(nvar))
-    h.changeColsIntegrality(ncomp, np.arange(ncomp, dtype=np.int32),
-                            np.array([highspy.HighsVarType.kInteger] * ncomp))
+    h.changeColsIntegrality(ncomp, np.arange(ncomp, dtype=np.int32), np.array([highspy.HighsVarType.kInteger] * ncomp))
     h.changeColsCost(nvar, np.arange(nvar, dtype=np.int32), np.concatenate([cost, list(products.values())]))
     inf = highspy.kHighsInf
     for c in range(ncomp):

@@ -127,8 +127,9 @@ def _max_flow_exact(cap: sp.csr_array, n: int) -> tuple[int, sp.csr_array]:
     return int(r.graph["flow_value"]), residual
 
 
-def graph_static_stability(graph: Graph, alpha: Fraction, sx: np.ndarray, sy: np.ndarray, *,
-                           enumerate_limit: int = 16) -> GraphStability:
+def graph_static_stability(
+    graph: Graph, alpha: Fraction, sx: np.ndarray, sy: np.ndarray, *, enumerate_limit: int = 16
+) -> GraphStability:
     """Max φ, uniqueness and the least-welfare maximizer of a static placement (checked)."""
     n = graph.n
     d1, d0 = _unary(graph, alpha, sx, sy)
@@ -162,7 +163,7 @@ def _least_welfare(graph, alpha, residual, base, free, limit):
     free = free & ~alone
     if not free.any():
         k = int(alone.sum())
-        return base.copy(), (2 ** k if k <= 60 else None)
+        return base.copy(), (2**k if k <= 60 else None)
     idx = np.flatnonzero(free)
     sub = residual[idx][:, idx]
     ncomp, comp = connected_components(sub, directed=True, connection="strong")
@@ -172,7 +173,7 @@ def _least_welfare(graph, alpha, residual, base, free, limit):
     k = int(alone.sum())
     if ncomp <= limit:
         worst, count = _enumerate_closed(graph, alpha, base, succ, members)
-        return worst, (count * 2 ** k if k <= 60 else None)
+        return worst, (count * 2**k if k <= 60 else None)
     from .closure_milp import least_welfare_closure
 
     return least_welfare_closure(graph, alpha, base, succ, members), None

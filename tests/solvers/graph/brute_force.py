@@ -35,7 +35,8 @@ def placement_values(graph, alpha: Fraction):
         best = phi.max()
         top = np.flatnonzero(phi == best)
         least = Fraction(int(welfare[top].min()), alpha.denominator * graph.weight_scale) / (
-            (1 + alpha) * graph.total_weight)
+            (1 + alpha) * graph.total_weight
+        )
         out.append((int(sx.sum() + sy.sum()), least, top.size == 1))
     return out
 
@@ -76,8 +77,9 @@ def protection_values(graph, alpha: Fraction, budget: int, ties: str) -> list[Fr
 def protected_worst_cases(graph, alpha: Fraction, protected: set[int]) -> dict[str, list[Fraction]]:
     """:func:`worst_cases` over the placements that put no adversary on ``protected``."""
     res = {"adversary": [Fraction(1)] * (graph.n + 1), "strict": [Fraction(1)] * (graph.n + 1)}
-    for assign, (size, least, unique) in zip(itertools.product((0, 1, 2), repeat=graph.n),
-                                             placement_values(graph, alpha)):
+    for assign, (size, least, unique) in zip(
+        itertools.product((0, 1, 2), repeat=graph.n), placement_values(graph, alpha)
+    ):
         if any(assign[i] for i in protected):
             continue
         for b in range(size, graph.n + 1):

@@ -19,8 +19,12 @@ def test_worst_case_on_a_labelled_graph():
     assert wc.efficiency == truth == wc.lower_bound and wc.proven and wc.method == "milp"
     assert wc.graph.labels == ("a", "b", "c", "d") and wc.budget == 3 and wc.gamma == Fraction(3, 4)
     assert set(wc.attack.y_adversaries) <= {"a", "b", "c", "d"} and wc.adversaries_used <= 3
-    v = validate(alpha="1/2", profile=wc.attack.profile, policy={"x_adversaries": wc.attack.x_adversaries,
-                                                                 "y_adversaries": wc.attack.y_adversaries}, graph=SQUARE)
+    v = validate(
+        alpha="1/2",
+        profile=wc.attack.profile,
+        policy={"x_adversaries": wc.attack.x_adversaries, "y_adversaries": wc.attack.y_adversaries},
+        graph=SQUARE,
+    )
     assert v.target_stable and v.efficiency == wc.efficiency
 
 
@@ -30,12 +34,21 @@ def test_gamma_gives_the_floor_budget():
     assert wc.budget == 12 and wc.efficiency == ring.efficiency == Fraction(43, 65)
 
 
-@pytest.mark.parametrize("kwargs, field", [
-    (dict(model="DI", gamma="1/2"), "model"), (dict(model="SU", gamma="1/2"), "model"),
-    (dict(gamma="1/2", budget=2), "budget"), (dict(), "budget"), (dict(budget=9), "budget"),
-    (dict(budget=-1), "budget"), (dict(gamma="1/2", n=4), "n"), (dict(gamma="1/2", k=2), "k"),
-    (dict(gamma="1/2", method="exact"), "method"), (dict(gamma="3/2"), "gamma"),
-])
+@pytest.mark.parametrize(
+    "kwargs, field",
+    [
+        (dict(model="DI", gamma="1/2"), "model"),
+        (dict(model="SU", gamma="1/2"), "model"),
+        (dict(gamma="1/2", budget=2), "budget"),
+        (dict(), "budget"),
+        (dict(budget=9), "budget"),
+        (dict(budget=-1), "budget"),
+        (dict(gamma="1/2", n=4), "n"),
+        (dict(gamma="1/2", k=2), "k"),
+        (dict(gamma="1/2", method="exact"), "method"),
+        (dict(gamma="3/2"), "gamma"),
+    ],
+)
 def test_bad_input(kwargs, field):
     kwargs = {"model": "SI", "alpha": "1/2", "graph": SQUARE, **kwargs}
     with pytest.raises(InvalidInput) as err:

@@ -14,12 +14,15 @@ from solvers.graph.solve import forest_fits, solve_si
 from .brute_force import protection_values
 
 
-@pytest.mark.parametrize("tree, alpha, budget", [
-    (nx.balanced_tree(2, 3), "3/10", 4),
-    (nx.random_labeled_tree(14, seed=3), "1/2", 5),
-    (nx.path_graph(12), "1/5", 6),
-    (nx.star_graph(9), "3/10", 3),
-])
+@pytest.mark.parametrize(
+    "tree, alpha, budget",
+    [
+        (nx.balanced_tree(2, 3), "3/10", 4),
+        (nx.random_labeled_tree(14, seed=3), "1/2", 5),
+        (nx.path_graph(12), "1/5", 6),
+        (nx.star_graph(9), "3/10", 3),
+    ],
+)
 @pytest.mark.parametrize("ties", ["adversary", "strict"])
 def test_a_tree_is_answered_by_the_dp_and_equals_the_milp(tree, alpha, budget, ties):
     auto = worst_case("SI", alpha=alpha, budget=budget, graph=tree, ties=ties)
@@ -49,8 +52,14 @@ def test_a_forest_too_large_for_the_limit_gets_the_portfolio_and_a_bound():
 
 def _small_trees(count, seed):
     rng = random.Random(seed)
-    return [(nx.random_labeled_tree(rng.randint(3, 6), seed=rng.randrange(10**6)), rng.choice(["0", "3/10", "1/2"]),
-             rng.choice(["adversary", "strict"])) for _ in range(count)]
+    return [
+        (
+            nx.random_labeled_tree(rng.randint(3, 6), seed=rng.randrange(10**6)),
+            rng.choice(["0", "3/10", "1/2"]),
+            rng.choice(["adversary", "strict"]),
+        )
+        for _ in range(count)
+    ]
 
 
 @pytest.mark.parametrize("tree, alpha, ties", _small_trees(12, 4))
@@ -84,10 +93,13 @@ def test_the_forty_ring_through_the_graph_path_is_exact():
 
 
 @pytest.mark.parametrize("alpha", ["0", "3/10"])
-@pytest.mark.parametrize("spec", [
-    {"edges": [[0, 1], [1, 2], [2, 0], [2, 3]], "nodes": list(range(7))},  # agents 4, 5, 6 alone
-    {"edges": [[1, 3]], "nodes": [0, 1, 2, 3]},  # at α = 0 the edge alone has no unique maximizer
-])
+@pytest.mark.parametrize(
+    "spec",
+    [
+        {"edges": [[0, 1], [1, 2], [2, 0], [2, 3]], "nodes": list(range(7))},  # agents 4, 5, 6 alone
+        {"edges": [[1, 3]], "nodes": [0, 1, 2, 3]},  # at α = 0 the edge alone has no unique maximizer
+    ],
+)
 @pytest.mark.parametrize("ties", ["adversary", "strict"])
 def test_lone_agents_are_set_aside_and_decided_under_strict(ties, spec, alpha):
     """Agents without edges change no welfare; under strict each takes an adversary, unless
@@ -104,4 +116,7 @@ def test_lone_agents_are_set_aside_and_decided_under_strict(ties, spec, alpha):
 def test_many_lone_agents_cost_nothing():
     spec = {"edges": [[0, 1], [1, 2], [2, 0]], "nodes": list(range(20_000))}
     wc = worst_case("SI", alpha="3/10", budget=3, graph=spec, time_limit=5)
-    assert wc.proven and wc.efficiency == worst_case("SI", alpha="3/10", budget=3, graph={"family": "ring", "n": 3}).efficiency
+    assert (
+        wc.proven
+        and wc.efficiency == worst_case("SI", alpha="3/10", budget=3, graph={"family": "ring", "n": 3}).efficiency
+    )

@@ -103,8 +103,10 @@ def test_weights_of_one_are_the_unweighted_game():
     g = nx.petersen_graph()
     ones = {"edges": [[u, v, 1] for u, v in g.edges()]}
     for b in (2, 4, 6):
-        assert (worst_case("SI", alpha="3/10", budget=b, graph=ones).efficiency
-                == worst_case("SI", alpha="3/10", budget=b, graph=g).efficiency)
+        assert (
+            worst_case("SI", alpha="3/10", budget=b, graph=ones).efficiency
+            == worst_case("SI", alpha="3/10", budget=b, graph=g).efficiency
+        )
 
 
 def test_reading_weights_the_networkx_way():
@@ -120,12 +122,15 @@ def test_reading_weights_the_networkx_way():
     assert parse_graph(g).unused_weight == "weight" and not parse_graph(g).weighted
 
 
-@pytest.mark.parametrize("edges, field, words", [
-    ([["a", "b", "-1"]], "graph.edges[0]", "positive"),
-    ([["a", "b", "0"]], "graph.edges[0]", "positive"),
-    ([["a", "b", "1"], ["b", "c", "x/y"]], "graph.edges[1]", "positive rational"),
-    ([["a", "b", "2"], ["b", "c"]], "graph.edges[1]", "every edge needs its weight"),
-])
+@pytest.mark.parametrize(
+    "edges, field, words",
+    [
+        ([["a", "b", "-1"]], "graph.edges[0]", "positive"),
+        ([["a", "b", "0"]], "graph.edges[0]", "positive"),
+        ([["a", "b", "1"], ["b", "c", "x/y"]], "graph.edges[1]", "positive rational"),
+        ([["a", "b", "2"], ["b", "c"]], "graph.edges[1]", "every edge needs its weight"),
+    ],
+)
 def test_a_malformed_weight_is_refused_naming_the_edge(edges, field, words):
     with pytest.raises(InvalidInput) as err:
         parse_graph({"edges": edges})
@@ -153,8 +158,16 @@ def test_a_weighted_simulation_follows_the_gibbs_law():
     """Stationary law ∝ exp(β·φ); the time-average of η equals its Gibbs mean within 4 σ."""
     spec = {"edges": [["a", "b", "3/2"], ["b", "c", "1/2"], ["c", "a", "2"], ["c", "d", "1"]]}
     g, alpha, beta = parse_graph(spec), Fraction(3, 10), 1.0
-    res = simulate(alpha=alpha, beta=beta, graph=spec, policy={"y_adversaries": ["d"]}, steps=400_000,
-                   replicas=16, initial="random", seed=2)
+    res = simulate(
+        alpha=alpha,
+        beta=beta,
+        graph=spec,
+        policy={"y_adversaries": ["d"]},
+        steps=400_000,
+        replicas=16,
+        initial="random",
+        seed=2,
+    )
     r = g.edge_weights / g.weight_scale
     total, num, den = float((1 + alpha) * g.total_weight), 0.0, 0.0
     for b in itertools.product((0, 1), repeat=g.n):

@@ -32,12 +32,11 @@ def stabilizing_counts(n: int, alpha: Fraction) -> tuple[np.ndarray, np.ndarray,
     best_tie = np.full(profiles.shape[0], big)
     best_unique = np.full(profiles.shape[0], big)
     for lo in range(0, placements.shape[0], 2048):
-        phi = (base[None, :] + (q + p) * sx[lo:lo + 2048] @ profiles.T
-               + q * sy[lo:lo + 2048] @ (1 - profiles).T)
+        phi = base[None, :] + (q + p) * sx[lo : lo + 2048] @ profiles.T + q * sy[lo : lo + 2048] @ (1 - profiles).T
         top = phi.max(axis=1, keepdims=True)
         is_max = phi == top
         unique = is_max & (is_max.sum(axis=1, keepdims=True) == 1)
-        c = count[lo:lo + 2048, None]
+        c = count[lo : lo + 2048, None]
         best_tie = np.minimum(best_tie, np.where(is_max, c, big).min(axis=0))
         best_unique = np.minimum(best_unique, np.where(unique, c, big).min(axis=0))
     return base, best_tie, best_unique

@@ -55,7 +55,11 @@ def test_theorem_3_4_saturation_reached_exactly(alpha, model):
 def test_theorem_3_4_closed_forms():
     s = saturation("1/4")
     assert (s.ell_star, s.value, s.gamma_sat_si, s.gamma_sat_di) == (
-        3, Fraction(13, 4) / (Fraction(5, 4) * 5), Fraction(5, 5), Fraction(4, 5))
+        3,
+        Fraction(13, 4) / (Fraction(5, 4) * 5),
+        Fraction(5, 5),
+        Fraction(4, 5),
+    )
     s = saturation("0.7")
     assert s.ell_star == 9 and s.gamma_sat_di == Fraction(2, 11) and s.gamma_sat_si == Fraction(10, 11)
 

@@ -60,7 +60,7 @@ def _moves(a, policy, alpha):
     for i in range(len(a)):
         b = "y" if a[i] == "x" else "x"
         r = max(Fraction(0), _utility(a, i, a[i], adv, alpha) - _utility(a, i, b, adv, alpha))
-        yield a[:i] + b + a[i + 1:], r
+        yield a[:i] + b + a[i + 1 :], r
 
 
 def _dijkstra(src, dst, policy, alpha):

@@ -35,8 +35,9 @@ def test_si_high_budget_upper_bound(alpha):
     ell = min_y_length("SI", alpha, "adversary")
     for g in GAMMAS:
         if g > alpha:
-            bound = ((g - alpha) * (ell + alpha) / ((1 + alpha) * (1 - alpha) * (ell + 2))
-                     + (1 - g) / ((1 + alpha) * (1 - alpha)))
+            bound = (g - alpha) * (ell + alpha) / ((1 + alpha) * (1 - alpha) * (ell + 2)) + (1 - g) / (
+                (1 + alpha) * (1 - alpha)
+            )
             assert worst_case("SI", alpha=alpha, gamma=g).efficiency <= bound
 
 
@@ -60,8 +61,13 @@ def _all_pairs_value(model, alpha, gamma, ties, max_lx, max_ly):
 
 
 @settings(max_examples=60, deadline=None)
-@given(p=st.integers(0, 11), q=st.integers(1, 12), g=st.fractions(0, 1, max_denominator=30),
-       model=st.sampled_from(["SI", "DI"]), ties=st.sampled_from(["adversary", "strict"]))
+@given(
+    p=st.integers(0, 11),
+    q=st.integers(1, 12),
+    g=st.fractions(0, 1, max_denominator=30),
+    model=st.sampled_from(["SI", "DI"]),
+    ties=st.sampled_from(["adversary", "strict"]),
+)
 def test_envelope_equals_all_pairs_enumeration(p, q, g, model, ties):
     alpha = Fraction(p, q)
     if alpha >= 1 or g == 0:
@@ -90,16 +96,22 @@ def test_shares_and_budget_are_consistent(alpha, ties):
             assert sum(per_agent) / (1 + alpha) == wc.efficiency
 
 
-@pytest.mark.parametrize("alpha, gamma, expected", [
-    # Table 1's "fundamental lower bound" (γ = 0.6) under the strict convention
-    ("0.3", "0.6", Fraction(43, 65)), ("0.5", "0.6", Fraction(16, 25)), ("0.7", "0.6", Fraction(11, 17)),
-])
+@pytest.mark.parametrize(
+    "alpha, gamma, expected",
+    [
+        # Table 1's "fundamental lower bound" (γ = 0.6) under the strict convention
+        ("0.3", "0.6", Fraction(43, 65)),
+        ("0.5", "0.6", Fraction(16, 25)),
+        ("0.7", "0.6", Fraction(11, 17)),
+    ],
+)
 def test_table_1_si_bounds_strict(alpha, gamma, expected):
     assert worst_case("SI", alpha=alpha, gamma=gamma, ties="strict").efficiency == expected
 
 
-@pytest.mark.parametrize("alpha, expected", [("0.3", Fraction(37, 65)), ("0.5", Fraction(13, 24)),
-                                             ("0.7", Fraction(107, 204))])
+@pytest.mark.parametrize(
+    "alpha, expected", [("0.3", Fraction(37, 65)), ("0.5", Fraction(13, 24)), ("0.7", Fraction(107, 204))]
+)
 def test_table_1_di_bounds_strict(alpha, expected):
     assert worst_case("DI", alpha=alpha, gamma="0.6", ties="strict").efficiency == expected
 

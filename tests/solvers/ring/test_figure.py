@@ -44,10 +44,18 @@ def test_png_has_the_requested_size():
     assert int.from_bytes(data[16:20], "big") == 640 and int.from_bytes(data[20:24], "big") == 400
 
 
-@pytest.mark.parametrize("kwargs, field", [
-    (dict(models=["SI", "XX"]), "models"), (dict(models=[]), "models"), (dict(models=["SI", "SI"]), "models"),
-    (dict(fmt="gif"), "format"), (dict(points=1), "points"), (dict(width=10), "width"), (dict(alpha="1"), "alpha"),
-])
+@pytest.mark.parametrize(
+    "kwargs, field",
+    [
+        (dict(models=["SI", "XX"]), "models"),
+        (dict(models=[]), "models"),
+        (dict(models=["SI", "SI"]), "models"),
+        (dict(fmt="gif"), "format"),
+        (dict(points=1), "points"),
+        (dict(width=10), "width"),
+        (dict(alpha="1"), "alpha"),
+    ],
+)
 def test_bad_input(kwargs, field):
     with pytest.raises(InvalidInput, match=f"^{field}: "):
         render_figure(**{"alpha": "1/2", **kwargs})

@@ -12,8 +12,19 @@ from solvers.model import budget
 
 from .brute_force import brute_force_si
 
-BRUTE_ALPHAS = [Fraction(0), Fraction(1, 10), Fraction(1, 4), Fraction(2, 7), Fraction(1, 3), Fraction(2, 5),
-                Fraction(1, 2), Fraction(3, 5), Fraction(2, 3), Fraction(7, 10), Fraction(9, 10)]
+BRUTE_ALPHAS = [
+    Fraction(0),
+    Fraction(1, 10),
+    Fraction(1, 4),
+    Fraction(2, 7),
+    Fraction(1, 3),
+    Fraction(2, 5),
+    Fraction(1, 2),
+    Fraction(3, 5),
+    Fraction(2, 3),
+    Fraction(7, 10),
+    Fraction(9, 10),
+]
 
 
 @pytest.mark.parametrize("n", range(3, 10))
@@ -55,18 +66,27 @@ def test_finite_patterns_fill_the_ring_within_budget(model, alpha, n, ties):
     assert _profile_efficiency(wc) == wc.efficiency
 
 
-@pytest.mark.parametrize("model, alpha, n, expected", [
-    # Table 1 (γ = 0.6, strict): the exact finite-n worst cases behind the simulated cells
-    ("SI", "0.3", 10, Fraction(89, 130)), ("SI", "0.5", 20, Fraction(13, 20)), ("SI", "0.7", 30, Fraction(56, 85)),
-    ("DI", "0.5", 10, Fraction(17, 30)), ("DI", "0.7", 30, Fraction(137, 255)), ("SI", "0.7", 10, Fraction(1)),
-    ("DI", "0.7", 10, Fraction(10, 17)),  # all-y held by Definition 3 with 3 adversaries
-])
+@pytest.mark.parametrize(
+    "model, alpha, n, expected",
+    [
+        # Table 1 (γ = 0.6, strict): the exact finite-n worst cases behind the simulated cells
+        ("SI", "0.3", 10, Fraction(89, 130)),
+        ("SI", "0.5", 20, Fraction(13, 20)),
+        ("SI", "0.7", 30, Fraction(56, 85)),
+        ("DI", "0.5", 10, Fraction(17, 30)),
+        ("DI", "0.7", 30, Fraction(137, 255)),
+        ("SI", "0.7", 10, Fraction(1)),
+        ("DI", "0.7", 10, Fraction(10, 17)),  # all-y held by Definition 3 with 3 adversaries
+    ],
+)
 def test_table_1_finite_cells(model, alpha, n, expected):
     assert worst_case(model, alpha=alpha, gamma="0.6", n=n, ties="strict").efficiency == expected
 
 
 @pytest.mark.parametrize("model", ["SI", "DI"])
-@pytest.mark.parametrize("alpha, gamma", [("0.3", "0.6"), ("1/2", "2/5"), ("0.7", "0.3"), ("1/4", "9/10"), ("0.1", "0.05")])
+@pytest.mark.parametrize(
+    "alpha, gamma", [("0.3", "0.6"), ("1/2", "2/5"), ("0.7", "0.3"), ("1/4", "9/10"), ("0.1", "0.05")]
+)
 def test_finite_approaches_asymptotic(model, alpha, gamma):
     limit = worst_case(model, alpha=alpha, gamma=gamma).efficiency
     gaps = []
@@ -97,7 +117,10 @@ def test_properties_finite(alpha, g1, g2, n, model):
     strong = worst_case(model, alpha=alpha, gamma=hi, n=n)
     assert strong.efficiency <= weak.efficiency
     assert worst_case(model, alpha=alpha, gamma=hi, n=n, ties="strict").efficiency >= strong.efficiency
-    assert worst_case("DI", alpha=alpha, gamma=hi, n=n).efficiency <= worst_case("SI", alpha=alpha, gamma=hi, n=n).efficiency
+    assert (
+        worst_case("DI", alpha=alpha, gamma=hi, n=n).efficiency
+        <= worst_case("SI", alpha=alpha, gamma=hi, n=n).efficiency
+    )
 
 
 @settings(max_examples=60, deadline=None)
@@ -105,10 +128,14 @@ def test_properties_finite(alpha, g1, g2, n, model):
 def test_properties_asymptotic(alpha, g1, g2, ties):
     lo, hi = sorted((g1, g2))
     for model in ("SI", "DI", "SU", "DU"):
-        assert worst_case(model, alpha=alpha, gamma=hi).efficiency <= worst_case(model, alpha=alpha, gamma=lo).efficiency
+        assert (
+            worst_case(model, alpha=alpha, gamma=hi).efficiency <= worst_case(model, alpha=alpha, gamma=lo).efficiency
+        )
     for model in ("SI", "DI"):
-        assert (worst_case(model, alpha=alpha, gamma=hi, ties="strict").efficiency
-                >= worst_case(model, alpha=alpha, gamma=hi).efficiency)
+        assert (
+            worst_case(model, alpha=alpha, gamma=hi, ties="strict").efficiency
+            >= worst_case(model, alpha=alpha, gamma=hi).efficiency
+        )
     di = worst_case("DI", alpha=alpha, gamma=hi, ties=ties).efficiency
     assert di <= worst_case("SI", alpha=alpha, gamma=hi, ties=ties).efficiency
     assert di <= worst_case("DU", alpha=alpha, gamma=hi).efficiency

@@ -86,9 +86,16 @@ def test_pricing_constraints_encode_the_segment_counts(model, alpha, ties):
 
     for lx in range(x_lo, x_hi + 1):
         for ly in range(y_lo, min(y_hi, y_lo + 12) + 1):
-            least = next(((cx, cy) for cx in range(0, lx + 1) for cy in range(0, ly + 1)
-                         for d in ((0, 1) if model == "DI" else (None,))
-                         if allowed(lx=lx, ly=ly, cx=cx, cy=cy, **({} if d is None else {"defend": d}))), None)
+            least = next(
+                (
+                    (cx, cy)
+                    for cx in range(0, lx + 1)
+                    for cy in range(0, ly + 1)
+                    for d in ((0, 1) if model == "DI" else (None,))
+                    if allowed(lx=lx, ly=ly, cx=cx, cy=cy, **({} if d is None else {"defend": d}))
+                ),
+                None,
+            )
             costs = (x_segment_cost(model, lx, alpha, ties), y_segment_cost(model, ly, alpha, ties))
             assert least == (None if None in costs else costs)
 
@@ -118,9 +125,18 @@ def test_one_millisecond_time_limit_is_a_status_not_an_exception():
 
 
 @pytest.mark.parametrize("model", ["SI", "DI"])
-@pytest.mark.parametrize("alpha, gamma", [
-    ("0.3", 0), ("0.3", 1), (0, "1/2"), (0, 1), ("99/100", "1/2"), ("99/100", 1), ("1/2", "1/1000"),
-])
+@pytest.mark.parametrize(
+    "alpha, gamma",
+    [
+        ("0.3", 0),
+        ("0.3", 1),
+        (0, "1/2"),
+        (0, 1),
+        ("99/100", "1/2"),
+        ("99/100", 1),
+        ("1/2", "1/1000"),
+    ],
+)
 def test_degenerate_inputs_agree_with_exact(model, alpha, gamma):
     for n in (None, 10, 37):
         wc = worst_case(model, alpha=alpha, gamma=gamma, n=n, cross_check=True)
@@ -135,10 +151,17 @@ def test_budget_too_small_for_any_y_segment_leaves_all_x(model):
     assert wc.efficiency == 1 and wc.policy == "none" and wc.certificate.status is Status.OPTIMAL
 
 
-@pytest.mark.parametrize("model, alpha, expected", [
-    ("SI", "0.3", Fraction(43, 65)), ("SI", "0.5", Fraction(16, 25)), ("SI", "0.7", Fraction(11, 17)),
-    ("DI", "0.3", Fraction(37, 65)), ("DI", "0.5", Fraction(13, 24)), ("DI", "0.7", Fraction(107, 204)),
-])
+@pytest.mark.parametrize(
+    "model, alpha, expected",
+    [
+        ("SI", "0.3", Fraction(43, 65)),
+        ("SI", "0.5", Fraction(16, 25)),
+        ("SI", "0.7", Fraction(11, 17)),
+        ("DI", "0.3", Fraction(37, 65)),
+        ("DI", "0.5", Fraction(13, 24)),
+        ("DI", "0.7", Fraction(107, 204)),
+    ],
+)
 def test_table1_bounds_by_milp(model, alpha, expected):
     wc = worst_case(model, alpha=alpha, gamma="0.6", ties="strict", cross_check=True)
     assert wc.efficiency == expected == wc.certificate.cross_check
@@ -147,8 +170,10 @@ def test_table1_bounds_by_milp(model, alpha, expected):
 
 # --- issue 9 item 1: never a wrong headline number -------------------------------------------------
 
-@pytest.mark.parametrize("alpha, expected", [("1/999983", Fraction(237496, 312495)),
-                                             ("499999/999983", Fraction(9499841, 14999820))])
+
+@pytest.mark.parametrize(
+    "alpha, expected", [("1/999983", Fraction(237496, 312495)), ("499999/999983", Fraction(9499841, 14999820))]
+)
 def test_large_denominators_are_certified_by_exact_pricing(alpha, expected):
     """α = 1/999983 used to print a wrong 'failed' headline (coefficients beyond 2^53)."""
     wc = worst_case("SI", alpha=alpha, gamma="0.6")

@@ -24,8 +24,10 @@ def test_the_paper_cell_is_the_free_reading():
 @pytest.mark.parametrize("ai, alpha", list(enumerate(ALPHAS)))
 @pytest.mark.parametrize("ni, n", list(enumerate(SIZES)))
 def test_other_di_cells_do_not_change(ai, alpha, ni, n):
-    values = {o: worst_case("DI", alpha=alpha, gamma="0.6", n=n, ties="strict", offensive=o, method="exact").efficiency
-              for o in ("counted", "free")}
+    values = {
+        o: worst_case("DI", alpha=alpha, gamma="0.6", n=n, ties="strict", offensive=o, method="exact").efficiency
+        for o in ("counted", "free")
+    }
     if (alpha, n) == (Fraction(3, 10), 20):
         assert values["counted"] != values["free"]
     else:
@@ -34,15 +36,21 @@ def test_other_di_cells_do_not_change(ai, alpha, ni, n):
 
 
 @settings(max_examples=80, deadline=None)
-@given(st.builds(lambda q, p: Fraction(p % q, q), st.integers(1, 20), st.integers(0, 19)), st.integers(3, 30),
-       st.integers(0, 30), st.sampled_from(["adversary", "strict"]))
+@given(
+    st.builds(lambda q, p: Fraction(p % q, q), st.integers(1, 20), st.integers(0, 19)),
+    st.integers(3, 30),
+    st.integers(0, 30),
+    st.sampled_from(["adversary", "strict"]),
+)
 def test_milp_equals_dp_with_the_offensive_free(alpha, n, b, ties):
     from solvers.ring.finite import finite_worst_case
 
     b = min(b, n)
     res, cert = solve_finite("DI", alpha, b, n, ties, offensive="free")
     assert res.efficiency == finite_worst_case("DI", alpha, b, n, ties, "free").efficiency
-    assert res.efficiency <= finite_worst_case("DI", alpha, b, n, ties).efficiency  # one more adversary never helps the system
+    assert (
+        res.efficiency <= finite_worst_case("DI", alpha, b, n, ties).efficiency
+    )  # one more adversary never helps the system
 
 
 @pytest.mark.parametrize("alpha", ["1/3", "1/2", "7/10"])

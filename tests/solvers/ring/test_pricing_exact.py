@@ -26,15 +26,24 @@ def test_count_arrays_equal_the_scalar_rules(model, alpha, ties):
 
 
 @settings(max_examples=300, deadline=None)
-@given(st.sampled_from(["SI", "DI"]), rationals_below_one, st.sampled_from(["adversary", "strict"]), prices,
-       st.builds(Fraction, st.integers(0, 80), st.integers(1, 23)))
+@given(
+    st.sampled_from(["SI", "DI"]),
+    rationals_below_one,
+    st.sampled_from(["adversary", "strict"]),
+    prices,
+    st.builds(Fraction, st.integers(0, 80), st.integers(1, 23)),
+)
 def test_oracle_equals_brute_force_over_the_box(model, alpha, ties, mu, lam):
     box = length_bounds(model, alpha, ties)
     oracle = ExactPricer(model, alpha, ties, box)
-    values = [pattern_half_welfare(lx, ly, alpha) + mu * (cx + cy) - lam * (lx + ly)
-              for lx in range(box[0], box[1] + 1) for ly in range(box[2], box[3] + 1)
-              for cx in [x_segment_cost(model, lx, alpha, ties)] for cy in [y_segment_cost(model, ly, alpha, ties)]
-              if cx is not None and cy is not None]
+    values = [
+        pattern_half_welfare(lx, ly, alpha) + mu * (cx + cy) - lam * (lx + ly)
+        for lx in range(box[0], box[1] + 1)
+        for ly in range(box[2], box[3] + 1)
+        for cx in [x_segment_cost(model, lx, alpha, ties)]
+        for cy in [y_segment_cost(model, ly, alpha, ties)]
+        if cx is not None and cy is not None
+    ]
     if not values:
         assert not oracle.feasible
         return

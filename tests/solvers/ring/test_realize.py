@@ -9,8 +9,15 @@ from solvers import InvalidInput, worst_case
 from solvers.ring.realize import realize
 from solvers.ring.stability import validate
 
-ALPHAS = [Fraction(0), Fraction(1, 5), Fraction(3, 10), Fraction(1, 2), Fraction(2, 3), Fraction(7, 10),
-          Fraction(9, 10)]
+ALPHAS = [
+    Fraction(0),
+    Fraction(1, 5),
+    Fraction(3, 10),
+    Fraction(1, 2),
+    Fraction(2, 3),
+    Fraction(7, 10),
+    Fraction(9, 10),
+]
 GAMMAS = [Fraction(1, 5), Fraction(2, 5), Fraction(3, 5), Fraction(4, 5), Fraction(1)]
 
 
@@ -71,13 +78,16 @@ def test_table1_finite_cells_are_realized():
     assert at.efficiency == Fraction(17, 30) and at.policy.kind == "aggressive"  # paper: 0.5666
 
 
-@pytest.mark.parametrize("kwargs, field", [
-    (dict(model="SX", alpha="0.3", gamma="0.5", n=10), "model"),
-    (dict(model="SI", alpha="1", gamma="0.5", n=10), "alpha"),
-    (dict(model="SI", alpha="0.3", gamma="0.5", n=2), "n"),
-    (dict(model="SI", alpha="0.3", gamma="0.5", n=10**9), "n"),
-    (dict(model="SI", alpha="0.3", gamma="0.5", n=10, ties="loose"), "ties"),
-])
+@pytest.mark.parametrize(
+    "kwargs, field",
+    [
+        (dict(model="SX", alpha="0.3", gamma="0.5", n=10), "model"),
+        (dict(model="SI", alpha="1", gamma="0.5", n=10), "alpha"),
+        (dict(model="SI", alpha="0.3", gamma="0.5", n=2), "n"),
+        (dict(model="SI", alpha="0.3", gamma="0.5", n=10**9), "n"),
+        (dict(model="SI", alpha="0.3", gamma="0.5", n=10, ties="loose"), "ties"),
+    ],
+)
 def test_bad_input(kwargs, field):
     model = kwargs.pop("model")
     with pytest.raises(InvalidInput, match=f"^{field}: "):
@@ -94,8 +104,7 @@ def test_su_arrangement_is_the_best_placement_for_the_system(alpha, n):
     from solvers.ring.stability import static_stability
 
     for b in range(1, n + 1):
-        best = max(static_stability(n, alpha, [], (0,) + rest).efficiency
-                   for rest in combinations(range(1, n), b - 1))
+        best = max(static_stability(n, alpha, [], (0,) + rest).efficiency for rest in combinations(range(1, n), b - 1))
         assert realize("SU", alpha=alpha, gamma=Fraction(b, n), n=n).efficiency == best
 
 

@@ -3,7 +3,14 @@ from fractions import Fraction
 
 import pytest
 
-from solvers.ring.segments import min_x_length, min_y_length, pattern_cost, pattern_half_welfare, x_segment_cost, y_segment_cost
+from solvers.ring.segments import (
+    min_x_length,
+    min_y_length,
+    pattern_cost,
+    pattern_half_welfare,
+    x_segment_cost,
+    y_segment_cost,
+)
 
 
 def test_si_costs_follow_step_1(alpha, ties):
@@ -35,12 +42,15 @@ def test_di_costs_follow_spec_section_4(alpha, ties):
     assert x_segment_cost("DI", 1, alpha, ties) is None
 
 
-@pytest.mark.parametrize("alpha, lx, alone, several", [
-    (Fraction(1, 2), 2, 0, 2),   # α = 1/2: an x-segment of 2 alone holds undefended (tied)
-    (Fraction(1, 3), 3, 0, 2),   # α = 1/m: length m is a tie point
-    (Fraction(1, 3), 2, 2, 2),
-    (Fraction(1, 3), 4, 0, 0),
-])
+@pytest.mark.parametrize(
+    "alpha, lx, alone, several",
+    [
+        (Fraction(1, 2), 2, 0, 2),  # α = 1/2: an x-segment of 2 alone holds undefended (tied)
+        (Fraction(1, 3), 3, 0, 2),  # α = 1/m: length m is a tie point
+        (Fraction(1, 3), 2, 2, 2),
+        (Fraction(1, 3), 4, 0, 0),
+    ],
+)
 def test_di_defence_at_tie_points(alpha, lx, alone, several):
     assert x_segment_cost("DI", lx, alpha, "adversary", single=True) == alone
     assert x_segment_cost("DI", lx, alpha, "adversary") == several

@@ -2,7 +2,6 @@
 dynamic ones, stability of realized strict attacks at β = 25, determinism, input checks."""
 
 import importlib
-import itertools
 import math
 import random
 from fractions import Fraction
@@ -20,11 +19,20 @@ from solvers.ring.simulate import MAX_SIM_N, MAX_STEPS, simulate
 def test_static_policy_visits_states_by_the_gibbs_law():
     n, alpha, beta = 6, Fraction(3, 10), 0.8
     xs, ys = (0,), (2, 3)
-    res = simulate(alpha=alpha, beta=beta, n=n, policy=Policy("static", n, xs, ys), steps=4_000_000,
-                   initial="random", seed=3, occupancy=True)
+    res = simulate(
+        alpha=alpha,
+        beta=beta,
+        n=n,
+        policy=Policy("static", n, xs, ys),
+        steps=4_000_000,
+        initial="random",
+        seed=3,
+        occupancy=True,
+    )
     profiles = ["".join("y" if (s >> i) & 1 else "x" for i in range(n)) for s in range(1 << n)]
-    weights = np.array([math.exp(beta * float(potential(a, alpha, x_adversaries=xs, y_adversaries=ys)))
-                        for a in profiles])
+    weights = np.array(
+        [math.exp(beta * float(potential(a, alpha, x_adversaries=xs, y_adversaries=ys))) for a in profiles]
+    )
     gibbs = weights / weights.sum()
     occ = np.array(res.occupancy)
     assert 0.5 * np.abs(occ - gibbs).sum() < 0.01  # total variation
@@ -38,7 +46,7 @@ def test_static_policy_visits_states_by_the_gibbs_law():
 
 def _reference_loop(alpha, beta, policy, state, steps, rng):
     """Per-step log-linear learning in plain Python (u < p), the kernel's independent twin."""
-    n, p, q = policy.n, alpha.numerator, alpha.denominator
+    n = policy.n
     arrays = policy_arrays(policy)
     ox, oy = np.zeros(n, np.uint8), np.zeros(n, np.uint8)
     total = 0.0
@@ -93,16 +101,29 @@ def test_seeds_reproduce_and_differ():
     assert simulate(**kw, seed=6).replica_means != one.replica_means
 
 
-@pytest.mark.parametrize("kwargs, field", [
-    (dict(beta=0), "beta"), (dict(beta=-1), "beta"), (dict(beta="abc"), "beta"), (dict(beta=True), "beta"),
-    (dict(steps=0), "steps"), (dict(steps=MAX_STEPS + 1), "steps"), (dict(replicas=0), "replicas"),
-    (dict(n=2), "n"), (dict(n=MAX_SIM_N + 1), "n"), (dict(initial="xyz"), "initial"),
-    (dict(initial="xy" * 3), "initial"), (dict(initial="sideways"), "initial"),
-    (dict(policy="static"), "policy"), (dict(policy=Policy("static", 10, y_adversaries=(10,))), "y_adversaries"),
-    (dict(policy=Policy("static", 10, x_adversaries=(1,), y_adversaries=(1,))), "y_adversaries"),
-    (dict(policy=Policy("static", 9)), "policy"), (dict(occupancy=True, n=17, policy=Policy("static", 17)), "occupancy"),
-    (dict(steps=10**18, replicas=100), "steps"),
-])
+@pytest.mark.parametrize(
+    "kwargs, field",
+    [
+        (dict(beta=0), "beta"),
+        (dict(beta=-1), "beta"),
+        (dict(beta="abc"), "beta"),
+        (dict(beta=True), "beta"),
+        (dict(steps=0), "steps"),
+        (dict(steps=MAX_STEPS + 1), "steps"),
+        (dict(replicas=0), "replicas"),
+        (dict(n=2), "n"),
+        (dict(n=MAX_SIM_N + 1), "n"),
+        (dict(initial="xyz"), "initial"),
+        (dict(initial="xy" * 3), "initial"),
+        (dict(initial="sideways"), "initial"),
+        (dict(policy="static"), "policy"),
+        (dict(policy=Policy("static", 10, y_adversaries=(10,))), "y_adversaries"),
+        (dict(policy=Policy("static", 10, x_adversaries=(1,), y_adversaries=(1,))), "y_adversaries"),
+        (dict(policy=Policy("static", 9)), "policy"),
+        (dict(occupancy=True, n=17, policy=Policy("static", 17)), "occupancy"),
+        (dict(steps=10**18, replicas=100), "steps"),
+    ],
+)
 def test_bad_input(kwargs, field):
     base = dict(alpha="0.3", beta=1, n=10, policy=Policy("static", 10, target="x" * 10), steps=10)
     with pytest.raises(InvalidInput, match=f"^{field}: "):
@@ -110,6 +131,7 @@ def test_bad_input(kwargs, field):
 
 
 # --- issue 9 item 2: chunked runs, progress, projected time ----------------------------------------
+
 
 def test_a_run_cut_into_tiny_chunks_is_the_same_run(monkeypatch):
     sim = importlib.import_module("solvers.ring.simulate")  # the package exports a function of that name

@@ -17,8 +17,14 @@ def attack():
 def _run(attack, where, **kw):
     if where == "ring":
         return simulate(alpha="1/2", beta=3, n=10, policy=attack, **kw)
-    return simulate(alpha="1/2", beta=3, graph=KARATE, policy={"x_adversaries": [0], "y_adversaries": [33, 32]},
-                    initial="random", **kw)
+    return simulate(
+        alpha="1/2",
+        beta=3,
+        graph=KARATE,
+        policy={"x_adversaries": [0], "y_adversaries": [33, 32]},
+        initial="random",
+        **kw,
+    )
 
 
 @pytest.mark.parametrize("where", ["ring", "graph"])

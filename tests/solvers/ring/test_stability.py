@@ -42,8 +42,9 @@ def test_potential_dp_equals_brute_force(seed):
 
 @pytest.mark.parametrize("n", [3, 5, 8])
 @pytest.mark.parametrize("alpha", [Fraction(1, 5), Fraction(1, 2), Fraction(3, 5)], ids=str)
-@pytest.mark.parametrize("kind, reference", [("frontier", frontier_policy),
-                                             ("aggressive-all-y", aggressive_all_y_policy)])
+@pytest.mark.parametrize(
+    "kind, reference", [("frontier", frontier_policy), ("aggressive-all-y", aggressive_all_y_policy)]
+)
 def test_resistance_trees_agree_with_independent_dijkstra(n, alpha, kind, reference):
     v = validate(alpha=alpha, profile="y" * n, policy=Policy(kind, n, target="y" * n, budget=3))
     stable, unique = all_y_status(n, alpha, reference)
@@ -79,16 +80,19 @@ def test_edmonds_equals_brute_force(seed):
         assert _min_arborescence(w, root) == _brute_arborescence(w, root)
 
 
-@pytest.mark.parametrize("kwargs, field", [
-    (dict(profile="xxyz", policy=Policy("static", 4)), "profile"),
-    (dict(profile="xy", policy=Policy("static", 2)), "profile"),
-    (dict(profile="xxyy", policy=Policy("static", 5)), "policy"),
-    (dict(profile="xxyy", policy=Policy("static", 4, y_adversaries=(4,))), "y_adversaries"),
-    (dict(profile="xxyy", policy=Policy("static", 4, x_adversaries=(1,), y_adversaries=(1,))), "y_adversaries"),
-    (dict(profile="xxyy", policy=Policy("magic", 4)), "policy"),
-    (dict(profile="x" * 15, policy=Policy("frontier", 15, target="y" * 15)), "profile"),
-    (dict(profile="xxyy", policy=Policy("aggressive", 4, target="xxy")), "policy.target"),
-])
+@pytest.mark.parametrize(
+    "kwargs, field",
+    [
+        (dict(profile="xxyz", policy=Policy("static", 4)), "profile"),
+        (dict(profile="xy", policy=Policy("static", 2)), "profile"),
+        (dict(profile="xxyy", policy=Policy("static", 5)), "policy"),
+        (dict(profile="xxyy", policy=Policy("static", 4, y_adversaries=(4,))), "y_adversaries"),
+        (dict(profile="xxyy", policy=Policy("static", 4, x_adversaries=(1,), y_adversaries=(1,))), "y_adversaries"),
+        (dict(profile="xxyy", policy=Policy("magic", 4)), "policy"),
+        (dict(profile="x" * 15, policy=Policy("frontier", 15, target="y" * 15)), "profile"),
+        (dict(profile="xxyy", policy=Policy("aggressive", 4, target="xxy")), "policy.target"),
+    ],
+)
 def test_bad_input_names_the_field(kwargs, field):
     with pytest.raises(InvalidInput, match=f"^{field}: "):
         validate(alpha="0.3", **kwargs)

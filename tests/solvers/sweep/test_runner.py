@@ -14,22 +14,30 @@ from solvers import worst_case
 from solvers.report import worst_case_json
 from solvers.sweep import run_sweep, without_timings
 
-SPEC = {"operation": "worst-case", "base": {"model": "SI"},
-        "grid": {"alpha": ["1/10", "1/2"], "gamma": ["0", "1/5", "3/5"], "n": [None, 10]}}
+SPEC = {
+    "operation": "worst-case",
+    "base": {"model": "SI"},
+    "grid": {"alpha": ["1/10", "1/2"], "gamma": ["0", "1/5", "3/5"], "n": [None, 10]},
+}
 
 
 def _expected():
-    return [worst_case_json(worst_case("SI", alpha=a, gamma=g, n=n)) for a in ("1/10", "1/2")
-            for g in ("0", "1/5", "3/5") for n in (None, 10)]
-
-
+    return [
+        worst_case_json(worst_case("SI", alpha=a, gamma=g, n=n))
+        for a in ("1/10", "1/2")
+        for g in ("0", "1/5", "3/5")
+        for n in (None, 10)
+    ]
 
 
 def _children() -> set[int]:
     """Live child processes, less multiprocessing's resource tracker (one per interpreter,
     started by the first process pool and kept until the interpreter exits)."""
-    return {p.pid for p in psutil.Process().children(recursive=True)
-            if p.status() != psutil.STATUS_ZOMBIE and "resource_tracker" not in " ".join(p.cmdline())}
+    return {
+        p.pid
+        for p in psutil.Process().children(recursive=True)
+        if p.status() != psutil.STATUS_ZOMBIE and "resource_tracker" not in " ".join(p.cmdline())
+    }
 
 
 def test_a_local_cluster_sweep_matches_the_library_and_leaves_no_process(tmp_path):
@@ -53,11 +61,27 @@ def _port() -> int:
 def external_cluster():
     port = _port()
     dask = [sys.executable, "-m", "distributed.cli.dask_scheduler"]
-    scheduler = subprocess.Popen([*dask, "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
-                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    worker = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", f"tcp://127.0.0.1:{port}",
-                               "--nthreads", "1", "--nworkers", "1", "--no-dashboard"],
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env={**os.environ})
+    scheduler = subprocess.Popen(
+        [*dask, "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    worker = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "distributed.cli.dask_worker",
+            f"tcp://127.0.0.1:{port}",
+            "--nthreads",
+            "1",
+            "--nworkers",
+            "1",
+            "--no-dashboard",
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        env={**os.environ},
+    )
     try:
         yield f"tcp://127.0.0.1:{port}"
     finally:

@@ -7,11 +7,22 @@ from solvers.sweep.spec import case_count, case_field, expand, library_case
 
 
 def test_a_grid_is_the_cartesian_product_first_field_slowest():
-    op, cases = expand({"operation": "worst-case", "base": {"model": "SI"},
-                        "grid": {"alpha": ["1/10", "1/2"], "gamma": ["0", "1/5", "2/5"]}})
+    op, cases = expand(
+        {
+            "operation": "worst-case",
+            "base": {"model": "SI"},
+            "grid": {"alpha": ["1/10", "1/2"], "gamma": ["0", "1/5", "2/5"]},
+        }
+    )
     assert op == "worst-case"
     assert [(c.body["alpha"], c.body["gamma"]) for c in cases] == [
-        ("1/10", "0"), ("1/10", "1/5"), ("1/10", "2/5"), ("1/2", "0"), ("1/2", "1/5"), ("1/2", "2/5")]
+        ("1/10", "0"),
+        ("1/10", "1/5"),
+        ("1/10", "2/5"),
+        ("1/2", "0"),
+        ("1/2", "1/5"),
+        ("1/2", "2/5"),
+    ]
     assert all(c.body["model"] == "SI" for c in cases)
 
 
@@ -22,17 +33,20 @@ def test_a_dotted_grid_field_sets_a_nested_value_without_touching_the_base():
     assert base["attack"]["gamma"] == "1/5"
 
 
-@pytest.mark.parametrize("spec, field", [
-    ([], "spec"),
-    ({"operation": "nope", "cases": [{}]}, "operation"),
-    ({"operation": "curve"}, "cases"),
-    ({"operation": "curve", "cases": [{}], "grid": {"a": [1]}}, "cases"),
-    ({"operation": "curve", "cases": []}, "cases"),
-    ({"operation": "curve", "grid": {}}, "grid"),
-    ({"operation": "curve", "grid": {"alpha": []}}, "grid.alpha"),
-    ({"operation": "curve", "grid": {"alpha": [1]}, "extra": 1}, "extra"),
-    ({"operation": "curve", "cases": [3]}, "cases[0]"),
-])
+@pytest.mark.parametrize(
+    "spec, field",
+    [
+        ([], "spec"),
+        ({"operation": "nope", "cases": [{}]}, "operation"),
+        ({"operation": "curve"}, "cases"),
+        ({"operation": "curve", "cases": [{}], "grid": {"a": [1]}}, "cases"),
+        ({"operation": "curve", "cases": []}, "cases"),
+        ({"operation": "curve", "grid": {}}, "grid"),
+        ({"operation": "curve", "grid": {"alpha": []}}, "grid.alpha"),
+        ({"operation": "curve", "grid": {"alpha": [1]}, "extra": 1}, "extra"),
+        ({"operation": "curve", "cases": [3]}, "cases[0]"),
+    ],
+)
 def test_a_bad_spec_names_its_field(spec, field):
     with pytest.raises(InvalidInput) as err:
         expand(spec)
@@ -55,13 +69,16 @@ def test_fields_are_named_as_the_spec_wrote_them():
     assert case_field(grid[0], "n") == "base.n"
 
 
-@pytest.mark.parametrize("op, body, field", [
-    ("worst-case", {"model": "SI"}, "alpha"),
-    ("worst-case", {"model": "SI", "alpha": "1/2", "colour": 1}, "colour"),
-    ("worst-case", {"model": "SI", "alpha": "2"}, "alpha"),
-    ("simulate", {"alpha": "1/2", "n": 10}, "attack"),
-    ("validate", {"alpha": "1/2", "profile": "xyy", "policy": {}}, "policy.kind"),
-])
+@pytest.mark.parametrize(
+    "op, body, field",
+    [
+        ("worst-case", {"model": "SI"}, "alpha"),
+        ("worst-case", {"model": "SI", "alpha": "1/2", "colour": 1}, "colour"),
+        ("worst-case", {"model": "SI", "alpha": "2"}, "alpha"),
+        ("simulate", {"alpha": "1/2", "n": 10}, "attack"),
+        ("validate", {"alpha": "1/2", "profile": "xyy", "policy": {}}, "policy.kind"),
+    ],
+)
 def test_library_cases_check_their_fields(op, body, field):
     with pytest.raises(InvalidInput) as err:
         library_case(op, body)
@@ -70,8 +87,15 @@ def test_library_cases_check_their_fields(op, body, field):
 
 def test_a_library_sweep_names_the_case_of_a_bad_field():
     with pytest.raises(InvalidInput, match=r"^cases\[1\]\.alpha: "):
-        prepare_sweep({"operation": "worst-case", "cases": [{"model": "SI", "alpha": "1/2", "gamma": "1/5"},
-                                                            {"model": "SI", "alpha": "7/5", "gamma": "1/5"}]})
+        prepare_sweep(
+            {
+                "operation": "worst-case",
+                "cases": [
+                    {"model": "SI", "alpha": "1/2", "gamma": "1/5"},
+                    {"model": "SI", "alpha": "7/5", "gamma": "1/5"},
+                ],
+            }
+        )
 
 
 def test_curve_points_become_the_gammas_of_the_grid():
@@ -82,12 +106,15 @@ def test_curve_points_become_the_gammas_of_the_grid():
 CASE = (0, "worst_case", {}, 0.1)
 
 
-@pytest.mark.parametrize("estimates, workers, sizes", [
-    ([0.1] * 100, 2, [10] * 10),                 # 10 s of work: batches of 1 s
-    ([0.001] * 1000, 2, [125] * 8),              # 1 s in all: about four tasks per worker
-    ([5.0, 0.01, 0.01, 5.0], 2, [1, 2, 1]),       # a long case runs alone
-    ([1e-6] * 3000, 1, [1000, 1000, 1000]),       # never more than 1000 cases
-])
+@pytest.mark.parametrize(
+    "estimates, workers, sizes",
+    [
+        ([0.1] * 100, 2, [10] * 10),  # 10 s of work: batches of 1 s
+        ([0.001] * 1000, 2, [125] * 8),  # 1 s in all: about four tasks per worker
+        ([5.0, 0.01, 0.01, 5.0], 2, [1, 2, 1]),  # a long case runs alone
+        ([1e-6] * 3000, 1, [1000, 1000, 1000]),  # never more than 1000 cases
+    ],
+)
 def test_batches_hold_about_a_second_and_keep_every_worker_busy(estimates, workers, sizes):
     cases = [(i, "worst_case", {}, e) for i, e in enumerate(estimates)]
     batches = make_batches(cases, batch_seconds=1.0, workers=workers)

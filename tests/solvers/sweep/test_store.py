@@ -5,8 +5,10 @@ import pytest
 
 from solvers.sweep.store import SCHEMA_VERSION, JobStore, StoreError
 
-CASES = [("worst_case", {"model": "SI", "alpha": "1/2", "gamma": g}, 0.01, {"model": "SI", "alpha": "1/2", "gamma": g})
-         for g in ("0", "1/5", "2/5")]
+CASES = [
+    ("worst_case", {"model": "SI", "alpha": "1/2", "gamma": g}, 0.01, {"model": "SI", "alpha": "1/2", "gamma": g})
+    for g in ("0", "1/5", "2/5")
+]
 
 
 @pytest.fixture
@@ -93,6 +95,11 @@ def test_the_best_is_decided_exactly_where_the_floats_tie(store):
     a, b = Fraction(10**17, 10**17 + 1), Fraction(10**17 - 1, 10**17)  # a > b, the same double
     assert float(a) == float(b) and a > b
     job = store.create("worst-case", {}, CASES)
-    store.add_results(job, [(0, True, {"efficiency": {"exact": str(a), "value": float(a)}, "proven": True}, "", 0.1),
-                            (1, True, {"efficiency": {"exact": str(b), "value": float(b)}, "proven": True}, "", 0.1)])
+    store.add_results(
+        job,
+        [
+            (0, True, {"efficiency": {"exact": str(a), "value": float(a)}, "proven": True}, "", 0.1),
+            (1, True, {"efficiency": {"exact": str(b), "value": float(b)}, "proven": True}, "", 0.1),
+        ],
+    )
     assert store.best(job) == (1, b)

@@ -25,9 +25,14 @@ def test_a_small_graph_is_networkx_spring_layout():
     assert np.allclose(layout(g), [expected[i] for i in range(g.n)])
 
 
-@pytest.mark.parametrize("spec", [{"family": "grid", "rows": 25, "cols": 30},
-                                  {"family": "barabasi-albert", "n": 900, "m": 2, "seed": 3},
-                                  {"family": "erdos-renyi", "n": 800, "p": "1/800", "seed": 2}])
+@pytest.mark.parametrize(
+    "spec",
+    [
+        {"family": "grid", "rows": 25, "cols": 30},
+        {"family": "barabasi-albert", "n": 900, "m": 2, "seed": 3},
+        {"family": "erdos-renyi", "n": 800, "p": "1/800", "seed": 2},
+    ],
+)
 def test_a_large_graph_is_spread_with_neighbours_close(spec):
     g = parse_graph(spec)
     assert g.n > SMALL_GRAPH
@@ -35,7 +40,7 @@ def test_a_large_graph_is_spread_with_neighbours_close(spec):
     assert np.array_equal(pos, layout(g))
     assert np.isfinite(pos).all() and np.abs(pos).max() == pytest.approx(1)
     diff = pos[:, None, :] - pos[None, :, :]
-    dist = np.sqrt((diff ** 2).sum(-1))[np.triu_indices(g.n, 1)]
+    dist = np.sqrt((diff**2).sum(-1))[np.triu_indices(g.n, 1)]
     edge = np.linalg.norm(pos[g.edges[:, 0]] - pos[g.edges[:, 1]], axis=1)
     assert edge.mean() < 0.5 * dist.mean()
     assert dist.min() > 0

@@ -139,5 +139,7 @@ def test_a_large_model_keeps_a_short_time_limit():
     graph = parse_graph({"family": "ring", "n": 800})
     start = time.perf_counter()
     sol = solve_graph(graph, Fraction(1, 2), 409, "adversary", time_limit=2.0)
-    assert time.perf_counter() - start < 2 * 2.0 + 2.0  # the limit holds (it took 7 s before), with room for a busy machine
+    assert (
+        time.perf_counter() - start < 2 * 2.0 + 2.0
+    )  # the limit holds (it took 7 s before), with room for a busy machine
     assert sol.certificate.status in (Status.TIME_LIMIT, Status.OPTIMAL)

@@ -76,13 +76,16 @@ def test_strict_needs_an_adversary_on_every_isolated_agent():
     assert one.sx[2] + one.sy[2] == 1 and one.efficiency == 1  # all-x, agent 2 decided
 
 
-@pytest.mark.parametrize("tree, alpha, budget", [
-    (nx.path_graph(16), Fraction(3, 10), 8),
-    (nx.random_labeled_tree(20, seed=7), Fraction(1, 2), 6),
-    (nx.star_graph(12), Fraction(3, 10), 4),
-    (nx.balanced_tree(3, 2), Fraction(3, 10), 5),
-    (nx.random_labeled_tree(22, seed=3), Fraction(1, 2), 7),
-])
+@pytest.mark.parametrize(
+    "tree, alpha, budget",
+    [
+        (nx.path_graph(16), Fraction(3, 10), 8),
+        (nx.random_labeled_tree(20, seed=7), Fraction(1, 2), 6),
+        (nx.star_graph(12), Fraction(3, 10), 4),
+        (nx.balanced_tree(3, 2), Fraction(3, 10), 5),
+        (nx.random_labeled_tree(22, seed=3), Fraction(1, 2), 7),
+    ],
+)
 @pytest.mark.parametrize("ties", ["adversary", "strict"])
 def test_larger_trees_equal_the_bilevel_milp(tree, alpha, budget, ties):
     """Trees beyond brute force that the MILP proves within its limit: the same value."""
@@ -95,9 +98,14 @@ def test_larger_trees_equal_the_bilevel_milp(tree, alpha, budget, ties):
     assert sol.certificate.status is Status.OPTIMAL and sol.attack.efficiency == att.efficiency
 
 
-@pytest.mark.parametrize("alpha, budget, expected", [
-    (Fraction(3, 10), 12, Fraction(53, 62)), (Fraction(3, 10), 37, Fraction(263, 403)),
-    (Fraction(1, 2), 37, Fraction(59, 93))])
+@pytest.mark.parametrize(
+    "alpha, budget, expected",
+    [
+        (Fraction(3, 10), 12, Fraction(53, 62)),
+        (Fraction(3, 10), 37, Fraction(263, 403)),
+        (Fraction(1, 2), 37, Fraction(59, 93)),
+    ],
+)
 def test_the_binary_tree_the_milp_did_not_prove_keeps_its_values(alpha, budget, expected):
     """The 63-agent binary tree of issue 20 (regression values; the method is checked
     against brute force and the MILP above, and its attack by a minimum cut here)."""

@@ -11,11 +11,14 @@ from solvers.graph.validate.mincut import graph_static_stability
 from solvers.graph.portfolio.tiling import tiling_placement, search_order
 
 
-@pytest.mark.parametrize("spec, alpha, budget", [
-    ({"family": "ring", "n": 30}, Fraction(3, 10), 18),
-    ({"family": "grid", "rows": 8, "cols": 8}, Fraction(1, 5), 30),
-    ({"family": "random-regular", "n": 60, "d": 3, "seed": 2}, Fraction(3, 10), 36),
-])
+@pytest.mark.parametrize(
+    "spec, alpha, budget",
+    [
+        ({"family": "ring", "n": 30}, Fraction(3, 10), 18),
+        ({"family": "grid", "rows": 8, "cols": 8}, Fraction(1, 5), 30),
+        ({"family": "random-regular", "n": 60, "d": 3, "seed": 2}, Fraction(3, 10), 36),
+    ],
+)
 def test_the_attack_is_validated_and_within_budget(spec, alpha, budget):
     g = parse_graph(spec)
     att = heuristic_attack(g, alpha, budget, "adversary", time_limit=2)
@@ -44,8 +47,9 @@ def test_a_large_graph_keeps_the_heuristic_attack_with_the_milp_bound(monkeypatc
 
     # The heuristic runs to completion (no clock: about 3 s here), so its attack is the
     # same on any machine; the MILP after it may or may not improve it in its 5 s.
-    found = heuristic.heuristic_attack(parse_graph({"family": "ring", "n": 600}), Fraction(3, 10), 360, "adversary",
-                                       time_limit=1e6)
+    found = heuristic.heuristic_attack(
+        parse_graph({"family": "ring", "n": 600}), Fraction(3, 10), 360, "adversary", time_limit=1e6
+    )
     assert found.efficiency == Fraction(1801, 2600) < Fraction(10, 13)  # a tiling, better than all-y
     monkeypatch.setattr(solve, "heuristic_attack", lambda *args, **kwargs: found)
     wc = worst_case("SI", alpha="3/10", gamma="3/5", graph={"family": "ring", "n": 600}, time_limit=5)

@@ -52,8 +52,7 @@ def test_hubs_hold_all_y_on_a_scale_free_graph():
     """Issue 20: 2000 Barabási–Albert agents at α = 3/10, γ = 3/5 answered η = 1; y-adversaries
     on the hubs hold all-y (10/13).  Evaluations are capped, so this does not race the clock."""
     g = parse_graph({"family": "barabasi-albert", "n": 2000, "m": 2, "seed": 1})
-    att = heuristic_attack(g, Fraction(3, 10), 1200, "adversary", time_limit=1e6, max_evaluations=40,
-                           tilings=False)
+    att = heuristic_attack(g, Fraction(3, 10), 1200, "adversary", time_limit=1e6, max_evaluations=40, tilings=False)
     assert att.efficiency <= Fraction(10, 13)
     assert graph_static_stability(g, Fraction(3, 10), *_placement(g, att)).efficiency == att.efficiency
     assert len(att.x_adversaries) + len(att.y_adversaries) <= 1200
@@ -61,8 +60,10 @@ def test_hubs_hold_all_y_on_a_scale_free_graph():
 
 def test_a_capped_portfolio_gives_the_same_attack_twice():
     g = parse_graph({"family": "grid", "rows": 12, "cols": 12})
-    runs = [heuristic_attack(g, Fraction(3, 10), 60, "adversary", time_limit=1e6, max_evaluations=300,
-                             tilings=False) for _ in range(2)]
+    runs = [
+        heuristic_attack(g, Fraction(3, 10), 60, "adversary", time_limit=1e6, max_evaluations=300, tilings=False)
+        for _ in range(2)
+    ]
     assert runs[0] == runs[1] and runs[0].efficiency < 1
 
 
@@ -70,8 +71,9 @@ def test_protected_agents_never_get_an_adversary():
     g = parse_graph({"family": "barabasi-albert", "n": 300, "m": 2, "seed": 4})
     protected = np.zeros(g.n, np.int64)
     protected[np.argsort(-g.degrees)[:20]] = 1  # the hubs
-    att = heuristic_attack(g, Fraction(3, 10), 150, "adversary", time_limit=1e6, max_evaluations=200,
-                           protected=protected, tilings=False)
+    att = heuristic_attack(
+        g, Fraction(3, 10), 150, "adversary", time_limit=1e6, max_evaluations=200, protected=protected, tilings=False
+    )
     assert not set(att.x_adversaries + att.y_adversaries) & set(np.flatnonzero(protected).tolist())
 
 
@@ -91,8 +93,10 @@ def test_answers_never_rise_with_the_budget_proven_or_not(seed):
 def test_the_memory_keeps_the_best_attack_per_size_and_recalls_within_the_budget():
     g = parse_graph({"family": "grid", "rows": 6, "cols": 6})
     mem = AttackMemory()
-    attacks = [heuristic_attack(g, Fraction(3, 10), b, "adversary", time_limit=1e6, max_evaluations=100,
-                                tilings=False) for b in (20, 24, 36)]
+    attacks = [
+        heuristic_attack(g, Fraction(3, 10), b, "adversary", time_limit=1e6, max_evaluations=100, tilings=False)
+        for b in (20, 24, 36)
+    ]
     for att in attacks:
         mem.remember(g, Fraction(3, 10), "adversary", att)
     sizes = [len(a.x_adversaries) + len(a.y_adversaries) for a in attacks]

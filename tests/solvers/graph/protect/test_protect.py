@@ -58,8 +58,9 @@ def test_many_random_graphs_up_to_seven_agents_equal_brute_force(index, graph, a
     _check(graph, alpha, index)
 
 
-@pytest.mark.parametrize("family, alpha, gamma", [({"family": "ring", "n": 12}, "1/2", "3/5"),
-                                                   ({"family": "florentine"}, "3/10", "2/5")])
+@pytest.mark.parametrize(
+    "family, alpha, gamma", [({"family": "ring", "n": 12}, "1/2", "3/5"), ({"family": "florentine"}, "3/10", "2/5")]
+)
 def test_k_zero_is_the_worst_case_and_v_rises(family, alpha, gamma):
     curve = protection_curve(alpha=alpha, gamma=gamma, graph=family, max_protect=3)
     wc = worst_case("SI", alpha=alpha, gamma=gamma, graph=family)
@@ -100,13 +101,20 @@ def test_csv_has_one_row_per_k():
     assert lines[0].startswith("protect,efficiency") and [line.split(",")[0] for line in lines[1:]] == ["0", "1", "2"]
 
 
-@pytest.mark.parametrize("kwargs, field", [
-    ({"protect": -1}, "protect"), ({"protect": 5}, "protect"), ({"protect": True}, "protect"),
-    ({"protect": 1, "gamma": "1/2"}, "budget"), ({"protect": 1, "budget": None}, "budget"),
-    ({"protect": 1, "graph": {"edges": [[0, 0]]}}, "graph.edges[0]"),
-    ({"protect": 1, "graph": {"family": "nope"}}, "graph.family"),
-    ({"protect": 1, "time_limit": 0}, "time_limit"), ({"protect": 1, "ties": "maybe"}, "ties"),
-])
+@pytest.mark.parametrize(
+    "kwargs, field",
+    [
+        ({"protect": -1}, "protect"),
+        ({"protect": 5}, "protect"),
+        ({"protect": True}, "protect"),
+        ({"protect": 1, "gamma": "1/2"}, "budget"),
+        ({"protect": 1, "budget": None}, "budget"),
+        ({"protect": 1, "graph": {"edges": [[0, 0]]}}, "graph.edges[0]"),
+        ({"protect": 1, "graph": {"family": "nope"}}, "graph.family"),
+        ({"protect": 1, "time_limit": 0}, "time_limit"),
+        ({"protect": 1, "ties": "maybe"}, "ties"),
+    ],
+)
 def test_bad_input_names_the_field(kwargs, field):
     args = {"alpha": "1/2", "budget": 2, "graph": {"edges": [[0, 1], [1, 2], [2, 3]]}, **kwargs}
     with pytest.raises(InvalidInput) as err:
@@ -138,9 +146,14 @@ def test_the_karate_club_is_robust_without_help():
     assert at[24].proven and at[24].efficiency == Fraction(10, 13) and set(at[24].attack.profile) == {"y"}
 
 
-@pytest.mark.parametrize("cutoff, status, bound", [(Fraction(2, 3), "infeasible", Fraction(2, 3)),
-                                                   (Fraction(5, 6), "optimal", Fraction(2, 3)),
-                                                   (Fraction(1, 2), "infeasible", Fraction(1, 2))])
+@pytest.mark.parametrize(
+    "cutoff, status, bound",
+    [
+        (Fraction(2, 3), "infeasible", Fraction(2, 3)),
+        (Fraction(5, 6), "optimal", Fraction(2, 3)),
+        (Fraction(1, 2), "infeasible", Fraction(1, 2)),
+    ],
+)
 def test_a_cutoff_at_or_below_the_worst_case_proves_only_the_cutoff(cutoff, status, bound):
     """HiGHS ends a search whose cutoff prunes everything as 'optimal' at its start point
     (η = 1 here); that must read as 'nothing below the cutoff', never as η = 1 proven."""
@@ -184,21 +197,28 @@ def test_worst_case_with_protected_agents_equals_brute_force(index, graph, ties)
         assert not set(wc.attack.x_adversaries + wc.attack.y_adversaries) & set(chosen)
 
 
-@pytest.mark.parametrize("graph, alpha, budget, k", [
-    ({"family": "florentine"}, "3/10", 4, 2), ({"family": "ring", "n": 12}, "1/2", 5, 3),
-    (nx.balanced_tree(2, 3), "1/2", 4, 2),
-])
+@pytest.mark.parametrize(
+    "graph, alpha, budget, k",
+    [
+        ({"family": "florentine"}, "3/10", 4, 2),
+        ({"family": "ring", "n": 12}, "1/2", 5, 3),
+        (nx.balanced_tree(2, 3), "1/2", 4, 2),
+    ],
+)
 def test_worst_case_with_protects_own_set_equals_its_value(graph, alpha, budget, k):
     p = protect(alpha=alpha, budget=budget, graph=graph, protect=k)
     wc = worst_case("SI", alpha=alpha, budget=budget, graph=graph, protected=list(p.protected))
     assert p.proven and wc.proven and wc.efficiency == p.efficiency and wc.protected == p.protected
 
 
-@pytest.mark.parametrize("kwargs, field", [
-    ({"protected": ["Nobody"], "graph": {"family": "florentine"}}, "protected[0]"),
-    ({"protected": "Medici", "graph": {"family": "florentine"}}, "protected"),
-    ({"protected": [0], "n": 10}, "protected"),
-])
+@pytest.mark.parametrize(
+    "kwargs, field",
+    [
+        ({"protected": ["Nobody"], "graph": {"family": "florentine"}}, "protected[0]"),
+        ({"protected": "Medici", "graph": {"family": "florentine"}}, "protected"),
+        ({"protected": [0], "n": 10}, "protected"),
+    ],
+)
 def test_bad_protected_agents_are_refused(kwargs, field):
     budget = {"budget": 2} if "graph" in kwargs else {"gamma": "1/2"}
     with pytest.raises(InvalidInput, match=rf"^{re.escape(field)}: "):

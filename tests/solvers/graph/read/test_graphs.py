@@ -9,15 +9,20 @@ from solvers.graph.read.files import read_graph_file
 from solvers.graph.read.graphs import FAMILIES, parse_graph
 
 FAMILY_SPECS = [
-    ({"family": "ring", "n": 7}, 7, 7), ({"family": "k-ring", "n": 9, "k": 2}, 9, 18),
-    ({"family": "path", "n": 5}, 5, 4), ({"family": "grid", "rows": 3, "cols": 4}, 12, 17),
+    ({"family": "ring", "n": 7}, 7, 7),
+    ({"family": "k-ring", "n": 9, "k": 2}, 9, 18),
+    ({"family": "path", "n": 5}, 5, 4),
+    ({"family": "grid", "rows": 3, "cols": 4}, 12, 17),
     ({"family": "torus", "rows": 3, "cols": 4}, 12, 24),
     ({"family": "random-regular", "n": 10, "d": 3, "seed": 1}, 10, 15),
     ({"family": "erdos-renyi", "n": 12, "p": "1/2", "seed": 3}, 12, None),
     ({"family": "watts-strogatz", "n": 20, "k": 4, "p": 0.1, "seed": 2}, 20, 40),
     ({"family": "barabasi-albert", "n": 20, "m": 2, "seed": 0}, 20, 36),
-    ({"family": "karate"}, 34, 78), ({"family": "florentine"}, 15, 20), ({"family": "davis"}, 32, 89),
-    ({"family": "les-miserables"}, 77, 254), ({"family": "tutte"}, 46, 69),
+    ({"family": "karate"}, 34, 78),
+    ({"family": "florentine"}, 15, 20),
+    ({"family": "davis"}, 32, 89),
+    ({"family": "les-miserables"}, 77, 254),
+    ({"family": "tutte"}, 46, 69),
 ]
 
 
@@ -65,15 +70,24 @@ def test_a_tuple_labelled_graphs_attack_indexes_the_graph():
     assert all(v in G for v in p.protected) and protection_json(p)["protected"] == [f"{r},{c}" for r, c in p.protected]
 
 
-@pytest.mark.parametrize("spec, field", [
-    ({"edges": [[1, 1]]}, "graph.edges[0]"), ({"edges": [[1, 2], [2, 1]]}, "graph.edges[1]"),
-    ({"edges": []}, "graph"), ({"family": "petersen"}, "graph.family"), ({"family": "ring", "n": 2}, "graph.n"),
-    ({"family": "ring", "n": 5, "k": 1}, "graph.k"), ({"family": "random-regular", "n": 5, "d": 3, "seed": 0}, "graph.d"),
-    ({"family": "erdos-renyi", "n": 5, "p": 2, "seed": 0}, "graph.p"), ({"family": "watts-strogatz", "n": 9, "k": 2,
-                                                                       "p": 0.1}, "graph.seed"),
-    ({"edges": [[1, True]]}, "graph.edges[0]"), ({"edges": [[1, 2]], "colour": 1}, "graph.colour"),
-    ({"edges": [[1, 2]], "nodes": [1, 1]}, "graph.nodes"), ("ring", "graph"),
-])
+@pytest.mark.parametrize(
+    "spec, field",
+    [
+        ({"edges": [[1, 1]]}, "graph.edges[0]"),
+        ({"edges": [[1, 2], [2, 1]]}, "graph.edges[1]"),
+        ({"edges": []}, "graph"),
+        ({"family": "petersen"}, "graph.family"),
+        ({"family": "ring", "n": 2}, "graph.n"),
+        ({"family": "ring", "n": 5, "k": 1}, "graph.k"),
+        ({"family": "random-regular", "n": 5, "d": 3, "seed": 0}, "graph.d"),
+        ({"family": "erdos-renyi", "n": 5, "p": 2, "seed": 0}, "graph.p"),
+        ({"family": "watts-strogatz", "n": 9, "k": 2, "p": 0.1}, "graph.seed"),
+        ({"edges": [[1, True]]}, "graph.edges[0]"),
+        ({"edges": [[1, 2]], "colour": 1}, "graph.colour"),
+        ({"edges": [[1, 2]], "nodes": [1, 1]}, "graph.nodes"),
+        ("ring", "graph"),
+    ],
+)
 def test_bad_graphs_name_the_field(spec, field):
     with pytest.raises(InvalidInput) as err:
         parse_graph(spec)

@@ -32,8 +32,16 @@ def _gibbs_mean(graph, alpha, beta, xs, ys):
 @pytest.mark.parametrize("beta", [0.5, 1.5])
 def test_both_kernels_follow_the_gibbs_law(monkeypatch, rate, beta):
     monkeypatch.setattr(sim_module, "PER_STEP_RATE", rate)
-    res = simulate(alpha="1/2", beta=beta, graph=GRAPH, policy={"x_adversaries": [1], "y_adversaries": [4]},
-                   steps=2_000_000, replicas=4, initial="random", seed=3)
+    res = simulate(
+        alpha="1/2",
+        beta=beta,
+        graph=GRAPH,
+        policy={"x_adversaries": [1], "y_adversaries": [4]},
+        steps=2_000_000,
+        replicas=4,
+        initial="random",
+        seed=3,
+    )
     exact = _gibbs_mean(GRAPH, Fraction(1, 2), beta, [1], [4])
     assert abs(res.mean_efficiency - exact) < 5 * res.stderr + 1e-3
 
@@ -43,14 +51,25 @@ def test_the_branch_free_kernel_is_the_same_chain(monkeypatch):
     runs = []
     for small_degree in (8, -1):  # per_step_small, then per_step
         monkeypatch.setattr(sim_module, "SMALL_DEGREE", small_degree)
-        runs.append(simulate(alpha="1/2", beta=1, graph=GRAPH, policy={"y_adversaries": [4]}, steps=200_000, seed=5,
-                             initial="random"))
+        runs.append(
+            simulate(
+                alpha="1/2", beta=1, graph=GRAPH, policy={"y_adversaries": [4]}, steps=200_000, seed=5, initial="random"
+            )
+        )
     assert runs[0].flips > 0 and runs[0].replica_means == runs[1].replica_means and runs[0].flips == runs[1].flips
 
 
 def test_chunks_do_not_change_the_run(monkeypatch):
-    kw = dict(alpha="3/10", beta=2, graph={"family": "ring", "n": 30}, policy={"y_adversaries": list(range(0, 30, 3))},
-              steps=300_000, replicas=2, seed=1, initial="random")
+    kw = dict(
+        alpha="3/10",
+        beta=2,
+        graph={"family": "ring", "n": 30},
+        policy={"y_adversaries": list(range(0, 30, 3))},
+        steps=300_000,
+        replicas=2,
+        seed=1,
+        initial="random",
+    )
     whole = simulate(**kw)
     monkeypatch.setattr(sim_module, "_CHUNK_STEPS", 1000)
     monkeypatch.setattr(sim_module, "_CHUNK_FLIPS", 50)
@@ -64,11 +83,18 @@ def test_a_worst_case_attack_holds_its_target_at_large_beta():
     assert res.time_at_target > 0.999 and abs(res.mean_efficiency - float(wc.efficiency)) < 1e-4
 
 
-@pytest.mark.parametrize("kwargs, field", [
-    (dict(policy={"y_adversaries": ["nope"]}), "y_adversaries[0]"), (dict(policy={"kind": "static"}), "policy.kind"),
-    (dict(policy={"x_adversaries": [0], "y_adversaries": [0]}), "y_adversaries"), (dict(n=6), "n"),
-    (dict(initial="xy"), "initial"), (dict(beta=0), "beta"), (dict(policy="static"), "policy"),
-])
+@pytest.mark.parametrize(
+    "kwargs, field",
+    [
+        (dict(policy={"y_adversaries": ["nope"]}), "y_adversaries[0]"),
+        (dict(policy={"kind": "static"}), "policy.kind"),
+        (dict(policy={"x_adversaries": [0], "y_adversaries": [0]}), "y_adversaries"),
+        (dict(n=6), "n"),
+        (dict(initial="xy"), "initial"),
+        (dict(beta=0), "beta"),
+        (dict(policy="static"), "policy"),
+    ],
+)
 def test_bad_input(kwargs, field):
     kwargs = {"alpha": "1/2", "beta": 1, "graph": GRAPH, "policy": {}, "steps": 10, "initial": "random", **kwargs}
     with pytest.raises(InvalidInput) as err:
