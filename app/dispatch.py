@@ -129,8 +129,10 @@ def graph_spec(lim: Limits, graph, *, agents_limit: str = "max_graph_agents") ->
     from solvers.graph.read.families import size_bound
 
     spec = graph.spec()
-    if ("family" in spec) == ("edges" in spec):
-        raise InvalidInput("graph", "give either edges (and nodes) or a family with its parameters")
+    if sum(key in spec for key in ("family", "edges", "text")) != 1:
+        raise InvalidInput(
+            "graph", "give one of edges (and nodes), text (an edge list) or a family with its parameters"
+        )
     cfg = lim.settings
     agents, edges = size_bound(spec)
     most_agents = getattr(cfg, agents_limit)

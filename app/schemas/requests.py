@@ -181,6 +181,13 @@ class GraphIn(BaseModel):
         ]
         | None
     ) = None
+    text: Annotated[StrictStr, Field(max_length=1_000_000)] | None = Field(
+        None,
+        description="an edge list as text, read as the command line reads an edge-list file: one 'u v' per line "
+        "('u v w' when weight is given: the third column is the weight), a lone label for an agent without "
+        "edges, # comments, quotes for labels with spaces; labels are text; a bad line is refused with its number",
+        examples=["a b\nb c\n# a comment\n'c d' a\nloner"],
+    )
     family: Literal[_FAMILIES] | None = Field(None, description="a named graph instead of edges", examples=["karate"])
     n: StrictInt | None = Field(
         None,
@@ -201,7 +208,7 @@ class GraphIn(BaseModel):
     weight: Annotated[str, Field(min_length=1, max_length=100)] | None = Field(
         None,
         description="a family's edge attribute to read as weights (les-miserables and karate carry "
-        "'weight'); left out, the game is unweighted",
+        "'weight'); with text, any name makes the third column the weight; left out, the game is unweighted",
         examples=["weight"],
     )
 
@@ -513,6 +520,8 @@ class AttackFigureRequest(_Strict):
         ),
     ] = []
     title: Annotated[StrictStr, Field(max_length=200, description="the picture's title", examples=["my attack"])] = ""
-    labels: StrictBool = Field(False, description="write each agent's label beside it (graphs of at most 500 agents)")
+    labels: StrictBool = Field(
+        False, description="write each agent's label beside it (graphs of at most 500 agents)", examples=[True]
+    )
     width: Annotated[StrictInt, Field(ge=200, le=4000, description="pixels at 100 dpi", examples=[800])] = 800
     height: Annotated[StrictInt, Field(ge=150, le=4000, description="pixels at 100 dpi", examples=[800])] = 800

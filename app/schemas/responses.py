@@ -177,7 +177,9 @@ class WorstCaseResponse(BaseModel):
     certificate: CertificateOut | None = _d("the MILP's evidence (whenever the MILP ran)")
     graph: GraphInfoOut | None = _d("on a graph: its name, size and agent labels")
     attack: GraphAttackOut | None = _d("on a graph: the attack (target profile and adversaries by label)")
-    protected: list[str | int] | None = _d("on a graph: the protected agents of the request (labels), if any")
+    protected: list[str | int] | None = _f(
+        "on a graph: the protected agents of the request (labels), if any", ["Medici"], default=None
+    )
 
 
 class SaturationResponse(BaseModel):

@@ -38,7 +38,7 @@ import numpy as np
 from ..certificate import Certificate, Status
 from .exact.cycle import solve_cycle
 from .exact.forest import forest_work, is_forest, solve_forest_dp
-from .exact.milp import GraphSolution, solve_graph
+from .exact.milp import MILP_ROWS_PER_SECOND, GraphSolution, model_rows, solve_graph
 from .portfolio.bounds import all_x_bound
 from .portfolio.heuristic import heuristic_attack
 from .portfolio.memory import MEMORY
@@ -56,7 +56,6 @@ FOREST_DP_SHARE = 0.8
 """Of the time limit, for the forest DP; if it has not finished by then, the portfolio
 answers in the rest (with the all-x bound)."""
 
-MILP_ROWS_PER_SECOND = 2e4
 """Model rows the MILP is budgeted to build and solve per second of its time; a graph whose
 model would need more than its time at this rate keeps the portfolio's answer and bound."""
 
@@ -84,7 +83,7 @@ def forest_fits(graph: Graph, alpha: Fraction, budget: int, time_limit: float) -
 
 def milp_fits(graph: Graph, seconds: float) -> bool:
     """Can the bilevel model of ``graph`` (about 5|E| + 8|N| rows) be built and searched in ``seconds``?"""
-    return 5 * graph.m + 8 * graph.n <= MILP_ROWS_PER_SECOND * max(seconds, 0.0)
+    return model_rows(graph) <= MILP_ROWS_PER_SECOND * max(seconds, 0.0)
 
 
 def solve_si(

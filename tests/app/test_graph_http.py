@@ -182,3 +182,47 @@ def test_worst_case_with_protected_agents_over_http(client):
     assert plain["protected"] is None and plain["efficiency"]["exact"] == "13/18"
     r = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "gamma": "1/2", "n": 10, "protected": [0]})
     assert r.status_code == 422 and r.json()["errors"][0]["field"] == "protected"
+
+
+EDGE_LISTS = [
+    ("a b\nb c\n# a comment\n'c d' a  # quoted label\nloner\n", None),
+    ("1 2\n2 3\n3 1\n", None),
+    ("a b 3/2\nb c 0.5\n", "weight"),
+]
+BAD_EDGE_LISTS = [
+    ("a b\nb c d e\n", None, "line 2: expected u v, got 4 entries"),
+    ("a b\nb c 2\n", None, "line 2: expected u v (a third column is a weight only "),
+    ("a b 1\nb c\n", "weight", "line 2: expected u v w"),
+    ("a a\n", None, "line 1: self-loop at a"),
+    ("a b\nb a\n", None, "line 2: edge b–a appears twice"),
+    ("a 'b\n", None, "line 1: No closing quotation"),
+]
+
+
+@pytest.mark.parametrize("text, weight", EDGE_LISTS)
+def test_http_text_and_a_cli_file_read_the_same_graph(client, tmp_path, text, weight):
+    """Issue 21: one edge-list reader for the command line, HTTP and the page."""
+    from solvers.graph.read.files import read_graph_file
+
+    path = tmp_path / "net.edgelist"
+    path.write_text(text)
+    g = read_graph_file(path, weight=weight)
+    body = {"graph": {"text": text, **({"weight": weight} if weight else {})}}
+    lay = client.post("/v1/layout", json=body).json()
+    assert lay["graph"]["labels"] == list(g.labels) and lay["graph"]["weighted"] == g.weighted
+    assert sorted(map(tuple, lay["edges"])) == sorted(map(tuple, g.edges.tolist()))
+
+
+@pytest.mark.parametrize("text, weight, message", BAD_EDGE_LISTS)
+def test_http_text_and_a_cli_file_refuse_the_same_lines(client, tmp_path, text, weight, message):
+    from solvers import InvalidInput
+    from solvers.graph.read.files import read_graph_file
+
+    path = tmp_path / "net.edgelist"
+    path.write_text(text)
+    with pytest.raises(InvalidInput) as cli:
+        read_graph_file(path, weight=weight)
+    r = client.post("/v1/layout", json={"graph": {"text": text, **({"weight": weight} if weight else {})}})
+    err = r.json()["errors"][0]
+    assert r.status_code == 422 and err["field"] == "graph.text" and err["message"].startswith(message), r.text
+    assert cli.value.reason.startswith(f"net.edgelist {message.split(' (')[0]}")

@@ -170,8 +170,8 @@ def test_an_edge_list_with_a_bad_line_shows_the_apis_message(page):
     expect(page.locator("#graph-n")).to_be_hidden()
     page.fill("#graph-edges", "a b\nb c d e")  # four entries: neither an edge nor a weighted edge
     page.click("#graph-form button[type=submit]")
-    slot = page.locator("[data-field='graph.edges'] .error")
-    expect(slot).to_contain_text("graph.edges[1]", timeout=30_000)
+    slot = page.locator("[data-field='graph.text'] .error")
+    expect(slot).to_contain_text("graph.text: line 2: expected u v, got 4 entries", timeout=30_000)
 
 
 def test_the_ring_attack_is_simulated_against_its_exact_value(page):

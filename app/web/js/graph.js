@@ -12,19 +12,14 @@ export const FAMILIES = {
 };
 const COLORS = { x: "var(--x)", y: "var(--y)" };
 
-const label = (token) => (/^\d+$/.test(token) ? Number(token) : token);
-
 export function graphBody(form) {
   const source = form.source.value;
   if (source === "edges") {
-    // one edge "u v" (or "u v w" with a weight) per line, a lone label is an agent alone, # starts a comment
-    const lines = form.edges.value.split("\n").map((l) => l.replace(/#.*/, "").trim()).filter(Boolean);
-    const edges = [], nodes = [];
-    for (const line of lines) {
-      const tokens = line.split(/[\s,]+/).map(label);
-      if (tokens.length === 1) nodes.push(tokens[0]); else edges.push(tokens);
-    }
-    return nodes.length ? { edges, nodes } : { edges };
+    // The server reads the text as the command line reads an edge-list file (one parser, the same
+    // messages); a third column on some line asks for weights, as --weight does there.
+    const text = form.edges.value;
+    const weighted = text.split("\n").some((l) => (l.replace(/#.*/, "").match(/"[^"]*"|'[^']*'|\S+/g) || []).length === 3);
+    return weighted ? { text, weight: "weight" } : { text };
   }
   const graph = { family: source };
   for (const p of FAMILIES[source]) graph[p] = p === "p" ? form.p.value.trim() : intOrText(form[p].value);

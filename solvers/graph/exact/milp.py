@@ -86,6 +86,12 @@ def _highs(model, time_limit: float, warm: GraphAttack | None):
 
 
 _BUILD_SHARE = 0.25  # of the time limit, for the optional rows of each model (all-y, then the main one)
+MILP_ROWS_PER_SECOND = 2e4  # rows of the bilevel model built per second, measured on this project's VM
+
+
+def model_rows(graph: Graph) -> int:
+    """About how many rows the bilevel model of ``graph`` has (5|E| + 8|N|)."""
+    return 5 * graph.m + 8 * graph.n
 
 
 def _all_y(graph, alpha, budget, ties, time_limit) -> tuple[GraphAttack | None, Fraction | None]:
@@ -182,7 +188,8 @@ def solve_graph(
         return GraphSolution(base, cert)
     transitive = strengthen and is_vertex_transitive(graph) and (protected is None or not np.any(protected))
     branch_bound = None  # the all-y branch's lower bound when all-y is solved apart
-    if transitive:
+    if transitive and 2 * model_rows(graph) <= 0.5 * MILP_ROWS_PER_SECOND * time_limit:
+        # the all-y branch apart costs a second model: only when both builds take at most half the limit
         held, branch_bound = _all_y(graph, alpha, budget, ties, time_limit / 3)
         warm = better(warm, held)
     model = build_model(

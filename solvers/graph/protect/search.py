@@ -57,6 +57,9 @@ __all__ = ["ProtectionRound", "ProtectionSolution", "solve_protection", "AttackP
 
 FAMILY_CUTS_PER_NODE = 16  # minimum cuts spent on an answer's variants, per agent (bench_protect.py)
 FAMILY_SHARE = 0.05  # of the time left, at most, for one answer's variants
+FAMILY_ROWS = 5000  # master rows, at most, that one answer's variants add (images under symmetry included)
+FAMILY_CUTS_PER_ROOM = 4  # minimum cuts per variant the rows leave room for
+ATTACKER_SHARE = 0.8  # of the time left, for the attacker's search on the master's P
 
 
 @dataclass(frozen=True)
@@ -90,15 +93,32 @@ class AttackPool:
     def __init__(self, graph: Graph, *, seconds: float = 1.0):
         self.graph = graph
         self.perms = automorphisms(graph, seconds=seconds)  # the search for them stops after ``seconds``
-        self.best: dict[frozenset, GraphAttack] = {}
+        self.best: dict[frozenset, Fraction] = {}  # site set → least efficiency of an attack on it
+        self._source: dict[frozenset, tuple[GraphAttack, int]] = {}  # … and that attack: (original, image)
+        self._sites: dict[frozenset, np.ndarray] = {}  # … and its agents, sorted (the master's rows)
         self._scaled: dict[Fraction, int] = {}
 
     def add(self, att: GraphAttack) -> None:
-        for perm in self.perms:
-            sites = frozenset(int(perm[i]) for i in att.x_adversaries + att.y_adversaries)
+        """``att`` and its images under the automorphisms; an image's profile is only built
+        when it is asked for (a ring of 800 has 1600 of them)."""
+        sites_of = np.asarray(att.x_adversaries + att.y_adversaries, dtype=np.int64)
+        for k, perm in enumerate(self.perms):
+            sites = frozenset(perm[sites_of].tolist())
             old = self.best.get(sites)
-            if old is None or att.efficiency < old.efficiency:
-                self.best[sites] = _image(att, perm)
+            if old is None or att.efficiency < old:
+                self.best[sites] = att.efficiency
+                self._source[sites] = (att, k)
+                if old is None:
+                    self._sites[sites] = np.sort(perm[sites_of])
+
+    def sites(self, sites: frozenset) -> np.ndarray:
+        """The agents of ``sites``, sorted, as an array."""
+        return self._sites[sites]
+
+    def attack(self, sites: frozenset) -> GraphAttack:
+        """The pool's attack on ``sites``, its profile built from the original it images."""
+        att, k = self._source[sites]
+        return att if k == 0 and _is_identity(self.perms[0]) else _image(att, self.perms[k])
 
     def scaled(self, eta: Fraction, alpha: Fraction) -> int:
         """:func:`_scaled` of ``eta``, remembered (the master asks for every row each round)."""
@@ -109,13 +129,17 @@ class AttackPool:
 
     def touched(self, protected: frozenset, below: Fraction, most: int) -> list[GraphAttack]:
         """Up to ``most`` of the least-efficiency attacks below ``below`` that ``protected`` blocks."""
-        hit = [a for s, a in self.best.items() if s & protected and a.efficiency < below]
-        return sorted(hit, key=lambda a: a.efficiency)[:most]
+        hit = sorted(((eta, s) for s, eta in self.best.items() if s & protected and eta < below), key=lambda t: t[0])
+        return [self.attack(s) for _, s in hit[:most]]
 
     def available(self, protected: frozenset) -> GraphAttack | None:
         """The least-efficiency attack in the pool that misses ``protected``."""
-        ok = [a for s, a in self.best.items() if not (s & protected)]
-        return min(ok, key=lambda a: a.efficiency, default=None)
+        ok = [(eta, s) for s, eta in self.best.items() if not (s & protected)]
+        return self.attack(min(ok, key=lambda t: t[0])[1]) if ok else None
+
+
+def _is_identity(perm: np.ndarray) -> bool:
+    return bool(np.array_equal(perm, np.arange(perm.size)))
 
 
 def _image(att: GraphAttack, perm: np.ndarray) -> GraphAttack:
@@ -210,6 +234,19 @@ def _scaled(eta: Fraction, graph: Graph, alpha: Fraction) -> int:
     return int(w)
 
 
+def _add_attack_rows(h, pool: AttackPool, alpha: Fraction, n: int, w_max: int) -> None:
+    """θ − (w_max − w_A)·Σ_{i∈s(A)} p_i ≤ w_A for every attack of the pool, in one call."""
+    items = list(pool.best.items())
+    w = np.array([pool.scaled(eta, alpha) for _, eta in items], dtype=np.float64)
+    rows = [np.append(pool.sites(s), n) for s, _ in items]
+    sizes = np.array([r.size for r in rows], dtype=np.int64)
+    starts = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(np.int32)
+    index = np.concatenate(rows).astype(np.int32)
+    value = np.repeat(-(w_max - w), sizes)
+    value[np.cumsum(sizes) - 1] = 1.0  # θ's coefficient, last in each row
+    h.addRows(len(items), np.full(len(items), -np.inf), w, index.size, starts, index, value)
+
+
 def _master(
     pool: AttackPool, graph: Graph, alpha: Fraction, k: int, fix_zero: bool, time_limit: float
 ) -> tuple[int, frozenset] | None:
@@ -233,10 +270,8 @@ def _master(
     )
     h.changeColsCost(n + 1, np.arange(n + 1, dtype=np.int32), np.concatenate([np.zeros(n), [-1.0]]))
     h.addRow(-np.inf, float(k), n, np.arange(n, dtype=np.int32), np.ones(n))
-    for sites, att in pool.best.items():
-        w = pool.scaled(att.efficiency, alpha)
-        idx = np.array(sorted(sites) + [n], dtype=np.int32)
-        h.addRow(-np.inf, float(w), idx.size, idx, np.concatenate([np.full(len(sites), -float(w_max - w)), [1.0]]))
+    if pool.best:
+        _add_attack_rows(h, pool, alpha, n, w_max)
     h.run()
     if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
         return None
@@ -302,7 +337,7 @@ def solve_protection(
             alpha,
             budget,
             ties,
-            time_limit=left,
+            time_limit=ATTACKER_SHARE * left,  # the search may pass its limit a little; the call's must hold
             protected=mask,
             cutoff=upper,
             target=lower if lower >= 0 else None,
@@ -313,9 +348,9 @@ def solve_protection(
         if found:
             pool.add(att)
             family_end = time.perf_counter() + FAMILY_SHARE * max(time_limit - (time.perf_counter() - t0), 0.0)
-            for variant in attack_family(
-                graph, alpha, ties, att, upper, most=FAMILY_CUTS_PER_NODE * graph.n, deadline=family_end
-            ):
+            room = FAMILY_ROWS // len(pool.perms)  # each variant enters with all its images
+            most = min(FAMILY_CUTS_PER_NODE * graph.n, FAMILY_CUTS_PER_ROOM * room)
+            for variant in attack_family(graph, alpha, ties, att, upper, most=most, deadline=family_end)[:room]:
                 pool.add(variant)
         for other in sol.others:
             if other.efficiency < upper:

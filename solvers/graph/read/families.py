@@ -128,6 +128,9 @@ _DATA_SETS = {
 def size_bound(spec: dict) -> tuple[int, int]:
     """Upper bounds on (agents, edges) of a graph specification, without building it (so
     that a service can refuse a graph over its limits before any work)."""
+    if "text" in spec:
+        lines = str(spec["text"]).count("\n") + 1
+        return 2 * lines, lines
     if "family" not in spec:
         edges = spec.get("edges") or []
         return len(spec.get("nodes") or []) + 2 * len(edges), len(edges)

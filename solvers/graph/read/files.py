@@ -11,7 +11,7 @@ import networkx as nx
 from ...errors import InvalidInput
 from .graphs import Graph, graph_from_networkx
 
-__all__ = ["EDGE_LIST_SUFFIXES", "FILE_FORMATS", "read_graph_file"]
+__all__ = ["EDGE_LIST_SUFFIXES", "FILE_FORMATS", "parse_edge_list", "read_graph_file"]
 
 
 EDGE_LIST_SUFFIXES = (".txt", ".edges", ".edgelist", ".el")
@@ -49,10 +49,32 @@ def read_graph_file(path: str | Path, *, field: str = "graph", weight: str | Non
     return graph_from_networkx(g, name=p.stem, field=field, weight=weight)
 
 
+def parse_edge_list(
+    text: str,
+    *,
+    name: str = "edge list",
+    field: str = "graph",
+    weighted: bool = False,
+    how_to_weigh: str = 'with "weight" set',
+) -> Graph:
+    """An edge list's text, read as an edge-list file is (:func:`read_graph_file`): one
+    ``u v`` per line (``u v w`` when ``weighted``), a lone label for an agent without edges,
+    ``#`` comments, quotes for labels with spaces; labels are text.  The command line's
+    files, HTTP's ``{"text": ...}`` and the web page all read edge lists here, so they
+    accept and refuse the same lines with the same messages (``line 3: ...``);
+    ``how_to_weigh`` says in them how to read a third column as weights."""
+    g = _edge_list_graph(text, "line", field, weighted, how_to_weigh)
+    return graph_from_networkx(g, name=name, field=field, weight="weight" if weighted else None)
+
+
 def _read_edge_list(p: Path, field: str, weighted: bool) -> nx.Graph:
+    return _edge_list_graph(p.read_text(), f"{p.name} line", field, weighted, "with --weight")
+
+
+def _edge_list_graph(text: str, where_prefix: str, field: str, weighted: bool, how_to_weigh: str) -> nx.Graph:
     g = nx.Graph()
-    for lineno, line in enumerate(p.read_text().splitlines(), start=1):
-        where = f"{p.name} line {lineno}"
+    for lineno, line in enumerate(text.splitlines(), start=1):
+        where = f"{where_prefix} {lineno}"
         try:
             parts = shlex.split(line, comments=True)
         except ValueError as err:
@@ -66,7 +88,7 @@ def _read_edge_list(p: Path, field: str, weighted: bool) -> nx.Graph:
             hint = (
                 "u v w (the file is read with weights)"
                 if weighted
-                else "u v (a third column is a weight only with --weight)"
+                else f"u v (a third column is a weight only {how_to_weigh})"
                 if len(parts) == 3
                 else "u v"
             )

@@ -247,6 +247,23 @@ def graph_from_networkx(
     return _from_pairs(labels, pairs, name, field, weights=[d.get(weight, 1) for _, _, d in edges])
 
 
+def _from_text(spec: dict, field: str, weight: str | None) -> Graph:
+    """``{"text": "a b\\nb c", "weight": ATTR, "name": ...}``: an edge list's text, read as an
+    edge-list file is (a third column is the weight when ``weight`` is given)."""
+    from .files import parse_edge_list
+
+    unknown = set(spec) - {"text", "weight", "name"}
+    if unknown:
+        raise InvalidInput(f"{field}.{sorted(unknown)[0]}", "does not go with text (an edge list's text)")
+    text, attr = spec["text"], spec.get("weight", weight)
+    if not isinstance(text, str):
+        raise InvalidInput(f"{field}.text", f"expected an edge list's text, got {type(text).__name__}")
+    if attr is not None and (not isinstance(attr, str) or not attr):
+        raise InvalidInput(f"{field}.weight", f"expected the name of an edge attribute, got {attr!r}")
+    name = spec.get("name", "edge list")
+    return parse_edge_list(text, name=str(name), field=f"{field}.text", weighted=attr is not None)
+
+
 def _from_edge_list(spec: dict, field: str) -> Graph:
     unknown = set(spec) - {"edges", "nodes", "name"}
     if unknown:
@@ -312,6 +329,8 @@ def parse_graph(graph, *, field: str = "graph", weight: str | None = None) -> Gr
                 weight_field=f"{field}.weight" if "weight" in graph else "weight",
             )
             return replace(built, transitive=graph["family"] in ("ring", "k-ring", "torus") and not built.weighted)
+        if "text" in graph:
+            return _from_text(graph, field, weight)
         if weight is not None:
             raise InvalidInput("weight", "an edge list gives its weights as each edge's third entry, [u, v, w]")
         return _from_edge_list(graph, field)
