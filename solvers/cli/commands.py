@@ -15,14 +15,20 @@ from ..report import (
     curve_json,
     ring_attack_json,
     saturation_json,
-    simulation_json,
-    table1_cell_json,
     validation_json,
     worst_case_json,
 )
 from ..ring.closed_form import saturation
 from .exits import EXIT_NOT_PROVEN
-from .progress import Progress
+from .text import (
+    dump_json,
+    efficiency_text,
+    graph_labels,
+    parse_tokens,
+    ring_indices,
+    shown_labels,
+    shown_profile,
+)
 
 if TYPE_CHECKING:
     from ..ring.policies import Policy
@@ -35,15 +41,8 @@ __all__ = [
     "curve_command",
     "realize_command",
     "validate_command",
-    "simulate_command",
-    "table1_command",
-    "figure_command",
     "graph_from_args",
 ]
-
-
-def _dump(data) -> None:
-    print(json.dumps(data, indent=2))
 
 
 def graph_from_args(args):
@@ -76,7 +75,7 @@ def worst_case_command(args) -> int:
     graph = graph_from_args(args)
     if args.protected is not None and graph is None:
         raise InvalidInput("protected", "protected agents apply to a graph (give --graph or --family)")
-    protected = None if args.protected is None else _labels(graph, args.protected, "protected")
+    protected = None if args.protected is None else graph_labels(graph, args.protected, "protected")
     wc = worst_case(
         args.model,
         alpha=args.alpha,
@@ -96,7 +95,7 @@ def worst_case_command(args) -> int:
     if args.picture:
         _picture(args.picture, graph, wc, args.labels)
     if args.json:
-        _dump(worst_case_json(wc))
+        dump_json(worst_case_json(wc))
         return code
     if not wc.proven:
         print("NOT PROVEN: the worst case lies in the interval below; the attack shown reaches its upper end")
@@ -158,14 +157,6 @@ def _picture(path: str, graph, wc, labels: bool = False) -> None:
     Path(path).write_bytes(data)
 
 
-def efficiency_text(value, lower, proven: bool) -> str:
-    """ "efficiency = v ≈ …" when proven, else the interval [lower, v] it lies in."""
-    if proven:
-        return f"efficiency = {value}  ≈ {float(value):.6f}"
-    low = Fraction(0) if lower is None else lower
-    return f"efficiency ∈ [{low}, {value}]  ≈ [{float(low):.6f}, {float(value):.6f}]"
-
-
 def _print_graph_worst_case(wc, code: int) -> int:
     g, att, cert = wc.graph, wc.attack, wc.certificate
     print(f"SI on {g.name} ({g.agents} agents, {g.edges} edges)  α = {wc.alpha}  budget {wc.budget}  ties = {wc.ties}")
@@ -187,7 +178,7 @@ def _print_graph_worst_case(wc, code: int) -> int:
 def saturation_command(args) -> int:
     s = saturation(args.alpha)
     if args.json:
-        _dump(saturation_json(s))
+        dump_json(saturation_json(s))
         return 0
     print(f"α = {s.alpha}: ℓ* = {s.ell_star}, value = {s.value} ≈ {float(s.value):.6f}")
     print(
@@ -213,7 +204,7 @@ def curve_command(args) -> int:
     )
     code = EXIT_NOT_PROVEN if c.unproven else 0
     if args.json:
-        _dump(curve_json(c))
+        dump_json(curve_json(c))
         return code
     print("gamma,gamma_exact,efficiency,efficiency_exact" if args.csv else f"{'gamma':>10}  {'efficiency':<10}  exact")
     for g, e in zip(c.gammas, c.efficiencies):
@@ -228,7 +219,7 @@ def realize_command(args) -> int:
 
     at = realize(args.model, alpha=args.alpha, gamma=args.gamma, n=args.n, ties=args.ties, offensive=args.offensive)
     if args.json:
-        _dump(ring_attack_json(at))
+        dump_json(ring_attack_json(at))
         return 0
     print(
         f"{at.model}  α = {at.alpha}  γ = {at.gamma}  n = {at.n}  ({at.policy.kind} policy, "
@@ -241,79 +232,16 @@ def realize_command(args) -> int:
     return 0
 
 
-def _indices(tokens: list, field: str) -> tuple[int, ...]:
-    """Ring agents 0..n−1 named by ``tokens`` (see :func:`_tokens`)."""
-    try:
-        return tuple(int(t) for t in tokens)
-    except ValueError:
-        raise InvalidInput(field, f"expected agent indices 0..n−1, got {tokens!r}") from None
-
-
-def _tokens(text: str, field: str) -> list:
-    """The labels of "a,b,3" or of a JSON list ``["0,1", "0,2"]``."""
-    if not text.lstrip().startswith("["):
-        return [t.strip() for t in text.split(",") if t.strip()]
-    try:
-        items = json.loads(text)
-    except json.JSONDecodeError as err:
-        raise InvalidInput(field, f"expected a JSON list of labels: {err}") from None
-    if not isinstance(items, list) or not all(isinstance(t, (str, int)) and not isinstance(t, bool) for t in items):
-        raise InvalidInput(field, "expected a JSON list of labels (strings or integers)")
-    return items
-
-
-def _labels(graph, tokens: list, field: str) -> tuple:
-    """The graph's agents named by ``tokens``: a label as written (or its text, "0,2" for
-    the grid agent (0, 2)), else the integer it spells."""
-    out = []
-    for token in tokens:
-        for candidate in (token, int(token) if isinstance(token, str) and token.lstrip("-").isdigit() else None):
-            if candidate is not None:
-                try:
-                    out.append(graph.labels[graph.index(candidate)])
-                    break
-                except InvalidInput:
-                    continue
-        else:
-            raise InvalidInput(field, f"no agent labelled {token!r} in the graph")
-    return tuple(out)
-
-
-PROFILE_SHOWN = 80  # agents of a profile or a list printed in full; --json prints everything
-
-
-def shown_profile(profile: str) -> str:
-    """A profile as printed: whole up to 80 agents, else its start and its length."""
-    if len(profile) <= PROFILE_SHOWN:
-        return profile
-    return f"{profile[: PROFILE_SHOWN - 20]}… ({len(profile)} agents; --json prints them all)"
-
-
-def shown_labels(labels) -> str:
-    """Labels as printed: separated by spaces, one with a space, comma or quote in JSON
-    quotes; past 80 labels, the count of the rest."""
-    from ..graph.read.graphs import label_text
-
-    def one(lab) -> str:
-        text = str(label_text(lab))
-        return json.dumps(text, ensure_ascii=False) if any(c in text for c in ' ,"') or not text else text
-
-    labels = list(labels)
-    head = " ".join(one(lab) for lab in labels[:PROFILE_SHOWN])
-    more = len(labels) - PROFILE_SHOWN
-    return (head + (f" … and {more} more" if more > 0 else "")) or "-"
-
-
 def _policy_from_args(args, n: int) -> Policy:
     from ..ring.policies import Policy
 
     defend = tuple(t.strip() == "1" for t in args.defend.split(",") if t.strip())
     target = args.target or (args.profile if args.kind != "static" else None)
-    xs = _indices(args.x_adversary, "x_adversary") + _indices(
-        _tokens(args.x_adversaries, "x_adversaries"), "x_adversaries"
+    xs = ring_indices(args.x_adversary, "x_adversary") + ring_indices(
+        parse_tokens(args.x_adversaries, "x_adversaries"), "x_adversaries"
     )
-    ys = _indices(args.y_adversary, "y_adversary") + _indices(
-        _tokens(args.y_adversaries, "y_adversaries"), "y_adversaries"
+    ys = ring_indices(args.y_adversary, "y_adversary") + ring_indices(
+        parse_tokens(args.y_adversaries, "y_adversaries"), "y_adversaries"
     )
     return Policy(args.kind, n, xs, ys, target, defend, args.random_count)
 
@@ -354,145 +282,21 @@ def validate_command(args) -> int:
         profile, policy = _read_attack(args.attack)
     elif graph is not None:
         profile = args.profile
-        xs = _labels(graph, args.x_adversary, "x_adversary") + _labels(
-            graph, _tokens(args.x_adversaries, "x_adversaries"), "x_adversaries"
+        xs = graph_labels(graph, args.x_adversary, "x_adversary") + graph_labels(
+            graph, parse_tokens(args.x_adversaries, "x_adversaries"), "x_adversaries"
         )
-        ys = _labels(graph, args.y_adversary, "y_adversary") + _labels(
-            graph, _tokens(args.y_adversaries, "y_adversaries"), "y_adversaries"
+        ys = graph_labels(graph, args.y_adversary, "y_adversary") + graph_labels(
+            graph, parse_tokens(args.y_adversaries, "y_adversaries"), "y_adversaries"
         )
         policy = Policy("static", graph.n, xs, ys)
     else:
         profile, policy = args.profile, _policy_from_args(args, len(args.profile))
     v = validate(alpha=args.alpha, profile=profile, policy=policy, graph=graph)
     if args.json:
-        _dump(validation_json(v))
+        dump_json(validation_json(v))
         return 0
     verdict = "the unique stable state" if v.target_unique else "stable, tied" if v.target_stable else "NOT stable"
     print(f"{shown_profile(profile)}: {verdict} ({v.stable_states} stochastically stable states, {v.method})")
     worst = "the same" if v.worst_profile == profile else shown_profile(v.worst_profile)
     print(f"η = {v.efficiency} ≈ {float(v.efficiency):.6f}; least-welfare stable state {worst}")
-    return 0
-
-
-def _simulate_graph_command(args, graph) -> int:
-    from ..ring.simulate import simulate
-
-    wc = worst_case(args.model, alpha=args.alpha, gamma=args.gamma, budget=args.budget, ties=args.ties, graph=graph)
-    bar = Progress("simulate")
-    try:
-        res = simulate(
-            alpha=args.alpha,
-            beta=args.beta,
-            graph=graph,
-            policy=wc,
-            steps=args.steps,
-            replicas=args.replicas,
-            seed=args.seed,
-            initial=args.initial or "target",
-            time_limit=args.time_limit,
-            progress=bar.update,
-        )
-    finally:
-        bar.close()
-    if args.json:
-        _dump({"graph_attack": worst_case_json(wc), "simulation": simulation_json(res)})
-        return 0
-    print(
-        f"SI on {wc.graph.name}  α = {wc.alpha}  budget {wc.budget}: exact η = {wc.efficiency} ≈ "
-        f"{float(wc.efficiency):.4f}" + ("" if wc.proven else " (NOT PROVEN)")
-    )
-    err = "" if res.stderr is None else f" ± {res.stderr:.4f}"
-    at = "" if res.time_at_target is None else f", at target {res.time_at_target:.4f} of the time"
-    print(f"simulated η = {res.mean_efficiency:.4f}{err} (β = {res.beta:g}, {res.replicas} × {res.steps} steps{at})")
-    print(f"speed: {res.steps_per_second:.3g} revision steps/s, {res.flips_per_second:.3g} flips/s ({res.flips} flips)")
-    return 0
-
-
-def simulate_command(args) -> int:
-    from ..ring.realize import realize
-    from ..ring.simulate import simulate
-
-    graph = graph_from_args(args)
-    if graph is not None:
-        return _simulate_graph_command(args, graph)
-    if args.n is None or args.gamma is None:
-        raise InvalidInput("n" if args.n is None else "gamma", "required on a ring (or give --graph/--family)")
-    attack = realize(args.model, alpha=args.alpha, gamma=args.gamma, n=args.n, ties=args.ties, offensive=args.offensive)
-    initial = args.initial or ("random" if attack.model == "DU" else "target")
-    bar = Progress("simulate")
-    try:
-        res = simulate(
-            alpha=args.alpha,
-            beta=args.beta,
-            n=args.n,
-            policy=attack,
-            steps=args.steps,
-            replicas=args.replicas,
-            seed=args.seed,
-            initial=initial,
-            time_limit=args.time_limit,
-            progress=bar.update,
-        )
-    finally:
-        bar.close()
-    if args.json:
-        _dump({"attack": ring_attack_json(attack), "simulation": simulation_json(res)})
-        return 0
-    print(
-        f"{attack.model}  α = {attack.alpha}  γ = {attack.gamma}  n = {attack.n}  ({attack.policy.kind}, "
-        f"{attack.adversaries_used} of {attack.budget} adversaries)"
-    )
-    print(f"target {shown_profile(attack.profile)}   exact η = {attack.efficiency} ≈ {float(attack.efficiency):.4f}")
-    err = "" if res.stderr is None else f" ± {res.stderr:.4f}"
-    at = "" if res.time_at_target is None else f", at target {res.time_at_target:.4f} of the time"
-    print(f"simulated η = {res.mean_efficiency:.4f}{err} (β = {res.beta:g}, {res.replicas} × {res.steps} steps{at})")
-    print(
-        f"speed: {res.steps_per_second:.3g} revision steps/s (skipped steps included), "
-        f"{res.flips_per_second:.3g} flips/s ({res.flips} flips)"
-    )
-    return 0
-
-
-def table1_command(args) -> int:
-    from ..ring.table1 import render_table1, table1
-
-    bar = Progress("table1", unit="cell")
-    try:
-        cells = table1(
-            gamma=args.gamma,
-            replicas=args.replicas,
-            steps=args.steps,
-            beta=args.beta,
-            ties=args.ties,
-            seed=args.seed,
-            progress=bar.update,
-        )
-    finally:
-        bar.close()
-    if args.json:
-        _dump([table1_cell_json(c) for c in cells])
-        return 0
-    print(render_table1(cells, args))
-    return 0
-
-
-def figure_command(args) -> int:
-    from ..ring.figure import FORMATS, render_figure
-
-    fmt = Path(args.out).suffix.lstrip(".").lower()
-    if fmt not in FORMATS:
-        raise InvalidInput("out", f"the file name must end in {', '.join('.' + f for f in FORMATS)}, got {args.out!r}")
-    data = render_figure(
-        alpha=args.alpha,
-        models=args.models.split(","),
-        n=args.n,
-        k=args.k,
-        ties=args.ties,
-        points=args.points,
-        width=args.width,
-        height=args.height,
-        fmt=fmt,
-    )
-    Path(args.out).write_bytes(data)
-    print(f"wrote {args.out} ({len(data)} bytes, {fmt})")
     return 0

@@ -7,7 +7,8 @@ from pathlib import Path
 from ..errors import InvalidInput
 from ..graph.protect.api import protect, protection_curve
 from ..report import protection_curve_json, protection_json
-from .commands import _dump, graph_from_args, shown_labels
+from .commands import graph_from_args
+from .text import dump_json, shown_labels
 from .exits import EXIT_NOT_PROVEN
 
 __all__ = ["protect_command"]
@@ -55,7 +56,7 @@ def protect_command(args) -> int:
     if args.picture:
         _picture(args.picture, graph, last, args.labels)
     if args.json:
-        _dump(protection_curve_json(curve) if args.up_to else protection_json(last))
+        dump_json(protection_curve_json(curve) if args.up_to else protection_json(last))
     else:
         first = steps[0]
         print(
