@@ -151,6 +151,9 @@ class SweepRunner:
                     dashboard_address=self.dashboard,
                     silence_logs=logging.ERROR,
                     scheduler_port=0,
+                    # without a dashboard the scheduler still serves its health routes, on 8787 unless told
+                    # otherwise: a free port, so two clusters (or a server's and a sweep's) never collide
+                    scheduler_kwargs=None if self.dashboard else {"dashboard_address": ":0"},
                 )
             client = Client(self._cluster)
             client.run(warm_up)

@@ -51,6 +51,27 @@ def test_a_local_cluster_sweep_matches_the_library_and_leaves_no_process(tmp_pat
     assert _children() - before == set()
 
 
+def test_a_local_cluster_without_a_dashboard_takes_no_fixed_port(tmp_path):
+    """The scheduler's HTTP routes get a free port, so a server's and a sweep's clusters (or
+    anything else on 8787) never collide, and no "port 8787 is already in use" is printed."""
+    import warnings
+
+    holder = socket.socket()
+    try:
+        holder.bind(("", 8787))
+        holder.listen()
+    except OSError:
+        pass  # 8787 is taken already: the same situation
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            spec = {"operation": "worst-case", "cases": [{"model": "SI", "alpha": "1/2", "gamma": "3/5"}]}
+            out = run_sweep(spec, store_path=str(tmp_path / "s.sqlite3"), workers=1)
+    finally:
+        holder.close()
+    assert out.state == "done" and not [w for w in caught if "8787" in str(w.message)]
+
+
 def _port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
