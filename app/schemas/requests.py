@@ -8,6 +8,8 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, PlainValidator, StrictBool, StrictInt, StrictStr, WithJsonSchema
 
+from solvers.graph.read.graphs import FAMILIES
+
 __all__ = [
     "Rational",
     "GraphIn",
@@ -122,22 +124,7 @@ Label = Annotated[
     StrictInt | Annotated[StrictStr, Field(min_length=1, max_length=200)],
     Field(description="an agent: its index on a ring, its label on a graph", examples=[2]),
 ]
-_FAMILIES = (
-    "ring",
-    "k-ring",
-    "path",
-    "grid",
-    "torus",
-    "random-regular",
-    "erdos-renyi",
-    "watts-strogatz",
-    "barabasi-albert",
-    "karate",
-    "florentine",
-    "davis",
-    "les-miserables",
-    "tutte",
-)
+_FAMILIES = FAMILIES  # the solver's own list: the schema offers exactly the families it builds
 
 
 class GraphIn(BaseModel):
