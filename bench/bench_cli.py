@@ -28,49 +28,22 @@ EAGER = (
     "solvers.ring.stability, solvers.graph.api, solvers.graph.protect.api, solvers.sweep, solvers.ring.figure"
 )
 
+
+def _advcoord(args: str) -> list[str]:
+    return [sys.executable, "-m", "solvers.cli", *args.split()]
+
+
 CASES = [
     ("baseline: python -c pass", [sys.executable, "-c", "pass"]),
     ("baseline: every solver loaded up front", [sys.executable, "-c", EAGER]),
-    ("advcoord --help", [sys.executable, "-m", "solvers.cli", "--help"]),
-    ("advcoord worst-case --help", [sys.executable, "-m", "solvers.cli", "worst-case", "--help"]),
-    (
-        "ring SI n = 10, γ = 1/2 (finite ILP)",
-        [
-            sys.executable,
-            "-m",
-            "solvers.cli",
-            "worst-case",
-            "--model",
-            "SI",
-            "--alpha",
-            "3/10",
-            "--n",
-            "10",
-            "--gamma",
-            "1/2",
-        ],
-    ),
-    (
-        "ring SI n → ∞, γ = 1/2 (Pyomo MILP)",
-        [sys.executable, "-m", "solvers.cli", "worst-case", "--model", "SI", "--alpha", "3/10", "--gamma", "1/2"],
-    ),
-    ("saturation", [sys.executable, "-m", "solvers.cli", "saturation", "--alpha", "3/10"]),
+    ("advcoord --help", _advcoord("--help")),
+    ("advcoord worst-case --help", _advcoord("worst-case --help")),
+    ("ring SI n = 10, γ = 1/2 (finite ILP)", _advcoord("worst-case --model SI --alpha 3/10 --n 10 --gamma 1/2")),
+    ("ring SI n → ∞, γ = 1/2 (Pyomo MILP)", _advcoord("worst-case --model SI --alpha 3/10 --gamma 1/2")),
+    ("saturation", _advcoord("saturation --alpha 3/10")),
     (
         "graph: Florentine, 3 adversaries",
-        [
-            sys.executable,
-            "-m",
-            "solvers.cli",
-            "worst-case",
-            "--model",
-            "SI",
-            "--alpha",
-            "3/10",
-            "--budget",
-            "3",
-            "--family",
-            "florentine",
-        ],
+        _advcoord("worst-case --model SI --alpha 3/10 --budget 3 --family florentine"),
     ),
 ]
 
