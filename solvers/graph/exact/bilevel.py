@@ -110,6 +110,15 @@ class BilevelModel:
     sy: np.ndarray
     x_edge: np.ndarray
     fixed_y: int | None  # agent fixed at y by symmetry, if any
+    dual_rows: np.ndarray  # the row r_i − ρ_i ≥ ε of each agent (in ``builder.rows``)
+    phi_row: int  # the optimality row ψ(a;S) ≥ the dual objective
+    budget_row: int
+    dual_scale: int  # f: the dual system is scaled by f·q·s (f = n + 1 for strict, else 1)
+    offset: float = 0.0  # a constant added to the objective
+
+    def placement(self, col: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(s^x, s^y) of a solution vector."""
+        return col[self.sx], col[self.sy]
 
 
 def build_model(
@@ -125,10 +134,14 @@ def build_model(
     profile: str = "mixed",
     protected: np.ndarray | None = None,
     deadline: float | None = None,
+    open_agents: np.ndarray | None = None,
 ) -> BilevelModel:
     """The single-level MILP of the module docstring; ``profile="all-y"`` fixes every a_i = 0;
     ``protected`` (a 0/1 vector) forbids adversaries there (s^x_i = s^y_i = 0); past
-    ``deadline`` (``time.perf_counter()``) the optional group flip rows stop being added."""
+    ``deadline`` (``time.perf_counter()``) the optional group flip rows stop being added.
+    ``open_agents`` (a 0/1 vector) marks agents whose potential gets terms from outside this
+    graph (:mod:`solvers.graph.exact.fold`): they get no flip rows, which count only the
+    edges here."""
     p, q = alpha.numerator, alpha.denominator
     n, m = graph.n, graph.m
     r, s = graph.edge_weights.astype(float), graph.weight_scale
@@ -150,6 +163,7 @@ def build_model(
     for i in range(n):
         b.add_row([sx[i], z[i]], [1, -1], -np.inf, 0)
         b.add_row([sy[i], z[i]], [1, 1], -np.inf, 1)
+    budget_row = len(b.rows)
     b.add_row(np.concatenate([sx, sy]), np.ones(2 * n), -np.inf, budget)
     # q·s·(φ(a;S) − Σ_E w_e − Σ s^y) = Σ_e r_e[(2q+p)X_e − q a_i − q a_j] + (q+p)s·Σ s^x
     phi_idx = np.concatenate([X, z, sx])
@@ -157,11 +171,12 @@ def build_model(
         [(2.0 * q + p) * r, -q * graph.weighted_degrees.astype(float), np.full(n, float((q + p) * s))]
     )
     scale = q * (n + 1) if strict else q
-    _dual_rows(b, graph, scale, p, q, z, sx, sy, phi_idx, phi_coef, 1 if strict else 0)
+    dual_rows, phi_row = _dual_rows(b, graph, scale, p, q, z, sx, sy, phi_idx, phi_coef, 1 if strict else 0)
+    closed = np.ones(n, dtype=bool) if open_agents is None else ~np.asarray(open_agents, dtype=bool)
     if flip_cuts:
-        _flip_rows(b, graph, p, q, z, sx, sy, strict)
+        _flip_rows(b, graph, p, q, z, sx, sy, strict, closed)
         if rounded_cuts and not graph.weighted:
-            _rounded_flip_rows(b, graph, alpha, z, sx, sy, strict)
+            _rounded_flip_rows(b, graph, alpha, z, sx, sy, strict, closed)
             if set_rows:
                 add_set_rows(b, graph, alpha, z, sx, sy, bool(strict), max_sets=max_set_rows(graph), deadline=deadline)
     fixed = None
@@ -180,7 +195,7 @@ def build_model(
         for block in (1, 2):  # the s^x and s^y blocks
             b.ub[block][np.asarray(protected, dtype=bool)] = 0.0
     b.cost_vector = np.concatenate([cost, np.zeros(b.size - cost.size)])
-    return BilevelModel(b, z, sx, sy, X, fixed)
+    return BilevelModel(b, z, sx, sy, X, fixed, dual_rows, phi_row, budget_row, scale // q)
 
 
 def max_set_rows(graph: Graph) -> int:
@@ -219,20 +234,23 @@ def _dual_rows(b: _Builder, graph: Graph, scale: int, p: int, q: int, z, sx, sy,
         rows[j][0] += [u[e], v[e]]
         rows[j][1] += [1.0, -1.0]
         rows[j][2] += f * p * int(r[e])
+    first = len(b.rows)
     for idx, coef, const in rows:  # r_i − ρ_i ≥ 0, constants moved right
         b.add_row(idx, coef, const, np.inf)
     # ψ(a) − Σ_E w_e − Σ s^y ≥ Σ r_i + ε Σ a_i
     idx = np.concatenate([phi_idx, rr, z]) if eps else np.concatenate([phi_idx, rr])
     coef = np.concatenate([f * phi_coef, -np.ones(n)] + ([np.full(n, -float(eps))] if eps else []))
     b.add_row(idx, coef, 0.0, np.inf)
+    return np.arange(first, first + n), len(b.rows) - 1
 
 
-def _flip_rows(b, graph, p, q, z, sx, sy, strict):
-    """No single agent gains by flipping (strict: by at least one lattice step)."""
+def _flip_rows(b, graph, p, q, z, sx, sy, strict, closed):
+    """No single agent gains by flipping (strict: by at least one lattice step); for the
+    ``closed`` agents only."""
     indptr, nbrs = graph.csr
     w = graph.csr_weights
     s = graph.weight_scale
-    for i in range(graph.n):
+    for i in np.flatnonzero(closed).tolist():
         nb = nbrs[indptr[i] : indptr[i + 1]]
         r = w[indptr[i] : indptr[i + 1]].astype(float)
         total = float(r.sum())
@@ -259,7 +277,7 @@ def _largest(ok, d: int) -> int:
     return max((k for k in range(d + 1) if ok(k)), default=-1)
 
 
-def _rounded_flip_rows(b, graph, alpha, z, sx, sy, strict):
+def _rounded_flip_rows(b, graph, alpha, z, sx, sy, strict, closed):
     """The flip conditions rounded to integers (k_x = x-neighbours of agent i, degree d).
 
     A y-agent is stable iff (2+α)k_x − d − s^y_i ≤ 0 (strict: < 0): with T_y (T_y1) the most
@@ -268,7 +286,7 @@ def _rounded_flip_rows(b, graph, alpha, z, sx, sy, strict):
     U_x (U_x1) the fewest x-neighbours it needs, k_x < U_x forces s^x_i = 1 and k_x ≥ U_x1.
     Each implication is one linear row, relaxed when a_i says the other action."""
     indptr, nbrs = graph.csr
-    for i in range(graph.n):
+    for i in np.flatnonzero(closed).tolist():
         nb = nbrs[indptr[i] : indptr[i + 1]]
         d = int(nb.size)
         if d == 0:

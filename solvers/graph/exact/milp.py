@@ -22,6 +22,7 @@ from ...certificate import Certificate, Status, status_from_highs
 from ...errors import SolverFailure
 from ...highs_banner import silence_highs_banner
 from .bilevel import build_model
+from .fold import MAX_MENU_OPTIONS, FoldedModel, PendantFold, two_core
 from ..read.graphs import Graph
 from ..validate.attack import GraphAttack, attack_from, better, no_attack
 from .symmetry import is_vertex_transitive
@@ -61,6 +62,8 @@ def _highs(model, time_limit: float, warm: GraphAttack | None):
     ints = np.flatnonzero(integer).astype(np.int32)
     h.changeColsIntegrality(ints.size, ints, np.array([highspy.HighsVarType.kInteger] * ints.size))
     h.changeColsCost(b.size, np.arange(b.size, dtype=np.int32), b.cost_vector)
+    if model.offset:
+        h.changeObjectiveOffset(model.offset)
     starts, idx, vals, lo, hi = [], [], [], [], []
     count = 0
     for r_idx, r_coef, r_lo, r_hi in b.rows:
@@ -192,17 +195,19 @@ def solve_graph(
         # the all-y branch apart costs a second model: only when both builds take at most half the limit
         held, branch_bound = _all_y(graph, alpha, budget, ties, time_limit / 3)
         warm = better(warm, held)
-    model = build_model(
-        graph,
-        alpha,
-        budget,
-        ties,
-        vertex_transitive=transitive,
-        rounded_cuts=strengthen,
-        set_rows=strengthen and is_vertex_transitive(graph),
-        protected=protected,
-        deadline=t0 + 2 * _BUILD_SHARE * time_limit,
-    )
+    model = _folded(graph, alpha, budget, ties, protected, t0 + _BUILD_SHARE * time_limit) if strengthen else None
+    if model is None:
+        model = build_model(
+            graph,
+            alpha,
+            budget,
+            ties,
+            vertex_transitive=transitive,
+            rounded_cuts=strengthen,
+            set_rows=strengthen and is_vertex_transitive(graph),
+            protected=protected,
+            deadline=t0 + 2 * _BUILD_SHARE * time_limit,
+        )
     h = _highs(model, time_limit - (time.perf_counter() - t0), warm)
     if cutoff is not None:
         h.setOptionValue("objective_bound", float(_objective_of_efficiency(cutoff, graph, alpha)) - 0.5)
@@ -227,12 +232,24 @@ def solve_graph(
     return GraphSolution(best, cert, _saved_attacks(h, model, graph, alpha, ties, best) if collect else ())
 
 
+def _folded(graph, alpha, budget, ties, protected, deadline) -> FoldedModel | None:
+    """The model on the 2-core with the pendant trees folded in (:mod:`solvers.graph.exact.fold`),
+    when the graph has both a core and pendant trees and the fold is ready by ``deadline``."""
+    core = two_core(graph)
+    if not core.any() or core.all():
+        return None
+    fold = PendantFold(graph, alpha, budget, ties, protected, deadline=deadline)
+    if not fold.complete or fold.options > MAX_MENU_OPTIONS:
+        return None
+    return FoldedModel(fold, alpha, budget, ties, deadline=deadline)
+
+
 def _saved_attacks(h, model, graph, alpha, ties, best) -> tuple[GraphAttack, ...]:
     """The improving solutions HiGHS saved, as validated attacks other than ``best``."""
     out, seen = [], {(best.x_adversaries, best.y_adversaries)}
     for sol in h.getSavedMipSolutions():
         col = np.rint(np.array(sol.col_value)).astype(np.int64)
-        att = attack_from(graph, alpha, col[model.sx], col[model.sy], ties)
+        att = attack_from(graph, alpha, *model.placement(col), ties)
         if att is not None and (att.x_adversaries, att.y_adversaries) not in seen:
             seen.add((att.x_adversaries, att.y_adversaries))
             out.append(att)
@@ -269,7 +286,7 @@ def _conclude_mixed(h, model, graph, alpha, ties, best, base, cutoff):
     message, found = "", None
     if status is not Status.INFEASIBLE and (info.primal_solution_status == 2 or status is Status.OPTIMAL):
         col = np.rint(np.array(h.getSolution().col_value)).astype(np.int64)
-        found = attack_from(graph, alpha, col[model.sx], col[model.sy], ties)
+        found = attack_from(graph, alpha, *model.placement(col), ties)
         if found is None:
             return Status.FAILED, None, best, "the MILP's placement does not hold a unique maximizer"
         if found.efficiency < best.efficiency:
