@@ -93,13 +93,15 @@ def _plain(graph, alpha, budget, limit):
     return sol, time.perf_counter() - start
 
 
-def suite_rows(limit: float, quick: bool) -> None:
+def suite_rows(limit: float, quick: bool, only: str | None = None) -> None:
     print(
         "| graph | agents | edges | α | γ | B | product η | method | proven | s | plain proven | plain s | speed-up |"
     )
     print("|---|---:|---:|---|---|---:|---|---|---|---:|---|---:|---:|")
     ours, plain, ratios = [], [], []
     for name, g in sparse_suite():
+        if only is not None and only not in name:
+            continue
         for alpha, gamma in CASES[:2] if quick else CASES:
             MEMORY.clear()
             b = int(gamma * g.number_of_nodes())
@@ -165,14 +167,16 @@ def main() -> None:
     ap.add_argument("--limit", type=float, default=60.0)
     ap.add_argument("--quick", action="store_true", help="α = 3/10 only")
     ap.add_argument("--sizes-only", action="store_true")
+    ap.add_argument("--only", help="the suite's graphs whose name contains this text (no size rows)")
     args = ap.parse_args()
     print(
         f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, HiGHS threads = 1, "
         f"limit {args.limit:g} s"
     )
     if not args.sizes_only:
-        suite_rows(args.limit, args.quick)
-    size_rows(args.limit)
+        suite_rows(args.limit, args.quick, args.only)
+    if args.only is None:
+        size_rows(args.limit)
 
 
 if __name__ == "__main__":

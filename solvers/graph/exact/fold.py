@@ -218,6 +218,7 @@ class FoldedModel:
             open_agents=open_agents,
         )
         self.core, self.builder = core, core.builder
+        self.alpha, self.strict = alpha, 1 if ties == "strict" else 0
         self.offset = -float(alpha.denominator * fold.pendant_weight)
         self.choices = [self._add_menu(menu) for menu in fold.menus]
 
@@ -235,7 +236,35 @@ class FoldedModel:
             sign = 2.0 * menu.action - 1.0
             _extend_row(b, int(core.dual_rows[menu.agent]), y, -f * menu.gain * sign)
             _extend_row(b, core.phi_row, y[x], f * menu.gain[x].astype(float))
+            self._flip_rows(menu, y)
         return y
+
+    def _flip_rows(self, menu: Menu, y: np.ndarray) -> None:
+        """No single flip of the attachment agent v gains, its pendant forest re-optimized:
+        leaving x gains Σ_j r_vj[q − (2q+p)a_j] − (q+p)s·s^x_v − g_v ≤ −strict when a_v = x,
+        leaving y gains Σ_j r_vj[(2q+p)a_j − q] − q·s·s^y_v − g_v ≤ −strict when a_v = y
+        (the rows of :mod:`~solvers.graph.exact.bilevel` with the menu's margin)."""
+        graph, core, b = self.fold.core_graph, self.core, self.builder
+        p, q, s, v = self.alpha.numerator, self.alpha.denominator, graph.weight_scale, menu.agent
+        indptr, nbrs = graph.csr
+        nb = nbrs[indptr[v] : indptr[v + 1]]
+        r = graph.csr_weights[indptr[v] : indptr[v + 1]].astype(float)
+        total = float(r.sum())
+        x = menu.action == 1
+        big = q * total + 1
+        b.add_row(
+            np.concatenate([core.z[nb], [core.sx[v], core.z[v]], y[x]]),
+            np.concatenate([-(2.0 * q + p) * r, [-float((q + p) * s), big], -menu.gain[x].astype(float)]),
+            -np.inf,
+            big - q * total - self.strict,
+        )
+        big = (q + p) * total + 1
+        b.add_row(
+            np.concatenate([core.z[nb], [core.sy[v], core.z[v]], y[~x]]),
+            np.concatenate([(2.0 * q + p) * r, [-float(q * s), -big], -menu.gain[~x].astype(float)]),
+            -np.inf,
+            q * total - self.strict,
+        )
 
     def placement(self, col: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         chosen = [int(np.argmax(col[y])) for y in self.choices]
