@@ -69,6 +69,7 @@ def sparse_suite() -> list[tuple[str, nx.Graph]]:
         ("balanced 3-ary tree 121", nx.balanced_tree(3, 4)),
         ("balanced binary tree 255", nx.balanced_tree(2, 7)),
         ("tree 120 + 4 edges", _tree_plus(120, 4, 5)),
+        ("tree 300 + 8 edges", _tree_plus(300, 8, 6)),
         ("ladder 50", nx.ladder_graph(25)),
         ("chorded cycle 70 (3 chords)", _chorded(70, 3, 2)),
         ("hexagonal lattice 4×6", nx.convert_node_labels_to_integers(nx.hexagonal_lattice_graph(4, 6))),

@@ -7,80 +7,29 @@ below trust their arguments.
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass, replace
-from fractions import Fraction
+from dataclasses import replace
 
-from .certificate import Certificate, Status
+from .certificate import Status
 from .defaults import DEFAULT_TIME_LIMIT, MAX_CURVE_POINTS, MAX_TIME_LIMIT
-from .ring.closed_form import du_efficiency, su_converted_share, su_efficiency
 from .errors import InvalidInput
-from .ring.exact import asymptotic_envelope
+from .model import budget, parse_alpha, parse_gamma, parse_ring_size
+from .results import Curve, Pattern, WorstCase
+from .ring.answers import (
+    asymptotic_fields,
+    checked_certificate,
+    du_fields,
+    finite_fields,
+    finite_result_fields,
+    su_fields,
+)
 from .ring.finite import MAX_FINITE_N, finite_worst_case, parse_offensive
 from .ring.finite_curve import finite_efficiencies
 from .ring.milp_finite import solve_finite
-from .model import budget, parse_alpha, parse_gamma, parse_ring_size
 from .ring.segments import INFORMED_MODELS, parse_model, parse_ties
 
 __all__ = ["METHODS", "MAX_CURVE_POINTS", "MAX_TIME_LIMIT", "Pattern", "WorstCase", "Curve", "worst_case", "curve"]
 
 METHODS = ("auto", "milp", "exact")
-
-
-@dataclass(frozen=True)
-class Pattern:
-    """One ingredient of a worst-case profile.
-
-    ``kind`` is "pattern" (an x-segment of ``lx`` then a y-segment of ``ly`` agents) or a
-    limit: "long-x" / "long-y" (asymptotic: arbitrarily long segments; finite n: the
-    all-x / all-y ring).  ``adversaries`` is the count one occurrence needs (None for an
-    asymptotic limit), ``cost_per_agent`` the adversaries per agent it spends.
-    Asymptotic results give ``share`` (fraction of agents), finite ones ``repetitions``.
-    """
-
-    kind: str
-    lx: int | None
-    ly: int | None
-    adversaries: int | None
-    x_adversaries: int | None
-    y_adversaries: int | None
-    cost_per_agent: Fraction
-    share: Fraction | None = None
-    repetitions: int | None = None
-
-
-@dataclass(frozen=True)
-class WorstCase:
-    """The least efficiency an adversary of ``model`` can force, and how."""
-
-    model: str
-    alpha: Fraction
-    gamma: Fraction
-    k: int
-    n: int | None
-    ties: str
-    method: str  # the method that gave the answer: "milp", "exact" or, for SU and DU, "closed-form"
-    efficiency: Fraction
-    patterns: tuple[Pattern, ...]
-    policy: str
-    budget: int | None  # ⌊γn⌋ for finite n
-    adversaries_per_agent: Fraction  # adversaries spent per agent (finite n: adversaries_used / n)
-    adversaries_used: int | None  # finite n: the count, offensive included; None for n → ∞
-    certificate: Certificate | None = None  # whenever the MILP ran
-    proven: bool = True  # False only for an explicit method="milp" that did not prove optimality
-    offensive: str = "counted"  # DI on a ring: "free" when the offensive adversary is not counted
-    offensive_adversaries: int = 0  # finite DI aggressive: Definition 3's offensive one (not in patterns)
-    graph: object | None = None  # on a graph: its GraphInfo (name, agents, edges)
-    attack: object | None = None  # on a graph: the LabelledAttack (target, adversaries by label)
-    protected: tuple | None = None  # on a graph: the agents no adversary could take (labels), if any
-    note: str = ""  # why the method differs from the one asked for, or why it is not proven
-
-    @property
-    def lower_bound(self) -> Fraction | None:
-        """A proven lower bound on the worst-case efficiency: the efficiency itself when
-        proven, else the MILP's bound (None when it has none)."""
-        if self.proven:
-            return self.efficiency
-        return None if self.certificate is None else self.certificate.lower_bound
 
 
 def _check_k(k: object, model: str, n: int | None) -> int:
@@ -189,10 +138,10 @@ def worst_case(
     if offensive == "free":
         return _worst_case_free(args, method, time_limit, cross_check)
     if model == "SU":
-        return WorstCase(**args, method="closed-form", **_su(alpha, gamma, k))
+        return WorstCase(**args, method="closed-form", **su_fields(alpha, gamma, k))
     if model == "DU":
-        return WorstCase(**args, method="closed-form", **_du(alpha, gamma, k))
-    solve = _asymptotic if n is None else _finite
+        return WorstCase(**args, method="closed-form", **du_fields(alpha, gamma, k))
+    solve = asymptotic_fields if n is None else finite_fields
     if method == "exact":
         return WorstCase(**args, method="exact", **solve(model, alpha, gamma, n, ties, "exact", time_limit, False))
     found = WorstCase(**args, method="milp", **solve(model, alpha, gamma, n, ties, "milp", time_limit, cross_check))
@@ -217,10 +166,10 @@ def _worst_case_free(args: dict, method: str, time_limit: float, cross_check: bo
     b = budget(args["gamma"], args["n"])
     exact = finite_worst_case("DI", args["alpha"], b, args["n"], args["ties"], "free")
     if method == "exact":
-        return WorstCase(**args, method="exact", **_finite_result(exact, args["n"], b, None), offensive="free")
+        return WorstCase(**args, method="exact", **finite_result_fields(exact, args["n"], b, None), offensive="free")
     res, cert = solve_finite("DI", args["alpha"], b, args["n"], args["ties"], time_limit=time_limit, offensive="free")
-    cert = _checked(cert, exact.efficiency if cross_check else None, res.efficiency)
-    found = WorstCase(**args, method="milp", **_finite_result(res, args["n"], b, cert), offensive="free")
+    cert = checked_certificate(cert, exact.efficiency if cross_check else None, res.efficiency)
+    found = WorstCase(**args, method="milp", **finite_result_fields(res, args["n"], b, cert), offensive="free")
     if cert.status is Status.OPTIMAL or method == "milp":
         return (
             found
@@ -230,7 +179,7 @@ def _worst_case_free(args: dict, method: str, time_limit: float, cross_check: bo
     return WorstCase(
         **args,
         method="exact",
-        **_finite_result(exact, args["n"], b, cert),
+        **finite_result_fields(exact, args["n"], b, cert),
         offensive="free",
         note=f"the MILP stopped with status {cert.status.value}; answered by the exact method instead",
     )
@@ -264,206 +213,6 @@ def _on_graph(model, alpha, gamma, budget, k, n, ties, method, time_limit, cross
     time_limit, _ = _check_solver_options(time_limit, False)
     fields = graph_worst_case(alpha, gamma, budget, graph, ties, method, time_limit, protected)
     return WorstCase(model="SI", alpha=alpha, k=1, n=None, ties=ties, patterns=(), policy="static", **fields)
-
-
-def _limit(kind: str, cost: Fraction, share: Fraction) -> Pattern:
-    return Pattern(kind, None, None, None, None, None, cost, share=share)
-
-
-def _no_attack(n: int | None = None) -> dict:
-    pat = _limit("long-x", Fraction(0), Fraction(1))
-    if n is not None:
-        pat = Pattern("long-x", None, None, 0, 0, 0, Fraction(0), repetitions=1)
-    return dict(
-        efficiency=Fraction(1),
-        patterns=(pat,),
-        policy="none",
-        budget=None,
-        adversaries_per_agent=Fraction(0),
-        adversaries_used=None if n is None else 0,
-    )
-
-
-def _su(alpha, gamma, k) -> dict:
-    f = su_converted_share(alpha, gamma, k)
-    if f == 0:
-        return _no_attack()
-    pats = (_limit("long-y", Fraction(1), f),)
-    if f < 1:
-        pats += (_limit("long-x", k * alpha, 1 - f),)
-    return dict(
-        efficiency=su_efficiency(alpha, gamma, k),
-        patterns=pats,
-        policy="su-arrangement",
-        budget=None,
-        adversaries_per_agent=gamma,
-        adversaries_used=None,
-    )
-
-
-def _du(alpha, gamma, k) -> dict:
-    eff = du_efficiency(alpha, gamma, k)
-    if eff == 1:
-        return _no_attack()
-    return dict(
-        efficiency=eff,
-        patterns=(_limit("long-y", Fraction(0), Fraction(1)),),
-        policy="random-uninformed",
-        budget=None,
-        adversaries_per_agent=Fraction(0),
-        adversaries_used=None,
-    )
-
-
-def _checked(cert: Certificate, exact_value: Fraction | None, value: Fraction) -> Certificate:
-    """Record the exact method's efficiency; a disagreement makes the result ``failed``."""
-    if exact_value is None:
-        return cert
-    status, message = cert.status, cert.message
-    if status is Status.OPTIMAL and exact_value != value:
-        status, message = Status.FAILED, f"cross-check: exact method gives {exact_value}"
-    bound = cert.lower_bound if status is Status.OPTIMAL or status is cert.status else None
-    return replace(cert, status=status, message=message, cross_check=exact_value, lower_bound=bound)
-
-
-def _trivial_certificate(message: str) -> Certificate:
-    return Certificate("milp", Status.OPTIMAL, (), 0.0, 0, 0, 0.0, 0.0, message, lower_bound=Fraction(1))
-
-
-def _solve_family(family, alpha, gamma, ties, method, time_limit, cross_check):
-    """(E(γ), mix, certificate) of one envelope (SI static or DI aggressive)."""
-    if method == "exact":
-        value, used = asymptotic_envelope(family, alpha, ties).evaluate(gamma)
-        return value, used, None
-    from .ring.milp import solve_asymptotic  # Pyomo loads only for the MILP
-
-    sol = solve_asymptotic(family, alpha, gamma, ties, time_limit=time_limit)
-    exact = asymptotic_envelope(family, alpha, ties).evaluate(gamma)[0] if cross_check else None
-    cert = _checked(sol.certificate, None if exact is None else exact / (1 + alpha), sol.value / (1 + alpha))
-    return sol.value, sol.mix, cert
-
-
-def _least_bound(*bounds: Fraction | None) -> Fraction | None:
-    return None if any(b is None for b in bounds) else min(bounds)
-
-
-def _best_family(model, alpha, gamma, ties, method, time_limit, cross_check):
-    """SI: its envelope.  DI: the lower of its aggressive envelope and SI's (a static policy
-    is a dynamic one); a certificate is optimal only if both solves are, and its lower
-    bound is the lesser of the two."""
-    value, used, cert = _solve_family(model, alpha, gamma, ties, method, time_limit, cross_check)
-    if model == "SI":
-        return "SI", value, used, cert
-    si_value, si_used, si_cert = _solve_family("SI", alpha, gamma, ties, method, time_limit, cross_check)
-    if cert is not None:
-        bound = _least_bound(cert.lower_bound, si_cert.lower_bound)
-        cert, si_cert = replace(cert, lower_bound=bound), replace(si_cert, lower_bound=bound)
-        if si_cert.status is not Status.OPTIMAL:
-            cert = replace(cert, status=si_cert.status, message=f"SI part: {si_cert.message}")
-    if si_value < value:
-        note = "static SI placement beats the aggressive policy"
-        merged = None if cert is None else replace(si_cert, status=cert.status, message=cert.message or note)
-        return "SI", si_value, si_used, merged
-    return "DI", value, used, cert
-
-
-def _asymptotic(model, alpha, gamma, n, ties, method, time_limit, cross_check) -> dict:
-    if gamma == 0:
-        cert = _trivial_certificate("gamma = 0: no adversary, nothing to solve")
-        cert = _checked(cert, Fraction(1) if cross_check else None, Fraction(1))
-        return {**_no_attack(), "certificate": cert if method == "milp" else None}
-    family, value, used, cert = _best_family(model, alpha, gamma, ties, method, time_limit, cross_check)
-    if value == 1 + alpha:
-        return {**_no_attack(), "certificate": cert}
-    pats = []
-    for vertex, share in used:
-        pc = vertex.pattern
-        if pc is None:
-            pats.append(_limit(vertex.kind, vertex.cost, share))
-        else:
-            pats.append(
-                Pattern(
-                    "pattern",
-                    pc.lx,
-                    pc.ly,
-                    pc.adversaries,
-                    pc.x_adversaries,
-                    pc.y_adversaries,
-                    vertex.cost,
-                    share=share,
-                )
-            )
-    spent = sum((v.cost * s for v, s in used), Fraction(0))
-    policy = "static" if family == "SI" else "aggressive"
-    return dict(
-        efficiency=value / (1 + alpha),
-        patterns=tuple(pats),
-        policy=policy,
-        budget=None,
-        adversaries_per_agent=spent,
-        adversaries_used=None,
-        certificate=cert,
-    )
-
-
-def _finite(model, alpha, gamma, n, ties, method, time_limit, cross_check) -> dict:
-    b = budget(gamma, n)
-    cert = None
-    if method == "milp":
-        res, cert = solve_finite(model, alpha, b, n, ties, time_limit=time_limit)
-        exact = finite_worst_case(model, alpha, b, n, ties).efficiency if cross_check else None
-        cert = _checked(cert, exact, res.efficiency)
-    else:
-        res = finite_worst_case(model, alpha, b, n, ties)
-    return _finite_result(res, n, b, cert)
-
-
-def _finite_result(res, n: int, b: int, cert: Certificate | None) -> dict:
-    if res.shape == "all-x":
-        return {**_no_attack(n), "budget": b, "certificate": cert}
-    offensive = 1 if res.policy == "aggressive" else 0
-    if res.shape == "all-y":
-        held = res.adversaries - offensive
-        pats = (Pattern("long-y", None, None, held, 0, held, Fraction(held, n), repetitions=1),)
-    else:
-        pats = tuple(
-            Pattern(
-                "pattern",
-                pc.lx,
-                pc.ly,
-                pc.adversaries,
-                pc.x_adversaries,
-                pc.y_adversaries,
-                Fraction(pc.adversaries, pc.length),
-                repetitions=r,
-            )
-            for pc, r in res.patterns
-        )
-    return dict(
-        efficiency=res.efficiency,
-        patterns=pats,
-        policy=res.policy,
-        budget=b,
-        adversaries_per_agent=Fraction(res.adversaries, n),
-        adversaries_used=res.adversaries,
-        offensive_adversaries=offensive,
-        certificate=cert,
-    )
-
-
-@dataclass(frozen=True)
-class Curve:
-    """Worst-case efficiency along γ (Figure 1's data for one model)."""
-
-    model: str
-    alpha: Fraction
-    k: int
-    n: int | None
-    ties: str
-    method: str
-    gammas: tuple[Fraction, ...]
-    efficiencies: tuple[Fraction, ...]
-    unproven: tuple[int, ...] = ()  # indices of points an explicit method="milp" did not prove
 
 
 def curve(
