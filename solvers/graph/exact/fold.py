@@ -38,7 +38,16 @@ import numpy as np
 from ..read.graphs import Graph
 from .bilevel import BilevelModel, build_model
 from .forest_kernel import INF
-from .tree_tables import RootedForest, ScaledGame, descend, merged_children, split_children, trim_rows, with_own
+from .tree_tables import (
+    RootedForest,
+    ScaledGame,
+    descend,
+    merged_children,
+    root_values,
+    split_children,
+    trim_rows,
+    with_own,
+)
 
 __all__ = ["FoldedModel", "PendantFold", "two_core"]
 
@@ -163,11 +172,7 @@ class PendantFold:
 
     def _free_menu(self, root: int) -> Menu:
         """A tree without core agents: its least welfare per budget k, and the root's action."""
-        rows = self.budget + 1
-        best = np.full((2, rows), INF, dtype=np.int64)
-        for a in (0, 1):
-            t = self.tables[root][a][:, 0]
-            best[a] = t[np.minimum(np.arange(rows), t.size - 1)]
+        best = root_values(self.tables, root, self.budget)
         action = (best[1] < best[0]).astype(np.int64)
         f = best.min(axis=0)
         keep = f < INF

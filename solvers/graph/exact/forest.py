@@ -46,7 +46,7 @@ from scipy.sparse.csgraph import connected_components
 
 from ..read.graphs import Graph
 from .forest_kernel import INF
-from .tree_tables import RootedForest, ScaledGame, descend, merged_children, trim_rows, with_own
+from .tree_tables import RootedForest, ScaledGame, descend, merged_children, root_values, trim_rows, with_own
 
 __all__ = ["ForestAttack", "is_forest", "forest_work", "solve_forest_dp"]
 
@@ -123,20 +123,10 @@ def solve_forest_dp(
     return _read_back(game, rooted, tables, graph, budget)
 
 
-def _root_values(tables, root: int, budget: int) -> np.ndarray:
-    """best[k] (at most k adversaries) over both root actions, and the action giving it."""
-    rows = budget + 1
-    out = np.full((2, rows), INF, dtype=np.int64)
-    for a in (0, 1):
-        t = tables[root][a][:, 0]
-        out[a, :] = t[np.minimum(np.arange(rows), t.size - 1)]
-    return out
-
-
 def _read_back(game, rooted, tables, graph, budget) -> ForestAttack:
     total = int(game.X.sum())
     roots = rooted.roots
-    per = [_root_values(tables, r, budget) for r in roots]
+    per = [root_values(tables, r, budget) for r in roots]
     best = [np.minimum(v[0], v[1]) for v in per]
     # (min, +) over the trees' budgets, with the split kept for reading back
     acc = best[0].copy()

@@ -14,7 +14,7 @@ from fractions import Fraction
 import numpy as np
 
 from ..read.graphs import Graph
-from .forest_kernel import add_own, contribution_table, find_own, find_split, merge
+from .forest_kernel import INF, add_own, contribution_table, find_own, find_split, merge
 
 __all__ = [
     "RootedForest",
@@ -24,6 +24,7 @@ __all__ = [
     "descend",
     "margin_window",
     "merged_children",
+    "root_values",
     "split_children",
     "trim_rows",
     "with_own",
@@ -234,3 +235,13 @@ def child_state(game, rooted, tables, c, a, k, contribution, value):
     if contribution == -small and other[kb, top] == value:
         return c, 1 - a, kb, margin_window(game, rooted, c, 1 - a)[1], value
     raise AssertionError("forest DP: no child state behind an offer")
+
+
+def root_values(tables, root: int, budget: int) -> np.ndarray:
+    """best[a, k]: the least welfare of the root's tree at root action a with at most k adversaries."""
+    rows = budget + 1
+    out = np.full((2, rows), INF, dtype=np.int64)
+    for a in (0, 1):
+        t = tables[root][a][:, 0]
+        out[a, :] = t[np.minimum(np.arange(rows), t.size - 1)]
+    return out
