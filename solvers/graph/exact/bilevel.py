@@ -43,7 +43,8 @@ y-agent next to an x-agent, and an automorphism moves it to agent 0: a_0 = 0 wit
 x-neighbour is fixed, and the two uniform profiles are solved apart (all-x: η = 1; all-y:
 the same MILP with every a_i = 0).
 
-Everything is scaled by q (α = p/q) to integer coefficients; the objective is integral, so
+Everything is scaled by q (α = p/q) to integer coefficients; the objective is integral (the
+X_e are declared integer so that HiGHS knows it and prunes at the rounded-up bound), so
 HiGHS's absolute gap ½ proves the exact optimum, and the attack found is re-validated by a
 minimum cut (:mod:`solvers.graph.validate.mincut`) before it is reported.
 
@@ -135,13 +136,16 @@ def build_model(
     protected: np.ndarray | None = None,
     deadline: float | None = None,
     open_agents: np.ndarray | None = None,
+    integer_products: bool = True,
 ) -> BilevelModel:
     """The single-level MILP of the module docstring; ``profile="all-y"`` fixes every a_i = 0;
     ``protected`` (a 0/1 vector) forbids adversaries there (s^x_i = s^y_i = 0); past
     ``deadline`` (``time.perf_counter()``) the optional group flip rows stop being added.
     ``open_agents`` (a 0/1 vector) marks agents whose potential gets terms from outside this
     graph (:mod:`solvers.graph.exact.fold`): they get no flip rows, which count only the
-    edges here."""
+    edges here.  ``integer_products`` declares the X_e integer (binary products, so nothing
+    is lost): every column with a cost is then integer, and HiGHS, seeing the objective
+    integral, prunes at the rounded-up bound (the plain baseline leaves them continuous)."""
     p, q = alpha.numerator, alpha.denominator
     n, m = graph.n, graph.m
     r, s = graph.edge_weights.astype(float), graph.weight_scale
@@ -150,7 +154,7 @@ def build_model(
     z = b.add_vars(n, 0.0, 1.0, integer=True)
     sx = b.add_vars(n, 0.0, 1.0, integer=True)
     sy = b.add_vars(n, 0.0, 1.0, integer=True)
-    X = b.add_vars(m, 0.0, 1.0)
+    X = b.add_vars(m, 0.0, 1.0, integer=integer_products)
     e0, e1 = graph.edges[:, 0], graph.edges[:, 1]
     cost = np.zeros(b.size)
     cost[X] = (2 * q + p) * r

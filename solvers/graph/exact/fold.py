@@ -31,12 +31,10 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from fractions import Fraction
 
 import numpy as np
 
 from ..read.graphs import Graph
-from .bilevel import BilevelModel, build_model
 from .forest_kernel import INF
 from .tree_tables import (
     RootedForest,
@@ -49,7 +47,7 @@ from .tree_tables import (
     with_own,
 )
 
-__all__ = ["FoldedModel", "PendantFold", "two_core"]
+__all__ = ["Menu", "PendantFold", "two_core"]
 
 MAX_MENU_OPTIONS = 50_000
 """More options than this in all menus together: the fold is not used (the plain model is)."""
@@ -200,82 +198,3 @@ class PendantFold:
             for state in states:
                 descend(game, rooted, tables, *state, self.budget, profile, sx, sy)
         return sx, sy
-
-
-class FoldedModel:
-    """The core's bilevel model with the menus' binaries (module docstring); the same
-    interface as :class:`~solvers.graph.exact.bilevel.BilevelModel` for the solver."""
-
-    def __init__(self, fold: PendantFold, alpha: Fraction, budget: int, ties: str, deadline=None):
-        self.fold = fold
-        prot = None if fold.protected is None else np.asarray(fold.protected)[fold.core_agents]
-        open_agents = np.zeros(fold.core_graph.n, dtype=bool)
-        open_agents[[m.agent for m in fold.menus if m.agent >= 0]] = True
-        core: BilevelModel = build_model(
-            fold.core_graph,
-            alpha,
-            budget,
-            ties,
-            rounded_cuts=True,
-            set_rows=False,
-            protected=prot,
-            deadline=deadline,
-            open_agents=open_agents,
-        )
-        self.core, self.builder = core, core.builder
-        self.alpha, self.strict = alpha, 1 if ties == "strict" else 0
-        self.offset = -float(alpha.denominator * fold.pendant_weight)
-        self.choices = [self._add_menu(menu) for menu in fold.menus]
-
-    def _add_menu(self, menu: Menu) -> np.ndarray:
-        b, core, f = self.builder, self.core, self.core.dual_scale
-        y = b.add_vars(len(menu), 0.0, 1.0, integer=True)
-        b.cost_vector = np.concatenate([b.cost_vector, menu.welfare.astype(float)])
-        b.add_row(y, np.ones(y.size), 1.0, 1.0)
-        _extend_row(b, core.budget_row, y, menu.k.astype(float))
-        if menu.agent >= 0:
-            x = menu.action == 1
-            b.add_row(
-                np.concatenate([y[x], [core.z[menu.agent]]]), np.concatenate([np.ones(int(x.sum())), [-1.0]]), 0, 0
-            )
-            sign = 2.0 * menu.action - 1.0
-            _extend_row(b, int(core.dual_rows[menu.agent]), y, -f * menu.gain * sign)
-            _extend_row(b, core.phi_row, y[x], f * menu.gain[x].astype(float))
-            self._flip_rows(menu, y)
-        return y
-
-    def _flip_rows(self, menu: Menu, y: np.ndarray) -> None:
-        """No single flip of the attachment agent v gains, its pendant forest re-optimized:
-        leaving x gains Σ_j r_vj[q − (2q+p)a_j] − (q+p)s·s^x_v − g_v ≤ −strict when a_v = x,
-        leaving y gains Σ_j r_vj[(2q+p)a_j − q] − q·s·s^y_v − g_v ≤ −strict when a_v = y
-        (the rows of :mod:`~solvers.graph.exact.bilevel` with the menu's margin)."""
-        graph, core, b = self.fold.core_graph, self.core, self.builder
-        p, q, s, v = self.alpha.numerator, self.alpha.denominator, graph.weight_scale, menu.agent
-        indptr, nbrs = graph.csr
-        nb = nbrs[indptr[v] : indptr[v + 1]]
-        r = graph.csr_weights[indptr[v] : indptr[v + 1]].astype(float)
-        total = float(r.sum())
-        x = menu.action == 1
-        big = q * total + 1
-        b.add_row(
-            np.concatenate([core.z[nb], [core.sx[v], core.z[v]], y[x]]),
-            np.concatenate([-(2.0 * q + p) * r, [-float((q + p) * s), big], -menu.gain[x].astype(float)]),
-            -np.inf,
-            big - q * total - self.strict,
-        )
-        big = (q + p) * total + 1
-        b.add_row(
-            np.concatenate([core.z[nb], [core.sy[v], core.z[v]], y[~x]]),
-            np.concatenate([(2.0 * q + p) * r, [-float(q * s), -big], -menu.gain[~x].astype(float)]),
-            -np.inf,
-            q * total - self.strict,
-        )
-
-    def placement(self, col: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        chosen = [int(np.argmax(col[y])) for y in self.choices]
-        return self.fold.lift(chosen, col[self.core.sx], col[self.core.sy])
-
-
-def _extend_row(b, row: int, idx: np.ndarray, coef: np.ndarray) -> None:
-    r_idx, r_coef, lo, hi = b.rows[row]
-    b.rows[row] = (np.concatenate([r_idx, idx]), np.concatenate([r_coef, coef]), lo, hi)

@@ -22,7 +22,8 @@ from ...certificate import Certificate, Status, status_from_highs
 from ...errors import SolverFailure
 from ...highs_banner import silence_highs_banner
 from .bilevel import build_model
-from .fold import MAX_MENU_OPTIONS, FoldedModel, PendantFold, two_core
+from .fold import MAX_MENU_OPTIONS, PendantFold, two_core
+from .folded import ChainFold, FoldedModel
 from ..read.graphs import Graph
 from ..validate.attack import GraphAttack, attack_from, better, no_attack
 from .symmetry import is_vertex_transitive
@@ -207,6 +208,7 @@ def solve_graph(
             set_rows=strengthen and is_vertex_transitive(graph),
             protected=protected,
             deadline=t0 + 2 * _BUILD_SHARE * time_limit,
+            integer_products=strengthen,
         )
     h = _highs(model, time_limit - (time.perf_counter() - t0), warm)
     if cutoff is not None:
@@ -233,15 +235,21 @@ def solve_graph(
 
 
 def _folded(graph, alpha, budget, ties, protected, deadline) -> FoldedModel | None:
-    """The model on the 2-core with the pendant trees folded in (:mod:`solvers.graph.exact.fold`),
-    when the graph has both a core and pendant trees and the fold is ready by ``deadline``."""
+    """The model on the 2-core's branches with the pendant trees and the chains of degree-2
+    agents folded in (:mod:`solvers.graph.exact.folded`), when the graph has a core and
+    either, and the menus are ready by ``deadline``."""
     core = two_core(graph)
-    if not core.any() or core.all():
+    if not core.any() or (core.all() and not np.any(graph.degrees == 2)):
         return None
     fold = PendantFold(graph, alpha, budget, ties, protected, deadline=deadline)
     if not fold.complete or fold.options > MAX_MENU_OPTIONS:
         return None
-    return FoldedModel(fold, alpha, budget, ties, deadline=deadline)
+    chains = ChainFold(fold, alpha, budget, ties, deadline=deadline)
+    if not chains.complete or chains.options > MAX_MENU_OPTIONS:
+        if core.all():
+            return None
+        chains = ChainFold(fold, alpha, budget, ties, fold_chains=False)
+    return FoldedModel(chains, alpha, budget, ties, deadline=deadline)
 
 
 def _saved_attacks(h, model, graph, alpha, ties, best) -> tuple[GraphAttack, ...]:
