@@ -48,10 +48,12 @@ serve: $(STAMP)
 test: lint browser
 	$(PY) -m pytest -n $(TEST_WORKERS) -m "slow or not slow"
 
-# ruff: the lint rules and the formatting configured in pyproject.toml (`ruff format .` fixes the latter)
+# ruff: the lint rules and the formatting configured in pyproject.toml (`ruff format .` fixes the latter);
+# mypy: the types of solvers/ and app/ ([tool.mypy] in pyproject.toml)
 lint: $(DEVSTAMP)
 	$(PY) -m ruff check .
 	$(PY) -m ruff format --check --quiet .
+	$(PY) -m mypy
 
 test-fast: $(DEVSTAMP) browser
 	$(PY) -m pytest
@@ -93,4 +95,4 @@ constraints:
 	rm -rf build/constraints-venv
 
 clean:
-	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info
+	rm -rf $(VENV) .pytest_cache .mypy_cache .hypothesis build *.egg-info
