@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import replace
+from fractions import Fraction
+from typing import TypedDict
 
 from .certificate import Status
 from .defaults import DEFAULT_TIME_LIMIT, MAX_CURVE_POINTS, MAX_TIME_LIMIT
@@ -15,6 +17,7 @@ from .errors import InvalidInput
 from .model import budget, parse_alpha, parse_gamma, parse_ring_size
 from .results import Curve, Pattern, WorstCase
 from .ring.answers import (
+    RingFields,
     asymptotic_fields,
     checked_certificate,
     du_fields,
@@ -32,6 +35,17 @@ __all__ = ["METHODS", "MAX_CURVE_POINTS", "MAX_TIME_LIMIT", "Pattern", "WorstCas
 METHODS = ("auto", "milp", "exact")
 
 
+class _Case(TypedDict):
+    """A ring worst case's checked arguments, :class:`WorstCase`'s first fields."""
+
+    model: str
+    alpha: Fraction
+    gamma: Fraction
+    k: int
+    n: int | None
+    ties: str
+
+
 def _check_k(k: object, model: str, n: int | None) -> int:
     if isinstance(k, bool) or not isinstance(k, int) or k < 1:
         raise InvalidInput("k", f"must be an integer >= 1, got {k!r}")
@@ -45,7 +59,7 @@ def _check_k(k: object, model: str, n: int | None) -> int:
 def _check_method(method: object) -> str:
     if method not in METHODS:
         raise InvalidInput("method", f"must be one of {', '.join(METHODS)}, got {method!r}")
-    return method  # type: ignore[return-value]
+    return method
 
 
 def _check_solver_options(time_limit: object, cross_check: object) -> tuple[float, bool]:
@@ -56,14 +70,17 @@ def _check_solver_options(time_limit: object, cross_check: object) -> tuple[floa
     return float(time_limit), cross_check
 
 
-def _check(model, alpha, gamma, k, n, ties, method):
-    model = parse_model(model)
-    alpha, gamma = parse_alpha(alpha), parse_gamma(gamma)
+def _check(
+    model: object, alpha: object, gamma: object, k: object, n: object, ties: object, method: object
+) -> tuple[str, Fraction, Fraction, int, int | None, str, str]:
+    name = parse_model(model)
+    a, g = parse_alpha(alpha), parse_gamma(gamma)
+    ring = None
     if n is not None:
-        n = parse_ring_size(n, maximum=MAX_FINITE_N)
-        if model not in INFORMED_MODELS:
-            raise InvalidInput("n", f"finite-n worst cases are solved for SI and DI; {model} is asymptotic only")
-    return model, alpha, gamma, _check_k(k, model, n), n, parse_ties(ties), _check_method(method)
+        ring = parse_ring_size(n, maximum=MAX_FINITE_N)
+        if name not in INFORMED_MODELS:
+            raise InvalidInput("n", f"finite-n worst cases are solved for SI and DI; {name} is asymptotic only")
+    return name, a, g, _check_k(k, name, ring), ring, parse_ties(ties), _check_method(method)
 
 
 def worst_case(
@@ -134,18 +151,18 @@ def worst_case(
     model, alpha, gamma, k, n, ties, method = _check(model, alpha, gamma, k, n, ties, method)
     time_limit, cross_check = _check_solver_options(time_limit, cross_check)
     offensive = parse_offensive(offensive, model, n)
-    args = dict(model=model, alpha=alpha, gamma=gamma, k=k, n=n, ties=ties)
+    args = _Case(model=model, alpha=alpha, gamma=gamma, k=k, n=n, ties=ties)
     if offensive == "free":
         return _worst_case_free(args, method, time_limit, cross_check)
     if model == "SU":
         return WorstCase(**args, method="closed-form", **su_fields(alpha, gamma, k))
     if model == "DU":
         return WorstCase(**args, method="closed-form", **du_fields(alpha, gamma, k))
-    solve = asymptotic_fields if n is None else finite_fields
     if method == "exact":
-        return WorstCase(**args, method="exact", **solve(model, alpha, gamma, n, ties, "exact", time_limit, False))
-    found = WorstCase(**args, method="milp", **solve(model, alpha, gamma, n, ties, "milp", time_limit, cross_check))
+        return WorstCase(**args, method="exact", **_ring_fields(args, "exact", time_limit, False))
+    found = WorstCase(**args, method="milp", **_ring_fields(args, "milp", time_limit, cross_check))
     cert = found.certificate
+    assert cert is not None  # the MILP ran
     if cert.status is Status.OPTIMAL:
         return found
     why = f"the MILP stopped with status {cert.status.value}" + (f" ({cert.message})" if cert.message else "")
@@ -157,19 +174,29 @@ def worst_case(
             note=f"NOT PROVEN: {why}; the attack shown is the best found, its "
             f"efficiency an upper bound on the worst case; proven lower bound: {bound}",
         )
-    exact = WorstCase(**args, method="exact", **solve(model, alpha, gamma, n, ties, "exact", time_limit, False))
+    exact = WorstCase(**args, method="exact", **_ring_fields(args, "exact", time_limit, False))
     return replace(exact, certificate=cert, note=f"{why}; answered by the exact method instead")
 
 
-def _worst_case_free(args: dict, method: str, time_limit: float, cross_check: bool) -> WorstCase:
+def _ring_fields(args: _Case, method: str, time_limit: float, cross_check: bool) -> RingFields:
+    """The fields of the n → ∞ bound (n None) or of the n-ring's minimum."""
+    model, alpha, gamma, n, ties = args["model"], args["alpha"], args["gamma"], args["n"], args["ties"]
+    if n is None:
+        return asymptotic_fields(model, alpha, gamma, n, ties, method, time_limit, cross_check)
+    return finite_fields(model, alpha, gamma, n, ties, method, time_limit, cross_check)
+
+
+def _worst_case_free(args: _Case, method: str, time_limit: float, cross_check: bool) -> WorstCase:
     """DI on an n-ring with the offensive adversary not counted (method as in worst_case)."""
-    b = budget(args["gamma"], args["n"])
-    exact = finite_worst_case("DI", args["alpha"], b, args["n"], args["ties"], "free")
+    n = args["n"]
+    assert n is not None  # parse_offensive allows "free" on an n-ring only
+    b = budget(args["gamma"], n)
+    exact = finite_worst_case("DI", args["alpha"], b, n, args["ties"], "free")
     if method == "exact":
-        return WorstCase(**args, method="exact", **finite_result_fields(exact, args["n"], b, None), offensive="free")
-    res, cert = solve_finite("DI", args["alpha"], b, args["n"], args["ties"], time_limit=time_limit, offensive="free")
+        return WorstCase(**args, method="exact", **finite_result_fields(exact, n, b, None), offensive="free")
+    res, cert = solve_finite("DI", args["alpha"], b, n, args["ties"], time_limit=time_limit, offensive="free")
     cert = checked_certificate(cert, exact.efficiency if cross_check else None, res.efficiency)
-    found = WorstCase(**args, method="milp", **finite_result_fields(res, args["n"], b, cert), offensive="free")
+    found = WorstCase(**args, method="milp", **finite_result_fields(res, n, b, cert), offensive="free")
     if cert.status is Status.OPTIMAL or method == "milp":
         return (
             found
@@ -179,7 +206,7 @@ def _worst_case_free(args: dict, method: str, time_limit: float, cross_check: bo
     return WorstCase(
         **args,
         method="exact",
-        **finite_result_fields(exact, args["n"], b, cert),
+        **finite_result_fields(exact, n, b, cert),
         offensive="free",
         note=f"the MILP stopped with status {cert.status.value}; answered by the exact method instead",
     )

@@ -10,16 +10,18 @@ from __future__ import annotations
 
 from dataclasses import replace
 from fractions import Fraction
+from typing import NotRequired, TypedDict
 
 from ..certificate import Certificate, Status
 from ..model import budget
 from ..results import Pattern
 from .closed_form import du_efficiency, su_converted_share, su_efficiency
 from .exact import asymptotic_envelope
-from .finite import finite_worst_case
+from .finite import FiniteWorstCase, finite_worst_case
 from .milp_finite import solve_finite
 
 __all__ = [
+    "RingFields",
     "asymptotic_fields",
     "checked_certificate",
     "du_fields",
@@ -32,15 +34,29 @@ __all__ = [
 ]
 
 
+class RingFields(TypedDict):
+    """The fields of a ring's :class:`~solvers.results.WorstCase` that its solver gives
+    (the others, model to ties and method, come from the call)."""
+
+    efficiency: Fraction
+    patterns: tuple[Pattern, ...]
+    policy: str
+    budget: int | None
+    adversaries_per_agent: Fraction
+    adversaries_used: int | None
+    certificate: NotRequired[Certificate | None]
+    offensive_adversaries: NotRequired[int]
+
+
 def limit_pattern(kind: str, cost: Fraction, share: Fraction) -> Pattern:
     return Pattern(kind, None, None, None, None, None, cost, share=share)
 
 
-def no_attack_fields(n: int | None = None) -> dict:
+def no_attack_fields(n: int | None = None) -> RingFields:
     pat = limit_pattern("long-x", Fraction(0), Fraction(1))
     if n is not None:
         pat = Pattern("long-x", None, None, 0, 0, 0, Fraction(0), repetitions=1)
-    return dict(
+    return RingFields(
         efficiency=Fraction(1),
         patterns=(pat,),
         policy="none",
@@ -50,14 +66,14 @@ def no_attack_fields(n: int | None = None) -> dict:
     )
 
 
-def su_fields(alpha, gamma, k) -> dict:
+def su_fields(alpha: Fraction, gamma: Fraction, k: int) -> RingFields:
     f = su_converted_share(alpha, gamma, k)
     if f == 0:
         return no_attack_fields()
-    pats = (limit_pattern("long-y", Fraction(1), f),)
+    pats: tuple[Pattern, ...] = (limit_pattern("long-y", Fraction(1), f),)
     if f < 1:
         pats += (limit_pattern("long-x", k * alpha, 1 - f),)
-    return dict(
+    return RingFields(
         efficiency=su_efficiency(alpha, gamma, k),
         patterns=pats,
         policy="su-arrangement",
@@ -67,11 +83,11 @@ def su_fields(alpha, gamma, k) -> dict:
     )
 
 
-def du_fields(alpha, gamma, k) -> dict:
+def du_fields(alpha: Fraction, gamma: Fraction, k: int) -> RingFields:
     eff = du_efficiency(alpha, gamma, k)
     if eff == 1:
         return no_attack_fields()
-    return dict(
+    return RingFields(
         efficiency=eff,
         patterns=(limit_pattern("long-y", Fraction(0), Fraction(1)),),
         policy="random-uninformed",
@@ -110,7 +126,8 @@ def _solve_family(family, alpha, gamma, ties, method, time_limit, cross_check):
 
 
 def _least_bound(*bounds: Fraction | None) -> Fraction | None:
-    return None if any(b is None for b in bounds) else min(bounds)
+    known = [b for b in bounds if b is not None]
+    return min(known) if len(known) == len(bounds) else None
 
 
 def _best_family(model, alpha, gamma, ties, method, time_limit, cross_check):
@@ -133,7 +150,16 @@ def _best_family(model, alpha, gamma, ties, method, time_limit, cross_check):
     return "DI", value, used, cert
 
 
-def asymptotic_fields(model, alpha, gamma, n, ties, method, time_limit, cross_check) -> dict:
+def asymptotic_fields(
+    model: str,
+    alpha: Fraction,
+    gamma: Fraction,
+    n: int | None,
+    ties: str,
+    method: str,
+    time_limit: float,
+    cross_check: bool,
+) -> RingFields:
     if gamma == 0:
         cert = trivial_certificate("gamma = 0: no adversary, nothing to solve")
         cert = checked_certificate(cert, Fraction(1) if cross_check else None, Fraction(1))
@@ -161,7 +187,7 @@ def asymptotic_fields(model, alpha, gamma, n, ties, method, time_limit, cross_ch
             )
     spent = sum((v.cost * s for v, s in used), Fraction(0))
     policy = "static" if family == "SI" else "aggressive"
-    return dict(
+    return RingFields(
         efficiency=value / (1 + alpha),
         patterns=tuple(pats),
         policy=policy,
@@ -172,7 +198,16 @@ def asymptotic_fields(model, alpha, gamma, n, ties, method, time_limit, cross_ch
     )
 
 
-def finite_fields(model, alpha, gamma, n, ties, method, time_limit, cross_check) -> dict:
+def finite_fields(
+    model: str,
+    alpha: Fraction,
+    gamma: Fraction,
+    n: int,
+    ties: str,
+    method: str,
+    time_limit: float,
+    cross_check: bool,
+) -> RingFields:
     b = budget(gamma, n)
     cert = None
     if method == "milp":
@@ -184,13 +219,13 @@ def finite_fields(model, alpha, gamma, n, ties, method, time_limit, cross_check)
     return finite_result_fields(res, n, b, cert)
 
 
-def finite_result_fields(res, n: int, b: int, cert: Certificate | None) -> dict:
+def finite_result_fields(res: FiniteWorstCase, n: int, b: int, cert: Certificate | None) -> RingFields:
     if res.shape == "all-x":
         return {**no_attack_fields(n), "budget": b, "certificate": cert}
     offensive = 1 if res.policy == "aggressive" else 0
     if res.shape == "all-y":
         held = res.adversaries - offensive
-        pats = (Pattern("long-y", None, None, held, 0, held, Fraction(held, n), repetitions=1),)
+        pats: tuple[Pattern, ...] = (Pattern("long-y", None, None, held, 0, held, Fraction(held, n), repetitions=1),)
     else:
         pats = tuple(
             Pattern(
@@ -205,7 +240,7 @@ def finite_result_fields(res, n: int, b: int, cert: Certificate | None) -> dict:
             )
             for pc, r in res.patterns
         )
-    return dict(
+    return RingFields(
         efficiency=res.efficiency,
         patterns=pats,
         policy=res.policy,

@@ -56,7 +56,9 @@ def target_segments(profile: str) -> list[tuple[int, int, int]]:
     return out
 
 
-def policy_arrays(policy: Policy):
+def policy_arrays(
+    policy: Policy,
+) -> tuple[int, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, int]:
     """The policy as the arrays ``place`` reads."""
     n = policy.n
     sx, sy = np.zeros(n, np.uint8), np.zeros(n, np.uint8)

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
+from typing import TypedDict
 
 import numpy as np
 
@@ -52,6 +53,18 @@ class RingAttack:
     offensive: str = "counted"  # DI: "free" when the offensive adversary is beyond the budget
 
 
+class _Head(TypedDict):
+    """The fields of a :class:`RingAttack` that come from the call."""
+
+    model: str
+    alpha: Fraction
+    gamma: Fraction
+    n: int
+    ties: str
+    budget: int
+    offensive: str
+
+
 def _di_policy(alpha, n, ties, res) -> tuple[str, Policy]:
     if res.shape == "all-y":
         kind = "frontier" if res.policy == "frontier" else "aggressive-all-y"
@@ -72,6 +85,7 @@ def _su(alpha, n, b) -> tuple[str, Policy, Fraction]:
         st = static_stability(n, alpha, [], ys)
         if best is None or st.efficiency > best[2]:
             best = (st.worst_profile, Policy("static", n, y_adversaries=tuple(ys), budget=b), st.efficiency)
+    assert best is not None  # b >= 0: at least f = 0
     return best
 
 
@@ -97,7 +111,7 @@ def realize(
     ties = parse_ties(ties)
     offensive = parse_offensive(offensive, model, n)
     b = budget(g, n)
-    head = dict(model=model, alpha=a, gamma=g, n=n, ties=ties, budget=b, offensive=offensive)
+    head = _Head(model=model, alpha=a, gamma=g, n=n, ties=ties, budget=b, offensive=offensive)
     if model == "SU":
         profile, policy, eff = _su(a, n, b)
         return RingAttack(
@@ -134,12 +148,12 @@ def realize(
             efficiency=res.efficiency,
         )
     profile, policy = _di_policy(a, n, ties, res)
-    xs, ys = _placement_at(profile, policy)
+    x_at, y_at = _placement_at(profile, policy)
     return RingAttack(
         **head,
         profile=profile,
-        x_at_target=xs,
-        y_at_target=ys,
+        x_at_target=x_at,
+        y_at_target=y_at,
         policy=policy,
         adversaries_used=res.adversaries,
         efficiency=res.efficiency,
