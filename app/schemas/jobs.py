@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -10,7 +10,8 @@ from .responses import _f
 
 __all__ = ["JobRequest", "JobProgress", "JobLive", "JobResponse", "JobList", "JobResults", "OPERATION_NAMES"]
 
-OPERATION_NAMES = ("worst-case", "curve", "realize", "validate", "simulate", "protect", "protection-curve")
+Operation = Literal["worst-case", "curve", "realize", "validate", "simulate", "protect", "protection-curve"]
+OPERATION_NAMES: tuple[str, ...] = get_args(Operation)
 
 
 class JobRequest(BaseModel):
@@ -35,7 +36,7 @@ class JobRequest(BaseModel):
         },
     )
 
-    operation: Literal[OPERATION_NAMES] = Field(
+    operation: Operation = Field(
         description="the endpoint each case is a request body of: worst-case, curve, realize, validate, simulate, "
         "protect or protection-curve (POST /v1/<operation>)",
         examples=["worst-case"],

@@ -6,7 +6,7 @@ from typing import Annotated
 
 from pydantic import BaseModel, ConfigDict, Field, StrictInt
 
-from .requests import Alpha, Gamma, GraphIn, Ties, _positive, _Strict
+from .requests import Alpha, Gamma, GraphIn, Ties, _positive, _positive_schema, _Strict
 from .responses import GraphAttackOut, GraphInfoOut, RationalOut, _d, _f
 
 __all__ = ["ProtectRequest", "ProtectionCurveRequest", "ProtectionResponse", "ProtectionCurveResponse"]
@@ -27,9 +27,13 @@ class _ProtectBase(_Strict):
     ) = None
     graph: GraphIn = Field(description='the network (a ring is {"family": "ring", "n": 30})')
     ties: Ties = "adversary"
-    time_limit: _positive(
-        600, "seconds for the whole search; at most the service's request time limit (30 s by default)", 20
-    ) = 20.0
+    time_limit: Annotated[
+        float | int,
+        _positive(600),
+        _positive_schema(
+            600, "seconds for the whole search; at most the service's request time limit (30 s by default)", 20
+        ),
+    ] = 20.0
 
 
 class ProtectRequest(_ProtectBase):

@@ -8,7 +8,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, PlainValidator, StrictBool, StrictInt, StrictStr, WithJsonSchema
 
-from solvers.graph.read.graphs import FAMILIES
+from solvers.graph.read.graphs import Family
 
 __all__ = [
     "Rational",
@@ -46,39 +46,45 @@ def _positive_number(maximum: float):
     return check
 
 
-def _rational_type(description: str, example: str):
-    return Annotated[
-        int | float | str,
-        PlainValidator(_rational),
-        WithJsonSchema(
-            {
-                "anyOf": [{"type": "integer"}, {"type": "number"}, {"type": "string", "maxLength": 64}],
-                "description": f'{description}; a rational: "3/10", "0.3", 0.3 or an integer',
-                "examples": [example],
-            }
-        ),
-    ]
+def _rational_schema(description: str, example: str) -> WithJsonSchema:
+    return WithJsonSchema(
+        {
+            "anyOf": [{"type": "integer"}, {"type": "number"}, {"type": "string", "maxLength": 64}],
+            "description": f'{description}; a rational: "3/10", "0.3", 0.3 or an integer',
+            "examples": [example],
+        }
+    )
 
 
-def _positive(maximum: float, description: str, example: float):
-    return Annotated[
-        float | int,
-        PlainValidator(_positive_number(maximum)),
-        WithJsonSchema(
-            {
-                "type": "number",
-                "exclusiveMinimum": 0,
-                "maximum": maximum,
-                "description": description,
-                "examples": [example],
-            }
-        ),
-    ]
+def _positive_schema(maximum: float, description: str, example: float) -> WithJsonSchema:
+    return WithJsonSchema(
+        {
+            "type": "number",
+            "exclusiveMinimum": 0,
+            "maximum": maximum,
+            "description": description,
+            "examples": [example],
+        }
+    )
 
 
-Rational = _rational_type("a rational number", "3/10")
-Alpha = _rational_type("payoff bonus α ∈ [0, 1) of an x–x link (x–x pays 1+α, y–y pays 1)", "3/10")
-Gamma = _rational_type("budget: the fraction γ ∈ [0, 1] of agents the adversary may influence", "3/5")
+def _positive(maximum: float) -> PlainValidator:
+    """The validator of a number in (0, maximum]: ``Annotated[float | int, _positive(m), _positive_schema(m, ...)]``."""
+    return PlainValidator(_positive_number(maximum))
+
+
+_RATIONAL = PlainValidator(_rational)
+Rational = Annotated[int | float | str, _RATIONAL, _rational_schema("a rational number", "3/10")]
+Alpha = Annotated[
+    int | float | str,
+    _RATIONAL,
+    _rational_schema("payoff bonus α ∈ [0, 1) of an x–x link (x–x pays 1+α, y–y pays 1)", "3/10"),
+]
+Gamma = Annotated[
+    int | float | str,
+    _RATIONAL,
+    _rational_schema("budget: the fraction γ ∈ [0, 1] of agents the adversary may influence", "3/5"),
+]
 Model = Annotated[
     Literal["SI", "DI", "SU", "DU"],
     Field(
@@ -124,7 +130,6 @@ Label = Annotated[
     StrictInt | Annotated[StrictStr, Field(min_length=1, max_length=200)],
     Field(description="an agent: its index on a ring, its label on a graph", examples=[2]),
 ]
-_FAMILIES = FAMILIES  # the solver's own list: the schema offers exactly the families it builds
 
 
 class GraphIn(BaseModel):
@@ -175,7 +180,8 @@ class GraphIn(BaseModel):
         "edges, # comments, quotes for labels with spaces; labels are text; a bad line is refused with its number",
         examples=["a b\nb c\n# a comment\n'c d' a\nloner"],
     )
-    family: Literal[_FAMILIES] | None = Field(None, description="a named graph instead of edges", examples=["karate"])
+    # the solver's own list: the schema offers exactly the families it builds
+    family: Family | None = Field(None, description="a named graph instead of edges", examples=["karate"])
     n: StrictInt | None = Field(
         None,
         description="family size (ring, k-ring, path, random-regular, erdos-renyi, watts-strogatz, barabasi-albert)",
@@ -186,7 +192,14 @@ class GraphIn(BaseModel):
     )
     d: StrictInt | None = Field(None, description="random-regular: degree", examples=[3])
     m: StrictInt | None = Field(None, description="barabasi-albert: edges per new agent", examples=[2])
-    p: _rational_type("erdos-renyi: edge probability; watts-strogatz: rewiring probability", "1/10") | None = None
+    p: (
+        Annotated[
+            int | float | str,
+            _RATIONAL,
+            _rational_schema("erdos-renyi: edge probability; watts-strogatz: rewiring probability", "1/10"),
+        ]
+        | None
+    ) = None
     rows: StrictInt | None = Field(None, description="grid, torus: rows", examples=[6])
     cols: StrictInt | None = Field(None, description="grid, torus: columns", examples=[6])
     seed: StrictInt | None = Field(
@@ -247,9 +260,11 @@ class WorstCaseRequest(_Strict):
         "envelope / dynamic program only",
         examples=["auto"],
     )
-    time_limit: _positive(
-        600, "seconds for the MILP; at most the service's request time limit (30 s by default)", 10
-    ) = 10.0
+    time_limit: Annotated[
+        float | int,
+        _positive(600),
+        _positive_schema(600, "seconds for the MILP; at most the service's request time limit (30 s by default)", 10),
+    ] = 10.0
     cross_check: StrictBool = Field(
         False, description="also run the exact method and record its value in the certificate", examples=[False]
     )
@@ -413,7 +428,11 @@ class AttackSpec(_Strict):
 
 class SimulateRequest(_Strict):
     alpha: Alpha
-    beta: _positive(10**6, "log-linear learning parameter β (large: near best response)", 25) = 25
+    beta: Annotated[
+        float | int,
+        _positive(10**6),
+        _positive_schema(10**6, "log-linear learning parameter β (large: near best response)", 25),
+    ] = 25
     n: (
         Annotated[StrictInt, Field(ge=3, le=1_000_000, description="ring size (omit with graph)", examples=[30])] | None
     ) = None

@@ -20,6 +20,7 @@ import math
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import cached_property
+from typing import Literal, get_args
 
 import networkx as nx
 import numpy as np
@@ -31,6 +32,7 @@ __all__ = [
     "MAX_GRAPH_NODES",
     "MAX_GRAPH_EDGES",
     "FAMILIES",
+    "Family",
     "Graph",
     "graph_from_networkx",
     "label_text",
@@ -337,7 +339,7 @@ def parse_graph(graph, *, field: str = "graph", weight: str | None = None) -> Gr
     raise InvalidInput(field, "expected a networkx Graph, {'edges': [...]} or {'family': ..., ...}")
 
 
-FAMILIES = (
+Family = Literal[
     "ring",
     "k-ring",
     "path",
@@ -352,4 +354,5 @@ FAMILIES = (
     "davis",
     "les-miserables",
     "tutte",
-)
+]
+FAMILIES: tuple[str, ...] = get_args(Family)
