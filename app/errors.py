@@ -6,10 +6,14 @@ request validation 422 lists every field; 404/405/413/503/504/500 are problem+js
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any, cast
+
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.types import HTTPExceptionHandler
 
 from solvers import InvalidInput
 
@@ -40,7 +44,7 @@ def problem(status: int, title: str, detail: str, *, headers: dict | None = None
     return JSONResponse(body, status_code=status, media_type=PROBLEM, headers=headers)
 
 
-def field_path(error: dict) -> str:
+def field_path(error: Mapping[str, Any]) -> str:
     path = ""
     for part in error["loc"]:
         if part in ("body", "query", "path"):
@@ -49,7 +53,7 @@ def field_path(error: dict) -> str:
     return path or "body"
 
 
-def field_message(error: dict) -> str:
+def field_message(error: Mapping[str, Any]) -> str:
     msg = error["msg"]
     for prefix in ("Value error, ", "Assertion failed, "):
         msg = msg.removeprefix(prefix)
@@ -130,16 +134,17 @@ async def _unexpected(request: Request, exc: Exception) -> JSONResponse:
 
 
 def install_error_handlers(app: FastAPI) -> None:
-    app.add_exception_handler(RequestValidationError, _validation)
-    app.add_exception_handler(InvalidInput, _invalid_input)
-    app.add_exception_handler(StarletteHTTPException, _http)
-    app.add_exception_handler(ServiceBusy, _busy)
-    app.add_exception_handler(SolveTimeout, _timeout)
+    # Starlette calls a handler only with its own exception class; its type asks for one that takes any Exception
+    app.add_exception_handler(RequestValidationError, cast(HTTPExceptionHandler, _validation))
+    app.add_exception_handler(InvalidInput, cast(HTTPExceptionHandler, _invalid_input))
+    app.add_exception_handler(StarletteHTTPException, cast(HTTPExceptionHandler, _http))
+    app.add_exception_handler(ServiceBusy, cast(HTTPExceptionHandler, _busy))
+    app.add_exception_handler(SolveTimeout, cast(HTTPExceptionHandler, _timeout))
     app.add_exception_handler(Exception, _unexpected)
 
 
 _PROBLEM_SCHEMA = {"content": {PROBLEM: {"schema": {"$ref": "#/components/schemas/Problem"}}}}
-PROBLEM_RESPONSES = {
+PROBLEM_RESPONSES: dict[int | str, dict[str, Any]] = {
     400: {
         "description": "The body is not valid JSON; `detail` gives the line, column and character",
         **_PROBLEM_SCHEMA,

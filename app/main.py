@@ -106,7 +106,7 @@ def create_app(config: Settings = settings, *, start_workers: bool = True) -> Fa
     web.mount(app)
     install_error_handlers(app)
     app.add_middleware(BodySizeLimit, max_bytes=config.max_body_bytes)
-    app.openapi = lambda: _openapi(app)
+    app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]  # FastAPI's documented way to extend it
     return app
 
 

@@ -127,6 +127,7 @@ def prepare_simulate(body: SimulateRequest, lim: Limits) -> Prepared:
     if body.attack is not None:
         payload["attack"]["gamma"] = gamma_text(body.attack.gamma, "attack.gamma")
     else:
+        assert body.policy is not None  # exactly one of attack and policy (prepare_simulate)
         payload["policy"] = _policy_payload(body.policy, body.n)
     return Prepared("simulate", payload, estimate, cacheable=False)
 
@@ -165,6 +166,7 @@ def _simulate_graph(body: SimulateRequest, lim: Limits) -> dict:
         graph_spec(lim, body.graph, agents_limit="max_graph_milp_agents")
         payload["attack"] = {"gamma": gamma_text(body.attack.gamma, "attack.gamma"), "ties": body.attack.ties}
     else:
+        assert body.policy is not None  # exactly one of attack and policy (prepare_simulate)
         if body.policy.kind != "static":
             raise InvalidInput("policy.kind", "on a graph only static placements are simulated")
         payload["policy"] = {"x_adversaries": body.policy.x_adversaries, "y_adversaries": body.policy.y_adversaries}

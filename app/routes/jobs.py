@@ -9,11 +9,12 @@ from __future__ import annotations
 
 import asyncio
 import time
-from typing import Literal
+from collections.abc import Callable
+from typing import Any, Literal
 
 from fastapi import APIRouter, Path, Query, Request, Response
 from fastapi.responses import PlainTextResponse
-from pydantic import ValidationError
+from pydantic import BaseModel, ValidationError
 from starlette.exceptions import HTTPException
 
 from solvers import InvalidInput
@@ -22,7 +23,7 @@ from solvers.ring.figure import FORMATS
 from solvers.sweep.rows import flat_row, json_record, plot_rows, rows_csv, rows_jsonl
 from solvers.sweep.spec import Case, case_field, expand
 
-from ..dispatch import Limits
+from ..dispatch import Limits, Prepared
 from ..errors import PROBLEM_RESPONSES, field_message, field_path
 from ..schemas.jobs import JobList, JobRequest, JobResponse, JobResults
 from ..schemas.protect import ProtectionCurveRequest, ProtectRequest
@@ -33,7 +34,8 @@ from .solve import prepare_curve, prepare_worst_case
 
 router = APIRouter(prefix="/v1", tags=["jobs"])
 
-_OPERATIONS = {
+# each operation's request body and the function that checks it (it takes that body)
+_OPERATIONS: dict[str, tuple[type[BaseModel], Callable[[Any, Limits], Prepared]]] = {
     "worst-case": (WorstCaseRequest, prepare_worst_case),
     "curve": (CurveRequest, prepare_curve),
     "realize": (RealizeRequest, prepare_realize),

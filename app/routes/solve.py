@@ -99,6 +99,7 @@ def _curve_gammas(body: CurveRequest) -> list[str]:
         raise InvalidInput("gammas", "give exactly one of 'gammas' and 'points'")
     if body.points is not None:
         return [str(Fraction(i, body.points - 1)) for i in range(body.points)]
+    assert body.gammas is not None  # exactly one of the two
     return [gamma_text(g, f"gammas[{i}]") for i, g in enumerate(body.gammas)]
 
 
