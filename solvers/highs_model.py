@@ -25,7 +25,7 @@ __all__ = ["MAX_EXACT_COEFFICIENT", "HighsSolve", "HighsModel", "silence_highs_b
 
 MAX_EXACT_COEFFICIENT = 2**53  # doubles hold every integer up to here
 
-_OPTIONS = {
+_OPTIONS: dict[str, bool | int | float | str] = {
     "output_flag": False,
     "threads": 1,
     "presolve": "off",

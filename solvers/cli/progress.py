@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import sys
 import time
+from typing import Any
 
 __all__ = ["Progress"]
 
@@ -18,7 +19,7 @@ class Progress:
     def __init__(self, description: str, *, unit: str = "step", stream=None, force_plain: bool = False):
         self.stream = stream if stream is not None else sys.stderr
         self.description, self.unit = description, unit
-        self.bar = None
+        self.bar: Any = None  # the tqdm bar, made at the first update on a terminal
         self.plain = force_plain or not getattr(self.stream, "isatty", lambda: False)()
         self.start = time.perf_counter()
         self.last_line, self.last_tenth = 0.0, -1

@@ -160,7 +160,9 @@ def _near_lower_hull(cost: np.ndarray, value: np.ndarray) -> np.ndarray:
     return np.sort(order[keep])
 
 
-def _sorted_by_cost_then_value(points_h: list[tuple[int, int, int, object]]) -> list[tuple[int, int, int, object]]:
+def _sorted_by_cost_then_value(
+    points_h: list[tuple[int, int, int, int | str]],
+) -> list[tuple[int, int, int, int | str]]:
     """Sorted by (c/l, G/l) exactly.  The float quotient c/l (both below 2^53, correctly
     rounded) orders distinct costs exactly: two of them differ by at least 1/(l·l') > 1e-14
     (l < 10^7 here), far above the spacing of doubles below 1; equal costs give equal
@@ -176,7 +178,7 @@ def _sorted_by_cost_then_value(points_h: list[tuple[int, int, int, object]]) -> 
     return out
 
 
-def _homogeneous(points_h: list[tuple[int, int, int, object]]) -> list[tuple[int, int, int, object]]:
+def _homogeneous(points_h: list[tuple[int, int, int, int | str]]) -> list[tuple[int, int, int, int | str]]:
     """Lower hull of points given as (c, G, l): the point (c/l, G/l), l > 0, exact."""
 
     def cross(o, a, b) -> int:
@@ -186,7 +188,7 @@ def _homogeneous(points_h: list[tuple[int, int, int, object]]) -> list[tuple[int
         )
 
     pts = _sorted_by_cost_then_value(points_h)
-    hull: list[tuple[int, int, int, object]] = []
+    hull: list[tuple[int, int, int, int | str]] = []
     for pt in pts:
         if hull and hull[-1][0] * pt[2] == pt[0] * hull[-1][2]:
             continue  # same cost, larger value: never on the lower hull
@@ -200,7 +202,7 @@ def _homogeneous(points_h: list[tuple[int, int, int, object]]) -> list[tuple[int
 def asymptotic_envelope(model: str, alpha: Fraction, ties: str) -> Envelope:
     """The lower envelope for SI or DI; E(γ) of the result is the exact infimum."""
     p, q = alpha.numerator, alpha.denominator
-    rows: list[tuple[int, int, int, object]] = [(0, q + p, q, "long-x")]
+    rows: list[tuple[int, int, int, int | str]] = [(0, q + p, q, "long-x")]  # (c, G, l, a candidate or a limit)
     rows.append((p, q, q, "long-y") if model == "SI" else (0, q, q, "long-y"))
     lx, ly, cx, cy = _candidate_arrays(model, alpha, ties)
     adv, length = cx + cy, lx + ly

@@ -66,8 +66,9 @@ def asymptotic_series(model: str, alpha: Fraction, ties: str, k: int, points: in
     c = curve(model, alpha=alpha, gammas=[g for g in grid if 0 <= g <= 1], k=k, ties=ties)
     pts = tuple(zip(c.gammas, c.efficiencies))
     right = curve(model, alpha=alpha, gammas=[Fraction(1, 10**9)], k=k, ties=ties).efficiencies[0]
-    if right < pts[0][1] and _limit_at_zero(model, alpha, k) is not None:
-        return Series(model, label, ((Fraction(0), _limit_at_zero(model, alpha, k)),) + pts[1:], jump_from=pts[0][1])
+    zero = _limit_at_zero(model, alpha, k)
+    if right < pts[0][1] and zero is not None:
+        return Series(model, label, ((Fraction(0), zero),) + pts[1:], jump_from=pts[0][1])
     return Series(model, label, pts)
 
 

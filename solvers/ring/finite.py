@@ -40,7 +40,14 @@ from fractions import Fraction
 import numpy as np
 
 from ..errors import InvalidInput
-from .segments import PatternCost, pattern_cost, pattern_half_welfare, si_all_y_cost, x_segment_cost, y_segment_cost
+from .segments import (
+    PatternCost,
+    feasible_pattern_cost,
+    pattern_half_welfare,
+    si_all_y_cost,
+    x_segment_cost,
+    y_segment_cost,
+)
 
 __all__ = [
     "MAX_FINITE_N",
@@ -187,7 +194,7 @@ def _pattern_result(model, n, alpha, ties, avail, policy, extra) -> FiniteWorstC
     q = alpha.denominator
     eff = Fraction(q * n + score, q) / ((1 + alpha) * n)
     pairs = Counter(zip(sorted(lxs), sorted(lys)))
-    pats = tuple((pattern_cost(model, lx, ly, alpha, ties), r) for (lx, ly), r in sorted(pairs.items()))
+    pats = tuple((feasible_pattern_cost(model, lx, ly, alpha, ties), r) for (lx, ly), r in sorted(pairs.items()))
     assert sum(pc.adversaries * r for pc, r in pats) == used
     return FiniteWorstCase(eff, "patterns", pats, used + extra, policy)
 
@@ -243,7 +250,7 @@ def parse_offensive(offensive: object, model: str, n: int | None) -> str:
         raise InvalidInput("offensive", f"must be one of {', '.join(OFFENSIVE)}, got {offensive!r}")
     if offensive == "free" and (model != "DI" or n is None):
         raise InvalidInput("offensive", "'free' applies to DI on a finite ring (give n)")
-    return offensive  # type: ignore[return-value]
+    return offensive
 
 
 def dynamic_budget(budget: int, offensive: str) -> int:

@@ -25,8 +25,8 @@ __all__ = ["finite_efficiencies"]
 def _segment_scores(model, n, alpha, ties, avail: np.ndarray) -> list[Fraction | None]:
     """Least efficiency of segment profiles within each budget of ``avail`` (None: none)."""
     p, q = alpha.numerator, alpha.denominator
-    xr = _runs([None] + [x_segment_cost(model, l, alpha, ties) for l in range(1, n + 1)], n)
-    yr = _runs([None] + [y_segment_cost(model, l, alpha, ties) for l in range(1, n + 1)], n)
+    xr = _runs([None, *(x_segment_cost(model, l, alpha, ties) for l in range(1, n + 1))], n)
+    yr = _runs([None, *(y_segment_cost(model, l, alpha, ties) for l in range(1, n + 1))], n)
     out: list[Fraction | None] = [None] * avail.size
     if not xr or not yr or avail.max(initial=0) <= 0:
         return out
@@ -77,7 +77,7 @@ def finite_efficiencies(
         rows.append(_single_pair_scores("DI", alpha, ties, n, dyn - 1))
     out = []
     for i, budget in enumerate(budgets):
-        options = [Fraction(1)] + [row[i] for row in rows if row[i] is not None]
+        options = [Fraction(1)] + [v for row in rows if (v := row[i]) is not None]
         all_y = all_y_option(model, n, alpha, ties, budget, int(dyn[i]))
         if all_y is not None:
             options.append(all_y.efficiency)

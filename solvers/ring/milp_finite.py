@@ -30,7 +30,7 @@ from ..certificate import Certificate, Status, status_from_highs
 from ..errors import SolverFailure
 from .finite import FiniteWorstCase, all_y_option, dynamic_budget, single_pair_option
 from ..highs_banner import silence_highs_banner
-from .segments import pattern_cost, x_segment_cost, y_segment_cost
+from .segments import feasible_pattern_cost, x_segment_cost, y_segment_cost
 
 __all__ = ["solve_finite"]
 
@@ -142,7 +142,7 @@ def _highs(a_eq, b_eq, a_ub, b_ub, cost, time_limit: float) -> highspy.Highs:
 def _as_result(model, alpha, ties, n, avail, lxs, lys, policy, extra) -> FiniteWorstCase:
     """Exact recomputation from the integer solution; checks length and budget."""
     pairs = Counter(zip(sorted(lxs), sorted(lys)))
-    pats = tuple((pattern_cost(model, a, b, alpha, ties), r) for (a, b), r in sorted(pairs.items()))
+    pats = tuple((feasible_pattern_cost(model, a, b, alpha, ties), r) for (a, b), r in sorted(pairs.items()))
     used = sum(pc.adversaries * r for pc, r in pats)
     if sum(pc.length * r for pc, r in pats) != n or used > avail or not pats:
         raise ValueError("ILP solution breaks the ring length or the budget")
@@ -166,8 +166,9 @@ def solve_finite(
         st, g, k, secs, found = _segments_ilp(family, alpha, ties, n, avail, remaining)
         gap, nodes, solve_seconds = max(gap, g), nodes + k, solve_seconds + secs
         if st is Status.OPTIMAL:
+            lxs, lys = found
             try:
-                options.append(_as_result(family, alpha, ties, n, avail, *found, policy, extra))
+                options.append(_as_result(family, alpha, ties, n, avail, lxs, lys, policy, extra))
             except ValueError as err:
                 status, message = Status.FAILED, str(err)
         elif st is not Status.INFEASIBLE:

@@ -47,10 +47,11 @@ class Master:
     def solve(self, gamma: Fraction):
         """(value, ((column, share), ...), μ, π) of the restricted master."""
         cols = self.columns
-        best = None
+        best: tuple[Fraction, int, tuple[tuple[HullPoint, Fraction], ...]] | None = None
         for k in cols:
             if k.cost <= gamma and (best is None or (k.value, 1) < best[:2]):
                 best = (k.value, 1, ((k, Fraction(1)),))
+        assert best is not None  # the long-x column costs nothing
         for i in cols:
             if i.cost >= gamma:
                 continue

@@ -10,9 +10,10 @@ solvers, which answer a cycle graph with the ring's dynamic program.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from fractions import Fraction
 
-from .segments import si_all_y_cost
+from .segments import PatternCost, si_all_y_cost
 
 __all__ = ["spread", "y_segment_placement", "layout_patterns", "static_placement"]
 
@@ -51,8 +52,11 @@ def _x_segment_placement(start: int, length: int, need: int) -> list[int]:
     return sorted({start + t for t in order[:need]})
 
 
-def layout_patterns(patterns) -> tuple[str, list[tuple[int, int, object]]]:
-    profile, blocks = [], []
+def layout_patterns(patterns: Iterable[tuple[PatternCost, int]]) -> tuple[str, list[tuple[int, PatternCost]]]:
+    """The profile of the patterns laid out in order from agent 0, and each occurrence's
+    (first agent, pattern)."""
+    profile: list[str] = []
+    blocks: list[tuple[int, PatternCost]] = []
     for pc, reps in patterns:
         for _ in range(reps):
             blocks.append((len(profile), pc))

@@ -91,6 +91,7 @@ def _exact_min(a: Fraction, b: Fraction, lengths: np.ndarray, counts: np.ndarray
         key = (ai * l + bi * c, l, c)
         if best is None or key < best:
             best = key
+    assert best is not None  # keep holds the least approximation at least
     value, l, c = best
     return Fraction(value, den), l, c
 

@@ -110,29 +110,32 @@ def _min_arborescence(w: list[list[int | None]], root: int) -> int:
     """Least total weight of edges u→v (w[u][v]) forming a tree in which every node reaches
     ``root`` (Chu–Liu/Edmonds on the reversed graph)."""
     n = len(w)
-    best_out = [None] * n
+    best_out: list[tuple[int, int] | None] = [None] * n
     for u in range(n):
         if u != root:
-            cands = [(w[u][v], v) for v in range(n) if v != u and w[u][v] is not None]
+            cands = [(wuv, v) for v in range(n) if v != u and (wuv := w[u][v]) is not None]
             best_out[u] = min(cands)
-    total = sum(c for c, _ in filter(None, best_out))
+    chosen = {u: edge for u, edge in enumerate(best_out) if edge is not None}  # every node's but the root's
+    total = sum(c for c, _ in chosen.values())
     cycle = _find_cycle(best_out, root)
     if cycle is None:
         return total
     inside = set(cycle)
-    cyc_cost = sum(best_out[u][0] for u in cycle)
+    cyc_cost = sum(chosen[u][0] for u in cycle)
     keep = [u for u in range(n) if u not in inside]
     idx = {u: k for k, u in enumerate(keep)}
     c = len(keep)
-    nw = [[None] * (c + 1) for _ in range(c + 1)]
+    nw: list[list[int | None]] = [[None] * (c + 1) for _ in range(c + 1)]
     for u in range(n):
         for v in range(n):
-            if u == v or w[u][v] is None or (u in inside and v in inside):
+            weight = w[u][v]
+            if u == v or weight is None or (u in inside and v in inside):
                 continue
             a = c if u in inside else idx[u]
             b = c if v in inside else idx[v]
-            cost = w[u][v] - best_out[u][0] if u in inside else w[u][v]
-            if nw[a][b] is None or cost < nw[a][b]:
+            cost = weight - chosen[u][0] if u in inside else weight
+            old = nw[a][b]
+            if old is None or cost < old:
                 nw[a][b] = cost
     return cyc_cost + _min_arborescence(nw, idx[root])
 

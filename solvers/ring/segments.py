@@ -81,7 +81,7 @@ def parse_model(model: object, *, allowed: tuple[str, ...] = MODELS) -> str:
 def parse_ties(ties: object) -> str:
     if ties not in TIES:
         raise InvalidInput("ties", f"must be 'adversary' or 'strict', got {ties!r}")
-    return ties  # type: ignore[return-value]
+    return ties
 
 
 def pattern_half_welfare(lx: int, ly: int, alpha: Fraction) -> Fraction:
@@ -139,6 +139,13 @@ def pattern_cost(model: str, lx: int, ly: int, alpha: Fraction, ties: str) -> Pa
     if cx is None or cy is None:
         return None
     return PatternCost(lx, ly, cx, cy)
+
+
+def feasible_pattern_cost(model: str, lx: int, ly: int, alpha: Fraction, ties: str) -> PatternCost:
+    """:func:`pattern_cost` of a pattern a solver chose (one with finite costs)."""
+    pc = pattern_cost(model, lx, ly, alpha, ties)
+    assert pc is not None, f"({lx}, {ly}) is not a feasible {model} pattern"
+    return pc
 
 
 def min_y_length(model: str, alpha: Fraction, ties: str) -> int:

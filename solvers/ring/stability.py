@@ -153,6 +153,7 @@ def _check_defend(policy: Policy) -> None:
         if policy.defend:
             raise InvalidInput("policy.defend", f"only an aggressive policy defends segments, not {policy.kind}")
         return
+    assert policy.target is not None  # check_policy: an aggressive policy has its target
     segments = len(target_segments(policy.target))
     if len(policy.defend) != segments:
         raise InvalidInput(

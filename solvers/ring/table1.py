@@ -71,7 +71,8 @@ def table1(
     progress: Callable[[int, int, str], None] | None = None,
 ) -> list[Cell]:
     """All 36 cells, in the order model, α, n."""
-    cells, total = [], len(MODELS) * len(ALPHAS) * len(SIZES)
+    cells: list[Cell] = []
+    total = len(MODELS) * len(ALPHAS) * len(SIZES)
     gamma = parse_gamma(gamma)
     paper_gamma = gamma == Fraction(3, 5)
     for model in MODELS:

@@ -13,6 +13,7 @@ misread.
 
 from __future__ import annotations
 
+import builtins
 import json
 import os
 import sqlite3
@@ -168,7 +169,7 @@ class JobStore:
     def count(self) -> int:
         return self._db().execute("SELECT COUNT(*) FROM jobs").fetchone()[0]
 
-    def unfinished(self) -> list[str]:
+    def unfinished(self) -> builtins.list[str]:
         """Jobs queued or running, oldest first (to resume after a restart)."""
         rows = (
             self._db()
@@ -177,7 +178,7 @@ class JobStore:
         )
         return [r[0] for r in rows]
 
-    def pending_cases(self, job_id: str) -> list[tuple[int, str, dict, float]]:
+    def pending_cases(self, job_id: str) -> builtins.list[tuple[int, str, dict, float]]:
         """The cases of a job without a result: (index, worker job name, payload, estimate)."""
         rows = (
             self._db()
@@ -202,7 +203,7 @@ class JobStore:
         )
         return cur.rowcount == 1
 
-    def add_results(self, job_id: str, rows: list[tuple[int, bool, dict | None, str, float]]) -> int:
+    def add_results(self, job_id: str, rows: builtins.list[tuple[int, bool, dict | None, str, float]]) -> int:
         """Record finished cases (index, ok, result, error, seconds), each at most once;
         the job's progress counters follow.  How many were new."""
         db = self._db()
@@ -230,7 +231,7 @@ class JobStore:
             raise
         return added
 
-    def results(self, job_id: str, *, offset: int = 0, limit: int | None = None) -> list[ResultRecord]:
+    def results(self, job_id: str, *, offset: int = 0, limit: int | None = None) -> builtins.list[ResultRecord]:
         """The job's results in case order, each with its case's body as submitted."""
         rows = (
             self._db()
@@ -267,7 +268,9 @@ class JobStore:
 
 def _proven(result: dict | None) -> tuple[str | None, float | None]:
     """The proven efficiency of a worst-case or protection result (None otherwise)."""
-    eff = None if result is None else result.get("efficiency")
+    if result is None:
+        return None, None
+    eff = result.get("efficiency")
     if not isinstance(eff, dict) or "exact" not in eff or result.get("proven") is not True:
         return None, None
     return eff["exact"], eff["value"]
