@@ -4,8 +4,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
+from typing import TYPE_CHECKING
 
 from .certificate import Certificate
+
+if TYPE_CHECKING:  # solvers.graph loads only for a graph
+    from .graph.api import GraphInfo, LabelledAttack
 
 __all__ = ["Curve", "Pattern", "WorstCase"]
 
@@ -53,8 +57,8 @@ class WorstCase:
     proven: bool = True  # False only for an explicit method="milp" that did not prove optimality
     offensive: str = "counted"  # DI on a ring: "free" when the offensive adversary is not counted
     offensive_adversaries: int = 0  # finite DI aggressive: Definition 3's offensive one (not in patterns)
-    graph: object | None = None  # on a graph: its GraphInfo (name, agents, edges)
-    attack: object | None = None  # on a graph: the LabelledAttack (target, adversaries by label)
+    graph: GraphInfo | None = None  # on a graph: its GraphInfo (name, agents, edges)
+    attack: LabelledAttack | None = None  # on a graph: the LabelledAttack (target, adversaries by label)
     protected: tuple | None = None  # on a graph: the agents no adversary could take (labels), if any
     note: str = ""  # why the method differs from the one asked for, or why it is not proven
 

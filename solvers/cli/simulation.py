@@ -38,6 +38,7 @@ def _simulate_graph_command(args, graph) -> int:
     if args.json:
         dump_json({"graph_attack": worst_case_json(wc), "simulation": simulation_json(res)})
         return 0
+    assert wc.graph is not None  # a worst case on a graph
     print(
         f"SI on {wc.graph.name}  α = {wc.alpha}  budget {wc.budget}: exact η = {wc.efficiency} ≈ "
         f"{float(wc.efficiency):.4f}" + ("" if wc.proven else " (NOT PROVEN)")

@@ -73,6 +73,7 @@ def run_sweep(
         runner.submit(job_id)
         while not runner.wait(job_id, poll_s):
             rec = store.get(job_id)
+            assert rec is not None  # created above
             if on_progress is not None:
                 on_progress(rec.done, rec.total)
     except KeyboardInterrupt:
@@ -81,6 +82,7 @@ def run_sweep(
     finally:
         runner.close()
     rec = store.get(job_id)
+    assert rec is not None  # created above
     if on_progress is not None:
         on_progress(rec.done, rec.total)
     results = store.results(job_id)

@@ -12,7 +12,7 @@ import time
 from ..api import curve, worst_case
 from ..errors import InvalidInput
 from ..ring.policies import Policy
-from ..ring.realize import realize
+from ..ring.realize import RingAttack, realize
 from ..ring.simulate import simulate
 from ..ring.stability import validate
 from ..report import curve_json, ring_attack_json, simulation_json, validation_json, worst_case_json
@@ -125,7 +125,7 @@ def _simulate(p: dict) -> dict:
             ties=spec["ties"],
             offensive=spec["offensive"],
         )
-        policy = attack
+        policy: RingAttack | Policy = attack
     else:
         policy = _policy(p["policy"])
     initial = p["initial"] or ("random" if attack is not None and attack.model == "DU" else "target")

@@ -140,7 +140,7 @@ def plot_rows(
         line = ax.plot(
             [p[0] for p in proven], [p[1] for p in proven], marker="o", ms=3, label=f"{by} = {label}" if by else None
         )[0]
-        cut = [p for p in points if p[2] is not None]
+        cut = [(px, py, low) for px, py, low in points if low is not None]
         if cut:
             unproven = True
             ax.vlines(

@@ -24,9 +24,13 @@ import threading
 import time
 import uuid
 from concurrent.futures import CancelledError
+from typing import TYPE_CHECKING
 
 from .operations import PROGRESS_TOPIC, run_batch, warm_up
 from .store import JobStore
+
+if TYPE_CHECKING:  # distributed loads with the first job
+    from distributed import Client, LocalCluster
 
 __all__ = ["SweepRunner", "make_batches"]
 
@@ -119,8 +123,8 @@ class SweepRunner:
     ):
         self.store, self.scheduler, self.workers, self.batch_seconds = store, scheduler, workers, batch_seconds
         self.dashboard = dashboard or None
-        self._cluster = None
-        self._client = None
+        self._cluster: LocalCluster | None = None
+        self._client: Client | None = None
         self._lock = threading.Lock()
         self._threads: dict[str, threading.Thread] = {}
         self._futures: dict[str, list] = {}
@@ -270,16 +274,16 @@ class SweepRunner:
         with self._lock:
             futures = list(self._futures.get(job_id, ()))
         if futures and self._client is not None:
-            self._stop(futures)
+            self._stop(self._client, futures)
         return True
 
-    def _stop(self, futures: list) -> None:
+    def _stop(self, client: Client, futures: list) -> None:
         keys = {f.key for f in futures}
-        busy = [addr for addr, running in self._client.processing().items() if keys & set(running)]
-        self._client.cancel(futures)
+        busy = [addr for addr, running in client.processing().items() if keys & set(running)]
+        client.cancel(futures)
         if busy:
             try:  # the nanny kills its worker process and starts a fresh one
-                self._client.run(_kill_worker_process, workers=busy, nanny=True)
+                client.run(_kill_worker_process, workers=busy, nanny=True)
             except Exception:  # noqa: BLE001 - a worker without a nanny cannot be stopped this way
                 log.warning("could not stop workers %s after a cancel; their tasks run to the end", busy, exc_info=True)
 

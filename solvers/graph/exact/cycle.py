@@ -43,6 +43,7 @@ def solve_cycle(
     if not ring_cycle(graph):
         return None
     order = cycle_order(graph)
+    assert order is not None  # ring_cycle
     res = finite_worst_case("SI", alpha, budget, graph.n, ties)
     _, xs, ys = static_placement(alpha, graph.n, ties, res)
     sx, sy = np.zeros(graph.n, np.int64), np.zeros(graph.n, np.int64)

@@ -57,7 +57,9 @@ def search_order(graph: Graph) -> np.ndarray:
     return np.concatenate(parts)
 
 
-def tiling_placement(graph: Graph, order: np.ndarray, budget: int, s: int, g: int, ky: int, xmode: int):
+def tiling_placement(
+    graph: Graph, order: np.ndarray, budget: int, s: int, g: int, ky: int, xmode: int
+) -> tuple[np.ndarray, np.ndarray] | None:
     """(sx, sy) of one tiling within the budget, or None when it places nobody."""
     n = graph.n
     rank = np.empty(n, dtype=np.int64)

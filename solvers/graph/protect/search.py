@@ -176,7 +176,7 @@ def solve_protection(
                     tuple(sorted(P)),
                     upper,
                     min(a.efficiency for a in cheap),
-                    max(lower, 0),
+                    max(lower, Fraction(0)),
                     len(pool.best),
                     time.perf_counter() - r0,
                 )
@@ -216,7 +216,7 @@ def solve_protection(
                 tuple(sorted(P)),
                 upper,
                 att.efficiency if found else None,
-                max(lower, 0),
+                max(lower, Fraction(0)),
                 len(pool.best),
                 time.perf_counter() - r0,
             )

@@ -202,7 +202,7 @@ def _from_pairs(
         raise InvalidInput(field, f"at most {MAX_GRAPH_EDGES} edges, got {len(pairs)}")
     if not pairs:
         raise InvalidInput(field, "the graph has no edges")
-    index = {}
+    index: dict[object, int] = {}
     for lab in labels:
         if lab in index:
             raise InvalidInput(f"{field}.nodes", f"agent {lab!r} is listed twice")

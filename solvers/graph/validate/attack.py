@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
+from typing import overload
 
 import numpy as np
 
@@ -43,11 +44,18 @@ def no_attack(graph: Graph, alpha: Fraction, ties: str) -> GraphAttack:
     """The empty placement; under ``strict`` without a unique maximizer it counts as η = 1."""
     zero = np.zeros(graph.n, dtype=np.int64)
     att = attack_from(graph, alpha, zero, zero, "adversary")
+    assert att is not None  # None only under strict ties
     if ties == "strict" and not att.unique:
         return GraphAttack(att.profile, (), (), Fraction(1), False)
     return att
 
 
+@overload
+def better(a: GraphAttack, b: GraphAttack | None) -> GraphAttack: ...
+@overload
+def better(a: GraphAttack | None, b: GraphAttack) -> GraphAttack: ...
+@overload
+def better(a: GraphAttack | None, b: GraphAttack | None) -> GraphAttack | None: ...
 def better(a: GraphAttack | None, b: GraphAttack | None) -> GraphAttack | None:
     """The attack of lower efficiency (``a`` on a tie; None counts as no attack)."""
     if a is None or (b is not None and b.efficiency < a.efficiency):

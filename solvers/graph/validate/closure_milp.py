@@ -41,8 +41,8 @@ def least_welfare_closure(graph, alpha, base, succ, members) -> np.ndarray:
             if ends[0] == ends[1]:
                 cost[ends[0]] += w * (2 * q + p)
             else:
-                key = (min(ends), max(ends))
-                products[key] = products.get(key, 0.0) + w * (2 * q + p)
+                pair = (min(ends), max(ends))
+                products[pair] = products.get(pair, 0.0) + w * (2 * q + p)
     nvar = ncomp + len(products)
     h.addVars(nvar, np.zeros(nvar), np.ones(nvar))
     h.changeColsIntegrality(ncomp, np.arange(ncomp, dtype=np.int32), np.array([highspy.HighsVarType.kInteger] * ncomp))
