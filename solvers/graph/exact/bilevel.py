@@ -70,10 +70,14 @@ __all__ = ["BilevelModel", "build_model"]
 class _Builder:
     """Columns and rows of a MILP, gathered as arrays and handed to HiGHS at once."""
 
-    def __init__(self):
-        self.lb, self.ub, self.cost, self.integer = [], [], [], []
+    def __init__(self) -> None:
+        self.lb: list[np.ndarray] = []
+        self.ub: list[np.ndarray] = []
+        self.cost: list[np.ndarray] = []
+        self.integer: list[np.ndarray] = []
         self.size = 0
         self.rows: list[tuple[np.ndarray, np.ndarray, float, float]] = []
+        self.cost_vector = np.zeros(0)  # the objective, set once the columns are all added
 
     def add_vars(self, count: int, lb: float, ub: float, *, integer: bool = False) -> np.ndarray:
         idx = np.arange(self.size, self.size + count)

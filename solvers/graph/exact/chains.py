@@ -118,7 +118,7 @@ class ChainMenu:
     def __len__(self) -> int:
         return int(self.k.size)
 
-    def interior(self, o: int) -> list[tuple[int, int, int]]:
+    def interior(self, o: int) -> list[tuple[int, int]]:
         """(action, local option index) of each interior agent in option o."""
         key, k = self.back[o]
         out = []

@@ -142,11 +142,13 @@ class PendantFold:
             if deadline is not None and time.perf_counter() > deadline:
                 return False
             P = [merged_children(game, rooted, self.tables, v, a, self.budget) for a in (0, 1)]
-            self.tables[v] = [
-                trim_rows(with_own(game, P[a][0], P[a][1], a, self.budget, *P[a][3], bool(game.allowed[v])))
-                for a in (0, 1)
-            ]
+            self.tables[v] = [self._own(P[a], v, a) for a in (0, 1)]
         return True
+
+    def _own(self, partial, v: int, a: int) -> np.ndarray:
+        """v's table at action a: its children's merged partial with its own adversary or none."""
+        P, plo, _, (lo, hi) = partial
+        return trim_rows(with_own(self.game, P, plo, a, self.budget, lo, hi, bool(self.game.allowed[v])))
 
     @property
     def options(self) -> int:
@@ -195,6 +197,6 @@ class PendantFold:
             d = int(menu.gain[o])
             P, plo, steps, _ = self._partial(menu.root, a)
             states = split_children(game, rooted, tables, menu.root, a, steps, k, d, int(P[k, d - plo]))
-            for state in states:
-                descend(game, rooted, tables, *state, self.budget, profile, sx, sy)
+            for c, ca, ck, cd, cvalue in states:
+                descend(game, rooted, tables, c, ca, ck, cd, cvalue, self.budget, profile, sx, sy)
         return sx, sy

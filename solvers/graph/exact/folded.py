@@ -86,7 +86,7 @@ class ChainFold:
             base = [(0, 0, 0, -1)]
             if c in self.menu_at:
                 m = fold.menus[self.menu_at[c]]
-                base = [(int(m.k[o]), int(m.gain[o]), int(m.welfare[o]), o) for o in np.flatnonzero(m.action == a)]
+                base = [(int(m.k[o]), int(m.gain[o]), int(m.welfare[o]), int(o)) for o in np.flatnonzero(m.action == a)]
             opts = [(k, g, f, (0, o)) for k, g, f, o in base]
             if allowed:
                 opts += [(k + 1, g + int(fold.game.U[a]), f, (1, o)) for k, g, f, o in base]

@@ -21,7 +21,7 @@ import numpy as np
 from ...certificate import Certificate, Status, status_from_highs
 from ...errors import SolverFailure
 from ...highs_banner import silence_highs_banner
-from .bilevel import build_model
+from .bilevel import BilevelModel, build_model
 from .fold import MAX_MENU_OPTIONS, PendantFold, two_core
 from .folded import ChainFold, FoldedModel
 from ..read.graphs import Graph
@@ -196,8 +196,11 @@ def solve_graph(
         # the all-y branch apart costs a second model: only when both builds take at most half the limit
         held, branch_bound = _all_y(graph, alpha, budget, ties, time_limit / 3)
         warm = better(warm, held)
-    model = _folded(graph, alpha, budget, ties, protected, t0 + _BUILD_SHARE * time_limit) if strengthen else None
-    if model is None:
+    folded = _folded(graph, alpha, budget, ties, protected, t0 + _BUILD_SHARE * time_limit) if strengthen else None
+    model: FoldedModel | BilevelModel
+    if folded is not None:
+        model = folded
+    else:
         model = build_model(
             graph,
             alpha,
@@ -257,7 +260,8 @@ def _saved_attacks(h, model, graph, alpha, ties, best) -> tuple[GraphAttack, ...
     out, seen = [], {(best.x_adversaries, best.y_adversaries)}
     for sol in h.getSavedMipSolutions():
         col = np.rint(np.array(sol.col_value)).astype(np.int64)
-        att = attack_from(graph, alpha, *model.placement(col), ties)
+        sx, sy = model.placement(col)
+        att = attack_from(graph, alpha, sx, sy, ties)
         if att is not None and (att.x_adversaries, att.y_adversaries) not in seen:
             seen.add((att.x_adversaries, att.y_adversaries))
             out.append(att)
