@@ -110,15 +110,18 @@ def graph_worst_case(
     note = ""
     if not proven:
         bound = "none" if cert.lower_bound is None else f"{cert.lower_bound} ≈ {float(cert.lower_bound):.6f}"
-        solver = {"forest-dp": "dynamic program", "portfolio": "search (no MILP fits the time left)"}.get(
-            cert.method, "MILP"
-        )
+        solver = {
+            "forest-dp": "dynamic program",
+            "frontier-dp": "dynamic program",
+            "portfolio": "search (no MILP fits the time left)",
+        }.get(cert.method, "MILP")
         note = (
             f"NOT PROVEN: the {solver} stopped with status {cert.status.value}; the attack shown is the best found "
             f"(validated by a minimum cut), its efficiency an upper bound on the worst case; proven lower "
             f"bound: {bound}"
         )
-    method = {"forest-dp": "exact", "ring-dp": "exact", "portfolio": "portfolio"}.get(cert.method, "milp")
+    exact = {"forest-dp": "exact", "frontier-dp": "exact", "ring-dp": "exact"}
+    method = {**exact, "portfolio": "portfolio"}.get(cert.method, "milp")
     note = with_weight_note(note, g)
     return dict(
         method=method,

@@ -5,6 +5,10 @@
   Its attack is re-validated by a minimum cut; a disagreement is reported as ``failed``.
 - **One cycle** (up to 2000 agents, unweighted): a ring, answered by the ring's exact finite
   dynamic program laid out along the cycle, re-validated by a minimum cut.
+- **A narrow graph** (ladders, strips, cycles with nearby chords: a greedy linear order of
+  the agents whose frontier never exceeds ``MAX_WIDTH``, up to ``FRONTIER_MAX_AGENTS``
+  agents): the frontier dynamic program of :mod:`solvers.graph.exact.frontier`, exact, if
+  it ends within ``FRONTIER_DP_SHARE`` of the limit; re-validated by a minimum cut.
 - **Anything else**, or a forest too large for the limit:
   1. the attack portfolio (:mod:`solvers.graph.portfolio.heuristic`) with a share of the
      limit;
@@ -38,6 +42,7 @@ import numpy as np
 from ..certificate import Certificate, Status
 from .exact.cycle import solve_cycle
 from .exact.forest import forest_work, is_forest, solve_forest_dp
+from .exact.frontier import MAX_WIDTH, frontier_order, solve_frontier_dp
 from .exact.milp import MILP_ROWS_PER_SECOND, GraphSolution, model_rows, solve_graph
 from .portfolio.bounds import all_x_bound
 from .portfolio.heuristic import heuristic_attack
@@ -55,6 +60,12 @@ project's 2-core machine, bench/bench_sparse.py); a forest whose estimate exceed
 FOREST_DP_SHARE = 0.8
 """Of the time limit, for the forest DP; if it has not finished by then, the portfolio
 answers in the rest (with the all-x bound)."""
+
+FRONTIER_DP_SHARE = 0.3
+"""Of the time limit, for the frontier DP; past it the portfolio and the MILP take over."""
+
+FRONTIER_MAX_AGENTS = 5000
+"""Larger graphs skip the frontier DP (their greedy order alone would take a share of the limit)."""
 
 """Model rows the MILP is budgeted to build and solve per second of its time; a graph whose
 model would need more than its time at this rate keeps the portfolio's answer and bound."""
@@ -131,6 +142,8 @@ def solve_si(
         sol = _forest(graph, alpha, budget, ties, protected, t0 + share * time_limit)
         if sol is not None or method == "exact":
             return sol or _out_of_time(graph, alpha, ties, time.perf_counter() - t0)
+    if method == "auto" and (sol := _frontier(graph, alpha, budget, ties, protected, t0, time_limit)) is not None:
+        return sol
     sol = _search(graph, alpha, budget, ties, t0, time_limit, protected, cutoff, target, collect, max_evaluations)
     if sol.certificate.status is Status.FAILED:
         return sol
@@ -335,6 +348,25 @@ def _forest(graph, alpha, budget, ties, protected, deadline) -> GraphSolution | 
         return None
     return _exact_solution(
         graph, alpha, ties, found.sx, found.sy, found.efficiency, "forest-dp", time.perf_counter() - start
+    )
+
+
+def _frontier(graph, alpha, budget, ties, protected, t0, time_limit) -> GraphSolution | None:
+    """The frontier DP's answer (:mod:`solvers.graph.exact.frontier`) on a graph of width at
+    most ``MAX_WIDTH`` (up to ``FRONTIER_MAX_AGENTS``), if it ends within its share of the limit."""
+    if graph.n > FRONTIER_MAX_AGENTS:
+        return None
+    start = time.perf_counter()
+    order, width = frontier_order(graph, MAX_WIDTH)
+    if width > MAX_WIDTH:
+        return None
+    found = solve_frontier_dp(
+        graph, alpha, budget, ties, protected=protected, deadline=t0 + FRONTIER_DP_SHARE * time_limit, order=order
+    )
+    if found is None:
+        return None
+    return _exact_solution(
+        graph, alpha, ties, found.sx, found.sy, found.efficiency, "frontier-dp", time.perf_counter() - start
     )
 
 
