@@ -22,9 +22,9 @@ chain so far (its edges up to c_j, the unary terms of c_1..c_j), for b_u ∈ {a_
 b_j ∈ {A_j, ¬A_j}.  R(a_u, A_j) = 0 is required (a prefix beating the target between the
 same actions could replace it in any profile), so three numbers remain; per state the
 least welfare for each number k of adversaries is kept.  R(b_u, ¬A_j) below
-R(b_u, A_j) − (1+α)q·s·w_{j,j+1} never wins a later maximum and is cut to −∞.  Strict: the
-potential is multiplied by L + 1 and each interior agent off its target adds 1, so that a
-best reply is unique iff its value is 0; the margins are read back by floor division.
+R(b_u, A_j) − (1+α)q·s·w_{j,j+1} never wins a later maximum and is cut to −∞.  Strict: every best reply off the target
+between ends on target must lose by a lattice step; those are the replies that leave the
+target at c_j, so each step checks them (the others were checked before).
 
 **Menus.**  One option per (a_u, a_v, k, h) that no option with the same ends, at most as
 many adversaries, at most its welfare and margins h at most its own matches: a lower h
@@ -130,32 +130,33 @@ class ChainMenu:
 
 
 class _Steps:
-    """The chain's scaled integer game: edge payoffs X·r (x–x), Y·r (y–y), multiplier P, strict 1/0."""
+    """The chain's scaled integer game: edge payoffs X·r (x–x), Y·r (y–y); strict 1/0."""
 
-    def __init__(self, X: int, Y: int, P: int, strict: int):
-        self.X, self.Y, self.P, self.st = X, Y, P, strict
+    def __init__(self, X: int, Y: int, strict: int):
+        self.X, self.Y, self.st = X, Y, strict
 
     def e(self, b: int, c: int, r: int) -> int:
         return (self.X if b else self.Y) * r if b == c else 0
 
-    def step(self, A: int, R: tuple, A2: int, r: int, G: int, st: int, r_next: int | None):
+    def step(self, A: int, R: tuple, A2: int, r: int, G: int, r_next: int | None):
         """R after the next agent (action A2, unary margin G when off target, edge r to it);
-        None when the target stops being a best reply there."""
-        P, base = self.P, self.e(A, A2, r)
+        None when the target stops being a best reply there (strict: the unique one)."""
+        base = self.e(A, A2, r)
+        if R[1] > NEG and R[1] + self.e(1 - A, A2, r) - base > -self.st:
+            return None  # a best reply off target between the ends on target ties or wins
         out = []
         for b0 in (0, 1):  # 0: b_u on target, 1: off
             for off in (0, 1):
                 b2 = A2 ^ off
                 best = max(
-                    R[2 * b0] + P * (self.e(A, b2, r) - base) if R[2 * b0] > NEG else NEG,
-                    R[2 * b0 + 1] + P * (self.e(1 - A, b2, r) - base) if R[2 * b0 + 1] > NEG else NEG,
+                    R[2 * b0] + self.e(A, b2, r) - base if R[2 * b0] > NEG else NEG,
+                    R[2 * b0 + 1] + self.e(1 - A, b2, r) - base if R[2 * b0 + 1] > NEG else NEG,
                 )
-                out.append(best + (st - P * G) * off if best > NEG else NEG)
-        if out[0] > 0:
-            return None
+                out.append(best - G * off if best > NEG else NEG)
+        out[0] = 0
         if r_next is not None:
-            reach = P * self.X * r_next
-            if out[1] > reach:
+            reach = self.X * r_next
+            if out[1] > reach - self.st:
                 return None
             for b0 in (0, 1):
                 if out[2 * b0 + 1] < out[2 * b0] - reach:
@@ -167,7 +168,7 @@ def chain_menu(chain: Chain, X: int, Y: int, strict: bool, local, budget: int, d
     """The chain's menu (module docstring); ``local[j][a]``: the options (k, margin G, welfare,
     tag) of interior agent j at action a (its own adversary and pendant forest); None when
     the tables grow past :data:`MAX_CHAIN_STATES` or ``deadline`` passes."""
-    game = _Steps(X, Y, len(chain.interior) + 1 if strict else 1, 1 if strict else 0)
+    game = _Steps(X, Y, 1 if strict else 0)
     history, finals = {}, []
     for a0 in (0, 1):
         run = _run(game, chain, a0, local, budget, deadline)
@@ -190,7 +191,7 @@ def _run(game: _Steps, chain: Chain, a0: int, local, budget: int, deadline):
             for A2 in (0, 1):
                 edge = game.e(A, A2, r)
                 for oi, (ko, G, fo, _tag) in enumerate(local[j][A2]):
-                    R2 = game.step(A, R, A2, r, G, game.st, r_next)
+                    R2 = game.step(A, R, A2, r, G, r_next)
                     if R2 is None:
                         continue
                     slot = new.setdefault((A2, R2), {})
@@ -220,17 +221,17 @@ def _pareto_k(kmap: dict) -> dict:
 def _close(game: _Steps, chain: Chain, a0: int, last: dict) -> list:
     """(a_u, a_v, k, welfare, h[b_u, b_v], back) of each end state that keeps the target a best reply."""
     out = []
-    r, P = chain.weights[-1], game.P
+    r = chain.weights[-1]
     for key, kmap in last.items():
         A, R = key
         for av in (a0,) if chain.loop else (0, 1):
-            hh = game.step(A, R, av, r, 0, 0, None)
+            hh = game.step(A, R, av, r, 0, None)
             if hh is None:
                 continue
             h = np.zeros((2, 2), dtype=np.int64)
             for b0 in (0, 1):
                 for off in (0, 1):
-                    h[a0 ^ b0, av ^ off] = hh[2 * b0 + off] // P if hh[2 * b0 + off] > NEG else NEG
+                    h[a0 ^ b0, av ^ off] = hh[2 * b0 + off] if hh[2 * b0 + off] > NEG else NEG
             if chain.loop:  # only b_u = b_v means anything
                 h[a0, 1 - a0] = h[1 - a0, a0] = 0
             edge = game.e(A, av, r)

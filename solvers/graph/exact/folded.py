@@ -25,6 +25,7 @@ the flip rows of :mod:`~solvers.graph.exact.bilevel` with these terms on the opt
 
 from __future__ import annotations
 
+import time
 from fractions import Fraction
 
 import numpy as np
@@ -34,13 +35,18 @@ from .bilevel import BilevelModel, build_model
 from .chains import ChainMenu, chain_menu, split_chains
 from .fold import PendantFold
 
-__all__ = ["ChainFold", "FoldedModel"]
+__all__ = ["ChainFold", "FoldedModel", "MAX_CHAIN_OPTIONS"]
+
+MAX_CHAIN_OPTIONS = 2000
+"""A chain whose menu holds more options (long chains with large pendant menus) is not
+folded: its agents stay in the MILP as branches, with their pendant menus."""
 
 
 class ChainFold:
     """The pendant fold's 2-core split into branches and chains, each chain's menu, and the
     read-back of a choice of options to the whole graph's placement (``fold_chains=False``:
-    every core agent a branch, the pendant trees folded alone)."""
+    every core agent a branch, the pendant trees folded alone; a chain whose DP outgrows its
+    tables or whose menu exceeds :data:`MAX_CHAIN_OPTIONS` stays unfolded)."""
 
     def __init__(
         self, fold: PendantFold, alpha: Fraction, budget: int, ties: str, deadline=None, fold_chains: bool = True
@@ -48,6 +54,25 @@ class ChainFold:
         self.fold = fold
         core = fold.core_graph
         branch, chains = split_chains(core) if fold_chains else (np.ones(core.n, dtype=bool), [])
+        self.menu_at = {m.agent: i for i, m in enumerate(fold.menus) if m.agent >= 0}
+        p, q = alpha.numerator, alpha.denominator
+        self.locals: list = []
+        self.chain_menus: list[ChainMenu] = []
+        self.complete = True
+        for chain in chains:
+            local = [self._local(c) for c in chain.interior]
+            menu = chain_menu(chain, q + p, q, ties == "strict", local, budget, deadline)
+            if deadline is not None and time.perf_counter() > deadline:
+                self.complete = False
+                return
+            if menu is None or len(menu) > MAX_CHAIN_OPTIONS:  # its agents stay in the MILP
+                branch[list(chain.interior)] = True
+                continue
+            self.locals.append(local)
+            self.chain_menus.append(menu)
+        self._branch_graph(core, branch)
+
+    def _branch_graph(self, core: Graph, branch: np.ndarray) -> None:
         self.branch_agents = np.flatnonzero(branch)
         self.index = np.full(core.n, -1, dtype=np.int64)
         self.index[self.branch_agents] = np.arange(self.branch_agents.size)
@@ -59,19 +84,7 @@ class ChainFold:
             weights=None if core.weights is None else core.weights[inner],
             weight_scale=core.weight_scale,
         )
-        self.folded_weight = int(fold.graph.edge_weights.sum()) - int(self.graph.edge_weights.sum())
-        self.menu_at = {m.agent: i for i, m in enumerate(fold.menus) if m.agent >= 0}
-        p, q = alpha.numerator, alpha.denominator
-        self.locals, self.chain_menus = [], []
-        self.complete = True
-        for chain in chains:
-            local = [self._local(c) for c in chain.interior]
-            menu = chain_menu(chain, q + p, q, ties == "strict", local, budget, deadline)
-            if menu is None:
-                self.complete = False
-                return
-            self.locals.append(local)
-            self.chain_menus.append(menu)
+        self.folded_weight = int(self.fold.graph.edge_weights.sum()) - int(self.graph.edge_weights.sum())
 
     @property
     def options(self) -> int:

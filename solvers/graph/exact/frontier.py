@@ -16,13 +16,15 @@ adversary among the agents taken; R(0) = 0.  Taking agent v at action A (with it
 adversary or not) adds its edges to F; an agent of F whose neighbours are all taken is
 maximized out, R'(m) = max(R(m), R(m + it)), and the target stays a maximizer only if
 R(it alone) ≤ 0 — a best reply that beats a there would beat it in every completion.
-Strict: potentials are multiplied by n + 1 and each agent off target adds 1, so a is the
-unique maximizer iff the final value is 0 with no tie (:mod:`~solvers.graph.exact.bilevel`).
+Strict: that flip must lose by a lattice step.  Every profile other than the target is
+checked so once, when the last agent where it leaves the target is maximized out (the
+profiles that agree with the target on the frontier were all checked before), so a is the
+unique maximizer iff every check holds.
 
 **Pruning, exactly.**  With W(m) = (q+p)·Σ of the weights from m's agents to agents not
 taken, the profiles of m can gain at most W(m) on the target in any completion: a state with
-R(m) > W(m) has no completion, and R(m) < −W(m) − (n − t) (the perturbation still to come)
-never beats the target and is set to −∞.  Per state the least welfare for each number k of
+R(m) > W(m) (strict: ≥) has no completion, and R(m) ≤ −W(m) (strict: <) never beats (ties)
+the target and is set to −∞.  Per state the least welfare for each number k of
 adversaries is kept; the attack is read back along the stored choices.
 """
 
@@ -91,7 +93,6 @@ class _Game:
         p, q = alpha.numerator, alpha.denominator
         self.X, self.Y, self.s = q + p, q, graph.weight_scale
         self.U = (self.s * q, self.s * (q + p))
-        self.P = graph.n + 1 if strict else 1
         self.st = 1 if strict else 0
         self.allowed = np.ones(graph.n, dtype=bool) if protected is None else ~np.asarray(protected, dtype=bool)
 
@@ -150,12 +151,11 @@ def _run(graph: Graph, game: _Game, order: list[int], budget: int, deadline):
         grown = [*frontier, v]
         keep = [i for i, u in enumerate(grown) if left[u] > 0]
         future = [int(untaken_weight[u]) for u in grown]
-        slack = game.st * (graph.n - t - 1)
         new: dict = {}
         for key, kmap in states.items():
             for A in (0, 1):
                 for own in (0, 1) if game.allowed[v] else (0,):
-                    nxt = _take(game, key, A, own, links, keep, [future[i] for i in keep], slack)
+                    nxt = _take(game, key, A, own, links, keep, [future[i] for i in keep])
                     if nxt is None:
                         continue
                     key2, edge = nxt
@@ -176,11 +176,11 @@ def _run(graph: Graph, game: _Game, order: list[int], budget: int, deadline):
     return history
 
 
-def _take(game: _Game, key, A: int, own: int, links, keep, future, slack):
+def _take(game: _Game, key, A: int, own: int, links, keep, future):
     """(next key, welfare of v's edges) after taking v at action A, or None."""
     actions, R = key
     f = len(actions)
-    P, G = game.P, own * game.U[A]
+    G = own * game.U[A]
     base = sum(game.e(actions[i], A, r) for i, r in links)
     grown = [NEG] * (2 << f)
     for m, value in enumerate(R):
@@ -189,20 +189,20 @@ def _take(game: _Game, key, A: int, own: int, links, keep, future, slack):
         for off in (0, 1):
             b = A ^ off
             gain = sum(game.e(actions[i] ^ ((m >> i) & 1), b, r) for i, r in links) - base
-            grown[m | (off << f)] = value + P * gain + off * (game.st - P * G)
+            grown[m | (off << f)] = value + gain - off * G
     if grown[0] != 0:
         raise AssertionError("frontier DP: the target's own value moved")
     full = list(range(f + 1))
     for j in reversed([i for i in full if i not in keep]):  # maximize out the agents done
-        if grown[1 << j] > 0:
+        if grown[1 << j] > -game.st:  # a reply that leaves the target only there ties or wins
             return None
         grown = _drop_bit(grown, j)
     out = []
     for m, value in enumerate(grown):
-        reach = P * game.X * sum(future[i] for i in range(len(keep)) if (m >> i) & 1)
-        if value > reach and m:
+        reach = game.X * sum(future[i] for i in range(len(keep)) if (m >> i) & 1)
+        if m and value > reach - game.st:
             return None
-        out.append(NEG if m and value < -reach - slack else value)
+        out.append(NEG if m and value < -reach + 1 - game.st else value)
     return (tuple(actions[i] if i < f else A for i in keep), tuple(out)), base
 
 

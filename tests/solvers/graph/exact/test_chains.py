@@ -138,3 +138,24 @@ def test_the_chain_fold_equals_the_plain_formulation_on_larger_graphs(seed):
         plain = solve_graph(graph, alpha, b, "adversary", time_limit=60, strengthen=False)
         assert folded.certificate.status is plain.certificate.status is Status.OPTIMAL
         assert folded.attack.efficiency == plain.attack.efficiency
+
+
+@pytest.mark.parametrize("n", [*[3, 4, 5, 7, 10, 13, 17], *(pytest.param(n, marks=pytest.mark.slow) for n in [22, 30])])
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+def test_a_cycle_folded_as_one_loop_gives_the_finite_ring_values(n, ties, chains_used):
+    from solvers.ring.finite import finite_worst_case
+
+    graph = parse_graph(nx.cycle_graph(n))
+    for alpha in (Fraction(0), Fraction(3, 10), Fraction(1, 2)):
+        for b in range(0, n + 1, max(1, n // 4)):
+            sol = solve_graph(graph, alpha, b, ties, time_limit=30)
+            assert sol.certificate.status is Status.OPTIMAL, (alpha, b, sol.certificate.message)
+            assert sol.attack.efficiency == finite_worst_case("SI", alpha, b, n, ties).efficiency, (alpha, b)
+
+
+@pytest.mark.parametrize("graph, alpha", _cases(10, 14))
+def test_chains_with_large_menus_stay_in_the_milp_and_agree_with_brute_force(graph, alpha, monkeypatch):
+    from solvers.graph.exact import folded
+
+    monkeypatch.setattr(folded, "MAX_CHAIN_OPTIONS", 12)  # most chains here have more options
+    _check(graph, alpha, worst_cases(graph, alpha))

@@ -110,3 +110,20 @@ def test_the_frontier_dp_equals_the_milp_on_larger_narrow_graphs(seed):
         found = solve_frontier_dp(graph, alpha, b, "adversary")
         assert milp.certificate.status is Status.OPTIMAL and found is not None
         assert found.efficiency == milp.attack.efficiency
+
+
+@pytest.mark.parametrize("n", [*[3, 4, 6, 9, 14], *(pytest.param(n, marks=pytest.mark.slow) for n in [20, 30])])
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+def test_a_path_and_a_cycle_give_the_ring_values(n, ties):
+    """A cycle through the frontier DP is the ring; a path's value matches the forest DP's."""
+    from solvers.graph.exact.forest import solve_forest_dp
+    from solvers.ring.finite import finite_worst_case
+
+    cycle, path = parse_graph(nx.cycle_graph(n)), parse_graph(nx.path_graph(n))
+    for alpha in (Fraction(0), Fraction(3, 10), Fraction(1, 2)):
+        for b in range(0, n + 1, max(1, n // 4)):
+            found = solve_frontier_dp(cycle, alpha, b, ties)
+            assert found is not None
+            assert found.efficiency == finite_worst_case("SI", alpha, b, n, ties).efficiency, (alpha, b)
+            along = solve_frontier_dp(path, alpha, b, ties)
+            assert along is not None and along.efficiency == solve_forest_dp(path, alpha, b, ties).efficiency
