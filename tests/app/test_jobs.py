@@ -196,19 +196,27 @@ def test_an_unknown_job_is_404_problem_json(client):
         assert r.json()["detail"] == "id: no job 0123456789abcdef in this service's store"
 
 
+def _tree_plus_edges() -> list[list[int]]:
+    """bench_sparse.py's "tree 120 + 4 edges"."""
+    import random
+
+    import networkx as nx
+
+    g = nx.random_labeled_tree(120, seed=5)
+    rng = random.Random(5)
+    while g.number_of_edges() < 123:
+        g.add_edge(*rng.sample(range(120), 2))
+    return [[int(u), int(v)] for u, v in g.edges]
+
+
 def test_a_running_milp_reports_its_incumbent_and_bound_and_cancel_stops_it_within_2_seconds(client):
     runner = client.app.state.runner
-    # a 40-agent ladder at α = 3/10: the MILP does not prove it in a minute (a ring would go to the ring DP)
+    # a 120-agent tree with 4 extra edges at α = 3/10, γ = 3/5: the folded MILP does not prove
+    # it in a minute (bench/RESULTS.md); a ladder would go to the frontier DP, a ring to the ring DP
     spec = {
         "operation": "worst-case",
         "cases": [
-            {
-                "model": "SI",
-                "alpha": "3/10",
-                "budget": 16,
-                "time_limit": 600,
-                "graph": {"family": "grid", "rows": 2, "cols": 20},
-            }
+            {"model": "SI", "alpha": "3/10", "budget": 72, "time_limit": 600, "graph": {"edges": _tree_plus_edges()}}
         ],
     }
     job_id = client.post("/v1/jobs", json=spec).json()["id"]
@@ -221,7 +229,7 @@ def test_a_running_milp_reports_its_incumbent_and_bound_and_cancel_stops_it_with
         time.sleep(0.05)
     assert pid is not None, "the MILP never started"
     live = None
-    while (live is None or live["incumbent"] is None) and time.monotonic() < deadline:
+    while (live is None or live["incumbent"] is None or live["bound"] is None) and time.monotonic() < deadline:
         live = client.get(f"/v1/jobs/{job_id}").json()["live"]
         time.sleep(0.1)
     # HiGHS reports as it searches: its incumbent is an attack's η (at worst the portfolio's,

@@ -16,7 +16,10 @@ SQUARE = {"edges": [["a", "b"], ["b", "c"], ["c", "d"], ["d", "a"], ["a", "c"]]}
 def test_worst_case_on_a_labelled_graph():
     wc = worst_case("SI", alpha="1/2", budget=3, graph=SQUARE)
     truth = worst_cases(parse_graph(SQUARE), Fraction(1, 2))["adversary"][3]
-    assert wc.efficiency == truth == wc.lower_bound and wc.proven and wc.method == "milp"
+    assert wc.efficiency == truth == wc.lower_bound and wc.proven and wc.method == "exact"
+    assert wc.certificate.method == "frontier-dp"  # four agents: a narrow graph
+    milp = worst_case("SI", alpha="1/2", budget=3, graph=SQUARE, method="milp")
+    assert milp.method == "milp" and milp.proven and milp.efficiency == truth
     assert wc.graph.labels == ("a", "b", "c", "d") and wc.budget == 3 and wc.gamma == Fraction(3, 4)
     assert set(wc.attack.y_adversaries) <= {"a", "b", "c", "d"} and wc.adversaries_used <= 3
     v = validate(
