@@ -50,7 +50,7 @@ class SimulationResult:
     mean_efficiency: float  # over time and replicas
     stderr: float | None  # standard error over replicas (None for one replica)
     time_at_target: float | None  # fraction of steps in the target profile
-    steps_per_second: float  # revision steps simulated per wall-clock second, skipped ones included
+    steps_per_second: float  # revision steps (all lanes) per wall-clock second, skipped ones included
     flips_per_second: float  # action changes (the kernel's real work) per wall-clock second
     replica_means: tuple[float, ...]
     flips: int  # action changes, all replicas
@@ -60,6 +60,7 @@ class SimulationResult:
     seed: int
     occupancy: tuple[float, ...] | None = None  # time share of every state (n ≤ 16, on request)
     trace: tuple[TraceWindow, ...] | None = None  # efficiency over time (on request)
+    lanes: int = 1  # chains per replica (bit-packed, sharing a revision schedule; steps_per_second counts them all)
 
 
 def trace_ends(trace, steps: int) -> list[int]:

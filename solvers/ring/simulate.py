@@ -1,6 +1,9 @@
 """Log-linear learning under attack, simulated (paper §6, docs/methods.md: simulation): ``simulate``.
 
-The kernel (:mod:`solvers.ring.simulate_kernel`) is compiled with numba and exact at large β.
+A static policy runs on the simulation engine (:mod:`solvers.engine.run`), the ring as a
+cycle graph: the same kernels as ``simulate(graph=...)``.  The state-dependent and random
+policies run the ring kernel (:mod:`solvers.ring.simulate_kernel`), which re-places the
+adversaries after every flip.  Both are compiled with numba and exact at large β.
 Replica r uses seed ``seed + r``; the same arguments give the same result, run to run.
 """
 
@@ -8,6 +11,7 @@ from __future__ import annotations
 
 import math
 import time
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -27,10 +31,14 @@ from ..simulation import (
     trace_ends,
     trace_windows,
 )
+from ..engine.run import make_setup, run_static
 from .policies import Policy, policy_arrays
 from .realize import RingAttack
 from .simulate_kernel import run_replica
 from .stability import check_policy
+
+if TYPE_CHECKING:
+    from ..graph.read.graphs import Graph
 
 __all__ = [
     "MAX_SIM_N",
@@ -126,6 +134,7 @@ def simulate(
     graph=None,
     trace: int = 0,
     weight: str | None = None,
+    lanes: int = 1,
 ) -> SimulationResult:
     """Mean efficiency of log-linear learning at ``beta`` under ``policy`` (see module doc).
 
@@ -140,6 +149,13 @@ def simulate(
 
     ``trace=T`` (at most MAX_TRACE) also returns the efficiency over time: the run cut into
     min(T, steps) equal windows, each window's mean W_t/W_opt averaged over the replicas.
+
+    ``lanes=L`` (static placements, on a ring or an unweighted graph of degree ≤ 15) runs
+    each replica as L ≤ 64 chains bit-packed in machine words (:mod:`solvers.engine.packed`):
+    every lane is log-linear learning exactly, the lanes of a replica share the revision
+    schedule (which agent revises at each step) and choose independently, so a replica's
+    mean is over its lanes and the standard error over replicas, which stay independent.
+    Every revision is simulated (no jump chain): for β where a good share of steps flip.
     """
     if graph is not None:
         from ..graph.read.graphs import parse_graph
@@ -158,6 +174,7 @@ def simulate(
             progress,
             parse_graph(graph, weight=weight),
             trace,
+            lanes,
         )
     if weight is not None:
         raise InvalidInput("weight", "edge weights apply to a graph (give graph=)")
@@ -173,6 +190,13 @@ def simulate(
         raise InvalidInput("occupancy", f"state occupancy is recorded for n <= {OCCUPANCY_MAX_N}, got n = {n}")
     pol, target = _as_policy(policy, n)
     check_policy(pol, n)
+    ends, clock_args = trace_ends(trace, steps), (time_limit, progress)
+    if pol.kind == "static":
+        return _simulate_static(
+            pol, target, a, b, (steps, replicas, seed), initial, occupancy, lanes, ends, trace, clock_args
+        )
+    if lanes != 1:
+        raise InvalidInput("lanes", f"bit-packed lanes run static placements; the {pol.kind} policy needs lanes = 1")
     arrays = policy_arrays(pol)
     share = np.zeros(n)
     if pol.kind == "random-uninformed" and pol.random_count:
@@ -181,7 +205,6 @@ def simulate(
         share[list(pol.y_adversaries)] = 0.0
     tgt = np.array([0 if c == "x" else 1 for c in target], np.uint8) if target else np.zeros(0, np.uint8)
     occ = np.zeros(1 << n if occupancy else 0)
-    ends = trace_ends(trace, steps)
     means, at_target, flips, sums = [], 0, 0, []
     clock = Clock(steps * replicas, time_limit, progress)
     for r in range(replicas):
@@ -211,15 +234,37 @@ def simulate(
     )
 
 
+def cycle(n: int) -> Graph:
+    """The n-ring as a graph: agent i between i − 1 and i + 1 (mod n)."""
+    from ..graph.read.graphs import Graph  # networkx: loaded when a graph is needed
+    i = np.arange(n, dtype=np.int64)
+    edges = np.sort(np.stack([i, (i + 1) % n], axis=1), axis=1)
+    return Graph(tuple(range(n)), edges[np.lexsort((edges[:, 1], edges[:, 0]))], name=f"ring {n}", transitive=True)
+
+
+def _simulate_static(pol, target, a, b, size, initial, occupancy, lanes, ends, trace, clock_args):
+    """A static ring policy on the engine: states 0 = x on the ring are 1 = x there."""
+    n, (steps, replicas, seed) = pol.n, size
+    adv = np.zeros(n, np.int64)
+    adv[list(pol.x_adversaries)], adv[list(pol.y_adversaries)] = 1, 2
+    tgt = np.array([1 if c == "x" else 0 for c in target], np.uint8) if target else np.zeros(0, np.uint8)
+    setup = make_setup(cycle(n), adv, a.numerator, a.denominator, b, tgt, occupancy, lanes)
+
+    def start(rng):
+        return (1 - np.stack([_initial_state(initial, target, n, rng) for _ in range(lanes)])).astype(np.uint8)
+
+    start(np.random.default_rng(seed))  # bad input is reported before the run
+    clock = Clock(steps * replicas * lanes, *clock_args)
+    return run_static(setup, steps, replicas, seed, start, ends, clock, trace > 0)
+
+
 def _simulate_graph(
-    alpha, beta, n, policy, steps, replicas, seed, initial, occupancy, time_limit, progress, graph, trace
+    alpha, beta, n, policy, steps, replicas, seed, initial, occupancy, time_limit, progress, graph, trace, lanes
 ):
     from ..graph.simulate.engine import simulate_on_graph
 
     if n is not None:
         raise InvalidInput("n", "does not apply to a graph (the graph gives the agents)")
-    if occupancy:
-        raise InvalidInput("occupancy", "state occupancy is recorded on rings only")
     attack = getattr(policy, "attack", policy)  # a graph WorstCase carries its attack
     if hasattr(attack, "profile") and hasattr(attack, "y_adversaries"):
         xs, ys, target = attack.x_adversaries, attack.y_adversaries, attack.profile
@@ -248,4 +293,6 @@ def _simulate_graph(
         time_limit=time_limit,
         progress=progress,
         trace=trace,
+        occupancy=occupancy,
+        lanes=lanes,
     )

@@ -19,7 +19,7 @@ import math
 import numba as nb
 import numpy as np
 
-from ..jump_chain import new_tree, steps_to_flip, tree_pick, tree_set
+from ..engine.tree import new_tree, steps_to_flip, tree_pick, tree_set
 from .policies import place
 
 __all__ = ["run_replica"]

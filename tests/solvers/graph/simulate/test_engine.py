@@ -12,7 +12,7 @@ from solvers import InvalidInput, simulate, worst_case
 from solvers.graph.read.graphs import parse_graph
 
 GRAPH = {"edges": [[0, 1], [1, 2], [2, 3], [3, 0], [0, 2], [3, 4], [4, 5]]}
-sim_module = importlib.import_module("solvers.graph.simulate.engine")
+sim_module = importlib.import_module("solvers.engine.run")
 
 
 def _gibbs_mean(graph, alpha, beta, xs, ys):

@@ -1,6 +1,6 @@
 """The jump chain on a weighted graph (compiled).
 
-The same chain as :func:`solvers.graph.simulate.kernel.jump` — idle steps drawn exactly
+The same chain as :func:`solvers.engine.jump.jump` — idle steps drawn exactly
 (geometric), the flipping agent by a sum tree of switching probabilities — but each
 agent's probability is computed from its weighted x-neighbour sum, since no table fits
 arbitrary weights: U_x − U_y = [(q+p)(kx + s[t=x]) − q(wdeg − kx + s[t=y])]/(qs) with kx
@@ -14,7 +14,7 @@ import math
 import numba as nb
 import numpy as np
 
-from ...jump_chain import new_tree, steps_to_flip, tree_pick, tree_set
+from .tree import new_tree, steps_to_flip, tree_pick, tree_set
 
 __all__ = ["jump_weighted"]
 
@@ -42,12 +42,16 @@ def _flip_weighted(i, state, kx, wdeg, indptr, indices, weights, counts, target)
 @nb.njit(cache=True)
 def _flip_prob_weighted(i, state, kx, wdeg, adv, p, q, scale, beta):
     """The probability that a revision of i flips it: U_x − U_y = [(q+p)(kx + s[t=x]) −
-    q(wdeg − kx + s[t=y])] / (qs), P(x) = 1/(1 + exp(−β(U_x − U_y)))."""
+    q(wdeg − kx + s[t=y])] / (qs), the flip probability 1/(1 + exp(±z)), z = β(U_x − U_y)."""
     ux = (q + p) * (kx[i] + (scale if adv[i] == 1 else 0))
     uy = q * (wdeg[i] - kx[i] + (scale if adv[i] == 2 else 0))
     z = beta * (ux - uy) / (q * scale)
-    px = 1.0 / (1.0 + math.exp(-z)) if z > -700.0 else math.exp(z)
-    return 1.0 - px if state[i] == 1 else px
+    if state[i] == 0:  # y → x with probability 1/(1 + e^{−z})
+        z = -z
+    if z > 0:  # 1/(1 + e^z), accurate at both ends
+        e = math.exp(-z)
+        return e / (1.0 + e)
+    return 1.0 / (1.0 + math.exp(z))
 
 
 @nb.njit(cache=True)

@@ -1,6 +1,7 @@
-"""The jump chain's shared kernels (ring and graph simulation): a sum tree of per-agent flip
-probabilities to pick the next flipping agent in O(log n), and the exact number of idle
-steps before the next flip (geometric), so that idle steps cost nothing at any β."""
+"""The jump chain's shared kernels (the engine's jump chains and the ring kernel of dynamic
+policies): a sum tree of per-agent flip probabilities to pick the next flipping agent in
+O(log n), and the exact number of idle steps before the next flip (geometric), so that
+idle steps cost nothing at any β."""
 
 from __future__ import annotations
 
