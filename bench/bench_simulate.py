@@ -6,13 +6,20 @@ from the target (the paper's setting: flips are rare, the jump chain skips the i
 exactly) and β = 1 (a flip every few steps: the kernel does O(log n) work per flip).  The
 Python loop runs the same dynamics step by step (u < p) on the same ring, in the same run.
 Then ``advcoord table1`` (30 reps × 10^6 steps per cell, 36 cells) is timed end to end.
+
+``--only engine`` prints the engine table alone (issue 21, item 9): the 30-ring and the
+990-ring (the 30-ring attack tiled 33 times) at β = 1, one chain per replica (the per-step
+kernel) and 64 bit-packed lanes per replica, each the median of 3 runs, beside the Python
+loop (median of 3) in the same run.
 """
 
 from __future__ import annotations
 
 import math
+import argparse
 import platform
 import random
+import statistics
 import subprocess
 import sys
 import time
@@ -51,8 +58,32 @@ def tiled(attack, copies: int) -> Policy:
     )
 
 
+def engine_rows() -> None:
+    """The engine at β = 1 on the 30- and 990-ring: one lane and 64 lanes vs the Python loop."""
+    print("| n | β | lanes | regime | steps × lanes | engine steps/s | flips/step | Python loop steps/s | speed-up |")
+    print("|---:|---:|---:|---|---:|---:|---:|---:|---:|")
+    base = realize("SI", alpha="0.5", gamma="0.6", n=30, ties="strict")
+    for n in (30, 990):
+        attack = tiled(base, n // 30)
+        py = statistics.median(python_loop(0.5, 1.0, attack, 200_000, seed=s) for s in range(3))
+        for lanes, steps, regime in ((1, 10**7, "per step, one chain"), (64, 4 * 10**6, "per step, bit-packed")):
+            simulate(alpha="0.5", beta=1, n=n, policy=attack, steps=1000, lanes=lanes)  # JIT
+            runs = [simulate(alpha="0.5", beta=1, n=n, policy=attack, steps=steps, lanes=lanes) for _ in range(3)]
+            rate = statistics.median(r.steps_per_second for r in runs)
+            print(
+                f"| {n} | 1 | {lanes} | {regime} | {steps * lanes:.2e} | {rate:.3g} | "
+                f"{runs[0].flips / (steps * lanes):.3f} | {py:.3g} | {rate / py:.0f}× |",
+                flush=True,
+            )
+
+
 def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--only", choices=["engine"], help="print one table only")
+    only = parser.parse_args().only
     print(f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, one core")
+    if only == "engine":
+        return engine_rows()
     print("| n | β | kernel steps | kernel steps/s | flips | Python loop steps/s | speed-up |")
     print("|---:|---:|---:|---:|---:|---:|---:|")
     simulate(alpha="0.5", beta=1, n=30, policy=realize("SI", alpha="0.5", gamma="0.6", n=30), steps=10)  # JIT

@@ -16,7 +16,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
@@ -29,7 +29,10 @@ from .jump import jump
 from .tables import Tables, prob_tables
 from .weighted import jump_weighted
 
-__all__ = ["PER_STEP_RATE", "MAX_LANES", "Setup", "run_static"]
+if TYPE_CHECKING:
+    from ..graph.read.graphs import Graph
+
+__all__ = ["PER_STEP_RATE", "MAX_LANES", "Setup", "make_setup", "run_static"]
 
 PER_STEP_RATE = 0.01
 MAX_LANES = 64
@@ -42,7 +45,7 @@ class Setup:
     """What every replica shares.  States are uint8, 1 = x, agents in graph order; ``adv``
     is 0 (none), 1 (x-adversary) or 2 (y-adversary) per agent; ``target`` may be empty."""
 
-    graph: object
+    graph: Graph
     adv: np.ndarray
     p: int
     q: int
@@ -76,22 +79,22 @@ class _Replica:
 
     def __init__(self, setup: Setup, states: np.ndarray, seed: int):
         g, self.setup, self.seed = setup.graph, setup, seed
-        self.indptr, self.indices = g.csr  # type: ignore[attr-defined]
+        self.indptr, self.indices = g.csr
         self.counts = _counts(g, states, setup.target)
         self.sums, self.rng = np.zeros(2), seed_state(seed)
         self.flips, self.first_jump, self.done = 0, True, 0
-        self.occ = np.zeros(1 << g.n if setup.occupancy else 0)  # type: ignore[attr-defined]
-        self.reject = reject_below(g.n)  # type: ignore[attr-defined]
-        span = (setup.q + setup.p) * int(g.edge_weights.sum()) * setup.lanes  # type: ignore[attr-defined]
+        self.occ = np.zeros(1 << g.n if setup.occupancy else 0)
+        self.reject = reject_below(g.n)
+        span = (setup.q + setup.p) * int(g.edge_weights.sum()) * setup.lanes
         self.chunk = max(1, min(_CHUNK_STEPS, (1 << 62) // max(span, 1)))  # integer sums cannot overflow
         if setup.lanes > 1:
             self.words, self.planes = pack(states), _planes(states, setup.target)
         else:
             self.state = states[0].copy()
-            r = g.edge_weights  # type: ignore[attr-defined]
-            self.kx = np.zeros(g.n, np.int64)  # type: ignore[attr-defined]
-            np.add.at(self.kx, g.edges[:, 0], r * self.state[g.edges[:, 1]])  # type: ignore[attr-defined]
-            np.add.at(self.kx, g.edges[:, 1], r * self.state[g.edges[:, 0]])  # type: ignore[attr-defined]
+            r = g.edge_weights
+            self.kx = np.zeros(g.n, np.int64)
+            np.add.at(self.kx, g.edges[:, 0], r * self.state[g.edges[:, 1]])
+            np.add.at(self.kx, g.edges[:, 1], r * self.state[g.edges[:, 0]])
 
     def advance_to(self, end: int, clock: Clock) -> None:
         while self.done < end:
@@ -116,7 +119,7 @@ class _Replica:
     def _per_step(self, remaining: int) -> tuple[int, int]:
         s, t = self.setup, self.setup.tables
         assert t is not None
-        small = int(s.graph.degrees.max(initial=0)) <= SMALL_DEGREE and not s.occupancy  # type: ignore[attr-defined]
+        small = int(s.graph.degrees.max(initial=0)) <= SMALL_DEGREE and not s.occupancy
         kernel = per_step_small if small else per_step
         args = (self.state, self.kx, self.indptr, self.indices, s.adv, t.offset, t.thr, t.frac)
         return kernel(
@@ -161,7 +164,7 @@ class _Replica:
             g.weighted_degrees,
             self.indptr,
             self.indices,
-            g.csr_weights,  # type: ignore
+            g.csr_weights,
             s.adv,
             s.p,
             s.q,
@@ -169,7 +172,7 @@ class _Replica:
             s.beta,
             remaining,
             _CHUNK_FLIPS,
-            self.seed,  # type: ignore
+            self.seed,
             self.first_jump,
             self.counts,
             s.target,
@@ -225,8 +228,8 @@ def run_static(
     the running Σ W_t/W_opt is read at each of ``ends`` for the trace.  A replica's mean is
     the mean over its lanes and steps; the standard error is over replicas."""
     g, lanes = setup.graph, setup.lanes
-    full = (setup.q + setup.p) * int(g.edge_weights.sum()) * lanes  # type: ignore[attr-defined]
-    means, hits, flips, running, occ = [], 0, 0, [], np.zeros(1 << g.n if setup.occupancy else 0)  # type: ignore
+    full = (setup.q + setup.p) * int(g.edge_weights.sum()) * lanes
+    means, hits, flips, running, occ = [], 0, 0, [], np.zeros(1 << g.n if setup.occupancy else 0)
     for r in range(replicas):
         run = _Replica(setup, initial(np.random.default_rng(seed + r)), seed + r)
         at_ends = []

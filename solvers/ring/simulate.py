@@ -237,6 +237,7 @@ def simulate(
 def cycle(n: int) -> Graph:
     """The n-ring as a graph: agent i between i − 1 and i + 1 (mod n)."""
     from ..graph.read.graphs import Graph  # networkx: loaded when a graph is needed
+
     i = np.arange(n, dtype=np.int64)
     edges = np.sort(np.stack([i, (i + 1) % n], axis=1), axis=1)
     return Graph(tuple(range(n)), edges[np.lexsort((edges[:, 1], edges[:, 0]))], name=f"ring {n}", transitive=True)
