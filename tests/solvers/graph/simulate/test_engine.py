@@ -1,4 +1,4 @@
-"""Log-linear learning on graphs (solvers.graph.simulate.kernel / simulate): the Gibbs law, both
+"""Log-linear learning on graphs (solvers.engine through simulate(graph=...)): the Gibbs law, both
 kernels, chunking, reproducibility, bad input."""
 
 import importlib
