@@ -99,3 +99,38 @@ def test_packed_lanes_reproduce_and_count_every_lane():
     assert one.replica_means == two.replica_means and one.flips == two.flips
     assert one.lanes == 64 and simulate(**kw, lanes=64, seed=5).replica_means != one.replica_means
     assert 0.1 < one.flips / (64 * 2 * 50_000) < 0.5  # a good share of revisions flip at β = 1
+
+
+def test_packed_lanes_cut_into_chunks_are_the_same_run(monkeypatch):
+    kw = dict(alpha=ALPHA, beta=2, n=12, policy=Policy("static", 12, (0,), (3, 7), target="x" * 12), steps=30_000)
+    kw.update(replicas=2, seed=3, initial="random", lanes=64, trace=5)
+    whole = simulate(**kw)
+    monkeypatch.setattr(engine, "_CHUNK_STEPS", 777)
+    monkeypatch.setattr(engine, "_CHUNK_FLIPS", 5)
+    cut = simulate(**kw)
+    assert cut.replica_means == whole.replica_means and cut.flips == whole.flips
+    assert cut.time_at_target == whole.time_at_target and cut.trace == whole.trace
+
+
+@pytest.mark.parametrize(
+    "kwargs",
+    [
+        dict(lanes=0),
+        dict(lanes=65),
+        dict(lanes=True),
+        dict(lanes=2, policy="DI"),
+        dict(lanes=2, graph={"edges": [[0, 1, 2], [1, 2, 1]]}),
+    ],
+)
+def test_bad_lanes(kwargs):
+    from solvers import InvalidInput
+    from solvers.ring.realize import realize
+
+    base = dict(alpha="1/2", beta=1, n=10, policy=Policy("static", 10), steps=10, initial="random")
+    if kwargs.get("policy") == "DI":
+        kwargs["policy"] = realize("DI", alpha="1/2", gamma="3/5", n=10, ties="strict")
+    if "graph" in kwargs:
+        base.pop("n")
+        base["policy"] = {}
+    with pytest.raises(InvalidInput, match="^lanes: "):
+        simulate(**{**base, **kwargs})
