@@ -37,7 +37,7 @@ from .fold import PendantFold
 
 __all__ = ["ChainFold", "FoldedModel", "MAX_CHAIN_OPTIONS"]
 
-MAX_CHAIN_OPTIONS = 2000
+MAX_CHAIN_OPTIONS = 5000
 """A chain whose menu holds more options (long chains with large pendant menus) is not
 folded: its agents stay in the MILP as branches, with their pendant menus."""
 
