@@ -40,7 +40,7 @@ import numpy as np
 
 from ..read.graphs import Graph
 
-__all__ = ["Chain", "ChainMenu", "chain_menu", "split_chains"]
+__all__ = ["Chain", "ChainMenu", "chain_menu", "split_chains", "staircase"]
 
 NEG = -(1 << 60)  # −∞ for the cut values of R
 MAX_CHAIN_STATES = 200_000  # more (key, k) entries at one agent of a chain: the chain is not folded
@@ -199,7 +199,7 @@ def _run(game: _Steps, chain: Chain, a0: int, local, budget: int, deadline):
                         k2, f2 = k + ko, f + edge + fo
                         if k2 <= budget and (k2 not in slot or f2 < slot[k2][0]):
                             slot[k2] = (f2, (key, k, (A2, oi)))
-        states = {key: _pareto_k(kmap) for key, kmap in new.items()}
+        states = {key: staircase(kmap) for key, kmap in new.items()}
         if sum(len(v) for v in states.values()) > MAX_CHAIN_STATES:
             return None
         if deadline is not None and time.perf_counter() > deadline:
@@ -208,8 +208,9 @@ def _run(game: _Steps, chain: Chain, a0: int, local, budget: int, deadline):
     return history
 
 
-def _pareto_k(kmap: dict) -> dict:
-    """The entries whose welfare is below that of every entry with fewer adversaries."""
+def staircase(kmap: dict) -> dict:
+    """The entries (k → (welfare, …)) whose welfare is below that of every entry with fewer
+    adversaries (shared with :mod:`solvers.graph.exact.frontier`)."""
     out, best = {}, None
     for k in sorted(kmap):
         if best is None or kmap[k][0] < best:

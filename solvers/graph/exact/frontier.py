@@ -37,6 +37,7 @@ from fractions import Fraction
 import numpy as np
 
 from ..read.graphs import Graph
+from .chains import staircase
 
 __all__ = ["FrontierAttack", "frontier_order", "solve_frontier_dp"]
 
@@ -164,7 +165,7 @@ def _run(graph: Graph, game: _Game, order: list[int], budget: int, deadline):
                         k2, f2 = k + own, f + edge
                         if k2 <= budget and (k2 not in slot or f2 < slot[k2][0]):
                             slot[k2] = (f2, (key, k, A, own))
-        states = {key: st for key, kmap in new.items() if (st := _staircase(kmap))}
+        states = {key: st for key, kmap in new.items() if (st := staircase(kmap))}
         if not states:  # strict, and no placement within the budget gives a unique maximizer
             return []
         if sum(len(m) for m in states.values()) > MAX_STATES:
@@ -213,13 +214,4 @@ def _drop_bit(values: list[int], j: int) -> list[int]:
         low = m & ((1 << j) - 1)
         full = low | ((m >> j) << (j + 1))
         out.append(max(values[full], values[full | (1 << j)]))
-    return out
-
-
-def _staircase(kmap: dict) -> dict:
-    out, best = {}, None
-    for k in sorted(kmap):
-        if best is None or kmap[k][0] < best:
-            out[k] = kmap[k]
-            best = kmap[k][0]
     return out

@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 
 from solvers.certificate import Status
-from solvers.graph.exact import milp
 from solvers.graph.exact.chains import split_chains
 from solvers.graph.exact.milp import solve_graph
 from solvers.graph.read.graphs import parse_graph
 
+from .folding import check_milp, spy_on_folds
 from ..brute_force import protected_worst_cases, worst_cases
 
 ALPHAS = [Fraction(0), Fraction(1, 5), Fraction(3, 10), Fraction(1, 2), Fraction(2, 3)]
@@ -72,37 +72,18 @@ def _cases(count: int, seed: int):
 @pytest.fixture
 def chains_used(monkeypatch):
     """Fails the test unless every MILP built here folded at least one chain."""
-    built = []
-    real = milp._folded
-
-    def spy(*args):
-        model = real(*args)
-        built.append(model is not None and bool(model.chains.chain_menus))
-        return model
-
-    monkeypatch.setattr(milp, "_folded", spy)
-    yield built
-    assert built and all(built)
-
-
-def _check(graph, alpha, truth, protected=None):
-    for ties in ("adversary", "strict"):
-        for b in range(1, graph.n + 1):
-            sol = solve_graph(graph, alpha, b, ties, time_limit=30, protected=protected)
-            assert sol.certificate.status is Status.OPTIMAL, (ties, b, sol.certificate.message)
-            assert sol.attack.efficiency == truth[ties][b], (ties, b)
-            assert len(sol.attack.x_adversaries) + len(sol.attack.y_adversaries) <= b
+    yield from spy_on_folds(monkeypatch, lambda model: bool(model.chains.chain_menus))
 
 
 @pytest.mark.parametrize("graph, alpha", _cases(30, 11))
 def test_chain_folded_graphs_equal_brute_force(graph, alpha, chains_used):
-    _check(graph, alpha, worst_cases(graph, alpha))
+    check_milp(graph, alpha, worst_cases(graph, alpha))
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("graph, alpha", _cases(200, 12))
 def test_two_hundred_chain_folded_graphs_equal_brute_force(graph, alpha, chains_used):
-    _check(graph, alpha, worst_cases(graph, alpha))
+    check_milp(graph, alpha, worst_cases(graph, alpha))
 
 
 @pytest.mark.parametrize("graph, alpha", _cases(8, 13))
@@ -110,7 +91,7 @@ def test_chain_folded_graphs_with_protected_agents_equal_brute_force(graph, alph
     protected = {1, graph.n - 1}
     mask = np.zeros(graph.n, dtype=np.int64)
     mask[list(protected)] = 1
-    _check(graph, alpha, protected_worst_cases(graph, alpha, protected), protected=mask)
+    check_milp(graph, alpha, protected_worst_cases(graph, alpha, protected), protected=mask)
 
 
 def test_split_chains_finds_branches_and_each_chain_once():
@@ -158,4 +139,4 @@ def test_chains_with_large_menus_stay_in_the_milp_and_agree_with_brute_force(gra
     from solvers.graph.exact import folded
 
     monkeypatch.setattr(folded, "MAX_CHAIN_OPTIONS", 12)  # most chains here have more options
-    _check(graph, alpha, worst_cases(graph, alpha))
+    check_milp(graph, alpha, worst_cases(graph, alpha))
