@@ -218,6 +218,9 @@ def warm_up() -> None:
     at = realize("DI", alpha="1/2", gamma="3/5", n=6, ties="strict")
     validate(alpha="1/2", profile=at.profile, policy=at.policy)
     simulate(alpha="1/2", beta=1, n=6, policy=at, steps=100)
+    static = realize("SI", alpha="1/2", gamma="3/5", n=6, ties="strict")  # the engine's per-step and jump kernels
+    simulate(alpha="1/2", beta=1, n=6, policy=static, steps=100)
+    simulate(alpha="1/2", beta=25, n=6, policy=static, steps=100)
     # graphs: the forest DP's kernels, the portfolio and the graph MILP (so their first request is not cut short)
     _worst_case({"model": "SI", "alpha": "3/10", "budget": 2, "graph": {"family": "path", "n": 6}})
     _worst_case({"model": "SI", "alpha": "3/10", "budget": 2, "graph": {"edges": [[0, 1], [1, 2], [2, 0], [2, 3]]}})
