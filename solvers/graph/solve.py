@@ -9,6 +9,7 @@
   the agents whose frontier never exceeds ``MAX_WIDTH``, up to ``FRONTIER_MAX_AGENTS``
   agents): the frontier dynamic program of :mod:`solvers.graph.exact.frontier`, exact, if
   it ends within ``FRONTIER_DP_SHARE`` of the limit; re-validated by a minimum cut.
+  (These three, and their shares of the limit, are in :mod:`solvers.graph.structure`.)
 - **Anything else**, or a forest too large for the limit:
   1. the attack portfolio (:mod:`solvers.graph.portfolio.heuristic`) with a share of the
      limit;
@@ -40,32 +41,24 @@ from fractions import Fraction
 import numpy as np
 
 from ..certificate import Certificate, Status
-from .exact.cycle import solve_cycle
-from .exact.forest import forest_work, is_forest, solve_forest_dp
-from .exact.frontier import MAX_WIDTH, frontier_order, solve_frontier_dp
+from .exact.forest import is_forest
 from .exact.milp import MILP_ROWS_PER_SECOND, GraphSolution, model_rows, solve_graph
 from .portfolio.bounds import all_x_bound
 from .portfolio.heuristic import heuristic_attack
 from .portfolio.memory import MEMORY
 from .read.graphs import Graph
-from .validate.attack import better, attack_from, no_attack
+from .structure import (
+    FOREST_DP_RATE,
+    FOREST_DP_SHARE,
+    cycle_solution,
+    forest_fits,
+    forest_solution,
+    frontier_solution,
+    out_of_time,
+)
+from .validate.attack import attack_from, better, no_attack
 
 __all__ = ["FOREST_DP_RATE", "MILP_ROWS_PER_SECOND", "PORTFOLIO_SHARE", "solve_si", "forest_fits", "milp_fits"]
-
-FOREST_DP_RATE = 3e8
-"""Inner-loop steps per second the forest DP is budgeted at (measured 4–7·10⁸ on this
-project's 2-core machine, bench/bench_sparse.py); a forest whose estimate exceeds
-``FOREST_DP_SHARE`` of the time limit at this rate goes to the portfolio and the MILP."""
-
-FOREST_DP_SHARE = 0.8
-"""Of the time limit, for the forest DP; if it has not finished by then, the portfolio
-answers in the rest (with the all-x bound)."""
-
-FRONTIER_DP_SHARE = 0.3
-"""Of the time limit, for the frontier DP; past it the portfolio and the MILP take over."""
-
-FRONTIER_MAX_AGENTS = 5000
-"""Larger graphs skip the frontier DP (their greedy order alone would take a share of the limit)."""
 
 """Model rows the MILP is budgeted to build and solve per second of its time; a graph whose
 model would need more than its time at this rate keeps the portfolio's answer and bound."""
@@ -83,13 +76,6 @@ SMALL_GRAPH = 100
 """Below this many agents the portfolio holds regions only, judging at most 4 placements per
 agent (the MILP proves such graphs quickly; the portfolio only gives it an incumbent), so
 the attack found does not depend on the machine's speed."""
-
-
-def forest_fits(graph: Graph, alpha: Fraction, budget: int, time_limit: float) -> bool:
-    """Is ``graph`` a forest whose dynamic program should finish within ``time_limit``?"""
-    weights = graph.edge_weights if graph.weighted else None
-    work = 1.5 * forest_work(graph, alpha, budget, weights)  # the read-back recomputes about half of it
-    return is_forest(graph) and work <= FOREST_DP_RATE * time_limit * FOREST_DP_SHARE
 
 
 def milp_fits(graph: Graph, seconds: float) -> bool:
@@ -135,14 +121,17 @@ def solve_si(
                 max_evaluations=max_evaluations,
             )
         )
-    if method != "milp" and protected is None and (ring := _cycle(graph, alpha, budget, ties)) is not None:
+    if method != "milp" and protected is None and (ring := cycle_solution(graph, alpha, budget, ties)) is not None:
         return ring
     if (method == "exact" and is_forest(graph)) or (method == "auto" and forest_fits(graph, alpha, budget, time_limit)):
         share = 1.0 if method == "exact" else FOREST_DP_SHARE
-        sol = _forest(graph, alpha, budget, ties, protected, t0 + share * time_limit)
+        sol = forest_solution(graph, alpha, budget, ties, protected, t0 + share * time_limit)
         if sol is not None or method == "exact":
-            return sol or _out_of_time(graph, alpha, ties, time.perf_counter() - t0)
-    if method == "auto" and (sol := _frontier(graph, alpha, budget, ties, protected, t0, time_limit)) is not None:
+            return sol or out_of_time(graph, alpha, ties, time.perf_counter() - t0)
+    if (
+        method == "auto"
+        and (sol := frontier_solution(graph, alpha, budget, ties, protected, t0, time_limit)) is not None
+    ):
         return sol
     sol = _search(graph, alpha, budget, ties, t0, time_limit, protected, cutoff, target, collect, max_evaluations)
     if sol.certificate.status is Status.FAILED:
@@ -305,82 +294,3 @@ def _without_lone_agents(graph: Graph, alpha: Fraction, budget: int, ties: str, 
         return GraphSolution(attack, sol.certificate)
 
     return lift
-
-
-def _cycle(graph, alpha, budget, ties) -> GraphSolution | None:
-    """The ring DP's answer on a cycle graph (None when the graph is not one cycle)."""
-    start = time.perf_counter()
-    found = solve_cycle(graph, alpha, budget, ties)
-    if found is None:
-        return None
-    return _exact_solution(graph, alpha, ties, *found, "ring-dp", time.perf_counter() - start)
-
-
-def _exact_solution(graph, alpha, ties, sx, sy, value, method: str, seconds: float) -> GraphSolution:
-    """An exact method's placement re-validated by a minimum cut (``failed`` if its value differs)."""
-    attack = no_attack(graph, alpha, ties) if not sx.any() and not sy.any() else attack_from(graph, alpha, sx, sy, ties)
-    status, message = Status.OPTIMAL, ""
-    if attack is None or attack.efficiency != value:
-        got = "no unique maximizer" if attack is None else attack.efficiency
-        status, message = Status.FAILED, f"the exact method's value {value} differs from its attack's ({got})"
-        attack = better(attack, no_attack(graph, alpha, ties))
-    cert = Certificate(
-        method, status, (), 0.0, 0, 0, 0.0, seconds, message, lower_bound=value if status is Status.OPTIMAL else None
-    )
-    return GraphSolution(attack, cert)
-
-
-def _forest(graph, alpha, budget, ties, protected, deadline) -> GraphSolution | None:
-    """The forest DP's answer as a solution (None when it ran out of time)."""
-    start = time.perf_counter()
-    weights = graph.edge_weights if graph.weighted else None
-    found = solve_forest_dp(
-        graph,
-        alpha,
-        budget,
-        ties,
-        weights=weights,
-        denominator=graph.weight_scale,
-        protected=protected,
-        deadline=deadline,
-    )
-    if found is None:
-        return None
-    return _exact_solution(
-        graph, alpha, ties, found.sx, found.sy, found.efficiency, "forest-dp", time.perf_counter() - start
-    )
-
-
-def _frontier(graph, alpha, budget, ties, protected, t0, time_limit) -> GraphSolution | None:
-    """The frontier DP's answer (:mod:`solvers.graph.exact.frontier`) on a graph of width at
-    most ``MAX_WIDTH`` (up to ``FRONTIER_MAX_AGENTS``), if it ends within its share of the limit."""
-    if graph.n > FRONTIER_MAX_AGENTS:
-        return None
-    start = time.perf_counter()
-    order, width = frontier_order(graph, MAX_WIDTH)
-    if width > MAX_WIDTH:
-        return None
-    found = solve_frontier_dp(
-        graph, alpha, budget, ties, protected=protected, deadline=t0 + FRONTIER_DP_SHARE * time_limit, order=order
-    )
-    if found is None:
-        return None
-    return _exact_solution(
-        graph, alpha, ties, found.sx, found.sy, found.efficiency, "frontier-dp", time.perf_counter() - start
-    )
-
-
-def _out_of_time(graph, alpha, ties, seconds) -> GraphSolution:
-    cert = Certificate(
-        "forest-dp",
-        Status.TIME_LIMIT,
-        (),
-        float("inf"),
-        0,
-        0,
-        0.0,
-        seconds,
-        "the dynamic program did not finish within the time limit",
-        lower_bound=None,
-    )
-    return GraphSolution(no_attack(graph, alpha, ties), cert)

@@ -1,0 +1,132 @@
+"""The exact methods chosen by a graph's structure, as :class:`GraphSolution` s: the ring DP
+on one cycle, the forest DP on a forest, the frontier DP on a narrow graph; each attack is
+re-validated by a minimum cut (``failed`` when its value differs).  :func:`solvers.graph.solve.solve_si`
+tries them before the portfolio and the MILP.
+"""
+
+from __future__ import annotations
+
+import time
+from fractions import Fraction
+
+from ..certificate import Certificate, Status
+from .exact.cycle import solve_cycle
+from .exact.forest import forest_work, is_forest, solve_forest_dp
+from .exact.frontier import MAX_WIDTH, frontier_order, solve_frontier_dp
+from .exact.milp import GraphSolution
+from .read.graphs import Graph
+from .validate.attack import attack_from, better, no_attack
+
+__all__ = [
+    "FOREST_DP_RATE",
+    "FOREST_DP_SHARE",
+    "FRONTIER_DP_SHARE",
+    "FRONTIER_MAX_AGENTS",
+    "cycle_solution",
+    "exact_solution",
+    "forest_fits",
+    "forest_solution",
+    "frontier_solution",
+    "out_of_time",
+]
+
+FOREST_DP_RATE = 3e8
+"""Inner-loop steps per second the forest DP is budgeted at (measured 4–7·10⁸ on this
+project's 2-core machine, bench/bench_sparse.py); a forest whose estimate exceeds
+``FOREST_DP_SHARE`` of the time limit at this rate goes to the portfolio and the MILP."""
+
+FOREST_DP_SHARE = 0.8
+"""Of the time limit, for the forest DP; if it has not finished by then, the portfolio
+answers in the rest (with the all-x bound)."""
+
+FRONTIER_DP_SHARE = 0.3
+"""Of the time limit, for the frontier DP; past it the portfolio and the MILP take over."""
+
+FRONTIER_MAX_AGENTS = 5000
+"""Larger graphs skip the frontier DP (their greedy order alone would take a share of the limit)."""
+
+
+def forest_fits(graph: Graph, alpha: Fraction, budget: int, time_limit: float) -> bool:
+    """Is ``graph`` a forest whose dynamic program should finish within ``time_limit``?"""
+    weights = graph.edge_weights if graph.weighted else None
+    work = 1.5 * forest_work(graph, alpha, budget, weights)  # the read-back recomputes about half of it
+    return is_forest(graph) and work <= FOREST_DP_RATE * time_limit * FOREST_DP_SHARE
+
+
+def cycle_solution(graph, alpha, budget, ties) -> GraphSolution | None:
+    """The ring DP's answer on a cycle graph (None when the graph is not one cycle)."""
+    start = time.perf_counter()
+    found = solve_cycle(graph, alpha, budget, ties)
+    if found is None:
+        return None
+    return exact_solution(graph, alpha, ties, *found, "ring-dp", time.perf_counter() - start)
+
+
+def exact_solution(graph, alpha, ties, sx, sy, value, method: str, seconds: float) -> GraphSolution:
+    """An exact method's placement re-validated by a minimum cut (``failed`` if its value differs)."""
+    attack = no_attack(graph, alpha, ties) if not sx.any() and not sy.any() else attack_from(graph, alpha, sx, sy, ties)
+    status, message = Status.OPTIMAL, ""
+    if attack is None or attack.efficiency != value:
+        got = "no unique maximizer" if attack is None else attack.efficiency
+        status, message = Status.FAILED, f"the exact method's value {value} differs from its attack's ({got})"
+        attack = better(attack, no_attack(graph, alpha, ties))
+    cert = Certificate(
+        method, status, (), 0.0, 0, 0, 0.0, seconds, message, lower_bound=value if status is Status.OPTIMAL else None
+    )
+    return GraphSolution(attack, cert)
+
+
+def forest_solution(graph, alpha, budget, ties, protected, deadline) -> GraphSolution | None:
+    """The forest DP's answer as a solution (None when it ran out of time)."""
+    start = time.perf_counter()
+    weights = graph.edge_weights if graph.weighted else None
+    found = solve_forest_dp(
+        graph,
+        alpha,
+        budget,
+        ties,
+        weights=weights,
+        denominator=graph.weight_scale,
+        protected=protected,
+        deadline=deadline,
+    )
+    if found is None:
+        return None
+    return exact_solution(
+        graph, alpha, ties, found.sx, found.sy, found.efficiency, "forest-dp", time.perf_counter() - start
+    )
+
+
+def frontier_solution(graph, alpha, budget, ties, protected, t0, time_limit) -> GraphSolution | None:
+    """The frontier DP's answer (:mod:`solvers.graph.exact.frontier`) on a graph of width at
+    most ``MAX_WIDTH`` (up to ``FRONTIER_MAX_AGENTS``), if it ends within its share of the limit."""
+    if graph.n > FRONTIER_MAX_AGENTS:
+        return None
+    start = time.perf_counter()
+    order, width = frontier_order(graph, MAX_WIDTH)
+    if width > MAX_WIDTH:
+        return None
+    found = solve_frontier_dp(
+        graph, alpha, budget, ties, protected=protected, deadline=t0 + FRONTIER_DP_SHARE * time_limit, order=order
+    )
+    if found is None:
+        return None
+    return exact_solution(
+        graph, alpha, ties, found.sx, found.sy, found.efficiency, "frontier-dp", time.perf_counter() - start
+    )
+
+
+def out_of_time(graph, alpha, ties, seconds) -> GraphSolution:
+    cert = Certificate(
+        "forest-dp",
+        Status.TIME_LIMIT,
+        (),
+        float("inf"),
+        0,
+        0,
+        0.0,
+        seconds,
+        "the dynamic program did not finish within the time limit",
+        lower_bound=None,
+    )
+    return GraphSolution(no_attack(graph, alpha, ties), cert)
