@@ -29,6 +29,7 @@ __all__ = [
     "finite_result_fields",
     "limit_pattern",
     "no_attack_fields",
+    "segment_pattern",
     "su_fields",
     "trivial_certificate",
 ]
@@ -50,6 +51,12 @@ class RingFields(TypedDict):
 
 def limit_pattern(kind: str, cost: Fraction, share: Fraction) -> Pattern:
     return Pattern(kind, None, None, None, None, None, cost, share=share)
+
+
+def segment_pattern(pc, cost: Fraction, **where) -> Pattern:
+    """A segment pattern's entry (its lengths and adversaries) with its cost per agent and
+    ``share`` (n → ∞) or ``repetitions`` (finite n)."""
+    return Pattern("pattern", pc.lx, pc.ly, pc.adversaries, pc.x_adversaries, pc.y_adversaries, cost, **where)
 
 
 def no_attack_fields(n: int | None = None) -> RingFields:
@@ -173,18 +180,7 @@ def asymptotic_fields(
         if pc is None:
             pats.append(limit_pattern(vertex.kind, vertex.cost, share))
         else:
-            pats.append(
-                Pattern(
-                    "pattern",
-                    pc.lx,
-                    pc.ly,
-                    pc.adversaries,
-                    pc.x_adversaries,
-                    pc.y_adversaries,
-                    vertex.cost,
-                    share=share,
-                )
-            )
+            pats.append(segment_pattern(pc, vertex.cost, share=share))
     spent = sum((v.cost * s for v, s in used), Fraction(0))
     policy = "static" if family == "SI" else "aggressive"
     return RingFields(
@@ -227,19 +223,7 @@ def finite_result_fields(res: FiniteWorstCase, n: int, b: int, cert: Certificate
         held = res.adversaries - offensive
         pats: tuple[Pattern, ...] = (Pattern("long-y", None, None, held, 0, held, Fraction(held, n), repetitions=1),)
     else:
-        pats = tuple(
-            Pattern(
-                "pattern",
-                pc.lx,
-                pc.ly,
-                pc.adversaries,
-                pc.x_adversaries,
-                pc.y_adversaries,
-                Fraction(pc.adversaries, pc.length),
-                repetitions=r,
-            )
-            for pc, r in res.patterns
-        )
+        pats = tuple(segment_pattern(pc, Fraction(pc.adversaries, pc.length), repetitions=r) for pc, r in res.patterns)
     return RingFields(
         efficiency=res.efficiency,
         patterns=pats,
