@@ -1,0 +1,23 @@
+"""Suite-wide set-up."""
+
+from fractions import Fraction
+
+import networkx as nx
+import pytest
+
+from solvers.graph.exact.fold import PendantFold
+from solvers.graph.read.graphs import parse_graph
+
+
+@pytest.fixture(scope="session", autouse=True)
+def compiled_forest_kernels() -> None:
+    """Compile the forest DP's numba kernels once per test process, before any test runs.
+
+    In a fresh clone the first call compiles them (1.5 s quiet, several seconds under load),
+    and that time counts against the caller's time limit: a forest DP or a pendant fold cut
+    short by it falls back to the portfolio or the plain model. That is right for the product
+    (whose workers warm up the same kernels before serving), but it made tests that check
+    which method answered depend on the machine's speed (one CI run's fold fell back)."""
+    lollipop = nx.cycle_graph(4)
+    lollipop.add_edge(0, 4)
+    assert PendantFold(parse_graph(lollipop), Fraction(1, 2), 2, "adversary").complete
