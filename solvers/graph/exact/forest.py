@@ -109,15 +109,17 @@ def solve_forest_dp(
     attack is returned with its all-x welfare (the product counts such a case as η = 1)."""
     game = ScaledGame(graph, alpha, weights, denominator, ties == "strict", protected)
     rooted = RootedForest(graph)
+    first = rooted.first_rows(budget)
     tables: list = [None] * graph.n
     try:
         for v in rooted.order:
             if deadline is not None and time.perf_counter() > deadline:
                 raise _Timeout
             tables[v] = [None, None]
+            f = int(first[v])
             for a in (0, 1):
-                P, plo, _, (lo, hi) = merged_children(game, rooted, tables, v, a, budget)
-                tables[v][a] = trim_rows(with_own(game, P, plo, a, budget, lo, hi, bool(game.allowed[v])))
+                P, plo, _, (lo, hi) = merged_children(game, rooted, tables, v, a, budget, first=f)
+                tables[v][a] = trim_rows(with_own(game, P, plo, a, budget, lo, hi, bool(game.allowed[v]), f))
     except _Timeout:
         return None
     return _read_back(game, rooted, tables, graph, budget)

@@ -91,6 +91,45 @@ class RootedForest:
                 self.children[u].append(v)
                 self.parent_edge[v] = eid[(min(u, v), max(u, v))]
         self.indptr, self.nbrs = indptr, nbrs
+        self.size = np.ones(n, dtype=np.int64)  # agents in each subtree
+        for v in self.order:
+            u = self.parent[v]
+            if u >= 0:
+                self.size[u] += self.size[v]
+
+    def partial_first_rows(self, v: int, first: int) -> list[int]:
+        """The first row of each of v's partial tables (children 1…j merged, j = 0…m) that
+        row ``first`` of v's table can need.  A row past a table's end reads as its last, so
+        a partial of S agents needs no row beyond S, and the j-th child (s_j agents) can take
+        at most s_j adversaries: partial j − 1 needs rows from (partial j's first) − s_j."""
+        sizes = [int(self.size[c]) for c in self.children[v]]
+        held = [0]  # agents in partial j
+        for size in sizes:
+            held.append(held[-1] + size)
+        rows = [0] * (len(sizes) + 1)
+        rows[-1] = min(max(0, first - 1), held[-1])  # v's own adversary is one more
+        for j in range(len(sizes), 0, -1):
+            rows[j - 1] = min(max(0, rows[j] - sizes[j - 1]), held[j - 1])
+        return rows
+
+    def first_rows(self, budget: int) -> np.ndarray:
+        """The first row of each agent's table that the answer at ``budget`` can need (root to
+        leaves): a tree's root needs rows from budget − (agents of the other trees); the j-th
+        child of v, rows from (partial j's first) − (agents of the children before it)."""
+        n = int(self.size[self.roots].sum()) if self.roots else 0
+        out = np.zeros(len(self.parent), dtype=np.int64)
+        for r in self.roots:
+            out[r] = min(max(0, budget - (n - int(self.size[r]))), int(self.size[r]))
+        for v in reversed(self.order):
+            children = self.children[v]
+            if not children:
+                continue
+            rows = self.partial_first_rows(v, int(out[v]))
+            before = 0
+            for j, c in enumerate(children):
+                out[c] = min(max(0, rows[j + 1] - before), int(self.size[c]))
+                before += int(self.size[c])
+        return out
 
 
 def _centre(indptr: np.ndarray, nbrs: np.ndarray, start: int) -> int:
@@ -149,10 +188,13 @@ def merged_children(
     kcap: int,
     window: tuple[int, int] | None = None,
     own: bool = True,
+    first: int = 0,
 ):
     """The partial tables of v at action a, child by child: [(P, lo, hi, G, glo)], and the
     final window (lo, hi): :func:`margin_window`'s unless ``window`` is given; ``own=False``
-    when no own adversary of v follows (v's adversary is decided elsewhere)."""
+    when no own adversary of v follows (v's adversary is decided elsewhere).  Rows of v's
+    table below ``first`` are not needed: the partials are computed from the rows that
+    :meth:`RootedForest.partial_first_rows` says row ``first`` needs (INF below)."""
     lo, hi = margin_window(game, rooted, v, a) if window is None else window
     offers = [child_offer(game, rooted, tables, c, a) for c in rooted.children[v]]
     ranges = [(g_lo, g_lo + G.shape[1] - 1) for G, g_lo in offers]
@@ -161,7 +203,8 @@ def merged_children(
     P = np.zeros((1, 1), dtype=np.int64)
     plo, done_lo, done_hi = 0, 0, 0
     steps = []
-    for (G, g_lo), (c_lo, c_hi) in zip(offers, ranges):
+    rows = rooted.partial_first_rows(v, first + (0 if own else 1))
+    for (G, g_lo), (c_lo, c_hi), olo in zip(offers, ranges, rows[1:]):
         rem_lo -= c_lo
         rem_hi -= c_hi
         done_lo += c_lo
@@ -169,16 +212,16 @@ def merged_children(
         # what the rest can still repair or spoil, within what these children can reach
         nlo, nhi = max(lo - rem_hi, done_lo), min(hi - rem_lo, done_hi)
         nhi = max(nhi, nlo)
-        nxt = merge(P, plo, G, g_lo, kcap, nlo, nhi)
+        nxt = merge(P, plo, G, g_lo, kcap, nlo, nhi, olo)
         steps.append((P, plo, G, g_lo, nlo, nhi))
         P, plo = nxt, nlo
     return P, plo, steps, (lo, hi)
 
 
-def with_own(game: ScaledGame, P, plo, a: int, kcap: int, lo: int, hi: int, allowed: bool):
+def with_own(game: ScaledGame, P, plo, a: int, kcap: int, lo: int, hi: int, allowed: bool, first: int = 0):
     """The node's table: its own adversary (or none; none if it is protected) added to the
-    children's partial."""
-    return add_own(P, plo, game.U[a], allowed, kcap, lo, hi)
+    children's partial (rows from ``first``)."""
+    return add_own(P, plo, game.U[a], allowed, kcap, lo, hi, first)
 
 
 def trim_rows(T: np.ndarray) -> np.ndarray:
@@ -195,9 +238,9 @@ def descend(game, rooted, tables, root, a, k, d, value, kcap, profile, sx, sy) -
     while stack:
         v, a, k, d, value = stack.pop()
         profile[v] = a
-        P, plo, steps, (lo, hi) = merged_children(game, rooted, tables, v, a, kcap)
+        P, plo, steps, (lo, hi) = merged_children(game, rooted, tables, v, a, kcap, first=k)
         k1, d1, own = find_own(P, plo, game.U[a], bool(game.allowed[v]), k, d, value, lo, hi)
-        if k1 < 0:
+        if k1 < 0 or P[k1, d1 - plo] != value:
             raise AssertionError("forest DP: no split behind a table entry")
         if own == 1:
             (sx if a == 1 else sy)[v] = 1
@@ -210,7 +253,7 @@ def split_children(game, rooted, tables, v, a, steps, k, d, value) -> list[tuple
     out = []
     for child, (Pp, pp_lo, G, g_lo, nlo, nhi) in zip(reversed(rooted.children[v]), reversed(steps)):
         k1, d1, kc, cc = find_split(Pp, pp_lo, G, g_lo, k, d, value, nlo, nhi)
-        if k1 < 0:
+        if k1 < 0 or Pp[k1, d1 - pp_lo] + G[kc, cc - g_lo] != value:
             raise AssertionError("forest DP: no split behind a partial entry")
         out.append(child_state(game, rooted, tables, child, a, kc, cc, int(G[kc, cc - g_lo])))
         k, d, value = k1, d1, int(Pp[k1, d1 - pp_lo])
