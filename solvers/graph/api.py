@@ -15,8 +15,9 @@ from .read.graphs import Graph, parse_graph
 from .validate.mincut import graph_static_stability
 from ..ring.finite import MAX_FINITE_N
 from .exact.cycle import ring_cycle
-from .exact.forest import is_forest
+from .exact.forest import MAX_TABLE_BYTES, is_forest
 from .solve import solve_si
+from .structure import forest_seconds
 
 __all__ = [
     "GraphInfo",
@@ -102,6 +103,12 @@ def graph_worst_case(
             "exact on a graph is a dynamic program for forests and single unweighted cycles "
             f"of at most {MAX_FINITE_N} agents (with protected agents: forests), and this "
             "graph is neither: use auto or milp",
+        )
+    if method == "exact" and not cycle_ok and forest_seconds(g, alpha, b) is None:
+        raise InvalidInput(
+            "method",
+            f"exact on this forest would keep more than {MAX_TABLE_BYTES >> 20} MiB of dynamic-program "
+            "tables (long paths and agents with many children take the most): use auto for a proven interval",
         )
     sol = solve_si(g, alpha, b, ties, time_limit=time_limit, method=method, protected=mask)
     cert, att = sol.certificate, sol.attack

@@ -48,7 +48,6 @@ from .portfolio.heuristic import heuristic_attack
 from .portfolio.memory import MEMORY
 from .read.graphs import Graph
 from .structure import (
-    FOREST_DP_RATE,
     FOREST_DP_SHARE,
     cycle_solution,
     forest_fits,
@@ -58,7 +57,7 @@ from .structure import (
 )
 from .validate.attack import attack_from, better, no_attack
 
-__all__ = ["FOREST_DP_RATE", "MILP_ROWS_PER_SECOND", "PORTFOLIO_SHARE", "solve_si", "forest_fits", "milp_fits"]
+__all__ = ["MILP_ROWS_PER_SECOND", "PORTFOLIO_SHARE", "solve_si", "forest_fits", "milp_fits"]
 
 """Model rows the MILP is budgeted to build and solve per second of its time; a graph whose
 model would need more than its time at this rate keeps the portfolio's answer and bound."""

@@ -11,29 +11,37 @@ from fractions import Fraction
 
 from ..certificate import Certificate, Status
 from .exact.cycle import solve_cycle
-from .exact.forest import forest_work, is_forest, solve_forest_dp
+from .exact.forest import MAX_TABLE_BYTES, forest_cost, is_forest, solve_forest_dp
 from .exact.frontier import MAX_WIDTH, frontier_order, solve_frontier_dp
 from .exact.milp import GraphSolution
 from .read.graphs import Graph
 from .validate.attack import attack_from, better, no_attack
 
 __all__ = [
-    "FOREST_DP_RATE",
+    "FOREST_AGENT_SECONDS",
+    "FOREST_PAIR_RATE",
+    "FOREST_VOLUME_RATE",
     "FOREST_DP_SHARE",
     "FRONTIER_DP_SHARE",
     "FRONTIER_MAX_AGENTS",
     "cycle_solution",
     "exact_solution",
     "forest_fits",
+    "forest_seconds",
     "forest_solution",
     "frontier_solution",
     "out_of_time",
 ]
 
-FOREST_DP_RATE = 3e8
-"""Inner-loop steps per second the forest DP is budgeted at (measured 4–7·10⁸ on this
-project's 2-core machine, bench/bench_sparse.py); a forest whose estimate exceeds
-``FOREST_DP_SHARE`` of the time limit at this rate goes to the portfolio and the MILP."""
+FOREST_PAIR_RATE = 3e10
+FOREST_VOLUME_RATE = 7e7
+FOREST_AGENT_SECONDS = 6e-5
+"""The forest DP's time, budgeted before it runs from its :class:`ForestCost`: pairs at
+``FOREST_PAIR_RATE`` a second (its merges, mostly in runs of equal steps), volume at
+``FOREST_VOLUME_RATE`` and ``FOREST_AGENT_SECONDS`` an agent; fitted a little above the
+times measured on this project's 2-core machine on random, balanced and caterpillar trees,
+paths and stars (bench/RESULTS.md).  A forest whose budget exceeds ``FOREST_DP_SHARE`` of
+the time limit, or whose tables exceed ``MAX_TABLE_BYTES``, goes to the portfolio and the MILP."""
 
 FOREST_DP_SHARE = 0.8
 """Of the time limit, for the forest DP; if it has not finished by then, the portfolio
@@ -46,11 +54,22 @@ FRONTIER_MAX_AGENTS = 5000
 """Larger graphs skip the frontier DP (their greedy order alone would take a share of the limit)."""
 
 
+def forest_seconds(graph: Graph, alpha: Fraction, budget: int) -> float | None:
+    """The forest DP's budgeted seconds on ``graph`` (None when it is not a forest or its
+    tables would exceed ``MAX_TABLE_BYTES``)."""
+    if not is_forest(graph):
+        return None
+    weights = graph.edge_weights if graph.weighted else None
+    cost = forest_cost(graph, alpha, budget, weights, graph.weight_scale)
+    if cost.table_bytes > MAX_TABLE_BYTES:
+        return None
+    return cost.pairs / FOREST_PAIR_RATE + cost.volume / FOREST_VOLUME_RATE + graph.n * FOREST_AGENT_SECONDS
+
+
 def forest_fits(graph: Graph, alpha: Fraction, budget: int, time_limit: float) -> bool:
     """Is ``graph`` a forest whose dynamic program should finish within ``time_limit``?"""
-    weights = graph.edge_weights if graph.weighted else None
-    work = 1.5 * forest_work(graph, alpha, budget, weights)  # the read-back recomputes about half of it
-    return is_forest(graph) and work <= FOREST_DP_RATE * time_limit * FOREST_DP_SHARE
+    seconds = forest_seconds(graph, alpha, budget)
+    return seconds is not None and seconds <= time_limit * FOREST_DP_SHARE
 
 
 def cycle_solution(graph, alpha, budget, ties) -> GraphSolution | None:

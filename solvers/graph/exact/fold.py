@@ -141,7 +141,7 @@ class PendantFold:
                 continue
             if deadline is not None and time.perf_counter() > deadline:
                 return False
-            P = [merged_children(game, rooted, self.tables, v, a, self.budget) for a in (0, 1)]
+            P = [merged_children(game, rooted, self.tables, v, a, self.budget, keep=False) for a in (0, 1)]
             self.tables[v] = [self._own(P[a], v, a) for a in (0, 1)]
         return True
 
@@ -157,14 +157,16 @@ class PendantFold:
     def _window(self, v: int, a: int) -> tuple[int, int]:
         return -(self.reach[v] + self.game.U[a]), self.reach[v] + 1
 
-    def _partial(self, v: int, a: int):
+    def _partial(self, v: int, a: int, keep: bool = True):
         window = self._window(v, a)
-        return merged_children(self.game, self.rooted, self.tables, v, a, self.budget, window=window, own=False)
+        return merged_children(
+            self.game, self.rooted, self.tables, v, a, self.budget, window=window, own=False, keep=keep
+        )
 
     def _menu(self, v: int, agent: int) -> Menu:
         parts = []
         for a in (0, 1):
-            P, plo, _, _ = self._partial(v, a)
+            P, plo, _, _ = self._partial(v, a, keep=False)
             k, g, f = _undominated(P, plo)
             parts.append((np.full(k.size, a), k, g, f))
         action, k, g, f = (np.concatenate(c) for c in zip(*parts))

@@ -31,8 +31,10 @@ children can still repair and clipped above what they can still spoil.  Trees of
 forest are combined by a (min, +) product over k.  The attack is read back from the
 tables, and :func:`solve_forest` re-validates it by a minimum cut.
 
-Cost: Σ over merges of (rows × margins)², rows ≤ min(subtree size, B) + 1; the margin
-window has r_e(2q+p) + 1 values.  :func:`forest_work` estimates it before anything runs.
+Cost: Σ over merges of (rows × margins)² at worst, rows ≤ min(subtree size, B) + 1 (the
+margin window has r_e(2q+p) + 1 values), much less where the tables' columns run in equal
+steps (:mod:`solvers.graph.exact.forest_kernel`); and every table is kept for the read-back.
+:func:`forest_cost` gives both before anything runs.
 """
 
 from __future__ import annotations
@@ -45,10 +47,20 @@ import numpy as np
 from scipy.sparse.csgraph import connected_components
 
 from ..read.graphs import Graph
+from .allocator import keep_freed_blocks
 from .forest_kernel import INF
-from .tree_tables import RootedForest, ScaledGame, descend, merged_children, root_values, trim_rows, with_own
+from .tree_tables import (
+    RootedForest,
+    ScaledGame,
+    descend,
+    margin_window,
+    merged_children,
+    root_values,
+    trim_rows,
+    with_own,
+)
 
-__all__ = ["ForestAttack", "is_forest", "forest_work", "solve_forest_dp"]
+__all__ = ["MAX_TABLE_BYTES", "ForestAttack", "ForestCost", "is_forest", "forest_cost", "solve_forest_dp"]
 
 
 @dataclass(frozen=True)
@@ -71,25 +83,60 @@ def is_forest(graph: Graph) -> bool:
     return graph.m == graph.n - ncomp
 
 
-def forest_work(graph: Graph, alpha: Fraction, budget: int, weights: np.ndarray | None = None) -> float:
-    """An estimate of the DP's inner-loop count (Σ rows·margins of both sides per merge)."""
-    p, q = alpha.numerator, alpha.denominator
-    r = 1 if weights is None else int(np.max(weights))
-    width = r * (2 * q + p) + 1
+MAX_TABLE_BYTES = 1 << 30
+"""The most memory the forest DP's tables may take (kept for the read-back, plus the widest
+partial); a larger forest goes to the portfolio and the MILP, or is refused for
+``method="exact"``.  A path of 4000 agents at α = 3/10, γ = 3/5 needs about 1.6 GiB."""
+
+
+@dataclass(frozen=True)
+class ForestCost:
+    """What the DP will do, known before it runs: ``pairs``, Σ over merges of rows × margins
+    of both sides (the convolutions' worst case); ``volume``, Σ over agents and actions of
+    rows × margins (the passes every table takes); ``table_bytes``, the tables kept for the
+    read-back plus the largest partial table."""
+
+    pairs: float
+    volume: float
+    table_bytes: float
+
+
+def forest_cost(
+    graph: Graph, alpha: Fraction, budget: int, weights: np.ndarray | None = None, denominator: int = 1
+) -> ForestCost:
+    """:class:`ForestCost` of ``graph`` (a forest) at ``alpha`` and ``budget``: the margin
+    windows of every partial as :func:`~solvers.graph.exact.tree_tables.merged_children`
+    sets them (an agent with many children has wide ones)."""
+    game = ScaledGame(graph, alpha, weights, denominator, False)
     rooted = RootedForest(graph)
-    size = np.ones(graph.n, dtype=np.int64)
-    work = 0.0
+    rows = np.minimum(rooted.size, budget) + 1
+    pairs = volume = kept = widest = 0.0
     for v in rooted.order:
-        acc = 1
-        for c in rooted.children[v]:
-            work += min(acc, budget + 1) * min(int(size[c]), budget + 1) * (width * width) * 2.0
-            acc += int(size[c])
-        size[v] = acc
-    return work
+        for a in (0, 1):
+            lo, hi = margin_window(game, rooted, v, a)
+            kept += float(rows[v]) * (hi - lo + 1)
+            offers = [_offer_range(game, rooted, c, a) for c in rooted.children[v]]
+            rem_lo = sum(o[0] for o in offers)
+            rem_hi = sum(o[1] for o in offers) + game.U[a]
+            done_lo = done_hi = 0
+            acc, width = 1, 1
+            for c, (c_lo, c_hi) in zip(rooted.children[v], offers):
+                rem_lo, rem_hi, done_lo, done_hi = rem_lo - c_lo, rem_hi - c_hi, done_lo + c_lo, done_hi + c_hi
+                nlo = max(lo - rem_hi, done_lo)
+                out = max(min(hi - rem_lo, done_hi), nlo) - nlo + 1
+                pairs += min(acc, budget + 1) * width * float(rows[c]) * (c_hi - c_lo + 1)
+                acc += int(rooted.size[c])
+                width = out
+                widest = max(widest, min(acc, budget + 1) * float(width))
+                volume += min(acc, budget + 1) * float(width)
+    return ForestCost(pairs, volume + kept, 8.0 * (kept + widest))
 
 
-class _Timeout(Exception):
-    pass
+def _offer_range(game: ScaledGame, rooted: RootedForest, c: int, a: int) -> tuple[int, int]:
+    """[−small, big]: the margins child c's offer spans for a parent at action a."""
+    e = rooted.parent_edge[c]
+    X, Y = int(game.X[e]), int(game.Y[e])
+    return (-Y, X) if a == 1 else (-X, Y)
 
 
 def solve_forest_dp(
@@ -107,6 +154,7 @@ def solve_forest_dp(
     ``deadline`` (``time.perf_counter()``) passes first.  ``protected`` (0/1 per agent)
     takes no adversary.  Strict with no placement holding a unique maximizer: the empty
     attack is returned with its all-x welfare (the product counts such a case as η = 1)."""
+    keep_freed_blocks()
     game = ScaledGame(graph, alpha, weights, denominator, ties == "strict", protected)
     rooted = RootedForest(graph)
     first = rooted.first_rows(budget)
@@ -114,13 +162,15 @@ def solve_forest_dp(
     try:
         for v in rooted.order:
             if deadline is not None and time.perf_counter() > deadline:
-                raise _Timeout
+                raise TimeoutError
             tables[v] = [None, None]
             f = int(first[v])
             for a in (0, 1):
-                P, plo, _, (lo, hi) = merged_children(game, rooted, tables, v, a, budget, first=f)
+                P, plo, _, (lo, hi) = merged_children(
+                    game, rooted, tables, v, a, budget, first=f, keep=False, deadline=deadline
+                )
                 tables[v][a] = trim_rows(with_own(game, P, plo, a, budget, lo, hi, bool(game.allowed[v]), f))
-    except _Timeout:
+    except TimeoutError:
         return None
     return _read_back(game, rooted, tables, graph, budget)
 

@@ -9,6 +9,7 @@ behind an entry.
 
 from __future__ import annotations
 
+import time
 from fractions import Fraction
 
 import numpy as np
@@ -189,12 +190,17 @@ def merged_children(
     window: tuple[int, int] | None = None,
     own: bool = True,
     first: int = 0,
+    keep: bool = True,
+    deadline: float | None = None,
 ):
     """The partial tables of v at action a, child by child: [(P, lo, hi, G, glo)], and the
     final window (lo, hi): :func:`margin_window`'s unless ``window`` is given; ``own=False``
     when no own adversary of v follows (v's adversary is decided elsewhere).  Rows of v's
     table below ``first`` are not needed: the partials are computed from the rows that
-    :meth:`RootedForest.partial_first_rows` says row ``first`` needs (INF below)."""
+    :meth:`RootedForest.partial_first_rows` says row ``first`` needs (INF below).  With
+    ``keep=False`` the partials are not kept (the steps come back empty): an agent with
+    thousands of children would hold them all.  Past ``deadline`` (``time.perf_counter()``)
+    it raises :class:`TimeoutError` between two merges."""
     lo, hi = margin_window(game, rooted, v, a) if window is None else window
     offers = [child_offer(game, rooted, tables, c, a) for c in rooted.children[v]]
     ranges = [(g_lo, g_lo + G.shape[1] - 1) for G, g_lo in offers]
@@ -212,8 +218,11 @@ def merged_children(
         # what the rest can still repair or spoil, within what these children can reach
         nlo, nhi = max(lo - rem_hi, done_lo), min(hi - rem_lo, done_hi)
         nhi = max(nhi, nlo)
+        if deadline is not None and time.perf_counter() > deadline:
+            raise TimeoutError
         nxt = merge(P, plo, G, g_lo, kcap, nlo, nhi, olo)
-        steps.append((P, plo, G, g_lo, nlo, nhi))
+        if keep:
+            steps.append((P, plo, G, g_lo, nlo, nhi))
         P, plo = nxt, nlo
     return P, plo, steps, (lo, hi)
 

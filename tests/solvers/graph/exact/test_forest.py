@@ -1,15 +1,18 @@
 """The forest dynamic program (solvers.graph.exact.forest) against brute force and the MILP."""
 
 import random
+import time
 from fractions import Fraction
 
 import networkx as nx
 import numpy as np
 import pytest
 
+from solvers import worst_case
+from solvers.errors import InvalidInput
 from solvers.graph.read.graphs import parse_graph
 from solvers.graph.validate.mincut import graph_static_stability
-from solvers.graph.exact.forest import forest_work, is_forest, solve_forest_dp
+from solvers.graph.exact.forest import MAX_TABLE_BYTES, forest_cost, is_forest, solve_forest_dp
 
 from ..brute_force import worst_cases
 
@@ -115,7 +118,38 @@ def test_the_binary_tree_the_milp_did_not_prove_keeps_its_values(alpha, budget, 
     assert graph_static_stability(g, alpha, att.sx, att.sy).efficiency == expected
 
 
-def test_the_work_estimate_grows_with_the_budget_and_the_denominator():
+def test_the_cost_estimate_grows_with_the_budget_the_denominator_and_the_children():
     g = parse_graph(nx.random_labeled_tree(300, seed=1))
-    assert forest_work(g, Fraction(1, 2), 10) < forest_work(g, Fraction(1, 2), 100)
-    assert forest_work(g, Fraction(1, 2), 100) < forest_work(g, Fraction(3, 10), 100)
+    cost = [
+        forest_cost(g, Fraction(1, 2), 10),
+        forest_cost(g, Fraction(1, 2), 100),
+        forest_cost(g, Fraction(3, 10), 100),
+    ]
+    assert all(
+        a.pairs < b.pairs and a.volume < b.volume and a.table_bytes < b.table_bytes for a, b in zip(cost, cost[1:])
+    )
+    star, path = parse_graph(nx.star_graph(299)), parse_graph(nx.path_graph(300))
+    assert forest_cost(star, Fraction(1, 2), 100).pairs > 100 * forest_cost(path, Fraction(1, 2), 100).pairs
+
+
+def test_a_forest_whose_tables_exceed_the_memory_limit_is_not_given_to_the_dp():
+    """A 4000-agent path keeps 1.6 GiB of tables at α = 3/10, γ = 3/5: exact is refused
+    naming the method, auto answers a proven interval."""
+    graph = nx.path_graph(4000)
+    assert forest_cost(parse_graph(graph), Fraction(3, 10), 2400).table_bytes > MAX_TABLE_BYTES
+    with pytest.raises(InvalidInput) as err:
+        worst_case("SI", alpha="3/10", gamma="3/5", graph=graph, method="exact")
+    assert err.value.field == "method" and "MiB" in str(err.value)
+    wc = worst_case("SI", alpha="3/10", gamma="3/5", graph=graph, time_limit=2)
+    assert wc.certificate.method != "forest-dp" and wc.lower_bound <= wc.efficiency
+
+
+def test_an_agent_with_thousands_of_children_stops_the_dp_at_its_limit():
+    """A 2000-leaf star's partial tables grow wide (≈ 66 s of budgeted work at α = 3/10):
+    auto does not start the DP, exact stops it between two merges at the limit."""
+    graph = nx.star_graph(1999)
+    auto = worst_case("SI", alpha="3/10", gamma="3/5", graph=graph, time_limit=2)
+    assert auto.certificate.method != "forest-dp" and auto.lower_bound <= auto.efficiency
+    start = time.perf_counter()
+    exact = worst_case("SI", alpha="3/10", gamma="3/5", graph=graph, method="exact", time_limit=1)
+    assert time.perf_counter() - start < 3 and not exact.proven
