@@ -133,6 +133,11 @@ def size_rows(limit: float) -> None:
     print("|---|---:|---:|---:|---:|---:|---|---|---|")
     rows = [
         ("random tree 10⁴, α = 1/2", nx.random_labeled_tree(10_000, seed=21), "1/2", "3/5", 10.0),
+        ("random tree 10⁴, α = 3/10", nx.random_labeled_tree(10_000, seed=21), "3/10", "3/5", 10.0),
+        ("random tree 10⁴ (seed 25), α = 3/10", nx.random_labeled_tree(10_000, seed=25), "3/10", "1/5", 10.0),
+        ("balanced 3-ary tree 9841, α = 3/10", nx.balanced_tree(3, 8), "3/10", "3/5", 10.0),
+        ("path 10⁴, α = 3/10", nx.path_graph(10_000), "3/10", "3/5", 10.0),
+        ("star 10⁴, α = 1/2", nx.star_graph(9_999), "1/2", "1/5", 10.0),
         (
             "random forest 10⁴ (4 trees), α = 1/2",
             nx.disjoint_union_all([nx.random_labeled_tree(2500, seed=s) for s in range(4)]),
