@@ -1,9 +1,12 @@
 """Compiled inner loops of the forest dynamic program (:mod:`solvers.graph.exact.forest`).
 
-Tables are int64 arrays ``T[k, d - lo]``: the least welfare of a partial solution that
-spends at most k adversaries and whose potential margin is d (clipped into [lo, hi]);
-``INF`` marks the impossible.  ``merge`` is the (min, +) product of two tables over k and d,
-``find_split`` recovers one pair of entries that gave a merged entry.
+Tables are int64 arrays ``T[k, d - lo]``: the welfare of a partial solution that spends at
+most k adversaries and whose potential margin is d (clipped into [lo, hi]); ``INF`` marks the
+impossible.  Every use of a table is monotone in the margin, so what counts is the least
+welfare over margins ≥ d: that is exact from a table's first needed row on, and so is every
+entry no other dominates (fewer adversaries, no less margin, no more welfare); a dominated
+entry may hold more.  ``merge`` is the (min, +) product of two tables over k and d,
+``find_split`` recovers one pair of entries behind a least merged entry.
 """
 
 from __future__ import annotations
