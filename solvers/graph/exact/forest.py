@@ -55,6 +55,8 @@ from .tree_tables import (
     descend,
     margin_window,
     merged_children,
+    offer_range,
+    partial_windows,
     root_values,
     trim_rows,
     with_own,
@@ -115,28 +117,16 @@ def forest_cost(
         for a in (0, 1):
             lo, hi = margin_window(game, rooted, v, a)
             kept += float(rows[v]) * (hi - lo + 1)
-            offers = [_offer_range(game, rooted, c, a) for c in rooted.children[v]]
-            rem_lo = sum(o[0] for o in offers)
-            rem_hi = sum(o[1] for o in offers) + game.U[a]
-            done_lo = done_hi = 0
             acc, width = 1, 1
-            for c, (c_lo, c_hi) in zip(rooted.children[v], offers):
-                rem_lo, rem_hi, done_lo, done_hi = rem_lo - c_lo, rem_hi - c_hi, done_lo + c_lo, done_hi + c_hi
-                nlo = max(lo - rem_hi, done_lo)
-                out = max(min(hi - rem_lo, done_hi), nlo) - nlo + 1
-                pairs += min(acc, budget + 1) * width * float(rows[c]) * (c_hi - c_lo + 1)
+            windows = partial_windows(game, rooted, v, a, lo, hi, True)
+            for c, (nlo, nhi) in zip(rooted.children[v], windows):
+                big, small, _, _ = offer_range(game, rooted, c, a)
+                pairs += min(acc, budget + 1) * width * float(rows[c]) * (big + small + 1)
                 acc += int(rooted.size[c])
-                width = out
+                width = nhi - nlo + 1
                 widest = max(widest, min(acc, budget + 1) * float(width))
                 volume += min(acc, budget + 1) * float(width)
     return ForestCost(pairs, volume + kept, 8.0 * (kept + widest))
-
-
-def _offer_range(game: ScaledGame, rooted: RootedForest, c: int, a: int) -> tuple[int, int]:
-    """[−small, big]: the margins child c's offer spans for a parent at action a."""
-    e = rooted.parent_edge[c]
-    X, Y = int(game.X[e]), int(game.Y[e])
-    return (-Y, X) if a == 1 else (-X, Y)
 
 
 def solve_forest_dp(

@@ -25,6 +25,8 @@ __all__ = [
     "descend",
     "margin_window",
     "merged_children",
+    "offer_range",
+    "partial_windows",
     "root_values",
     "split_children",
     "trim_rows",
@@ -170,14 +172,40 @@ def margin_window(game: ScaledGame, rooted: RootedForest, v: int, a: int) -> tup
     return (-X + game.st, Y + game.st) if a == 1 else (-Y + game.st, X + game.st)
 
 
-def child_offer(game: ScaledGame, rooted: RootedForest, tables, c: int, a: int):
-    """(G, lo): what child c offers a parent playing a (:func:`tree_kernel.contribution_table`)."""
+def offer_range(game: ScaledGame, rooted: RootedForest, c: int, a: int) -> tuple[int, int, int, int]:
+    """(big, small, edge welfare, −small): child c's offer to a parent at action a spans the
+    margins [−small, big] (:func:`tree_kernel.contribution_table`)."""
     e = rooted.parent_edge[c]
     X, Y = int(game.X[e]), int(game.Y[e])
     big, small, edge = (X, Y, X) if a == 1 else (Y, X, Y)
+    return big, small, edge, -small
+
+
+def child_offer(game: ScaledGame, rooted: RootedForest, tables, c: int, a: int):
+    """(G, lo): what child c offers a parent playing a (:func:`tree_kernel.contribution_table`)."""
+    big, small, edge, g_lo = offer_range(game, rooted, c, a)
     same_lo = margin_window(game, rooted, c, a)[0]
     other = tables[c][1 - a]
-    return contribution_table(tables[c][a], same_lo, other, other.shape[1] - 1, big, small, edge), -small
+    return contribution_table(tables[c][a], same_lo, other, other.shape[1] - 1, big, small, edge), g_lo
+
+
+def partial_windows(game: ScaledGame, rooted: RootedForest, v: int, a: int, lo: int, hi: int, own: bool):
+    """[(nlo, nhi)]: the margin window of each of v's partials (children 1…j merged) when v's
+    table spans [lo, hi]: what the rest can still repair or spoil, within what these
+    children can reach."""
+    ranges = []
+    for c in rooted.children[v]:
+        big, _, _, g_lo = offer_range(game, rooted, c, a)
+        ranges.append((g_lo, big))
+    rem_lo = sum(r[0] for r in ranges)
+    rem_hi = sum(r[1] for r in ranges) + (game.U[a] if own and game.allowed[v] else 0)
+    done_lo = done_hi = 0
+    out = []
+    for c_lo, c_hi in ranges:
+        rem_lo, rem_hi, done_lo, done_hi = rem_lo - c_lo, rem_hi - c_hi, done_lo + c_lo, done_hi + c_hi
+        nlo = max(lo - rem_hi, done_lo)
+        out.append((nlo, max(min(hi - rem_lo, done_hi), nlo)))
+    return out
 
 
 def merged_children(
@@ -203,21 +231,12 @@ def merged_children(
     it raises :class:`TimeoutError` between two merges."""
     lo, hi = margin_window(game, rooted, v, a) if window is None else window
     offers = [child_offer(game, rooted, tables, c, a) for c in rooted.children[v]]
-    ranges = [(g_lo, g_lo + G.shape[1] - 1) for G, g_lo in offers]
-    rem_lo = sum(r[0] for r in ranges)
-    rem_hi = sum(r[1] for r in ranges) + (game.U[a] if own and game.allowed[v] else 0)
+    windows = partial_windows(game, rooted, v, a, lo, hi, own)
     P = np.zeros((1, 1), dtype=np.int64)
-    plo, done_lo, done_hi = 0, 0, 0
+    plo = 0
     steps = []
     rows = rooted.partial_first_rows(v, first + (0 if own else 1))
-    for (G, g_lo), (c_lo, c_hi), olo in zip(offers, ranges, rows[1:]):
-        rem_lo -= c_lo
-        rem_hi -= c_hi
-        done_lo += c_lo
-        done_hi += c_hi
-        # what the rest can still repair or spoil, within what these children can reach
-        nlo, nhi = max(lo - rem_hi, done_lo), min(hi - rem_lo, done_hi)
-        nhi = max(nhi, nlo)
+    for (G, g_lo), (nlo, nhi), olo in zip(offers, windows, rows[1:]):
         if deadline is not None and time.perf_counter() > deadline:
             raise TimeoutError
         nxt = merge(P, plo, G, g_lo, kcap, nlo, nhi, olo)
@@ -271,9 +290,7 @@ def split_children(game, rooted, tables, v, a, steps, k, d, value) -> list[tuple
 
 def child_state(game, rooted, tables, c, a, k, contribution, value):
     """(child, its action, k, margin, its table value) behind the offer (k, contribution)."""
-    e = rooted.parent_edge[c]
-    X, Y = int(game.X[e]), int(game.Y[e])
-    big, small, edge = (X, Y, X) if a == 1 else (Y, X, Y)
+    big, small, edge, _ = offer_range(game, rooted, c, a)
     same = tables[c][a]
     lo, _ = margin_window(game, rooted, c, a)
     ka = min(k, same.shape[0] - 1)
