@@ -11,6 +11,10 @@ Then ``advcoord table1`` (30 reps × 10^6 steps per cell, 36 cells) is timed end
 990-ring (the 30-ring attack tiled 33 times) at β = 1, one chain per replica (the per-step
 kernel) and 64 bit-packed lanes per replica, each the median of 3 runs, beside the Python
 loop (median of 3) in the same run.
+
+``--only dynamic``: the realized DI attack (a state-dependent policy, re-placed after every
+flip) on the engine's jump chain, rings of 30, 300 and 1000, β = 1 and 25, beside a plain
+loop re-placing the policy every step.
 """
 
 from __future__ import annotations
@@ -77,13 +81,55 @@ def engine_rows() -> None:
             )
 
 
+def python_loop_placed(alpha: float, beta: float, attack, steps: int, seed: int = 0) -> float:
+    """Steps per second of a plain per-step loop that re-places a DI policy every step (the
+    placement itself is the compiled ``place``, as in the engine)."""
+    import numpy as np
+
+    from solvers.ring.policies import place, policy_arrays
+
+    rng, n = random.Random(seed), attack.policy.n
+    arrays = policy_arrays(attack.policy)
+    state = np.array([0 if c == "x" else 1 for c in attack.profile], np.uint8)
+    ox, oy = np.zeros(n, np.uint8), np.zeros(n, np.uint8)
+    start = time.perf_counter()
+    for _ in range(steps):
+        place(state, *arrays, ox, oy)
+        i = rng.randrange(n)
+        left, right = state[i - 1], state[(i + 1) % n]
+        u_x = (1 + alpha) * ((left == 0) + (right == 0) + ox[i])
+        u_y = (left == 1) + (right == 1) + oy[i]
+        state[i] = 1 if rng.random() < 1.0 / (1.0 + math.exp(beta * (u_x - u_y))) else 0
+    return steps / (time.perf_counter() - start)
+
+
+def dynamic_rows() -> None:
+    """The realized DI attack (aggressive policy) on rings, on the engine's re-placing jump
+    chain, beside the plain loop in the same run."""
+    print("| n | β | steps | engine steps/s | flips | flips/s | Python loop steps/s | speed-up |")
+    print("|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for n in (30, 300, 1000):
+        attack = realize("DI", alpha="0.5", gamma="0.6", n=n, ties="strict")
+        py = python_loop_placed(0.5, 1.0, attack, 20_000)
+        simulate(alpha="0.5", beta=1, n=n, policy=attack, steps=1000)  # JIT
+        for beta, steps in ((1.0, 10**7), (25.0, 10**12)):
+            res = simulate(alpha="0.5", beta=beta, n=n, policy=attack, steps=steps)
+            print(
+                f"| {n} | {beta:g} | {steps:.0e} | {res.steps_per_second:.3g} | {res.flips} | "
+                f"{res.flips_per_second:.3g} | {py:.3g} | {res.steps_per_second / py:.0f}× |",
+                flush=True,
+            )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser()
-    parser.add_argument("--only", choices=["engine"], help="print one table only")
+    parser.add_argument("--only", choices=["engine", "dynamic"], help="print one table only")
     only = parser.parse_args().only
     print(f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, one core")
     if only == "engine":
         return engine_rows()
+    if only == "dynamic":
+        return dynamic_rows()
     print("| n | β | kernel steps | kernel steps/s | flips | Python loop steps/s | speed-up |")
     print("|---:|---:|---:|---:|---:|---:|---:|")
     simulate(alpha="0.5", beta=1, n=30, policy=realize("SI", alpha="0.5", gamma="0.6", n=30), steps=10)  # JIT

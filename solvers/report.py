@@ -211,6 +211,7 @@ def simulation_json(r: SimulationResult) -> dict:
             "replicas",
             "beta",
             "seed",
+            "lanes",
         )
     }
     out["replica_means"] = list(r.replica_means)

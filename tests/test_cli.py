@@ -421,3 +421,19 @@ def test_a_closed_pipe_ends_the_command_quietly():
     cmd = f"{sys.executable} -m solvers.cli curve --model SI --alpha 1/2 --points 2001 --csv | head -c 20"
     done = subprocess.run(["bash", "-o", "pipefail", "-c", cmd], capture_output=True, text=True)
     assert done.stdout.startswith("gamma,") and done.stderr == "" and done.returncode == 0
+
+
+def test_simulate_lanes_are_the_library_run(capsys):
+    from solvers.ring.realize import realize
+    from solvers.ring.simulate import simulate
+
+    args = ("--alpha", "1/2", "--gamma", "3/5", "--n", "30", "--ties", "strict", "--beta", "1", "--steps", "20000")
+    code, out, _ = run(capsys, "simulate", "--model", "SI", *args, "--replicas", "2", "--lanes", "64", "--json")
+    sim = json.loads(out)["simulation"]
+    attack = realize("SI", alpha="1/2", gamma="3/5", n=30, ties="strict")
+    lib = simulate(alpha="1/2", beta=1, n=30, policy=attack, steps=20000, replicas=2, lanes=64)
+    assert code == 0 and sim["lanes"] == 64 and sim["replica_means"] == list(lib.replica_means)
+    code, out, _ = run(capsys, "simulate", "--model", "SI", *args, "--lanes", "8")
+    assert code == 0 and "1 × 8 lanes × 20000 steps" in out
+    code, _, err = run(capsys, "simulate", "--model", "DI", *args, "--lanes", "2")
+    assert code == 2 and err.startswith("advcoord: error: lanes: ")

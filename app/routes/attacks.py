@@ -157,6 +157,7 @@ def _simulate_graph(body: SimulateRequest, lim: Limits) -> dict:
         "seed": body.seed,
         "initial": body.initial,
         "trace": body.trace,
+        "lanes": body.lanes,
         "graph": graph_spec(lim, body.graph, agents_limit="max_sim_n"),
         "time_limit": _sim_time_limit(lim),
     }

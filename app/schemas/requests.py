@@ -477,6 +477,18 @@ class SimulateRequest(_Strict):
             examples=[100],
         ),
     ] = 0
+    lanes: Annotated[
+        StrictInt,
+        Field(
+            ge=1,
+            le=64,
+            description="static placements on a ring or an unweighted graph of degree ≤ 15: "
+            "chains bit-packed per replica, sharing the revision schedule (every revision "
+            "simulated: for β where a good share of revisions flip); a replica's mean is over "
+            "its lanes, the standard error over replicas",
+            examples=[1],
+        ),
+    ] = 1
     attack: AttackSpec | None = Field(None, description="simulate this worst-case attack (give attack or policy)")
     policy: PolicyIn | None = Field(None, description="simulate this explicit policy (give attack or policy)")
 

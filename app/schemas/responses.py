@@ -274,6 +274,7 @@ class SimulationOut(BaseModel):
     replicas: int = _f("replicas", 30)
     beta: float = _f("β", 25.0)
     seed: int = _f("seed of replica 0", 0)
+    lanes: int = _f("chains bit-packed per replica (1: one chain)", 1)
     replica_means: list[float] = _f("each replica's mean efficiency", [0.5667])
     trace: list[TraceWindowOut] | None = _f("the efficiency over time (when trace > 0 was asked)", None)
 

@@ -229,6 +229,12 @@ def _simulation_parsers(sub) -> None:
         "--initial", default=None, help="target, random, all-x, all-y or a profile (default: target; DU: random)"
     )
     p.add_argument("--time-limit", type=float, default=None, help="stop early if the run projects past it (s)")
+    p.add_argument(
+        "--lanes",
+        type=int,
+        default=1,
+        help="static attacks: chains bit-packed per replica (≤ 64, sharing the revision schedule; for β ≈ 1)",
+    )
     p.add_argument("--json", action="store_true", help="print attack and simulation as JSON")
 
     t = _parser(sub, "table1", "the paper's Table 1: simulated beside exact, four models × α × n")

@@ -15,6 +15,11 @@ from .text import dump_json, shown_profile
 __all__ = ["simulate_command", "table1_command", "figure_command"]
 
 
+def _runs(res) -> str:
+    lanes = f" × {res.lanes} lanes" if res.lanes > 1 else ""
+    return f"{res.replicas}{lanes} × {res.steps}"
+
+
 def _simulate_graph_command(args, graph) -> int:
     from ..ring.simulate import simulate
 
@@ -32,6 +37,7 @@ def _simulate_graph_command(args, graph) -> int:
             initial=args.initial or "target",
             time_limit=args.time_limit,
             progress=bar.update,
+            lanes=args.lanes,
         )
     finally:
         bar.close()
@@ -45,7 +51,7 @@ def _simulate_graph_command(args, graph) -> int:
     )
     err = "" if res.stderr is None else f" ± {res.stderr:.4f}"
     at = "" if res.time_at_target is None else f", at target {res.time_at_target:.4f} of the time"
-    print(f"simulated η = {res.mean_efficiency:.4f}{err} (β = {res.beta:g}, {res.replicas} × {res.steps} steps{at})")
+    print(f"simulated η = {res.mean_efficiency:.4f}{err} (β = {res.beta:g}, {_runs(res)} steps{at})")
     print(f"speed: {res.steps_per_second:.3g} revision steps/s, {res.flips_per_second:.3g} flips/s ({res.flips} flips)")
     return 0
 
@@ -74,6 +80,7 @@ def simulate_command(args) -> int:
             initial=initial,
             time_limit=args.time_limit,
             progress=bar.update,
+            lanes=args.lanes,
         )
     finally:
         bar.close()
@@ -87,7 +94,7 @@ def simulate_command(args) -> int:
     print(f"target {shown_profile(attack.profile)}   exact η = {attack.efficiency} ≈ {float(attack.efficiency):.4f}")
     err = "" if res.stderr is None else f" ± {res.stderr:.4f}"
     at = "" if res.time_at_target is None else f", at target {res.time_at_target:.4f} of the time"
-    print(f"simulated η = {res.mean_efficiency:.4f}{err} (β = {res.beta:g}, {res.replicas} × {res.steps} steps{at})")
+    print(f"simulated η = {res.mean_efficiency:.4f}{err} (β = {res.beta:g}, {_runs(res)} steps{at})")
     print(
         f"speed: {res.steps_per_second:.3g} revision steps/s (skipped steps included), "
         f"{res.flips_per_second:.3g} flips/s ({res.flips} flips)"

@@ -17,11 +17,11 @@ import numpy as np
 from .scalar import state_code
 from .tree import new_tree, steps_to_flip, tree_pick, tree_set
 
-__all__ = ["jump"]
+__all__ = ["flip", "jump"]
 
 
 @nb.njit(cache=True)
-def _flip(i, state, kx, indptr, indices, counts, target):
+def flip(i, state, kx, indptr, indices, counts, target):
     """Flip agent i; update its neighbours' x-counts, the x–x / y–y edge counts and the
     mismatch with the target."""
     d = indptr[i + 1] - indptr[i]
@@ -68,7 +68,7 @@ def jump(
         i = tree_pick(tree, size, np.random.random() * total)
         while i >= n or tree[size + i] <= 0.0:  # rounding at a boundary: draw again
             i = tree_pick(tree, size, np.random.random() * total)
-        _flip(i, state, kx, indptr, indices, counts, target)
+        flip(i, state, kx, indptr, indices, counts, target)
         flips += 1
         remaining -= 1
         acc += (q + p) * counts[0] + q * counts[1]

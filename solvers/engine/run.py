@@ -1,14 +1,16 @@
-"""The engine's driver: replicas of log-linear learning under a static placement on any
-graph, each run in chunks, the result as a :class:`solvers.simulation.SimulationResult`.
+"""The engine's driver: replicas of log-linear learning under a placement on any graph,
+each run in chunks, the result as a :class:`solvers.simulation.SimulationResult`.
 
-Both doors call :func:`run_static`: ``simulate(n=...)`` with a static ring policy (the ring
-as a cycle graph) and ``simulate(graph=...)``.  A replica is one chain (``lanes`` = 1) or
+Both doors call :func:`run_replicas`: ``simulate(n=...)`` with any ring policy (the ring as
+a cycle graph) and ``simulate(graph=...)``.  A replica is one chain (``lanes`` = 1) or
 ``lanes`` ≤ 64 chains bit-packed (:mod:`.packed`) sharing a revision schedule; replica r
 uses seed ``seed + r`` and replicas are independent.  With one lane each chunk runs the
 per-step kernel (:mod:`.scalar`) when the mean flip probability at the chunk's start is at
 least ``PER_STEP_RATE`` and the jump chain (:mod:`.jump`) otherwise; chunk boundaries depend
 only on the state, so the same arguments give the same result.  A weighted graph runs the
 weighted jump chain (:mod:`.weighted`); bit-packed lanes always run every revision.
+A state-dependent policy (``Setup.placer``: DI, DU and random policies on a ring) runs the
+jump chain that re-places its adversaries after every flip (:mod:`.placed`).
 """
 
 from __future__ import annotations
@@ -26,18 +28,20 @@ from .packed import MAX_PACKED_DEGREE, pack, packed
 from .rng import reject_below, seed_state
 from .scalar import SMALL_DEGREE, per_step, per_step_small
 from .jump import jump
+from .placed import Placer, jump_placed
 from .tables import Tables, prob_tables
 from .weighted import jump_weighted
 
 if TYPE_CHECKING:
     from ..graph.read.graphs import Graph
 
-__all__ = ["PER_STEP_RATE", "MAX_LANES", "Setup", "make_setup", "run_static"]
+__all__ = ["PER_STEP_RATE", "MAX_LANES", "Setup", "make_setup", "run_replicas"]
 
 PER_STEP_RATE = 0.01
 MAX_LANES = 64
 _CHUNK_STEPS = 1 << 24
 _CHUNK_FLIPS = 1 << 18
+_PLACED_WORK = 1 << 24  # agents re-placed per chunk of a state-dependent policy
 
 
 @dataclass(frozen=True)
@@ -54,6 +58,7 @@ class Setup:
     occupancy: bool
     lanes: int
     tables: Tables | None  # None on a weighted graph
+    placer: Placer | None = None  # a state-dependent policy; ``adv`` is then its start
 
 
 def _counts(graph, states, target) -> np.ndarray:
@@ -83,6 +88,7 @@ class _Replica:
         self.counts = _counts(g, states, setup.target)
         self.sums, self.rng = np.zeros(2), seed_state(seed)
         self.flips, self.first_jump, self.done = 0, True, 0
+        self.adv = setup.adv.copy()  # a state-dependent policy's current placement
         self.occ = np.zeros(1 << g.n if setup.occupancy else 0)
         self.reject = reject_below(g.n)
         span = (setup.q + setup.p) * int(g.edge_weights.sum()) * setup.lanes
@@ -98,7 +104,9 @@ class _Replica:
 
     def advance_to(self, end: int, clock: Clock) -> None:
         while self.done < end:
-            if self.setup.lanes > 1:
+            if self.setup.placer is not None:
+                k, done = self._placed(end - self.done)
+            elif self.setup.lanes > 1:
                 k, done = self._packed(end - self.done)
             elif self.setup.tables is None:
                 k, done = self._weighted(end - self.done)
@@ -156,6 +164,16 @@ class _Replica:
         self.first_jump = False
         return out
 
+    def _placed(self, remaining: int) -> tuple[int, int]:
+        s, t, pl = self.setup, self.setup.tables, self.setup.placer
+        assert t is not None and pl is not None
+        args = (self.state, self.kx, self.indptr, self.indices, self.adv, pl.share, t.offset, t.to_x, t.to_y)
+        max_flips = max(1, min(_CHUNK_FLIPS, _PLACED_WORK // self.state.size))  # a flip re-places all n
+        rest = (self.seed, self.first_jump, self.counts, s.target, s.p, s.q, self.sums, self.occ)
+        out = jump_placed(*args, remaining, max_flips, *rest, *pl.arrays)
+        self.first_jump = False
+        return out
+
     def _weighted(self, remaining: int) -> tuple[int, int]:
         s, g = self.setup, self.setup.graph
         out = jump_weighted(
@@ -202,7 +220,9 @@ class _Replica:
         )
 
 
-def make_setup(graph, adv, p: int, q: int, beta: float, target: np.ndarray, occupancy: bool, lanes: int) -> Setup:
+def make_setup(
+    graph, adv, p: int, q: int, beta: float, target: np.ndarray, occupancy: bool, lanes: int, placer=None
+) -> Setup:
     """Check ``lanes`` against the graph and build the tables."""
     if isinstance(lanes, bool) or not isinstance(lanes, int) or not 1 <= lanes <= MAX_LANES:
         raise InvalidInput("lanes", f"must be an integer in [1, {MAX_LANES}], got {lanes!r}")
@@ -210,11 +230,13 @@ def make_setup(graph, adv, p: int, q: int, beta: float, target: np.ndarray, occu
         raise InvalidInput("lanes", f"bit-packed lanes need an unweighted graph of degree ≤ {MAX_PACKED_DEGREE}")
     if occupancy and graph.weighted:
         raise InvalidInput("occupancy", "state occupancy is not recorded on weighted graphs")
+    if placer is not None and (lanes > 1 or graph.weighted):
+        raise InvalidInput("lanes", "a state-dependent policy runs one lane on an unweighted graph")
     tables = None if graph.weighted else prob_tables(graph.degrees, p, q, beta)
-    return Setup(graph, adv, p, q, beta, target, occupancy, lanes, tables)
+    return Setup(graph, adv, p, q, beta, target, occupancy, lanes, tables, placer)
 
 
-def run_static(
+def run_replicas(
     setup: Setup,
     steps: int,
     replicas: int,

@@ -1,16 +1,14 @@
 """Log-linear learning under attack, simulated (paper §6, docs/methods.md: simulation): ``simulate``.
 
-A static policy runs on the simulation engine (:mod:`solvers.engine.run`), the ring as a
-cycle graph: the same kernels as ``simulate(graph=...)``.  The state-dependent and random
-policies run the ring kernel (:mod:`solvers.ring.simulate_kernel`), which re-places the
-adversaries after every flip.  Both are compiled with numba and exact at large β.
+Every policy runs on the simulation engine (:mod:`solvers.engine.run`), the ring as a cycle
+graph: a static one on the same kernels as ``simulate(graph=...)``, a state-dependent or
+random one on the engine's jump chain that re-places the adversaries after every flip
+(:mod:`solvers.engine.placed`).  Compiled with numba and exact at large β.
 Replica r uses seed ``seed + r``; the same arguments give the same result, run to run.
 """
 
 from __future__ import annotations
 
-import math
-import time
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -29,12 +27,11 @@ from ..simulation import (
     check_beta,
     check_int,
     trace_ends,
-    trace_windows,
 )
-from ..engine.run import make_setup, run_static
+from ..engine.placed import Placer
+from ..engine.run import Setup, make_setup, run_replicas
 from .policies import Policy, policy_arrays
 from .realize import RingAttack
-from .simulate_kernel import run_replica
 from .stability import check_policy
 
 if TYPE_CHECKING:
@@ -80,42 +77,6 @@ def _initial_state(initial, target, n, rng) -> np.ndarray:
             raise InvalidInput("initial", f"must be one of {', '.join(INITIALS)} or a profile, got {initial!r}")
         profile = parse_profile(initial, n=n, field="initial")
     return np.array([0 if c == "x" else 1 for c in profile], np.uint8)
-
-
-_FIRST_CHUNK_FLIPS = 1 << 12
-_CHUNK_SECONDS = 0.25
-
-
-def _run(state, ends, b, a, arrays, share, tgt, seed, occ, clock):
-    """One replica, cut into chunks of about _CHUNK_SECONDS (the same run, bit for bit) and
-    at the window ends (a cut inside an idle stretch redraws it: the same law, by the
-    geometric law's lack of memory).  Returns the running Σ W_t/W_opt at each end."""
-    eff, hits, flips, done_total, chunk, first = 0.0, 0, 0, 0, _FIRST_CHUNK_FLIPS, True
-    sums = []
-    for end in ends:
-        while done_total < end:
-            t0 = time.perf_counter()
-            eff, h, k, done = run_replica(
-                state,
-                end - done_total,
-                b,
-                a.numerator,
-                a.denominator,
-                *arrays,
-                share,
-                tgt,
-                seed,
-                occ,
-                chunk,
-                eff,
-                first,
-            )
-            first, done_total, hits, flips = False, done_total + done, hits + h, flips + k
-            clock.advance(done)
-            spent = time.perf_counter() - t0
-            chunk = int(min(max(chunk * _CHUNK_SECONDS / max(spent, 1e-6), 1 << 10), 1 << 30))
-        sums.append(eff)
-    return sums, hits, flips
 
 
 def simulate(
@@ -190,48 +151,17 @@ def simulate(
         raise InvalidInput("occupancy", f"state occupancy is recorded for n <= {OCCUPANCY_MAX_N}, got n = {n}")
     pol, target = _as_policy(policy, n)
     check_policy(pol, n)
-    ends, clock_args = trace_ends(trace, steps), (time_limit, progress)
-    if pol.kind == "static":
-        return _simulate_static(
-            pol, target, a, b, (steps, replicas, seed), initial, occupancy, lanes, ends, trace, clock_args
-        )
-    if lanes != 1:
+    if pol.kind != "static" and lanes != 1:
         raise InvalidInput("lanes", f"bit-packed lanes run static placements; the {pol.kind} policy needs lanes = 1")
-    arrays = policy_arrays(pol)
-    share = np.zeros(n)
-    if pol.kind == "random-uninformed" and pol.random_count:
-        free = n - len(pol.y_adversaries)
-        share[:] = min(1.0, pol.random_count / free) if free else 0.0
-        share[list(pol.y_adversaries)] = 0.0
-    tgt = np.array([0 if c == "x" else 1 for c in target], np.uint8) if target else np.zeros(0, np.uint8)
-    occ = np.zeros(1 << n if occupancy else 0)
-    means, at_target, flips, sums = [], 0, 0, []
-    clock = Clock(steps * replicas, time_limit, progress)
-    for r in range(replicas):
-        state = _initial_state(initial, target, n, np.random.default_rng(seed + r))
-        running, hits, k = _run(state, ends, b, a, arrays, share, tgt, seed + r, occ, clock)
-        sums.append(running)
-        means.append(running[-1] / steps)
-        at_target += hits
-        flips += k
-    wall = max(time.perf_counter() - clock.start, 1e-9)
-    mean = float(np.mean(means))
-    stderr = float(np.std(means, ddof=1) / math.sqrt(replicas)) if replicas > 1 else None
-    return SimulationResult(
-        mean,
-        stderr,
-        at_target / (steps * replicas) if target else None,
-        steps * replicas / wall,
-        flips / wall,
-        tuple(means),
-        flips,
-        steps,
-        replicas,
-        b,
-        seed,
-        tuple(occ / occ.sum()) if occupancy else None,
-        trace_windows(ends, sums, trace > 0),
-    )
+    ends = trace_ends(trace, steps)
+    setup = _ring_setup(pol, target, a, b, occupancy, lanes)
+
+    def start(rng):
+        return (1 - np.stack([_initial_state(initial, target, n, rng) for _ in range(lanes)])).astype(np.uint8)
+
+    start(np.random.default_rng(seed))  # bad input is reported before the run
+    clock = Clock(steps * replicas * lanes, time_limit, progress)
+    return run_replicas(setup, steps, replicas, seed, start, ends, clock, trace > 0)
 
 
 def cycle(n: int) -> Graph:
@@ -243,20 +173,22 @@ def cycle(n: int) -> Graph:
     return Graph(tuple(range(n)), edges[np.lexsort((edges[:, 1], edges[:, 0]))], name=f"ring {n}", transitive=True)
 
 
-def _simulate_static(pol, target, a, b, size, initial, occupancy, lanes, ends, trace, clock_args):
-    """A static ring policy on the engine: states 0 = x on the ring are 1 = x there."""
-    n, (steps, replicas, seed) = pol.n, size
+def _ring_setup(pol: Policy, target, a, b, occupancy, lanes) -> Setup:
+    """The ring as a cycle graph on the engine (its states 1 = x; the ring's 0 = x): a static
+    policy as its placement, any other as a :class:`Placer` re-placed after each flip."""
+    n = pol.n
     adv = np.zeros(n, np.int64)
     adv[list(pol.x_adversaries)], adv[list(pol.y_adversaries)] = 1, 2
     tgt = np.array([1 if c == "x" else 0 for c in target], np.uint8) if target else np.zeros(0, np.uint8)
-    setup = make_setup(cycle(n), adv, a.numerator, a.denominator, b, tgt, occupancy, lanes)
-
-    def start(rng):
-        return (1 - np.stack([_initial_state(initial, target, n, rng) for _ in range(lanes)])).astype(np.uint8)
-
-    start(np.random.default_rng(seed))  # bad input is reported before the run
-    clock = Clock(steps * replicas * lanes, *clock_args)
-    return run_static(setup, steps, replicas, seed, start, ends, clock, trace > 0)
+    placer = None
+    if pol.kind != "static":
+        share = np.zeros(n)
+        if pol.kind == "random-uninformed" and pol.random_count:
+            free = n - len(pol.y_adversaries)
+            share[:] = min(1.0, pol.random_count / free) if free else 0.0
+            share[list(pol.y_adversaries)] = 0.0
+        placer = Placer(*policy_arrays(pol), share)
+    return make_setup(cycle(n), adv, a.numerator, a.denominator, b, tgt, occupancy, lanes, placer)
 
 
 def _simulate_graph(

@@ -101,6 +101,7 @@ def _simulate_graph(p: dict) -> dict:
         initial=p["initial"] or "target",
         time_limit=limit,
         trace=p.get("trace", 0),
+        lanes=p.get("lanes", 1),
     )
     return {
         "attack": None,
@@ -140,6 +141,7 @@ def _simulate(p: dict) -> dict:
         initial=initial,
         time_limit=p["time_limit"],
         trace=p.get("trace", 0),
+        lanes=p.get("lanes", 1),
     )
     return {
         "attack": None if attack is None else ring_attack_json(attack),

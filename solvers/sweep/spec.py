@@ -37,7 +37,7 @@ OPERATIONS: dict[str, tuple[frozenset, frozenset]] = {
     "validate": (frozenset({"alpha", "profile", "policy"}), frozenset({"graph"})),
     "simulate": (
         frozenset({"alpha"}),
-        frozenset({"beta", "n", "graph", "steps", "replicas", "seed", "initial", "attack", "policy"}),
+        frozenset({"beta", "n", "graph", "steps", "replicas", "seed", "initial", "attack", "policy", "lanes"}),
     ),
     "protect": (frozenset({"alpha", "graph"}), frozenset({"gamma", "budget", "ties", "time_limit", "protect"})),
     "protection-curve": (

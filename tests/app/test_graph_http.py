@@ -2,6 +2,8 @@
 
 import pytest
 
+from solvers.ring.policies import Policy
+
 SQUARE = {"edges": [["a", "b"], ["b", "c"], ["c", "d"], ["d", "a"], ["a", "c"]]}
 
 
@@ -226,3 +228,38 @@ def test_http_text_and_a_cli_file_refuse_the_same_lines(client, tmp_path, text, 
     err = r.json()["errors"][0]
     assert r.status_code == 422 and err["field"] == "graph.text" and err["message"].startswith(message), r.text
     assert cli.value.reason.startswith(f"net.edgelist {message.split(' (')[0]}")
+
+
+@pytest.mark.parametrize(
+    "where",
+    [{"n": 30}, {"graph": {"family": "ring", "n": 30}}],
+    ids=["ring", "graph"],
+)
+def test_simulate_lanes_over_http_are_the_library_run(client, where):
+    from solvers.ring.simulate import simulate
+
+    ys = [3, 9, 14, 20]
+    body = {"alpha": "1/2", "beta": 1, "steps": 20000, "replicas": 2, "lanes": 64, "initial": "random", **where}
+    body["policy"] = {"kind": "static", "y_adversaries": ys}
+    r = client.post("/v1/simulate", json=body)
+    assert r.status_code == 200, r.text
+    kw = dict(alpha="1/2", beta=1, steps=20000, replicas=2, lanes=64, initial="random")
+    if "n" in where:
+        lib = simulate(**kw, n=30, policy=Policy("static", 30, y_adversaries=tuple(ys)))
+    else:
+        lib = simulate(**kw, graph=where["graph"], policy={"y_adversaries": ys})
+    sim = r.json()["simulation"]
+    assert sim["lanes"] == 64 and sim["replica_means"] == list(lib.replica_means)
+
+
+@pytest.mark.parametrize(
+    "body",
+    [
+        {"n": 10, "lanes": 2, "attack": {"model": "DI", "gamma": "3/5"}},
+        {"n": 10, "lanes": 65, "attack": {"model": "SI", "gamma": "3/5"}},
+        {"n": 10, "lanes": 0, "attack": {"model": "SI", "gamma": "3/5"}},
+    ],
+)
+def test_bad_lanes_over_http_name_the_field(client, body):
+    r = client.post("/v1/simulate", json={"alpha": "1/2", "beta": 1, "steps": 100, **body})
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == "lanes", r.text

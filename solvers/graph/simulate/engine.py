@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...engine.run import PER_STEP_RATE, make_setup, run_static
+from ...engine.run import PER_STEP_RATE, make_setup, run_replicas
 from ...errors import InvalidInput
 from ...model import parse_alpha
 from ...simulation import (
@@ -86,4 +86,4 @@ def simulate_on_graph(
     start = _initial(g, initial, target, lanes)
     ends = trace_ends(trace, steps)
     clock = Clock(steps * replicas * lanes, time_limit, progress)
-    return run_static(setup, steps, replicas, seed, start, ends, clock, trace > 0)
+    return run_replicas(setup, steps, replicas, seed, start, ends, clock, trace > 0)

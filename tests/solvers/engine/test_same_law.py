@@ -74,10 +74,10 @@ def test_the_two_doors_are_one_run_on_the_same_ring(monkeypatch, lanes):
     """From the same profile, seed and placement the doors give the same run, bit for bit,
     through the one engine entry point."""
     calls = []
-    real = engine.run_static
-    monkeypatch.setattr(engine, "run_static", lambda *a: calls.append(a[0].graph.n) or real(*a))
+    real = engine.run_replicas
+    monkeypatch.setattr(engine, "run_replicas", lambda *a: calls.append(a[0].graph.n) or real(*a))
     for module in ("solvers.ring.simulate", "solvers.graph.simulate.engine"):
-        monkeypatch.setattr(importlib.import_module(module), "run_static", engine.run_static)
+        monkeypatch.setattr(importlib.import_module(module), "run_replicas", engine.run_replicas)
     kw = dict(alpha=ALPHA, beta=BETA, steps=100_000, replicas=3, seed=9, initial="all-x", lanes=lanes)
     ring = simulate(n=6, policy=Policy("static", 6, (0,), (2, 3)), **kw)
     graph = simulate(graph={"family": "ring", "n": 6}, policy={"x_adversaries": [0], "y_adversaries": [2, 3]}, **kw)

@@ -134,13 +134,12 @@ def test_bad_input(kwargs, field):
 
 
 def test_a_run_cut_into_tiny_chunks_is_the_same_run(monkeypatch):
-    sim = importlib.import_module("solvers.ring.simulate")  # the package exports a function of that name
+    engine = importlib.import_module("solvers.engine.run")
 
     at = realize("DI", alpha="1/2", gamma="3/5", n=12, ties="strict")
     kwargs = dict(alpha="1/2", beta=2, n=12, policy=at, steps=200_000, replicas=3, seed=7, initial="random")
     whole = simulate(**kwargs)
-    monkeypatch.setattr(sim, "_FIRST_CHUNK_FLIPS", 3)
-    monkeypatch.setattr(sim, "_CHUNK_SECONDS", 1e-7)  # every chunk a few flips long
+    monkeypatch.setattr(engine, "_PLACED_WORK", 12 * 3)  # every chunk three flips long
     cut = simulate(**kwargs)
     assert cut.replica_means == whole.replica_means and cut.flips == whole.flips
 
