@@ -437,3 +437,22 @@ def test_simulate_lanes_are_the_library_run(capsys):
     assert code == 0 and "1 × 8 lanes × 20000 steps" in out
     code, _, err = run(capsys, "simulate", "--model", "DI", *args, "--lanes", "2")
     assert code == 2 and err.startswith("advcoord: error: lanes: ")
+
+
+def test_validate_a_di_policy_table_on_a_graph(capsys, tmp_path):
+    from solvers.ring.stability import validate
+
+    table = {"xxxx": [{"y_adversaries": ["a"]}], "yxxx": [{"y_adversaries": ["b"]}, {"y_adversaries": ["d"]}]}
+    edges, policy = tmp_path / "sq.txt", tmp_path / "policy.json"
+    edges.write_text("a b\nb c\nc d\nd a\n")
+    policy.write_text(json.dumps({"table": table, "budget": 1}))
+    args = ("validate", "--alpha", "1/2", "--graph", str(edges), "--profile", "yyyy", "--policy-file", str(policy))
+    code, out, _ = run(capsys, *args, "--json")
+    square = {"edges": [["a", "b"], ["b", "c"], ["c", "d"], ["d", "a"]]}
+    lib = validate(alpha="1/2", profile="yyyy", policy={"table": table, "budget": 1}, graph=square)
+    data = json.loads(out)
+    assert code == 0 and data["method"] == "resistance-trees" and data["efficiency"]["exact"] == str(lib.efficiency)
+    assert data["target_stable"] == lib.target_stable
+    policy.write_text("[1, 2]")
+    code, _, err = run(capsys, *args)
+    assert code == 2 and err.startswith("advcoord: error: policy_file: ")

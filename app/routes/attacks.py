@@ -57,21 +57,18 @@ async def post_realize(body: RealizeRequest, request: Request) -> dict:
 
 
 def _policy_payload(policy: PolicyIn, n: int) -> dict:
-    return {**policy.model_dump(), "n": n}
+    """A ring policy for the worker (the table form is for graphs)."""
+    if policy.kind == "table" or policy.table is not None:
+        raise InvalidInput("policy.table", "a policy given state by state is evaluated on a graph (give graph)")
+    return {**policy.model_dump(exclude={"table", "budget"}), "n": n}
 
 
 def prepare_validate(body: ValidateRequest, lim: Limits) -> Prepared:
     estimate = 1e-6 * len(body.profile) + 0.01
+    if body.policy.kind == "table":
+        estimate += 2e-5 * 2 ** min(len(body.profile), 16)  # every state's resistances and the classes
     if body.graph is not None:
-        if body.policy.kind != "static":
-            raise InvalidInput("policy.kind", "on a graph only static placements are validated")
-        payload = {
-            "alpha": alpha_text(lim, body.alpha),
-            "profile": body.profile,
-            "graph": graph_spec(lim, body.graph),
-            "policy": {"x_adversaries": body.policy.x_adversaries, "y_adversaries": body.policy.y_adversaries},
-        }
-        return Prepared("validate_graph", payload, estimate)
+        return Prepared("validate_graph", _validate_graph_payload(body, lim), estimate)
     most = lim.settings.max_profile_n
     if len(body.profile) > most:
         raise InvalidInput("profile", f"at most {most} agents, got {len(body.profile)}")
@@ -97,9 +94,26 @@ def prepare_validate(body: ValidateRequest, lim: Limits) -> Prepared:
     },
 )
 async def post_validate(body: ValidateRequest, request: Request) -> dict:
-    """Static placements by the potential's dynamic program (any n), dynamic policies by
-    resistance trees (n ≤ 14)."""
+    """On a ring: static placements by the potential's dynamic program (any n), dynamic
+    policies by resistance trees (n ≤ 14).  On a graph: a static placement by one minimum
+    cut, a DI policy given state by state (`kind` table, at most 16 agents) by resistance
+    trees over all 2ⁿ states."""
     return await run_prepared(request, prepare_validate(body, sync_limits(request)))
+
+
+def _validate_graph_payload(body: ValidateRequest, lim: Limits) -> dict:
+    pol = body.policy
+    payload = {"alpha": alpha_text(lim, body.alpha), "profile": body.profile, "graph": graph_spec(lim, body.graph)}
+    if pol.kind == "table":
+        if pol.table is None:
+            raise InvalidInput("policy.table", "kind table needs the table: profile → placements")
+        table = {s: [p.model_dump() for p in support] for s, support in pol.table.items()}
+        payload["policy"] = {"table": table, "budget": pol.budget}
+    elif pol.kind != "static":
+        raise InvalidInput("policy.kind", "on a graph a policy is static or given state by state (kind table)")
+    else:
+        payload["policy"] = {"x_adversaries": pol.x_adversaries, "y_adversaries": pol.y_adversaries}
+    return payload
 
 
 def _sim_time_limit(lim: Limits) -> float:

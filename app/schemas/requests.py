@@ -343,17 +343,41 @@ class RealizeRequest(_Strict):
     )
 
 
-class PolicyIn(_Strict):
-    """An adversary policy on the ring of the profile (its n is the profile's length), or a
-    static placement on the request's graph (agents by label)."""
+class PlacementIn(_Strict):
+    """One placement of a DI policy's support: disjoint sets of agents by label."""
 
-    kind: Literal["static", "aggressive", "frontier", "aggressive-all-y", "random-uninformed"] = Field(
+    x_adversaries: Annotated[list[Label], Field(max_length=16, description="agents with an x-adversary")] = []
+    y_adversaries: Annotated[list[Label], Field(max_length=16, description="agents with a y-adversary")] = []
+
+
+class PolicyIn(_Strict):
+    """An adversary policy on the ring of the profile (its n is the profile's length), or on
+    the request's graph (agents by label) a static placement or a DI policy state by state."""
+
+    kind: Literal["static", "aggressive", "frontier", "aggressive-all-y", "random-uninformed", "table"] = Field(
         "static",
         description="static (the default): fixed placement; aggressive: Definition 3 aimed at target; frontier / "
         "aggressive-all-y: the dynamic all-y policies; random-uninformed: y_adversaries plus "
-        "random_count drawn each step",
+        "random_count drawn each step; table (on a graph of at most 16 agents): a DI policy given "
+        "state by state in `table`",
         examples=["static"],
     )
+    table: (
+        Annotated[
+            dict[Annotated[StrictStr, Field(pattern="^[xy]+$", max_length=16)], list[PlacementIn]],
+            Field(
+                max_length=65_536,
+                description="kind table: profile (x/y per agent, in agent order) → the placements of that "
+                "state's support (one for a deterministic policy); a state left out has no adversary",
+                examples=[{"xxyy": [{"y_adversaries": ["a"]}]}],
+            ),
+        ]
+        | None
+    ) = None
+    budget: (
+        Annotated[StrictInt, Field(ge=0, le=16, description="kind table: the most adversaries a placement may use")]
+        | None
+    ) = None
     x_adversaries: Annotated[
         list[Label],
         Field(max_length=100_000, description="agents with an x-adversary (static only)", examples=[[0, 1]]),
@@ -401,7 +425,9 @@ class ValidateRequest(_Strict):
         ),
     ]
     policy: PolicyIn = Field(description="the policy under which the profile is judged")
-    graph: GraphIn | None = Field(None, description="judge the profile on this graph (static policies only)")
+    graph: GraphIn | None = Field(
+        None, description="judge the profile on this graph (a static placement, or a DI policy of kind table)"
+    )
 
     model_config = ConfigDict(
         extra="forbid",

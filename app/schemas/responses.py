@@ -246,7 +246,9 @@ class RingAttackResponse(BaseModel):
 
 class ValidationResponse(BaseModel):
     method: str = _f(
-        "potential-dp (static placements, any n) or resistance-trees (dynamic, n ≤ 14)", "resistance-trees"
+        "potential-dp (static placements on a ring, any n), resistance-trees (dynamic policies: rings "
+        "n ≤ 14, DI tables on graphs of ≤ 16 agents) or min-cut (static placements on a graph)",
+        "resistance-trees",
     )
     efficiency: RationalOut = _f(
         "η: least efficiency over the stochastically stable states", {"exact": "17/30", "value": 0.5667}

@@ -246,6 +246,16 @@ def _policy_from_args(args, n: int) -> Policy:
     return Policy(args.kind, n, xs, ys, target, defend, args.random_count)
 
 
+def _read_policy_table(source: str) -> dict:
+    try:
+        data = json.loads(sys.stdin.read() if source == "-" else Path(source).read_text())
+    except (OSError, ValueError) as err:
+        raise InvalidInput("policy_file", f"cannot read a JSON policy from {source!r}: {err}") from None
+    if not isinstance(data, dict) or "table" not in data:
+        raise InvalidInput("policy_file", 'expected {"table": {profile: [placement, ...]}, "budget": B}')
+    return data
+
+
 def _read_attack(source: str) -> tuple[str, Policy]:
     from ..ring.policies import Policy
 
@@ -278,8 +288,12 @@ def validate_command(args) -> int:
     if (args.attack is None) == (args.profile is None):
         raise InvalidInput("attack", "give exactly one of --attack and --profile")
     graph = graph_from_args(args)
+    if args.policy_file is not None and (graph is None or args.attack is not None):
+        raise InvalidInput("policy_file", "a DI policy table is judged on a graph (give --graph or --family)")
     if args.attack is not None:
         profile, policy = _read_attack(args.attack)
+    elif args.policy_file is not None:
+        profile, policy = args.profile, _read_policy_table(args.policy_file)
     elif graph is not None:
         profile = args.profile
         xs = graph_labels(graph, args.x_adversary, "x_adversary") + graph_labels(

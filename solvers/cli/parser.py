@@ -200,6 +200,12 @@ def _attack_parsers(sub) -> None:
         default="",
         help="comma-separated agents with a y-adversary (static, random-uninformed: the fixed set)",
     )
+    v.add_argument(
+        "--policy-file",
+        metavar="FILE",
+        help='on a graph of at most 16 agents: a DI policy as JSON {"table": {profile: [placement, ...]}, '
+        "\"budget\": B} ('-': standard input), judged by resistance trees",
+    )
     v.add_argument("--target", help="target profile of a dynamic policy (default: --profile)")
     v.add_argument("--defend", default="", help="aggressive: 1/0 per target segment, comma-separated")
     v.add_argument("--random-count", type=int, default=0, help="random-uninformed: adversaries drawn each step")

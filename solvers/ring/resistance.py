@@ -3,13 +3,10 @@
 Under log-linear learning with placement S(a), agent i moving from a to a' (its action
 flipped) has resistance r = [Ũ_i(a_i) − Ũ_i(a'_i)]₊, Ũ including the adversaries S(a)
 (§5).  For a random policy the resistance of a move is the least over the placements with
-positive probability.  On all 2ⁿ states (n ≤ MAX_DYNAMIC_N), exactly (integers scaled by q):
-1. recurrent classes = closed strongly connected components of the zero-resistance graph
-   (all of them: no lemma on their shape is assumed, docs/model.md);
-2. r(A → B) = least total resistance of a path from A to B (Dijkstra; a path may cross
-   other classes);
-3. stochastic potential of A = minimum arborescence into A over the classes (Chu–Liu /
-   Edmonds); the SSS are the classes of least potential.
+positive probability.  On all 2ⁿ states (n ≤ MAX_DYNAMIC_N), exactly (integers scaled by
+q), the stochastically stable states follow by :mod:`solvers.resistance_trees` (recurrent
+classes, least resistances between them, minimum arborescences; all classes, no lemma on
+their shape assumed, docs/model.md).
 """
 
 from __future__ import annotations
@@ -18,10 +15,9 @@ from fractions import Fraction
 
 import numba as nb
 import numpy as np
-from scipy.sparse import csr_array
-from scipy.sparse.csgraph import connected_components, dijkstra
 
 from ..errors import InvalidInput
+from ..resistance_trees import potentials
 from .policies import Policy, place, policy_arrays
 
 __all__ = ["MAX_DYNAMIC_N", "MAX_CLASSES", "resistance_table", "dynamic_stability"]
@@ -74,103 +70,15 @@ def resistance_table(alpha: Fraction, policy: Policy) -> np.ndarray:
     return _table(policy.n, alpha.numerator, alpha.denominator, code, sx, sy, s0, s1, st, sd, nseg, random_ok)
 
 
-def _graph(res: np.ndarray, weights: np.ndarray) -> csr_array:
-    size, n = res.shape
-    src = np.repeat(np.arange(size), n)
-    dst = (src ^ (1 << np.tile(np.arange(n), size))).astype(np.int64)
-    return csr_array((weights.ravel(), (src, dst)), shape=(size, size))
-
-
-def _recurrent_classes(res: np.ndarray) -> list[np.ndarray]:
-    size, n = res.shape
-    zero = res == 0
-    src = np.repeat(np.arange(size), n)[zero.ravel()]
-    dst = src ^ (1 << np.tile(np.arange(n), size)[zero.ravel()])
-    graph = csr_array((np.ones(src.size), (src, dst)), shape=(size, size))
-    count, label = connected_components(graph, directed=True, connection="strong")
-    leaves = np.ones(count, bool)
-    leaves[np.unique(label[src][label[src] != label[dst]])] = False
-    return [np.flatnonzero(label == c) for c in np.flatnonzero(leaves)]
-
-
-def _class_distances(res: np.ndarray, classes: list[np.ndarray]) -> list[list[int]]:
-    """r(A → B) in q-units.  Edge weight R·(N+1) + 1 keeps zero-resistance edges (scipy
-    drops explicit zeros) and, as paths have < N+1 edges, floor(d/(N+1)) is exact."""
-    size = res.shape[0]
-    graph = _graph(res, res * (size + 1) + 1)
-    reps = [int(c[0]) for c in classes]
-    dist = dijkstra(graph, directed=True, indices=reps)
-    out = []
-    for row in dist:
-        out.append([int(min(row[c])) // (size + 1) for c in classes])
-    return out
-
-
-def _min_arborescence(w: list[list[int | None]], root: int) -> int:
-    """Least total weight of edges u→v (w[u][v]) forming a tree in which every node reaches
-    ``root`` (Chu–Liu/Edmonds on the reversed graph)."""
-    n = len(w)
-    best_out: list[tuple[int, int] | None] = [None] * n
-    for u in range(n):
-        if u != root:
-            cands = [(wuv, v) for v in range(n) if v != u and (wuv := w[u][v]) is not None]
-            best_out[u] = min(cands)
-    chosen = {u: edge for u, edge in enumerate(best_out) if edge is not None}  # every node's but the root's
-    total = sum(c for c, _ in chosen.values())
-    cycle = _find_cycle(best_out, root)
-    if cycle is None:
-        return total
-    inside = set(cycle)
-    cyc_cost = sum(chosen[u][0] for u in cycle)
-    keep = [u for u in range(n) if u not in inside]
-    idx = {u: k for k, u in enumerate(keep)}
-    c = len(keep)
-    nw: list[list[int | None]] = [[None] * (c + 1) for _ in range(c + 1)]
-    for u in range(n):
-        for v in range(n):
-            weight = w[u][v]
-            if u == v or weight is None or (u in inside and v in inside):
-                continue
-            a = c if u in inside else idx[u]
-            b = c if v in inside else idx[v]
-            cost = weight - chosen[u][0] if u in inside else weight
-            old = nw[a][b]
-            if old is None or cost < old:
-                nw[a][b] = cost
-    return cyc_cost + _min_arborescence(nw, idx[root])
-
-
-def _find_cycle(best_out, root):
-    n = len(best_out)
-    color = [0] * n
-    for start in range(n):
-        path, u = [], start
-        while u != root and color[u] == 0:
-            color[u] = 1
-            path.append(u)
-            u = best_out[u][1]
-        if u != root and color[u] == 1 and u in path:
-            return path[path.index(u) :]
-        for v in path:
-            color[v] = 2
-    return None
-
-
 def dynamic_stability(alpha: Fraction, profile: str, policy: Policy):
     """The stochastically stable states of ``policy`` and η (arguments checked)."""
     from .stability import Validation
 
     res = resistance_table(alpha, policy)
-    classes = _recurrent_classes(res)
-    if len(classes) > MAX_CLASSES:
-        raise InvalidInput("policy", f"{len(classes)} recurrent classes; at most {MAX_CLASSES} are handled")
-    dist = _class_distances(res, classes)
-    k = len(classes)
-    weights = [[None if a == b else dist[a][b] for b in range(k)] for a in range(k)]
-    pot = [_min_arborescence(weights, r) for r in range(k)] if k > 1 else [0]
-    least = min(pot)
-    stable = [classes[c] for c in range(k) if pot[c] == least]
-    states = np.concatenate(stable)
+    try:
+        states = potentials(res, MAX_CLASSES).stable_states
+    except ValueError as err:
+        raise InvalidInput("policy", str(err)) from None
     n, p, q = policy.n, alpha.numerator, alpha.denominator
     effs = [(_half_welfare_scaled(int(s), n, p, q), int(s)) for s in states]
     worst_w, worst_s = min(effs)

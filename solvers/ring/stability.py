@@ -168,9 +168,11 @@ def validate(*, alpha: object, profile, policy: Policy, method: str = "exact", g
 
     Static policies: the potential DP (any n ≥ 3).  State-dependent ones: recurrent classes,
     least resistances and stochastic potentials (Lemma 5.1), n ≤ MAX_DYNAMIC_N.  With
-    ``graph=`` (static policies only; adversaries and ``profile`` by the agents' labels,
-    or ``profile`` as x/y letters in agent order): one minimum cut
-    (:func:`solvers.graph.api.validate_on_graph`).
+    ``graph=``: a static placement (adversaries and ``profile`` by the agents' labels, or
+    ``profile`` as x/y letters in agent order) by one minimum cut
+    (:func:`solvers.graph.api.validate_on_graph`); a DI policy ``{"table": {profile:
+    [placement, ...]}, "budget": B}`` (graphs of at most 16 agents) by resistance trees
+    (:func:`solvers.graph.dynamic.evaluate_policy`).
     """
     if graph is not None:
         from ..graph.read.graphs import parse_graph
@@ -207,8 +209,30 @@ def _validate_graph(alpha, profile, policy, method, graph):
         if policy.kind != "static":
             raise InvalidInput("policy", f"on a graph only static policies are validated, got {policy.kind}")
         xs, ys = policy.x_adversaries, policy.y_adversaries
+    elif isinstance(policy, dict) and "table" in policy:
+        return _validate_table(alpha, profile, policy, graph)
     elif isinstance(policy, dict):
         xs, ys = policy.get("x_adversaries", ()), policy.get("y_adversaries", ())
     else:
-        raise InvalidInput("policy", "expected a static Policy or {'x_adversaries': [...], 'y_adversaries': [...]}")
+        raise InvalidInput(
+            "policy",
+            "expected a static Policy, {'x_adversaries': [...], 'y_adversaries': [...]} or a DI policy "
+            "{'table': {profile: [placement, ...]}}",
+        )
     return validate_on_graph(alpha=alpha, profile=profile, x_adversaries=xs, y_adversaries=ys, graph=graph)
+
+
+def _validate_table(alpha, profile, policy: dict, graph):
+    """A DI policy given as a table (:mod:`solvers.graph.dynamic.policy`), by resistance trees."""
+    from ..graph.dynamic import DIPolicy, evaluate_policy
+
+    unknown = set(policy) - {"table", "budget"}
+    if unknown:
+        raise InvalidInput(f"policy.{sorted(unknown)[0]}", "a DI policy is {'table': {...}} and an optional 'budget'")
+    budget = policy.get("budget")
+    if budget is not None and (isinstance(budget, bool) or not isinstance(budget, int) or budget < 0):
+        raise InvalidInput("policy.budget", f"must be a non-negative integer, got {budget!r}")
+    a = parse_alpha(alpha)
+    if not isinstance(profile, str) or len(profile) != graph.n or set(profile) - {"x", "y"}:
+        raise InvalidInput("profile", f"expected {graph.n} letters x or y (one per agent, in agent order)")
+    return evaluate_policy(graph, a, DIPolicy.from_table(graph, policy["table"], budget), profile)

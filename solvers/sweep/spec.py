@@ -193,7 +193,9 @@ def library_case(op: str, body: dict, *, time_limit: float = 600.0) -> tuple[str
         return _simulate(body, time_limit)
     if op == "validate":
         if "graph" in body:
-            policy = {"x_adversaries": [], "y_adversaries": [], **body["policy"]}
+            policy = dict(body["policy"])
+            if "table" not in policy:
+                policy = {"x_adversaries": [], "y_adversaries": [], **policy}
             return "validate_graph", {**body, "policy": policy}, 0.01
         return "validate", {**body, "policy": _policy(body["policy"], len(str(body["profile"])))}, 0.01
     if op in ("protect", "protection-curve"):

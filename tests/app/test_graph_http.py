@@ -263,3 +263,46 @@ def test_simulate_lanes_over_http_are_the_library_run(client, where):
 def test_bad_lanes_over_http_name_the_field(client, body):
     r = client.post("/v1/simulate", json={"alpha": "1/2", "beta": 1, "steps": 100, **body})
     assert r.status_code == 422 and r.json()["errors"][0]["field"] == "lanes", r.text
+
+
+def test_a_di_policy_table_is_evaluated_over_http_as_in_the_library(client):
+    from solvers.ring.stability import validate
+
+    table = {"xxxx": [{"y_adversaries": ["a"]}], "yxxx": [{"y_adversaries": ["b"]}, {"y_adversaries": ["d"]}]}
+    body = {"alpha": "1/2", "profile": "yyyy", "graph": {"edges": SQUARE["edges"][:4]}}
+    r = client.post("/v1/validate", json={**body, "policy": {"kind": "table", "table": table, "budget": 1}})
+    assert r.status_code == 200, r.text
+    lib = validate(alpha="1/2", profile="yyyy", policy={"table": table, "budget": 1}, graph=body["graph"])
+    got = r.json()
+    assert got["method"] == "resistance-trees" and got["efficiency"]["exact"] == str(lib.efficiency)
+    assert (got["target_stable"], got["target_unique"], got["stable_states"]) == (
+        lib.target_stable,
+        lib.target_unique,
+        lib.stable_states,
+    )
+
+
+@pytest.mark.parametrize(
+    "policy, graph, field",
+    [
+        ({"kind": "table"}, True, "policy.table"),
+        (
+            {"kind": "table", "table": {"xxxx": [{"y_adversaries": ["q"]}]}},
+            True,
+            "policy.table.xxxx[0].y_adversaries[0]",
+        ),
+        (
+            {"kind": "table", "table": {"xxxx": [{"y_adversaries": ["a", "b"]}]}, "budget": 1},
+            True,
+            "policy.table.xxxx[0]",
+        ),
+        ({"kind": "table", "table": {"xxxx": [{}]}}, False, "policy.table"),
+        ({"kind": "aggressive", "target": "xxyy"}, True, "policy.kind"),
+    ],
+)
+def test_bad_di_tables_over_http_name_the_field(client, policy, graph, field):
+    body = {"alpha": "1/2", "profile": "xxyy", "policy": policy}
+    if graph:
+        body["graph"] = {"edges": SQUARE["edges"][:4]}
+    r = client.post("/v1/validate", json=body)
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == field, r.text

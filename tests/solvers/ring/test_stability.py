@@ -10,7 +10,8 @@ import pytest
 from solvers import InvalidInput
 from solvers.model import efficiency, potential
 from solvers.ring.policies import Policy
-from solvers.ring.resistance import MAX_DYNAMIC_N, _min_arborescence
+from solvers.resistance_trees import min_arborescence
+from solvers.ring.resistance import MAX_DYNAMIC_N
 from solvers.ring.stability import static_stability, validate
 
 from .test_dynamic_all_y import aggressive_all_y_policy, all_y_status, frontier_policy
@@ -77,7 +78,7 @@ def test_edmonds_equals_brute_force(seed):
     k = rng.randint(2, 5)
     w = [[None if u == v else rng.randint(0, 9) for v in range(k)] for u in range(k)]
     for root in range(k):
-        assert _min_arborescence(w, root) == _brute_arborescence(w, root)
+        assert min_arborescence(w, root) == _brute_arborescence(w, root)
 
 
 @pytest.mark.parametrize(
