@@ -99,6 +99,7 @@ def worst_case(
     budget: int | None = None,
     weight: str | None = None,
     protected: Iterable | None = None,
+    randomized: bool | None = None,
 ) -> WorstCase:
     """The exact worst-case efficiency of log-linear learning under attack.
 
@@ -121,7 +122,15 @@ def worst_case(
     edge weights (the networkx way; None: the unweighted game), see :mod:`solvers.graph`.
     ``protected`` (labels, on a graph) are agents no adversary can take: the worst case
     left when the defender protects them, equal to :func:`~solvers.protect`'s V for that set.
+
+    ``"DI"`` with ``graph=`` (at most 10 agents) searches every stationary policy
+    (``randomized=True``, the default) or the deterministic ones (``False``) exactly
+    (:mod:`solvers.graph.dynamic`): the result's ``dynamic`` holds the policy state by state
+    (``dynamic.table``) and its target; ``proven`` and the certificate's ``lower_bound``
+    say how far the search got within ``time_limit``.
     """
+    if randomized is not None and (graph is None or parse_model(model) != "DI"):
+        raise InvalidInput("randomized", "applies to DI on a graph (deterministic or randomized policies)")
     if graph is not None:
         from .graph.read.graphs import parse_graph
 
@@ -139,6 +148,7 @@ def worst_case(
             offensive,
             parse_graph(graph, weight=weight),
             protected,
+            randomized,
         )
     if weight is not None:
         raise InvalidInput("weight", "edge weights apply to a graph (give graph=)")
@@ -221,12 +231,14 @@ _NOT_ON_A_GRAPH = {
 }
 
 
-def _on_graph(model, alpha, gamma, budget, k, n, ties, method, time_limit, cross_check, offensive, graph, protected):
+def _on_graph(
+    model, alpha, gamma, budget, k, n, ties, method, time_limit, cross_check, offensive, graph, protected, randomized
+):
     from .graph.api import graph_worst_case
 
     model = parse_model(model)
-    if model != "SI":
-        raise InvalidInput("model", f"on a graph only SI is solved so far; {model} on graphs is not available yet")
+    if model not in ("SI", "DI"):
+        raise InvalidInput("model", f"on a graph SI and DI are solved so far; {model} on graphs is not available yet")
     for field, value, default in (
         ("n", n, None),
         ("k", k, 1),
@@ -238,6 +250,17 @@ def _on_graph(model, alpha, gamma, budget, k, n, ties, method, time_limit, cross
     method = _check_method(method)
     alpha, ties = parse_alpha(alpha), parse_ties(ties)
     time_limit, _ = _check_solver_options(time_limit, False)
+    if model == "DI":
+        from .graph.dynamic.api import di_worst_case_fields
+
+        if protected is not None:
+            raise InvalidInput("protected", "protected agents apply to SI on a graph so far")
+        if randomized is not None and not isinstance(randomized, bool):
+            raise InvalidInput("randomized", f"must be true or false, got {randomized!r}")
+        fields = di_worst_case_fields(
+            alpha, gamma, budget, graph, ties, method, time_limit, True if randomized is None else randomized
+        )
+        return WorstCase(model="DI", alpha=alpha, k=1, n=None, ties=ties, patterns=(), policy="table", **fields)
     fields = graph_worst_case(alpha, gamma, budget, graph, ties, method, time_limit, protected)
     return WorstCase(model="SI", alpha=alpha, k=1, n=None, ties=ties, patterns=(), policy="static", **fields)
 

@@ -111,6 +111,23 @@ def worst_case_json(wc: WorstCase) -> dict:
         "graph": None if wc.graph is None else graph_info_json(wc.graph),
         "attack": None if wc.attack is None else graph_attack_json(wc.attack),
         "protected": None if wc.protected is None else _labels_json(wc.protected),
+        "dynamic": None if wc.dynamic is None else dynamic_attack_json(wc.dynamic),
+    }
+
+
+def dynamic_attack_json(d) -> dict:
+    def placement(pl: dict) -> dict:
+        return {k: _labels_json(pl[k]) for k in ("x_adversaries", "y_adversaries")}
+
+    return {
+        "profile": d.profile,
+        "deterministic": d.deterministic,
+        "randomized": d.randomized,
+        "static": d.static,
+        "si_efficiency": rational_json(d.si_efficiency),
+        "targets_decided": d.targets_decided,
+        "cut_rounds": d.cut_rounds,
+        "table": {s: [placement(pl) for pl in support] for s, support in d.table.items()},
     }
 
 

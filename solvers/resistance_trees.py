@@ -25,7 +25,14 @@ import numpy as np
 from scipy.sparse import csr_array
 from scipy.sparse.csgraph import connected_components, dijkstra
 
-__all__ = ["StochasticPotentials", "recurrent_classes", "class_distances", "min_arborescence", "potentials"]
+__all__ = [
+    "StochasticPotentials",
+    "recurrent_classes",
+    "class_distances",
+    "min_arborescence",
+    "arborescence_edges",
+    "potentials",
+]
 
 
 @dataclass(frozen=True)
@@ -76,20 +83,29 @@ def class_distances(res: np.ndarray, classes: list[np.ndarray]) -> list[list[int
 def min_arborescence(w: list[list[int | None]], root: int) -> int:
     """Least total weight of edges u→v (w[u][v]; None: no edge) forming a tree in which
     every node reaches ``root`` (Chu–Liu/Edmonds on the reversed graph)."""
+    return sum(w[u][v] for u, v in arborescence_edges(w, root).items())  # type: ignore[misc]
+
+
+def arborescence_edges(w: list[list[int | None]], root: int) -> dict[int, int]:
+    """A least-weight in-arborescence into ``root``: each other node's out-neighbour.
+
+    Every node picks its cheapest out-edge; a cycle of picks is contracted into one node
+    (an edge leaving the cycle from u costs w − w(u's pick)), the rest solved recursively,
+    and the cycle opened where the contracted node's pick leaves it."""
     n = len(w)
     best_out: list[tuple[int, int] | None] = [None] * n
     for u in range(n):
         if u != root:
             best_out[u] = min((wuv, v) for v in range(n) if v != u and (wuv := w[u][v]) is not None)
-    chosen = {u: edge for u, edge in enumerate(best_out) if edge is not None}  # every node's but the root's
     cycle = _find_cycle(best_out, root)
     if cycle is None:
-        return sum(c for c, _ in chosen.values())
+        return {u: e[1] for u, e in enumerate(best_out) if e is not None}
     inside = set(cycle)
     keep = [u for u in range(n) if u not in inside]
     idx = {u: k for k, u in enumerate(keep)}
     c = len(keep)
     nw: list[list[int | None]] = [[None] * (c + 1) for _ in range(c + 1)]
+    origin: dict[tuple[int, int], tuple[int, int]] = {}
     for u in range(n):
         for v in range(n):
             weight = w[u][v]
@@ -97,11 +113,17 @@ def min_arborescence(w: list[list[int | None]], root: int) -> int:
                 continue
             a = c if u in inside else idx[u]
             b = c if v in inside else idx[v]
-            cost = weight - chosen[u][0] if u in inside else weight
+            cost = weight - best_out[u][0] if u in inside else weight  # type: ignore[index]
             old = nw[a][b]
             if old is None or cost < old:
                 nw[a][b] = cost
-    return sum(chosen[u][0] for u in cycle) + min_arborescence(nw, idx[root])
+                origin[(a, b)] = (u, v)
+    sub = arborescence_edges(nw, idx[root])
+    out = {u: best_out[u][1] for u in cycle}
+    for a, b in sub.items():
+        u, v = origin[(a, b)]
+        out[u] = v  # the contracted node's pick opens the cycle at u
+    return out
 
 
 def _find_cycle(best_out, root):

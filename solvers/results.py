@@ -10,6 +10,7 @@ from .certificate import Certificate
 
 if TYPE_CHECKING:  # solvers.graph loads only for a graph
     from .graph.api import GraphInfo, LabelledAttack
+    from .graph.dynamic.api import DynamicAttack
 
 __all__ = ["Curve", "Pattern", "WorstCase"]
 
@@ -60,6 +61,7 @@ class WorstCase:
     graph: GraphInfo | None = None  # on a graph: its GraphInfo (name, agents, edges)
     attack: LabelledAttack | None = None  # on a graph: the LabelledAttack (target, adversaries by label)
     protected: tuple | None = None  # on a graph: the agents no adversary could take (labels), if any
+    dynamic: DynamicAttack | None = None  # DI on a graph: the policy found, state by state
     note: str = ""  # why the method differs from the one asked for, or why it is not proven
 
     @property

@@ -236,7 +236,15 @@ class WorstCaseRequest(_Strict):
         ]
         | None
     ) = None
-    graph: GraphIn | None = Field(None, description="solve SI on this graph instead of a ring")
+    graph: GraphIn | None = Field(
+        None, description="solve on this graph instead of a ring: SI (any size) or DI (at most 10 agents)"
+    )
+    randomized: StrictBool | None = Field(
+        None,
+        description="DI on a graph: search randomized stationary policies (true, the default) or "
+        "deterministic ones (false)",
+        examples=[True],
+    )
     protected: (
         Annotated[
             list[Label],

@@ -122,6 +122,24 @@ class GraphAttackOut(BaseModel):
     unique: bool = _f("the target is the unique stochastically stable state", True)
 
 
+class LabelPlacementOut(BaseModel):
+    x_adversaries: list[int | str] = _f("agents (labels) with an x-adversary", [])
+    y_adversaries: list[int | str] = _f("agents (labels) with a y-adversary", ["a"])
+
+
+class DynamicAttackOut(BaseModel):
+    profile: str = _f("the target: x or y per agent, in agent order", "yyyy")
+    deterministic: bool = _f("one placement per state", False)
+    randomized: bool = _f("the search ranged over randomized stationary policies (false: deterministic ones)", True)
+    static: bool = _f("no dynamic policy beat the static worst case (the policy is SI's placement everywhere)", False)
+    si_efficiency: RationalOut = _f("the static (SI) worst case the search started from", {"exact": "1", "value": 1.0})
+    targets_decided: int = _f("targets of lower welfare the search decided", 5)
+    cut_rounds: int = _f("master solves of the search", 28)
+    table: dict[str, list[LabelPlacementOut]] = _f(
+        "every state (profile) → the placements of its support, by label", {"xxxx": [{"y_adversaries": ["a"]}]}
+    )
+
+
 class IntervalOut(BaseModel):
     """Where the worst case lies: [lower, upper], one point when proven."""
 
@@ -180,6 +198,7 @@ class WorstCaseResponse(BaseModel):
     protected: list[str | int] | None = _f(
         "on a graph: the protected agents of the request (labels), if any", ["Medici"], default=None
     )
+    dynamic: DynamicAttackOut | None = _d("DI on a graph: the policy found, state by state, and its target")
 
 
 class SaturationResponse(BaseModel):

@@ -90,6 +90,7 @@ def worst_case_command(args) -> int:
         graph=graph,
         budget=args.budget,
         protected=protected,
+        randomized=False if args.deterministic else None,
     )
     code = 0 if wc.proven else EXIT_NOT_PROVEN
     if args.picture:
@@ -100,7 +101,7 @@ def worst_case_command(args) -> int:
     if not wc.proven:
         print("NOT PROVEN: the worst case lies in the interval below; the attack shown reaches its upper end")
     if graph is not None:
-        return _print_graph_worst_case(wc, code)
+        return _print_graph_worst_case(wc, code) if wc.dynamic is None else _print_graph_dynamic(wc, code)
     where = "n → ∞" if wc.n is None else f"n = {wc.n}, budget ⌊γn⌋ = {wc.budget}"
     print(f"{wc.model}  α = {wc.alpha}  γ = {wc.gamma}  ({where}, ties = {wc.ties})")
     print(f"{efficiency_text(wc.efficiency, wc.lower_bound, wc.proven)}   policy: {wc.policy}   method: {wc.method}")
@@ -173,6 +174,30 @@ def _print_graph_worst_case(wc, code: int) -> int:
         f"{cert.solve_seconds:.2f} s {cert.message}".rstrip()
     )
     return _with_note(wc, code)
+
+
+def _print_graph_dynamic(wc, code: int) -> int:
+    g, d, cert = wc.graph, wc.dynamic, wc.certificate
+    kind = "randomized" if d.randomized else "deterministic"
+    print(f"DI ({kind} policies) on {g.name} ({g.agents} agents, {g.edges} edges)  α = {wc.alpha}  budget {wc.budget}")
+    print(f"{efficiency_text(wc.efficiency, wc.lower_bound, wc.proven)}   method: {wc.method}   ties = {wc.ties}")
+    print(f"target {shown_profile(d.profile)}   static worst case (SI): {d.si_efficiency}")
+    at = d.table[d.profile]
+    print(f"at the target: {'; '.join(_placement_text(pl) for pl in at)}")
+    busy = sum(1 for support in d.table.values() if any(pl["x_adversaries"] or pl["y_adversaries"] for pl in support))
+    shape = "one placement per state" if d.deterministic else "some states draw among several placements"
+    print(f"the policy places adversaries in {busy} of {len(d.table)} states ({shape}; --json prints every state)")
+    print(f"search: {d.targets_decided} targets decided, {d.cut_rounds} master solves, {cert.solve_seconds:.2f} s")
+    return _with_note(wc, code)
+
+
+def _placement_text(pl: dict) -> str:
+    parts = [
+        f"{kind} on {shown_labels(pl[key])}"
+        for kind, key in (("x", "x_adversaries"), ("y", "y_adversaries"))
+        if pl[key]
+    ]
+    return ", ".join(parts) or "no adversary"
 
 
 def saturation_command(args) -> int:
@@ -290,6 +315,7 @@ def validate_command(args) -> int:
     graph = graph_from_args(args)
     if args.policy_file is not None and (graph is None or args.attack is not None):
         raise InvalidInput("policy_file", "a DI policy table is judged on a graph (give --graph or --family)")
+    policy: Policy | dict
     if args.attack is not None:
         profile, policy = _read_attack(args.attack)
     elif args.policy_file is not None:

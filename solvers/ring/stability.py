@@ -163,7 +163,9 @@ def _check_defend(policy: Policy) -> None:
         )
 
 
-def validate(*, alpha: object, profile, policy: Policy, method: str = "exact", graph=None, weight: str | None = None):
+def validate(
+    *, alpha: object, profile, policy: Policy | dict, method: str = "exact", graph=None, weight: str | None = None
+):
     """Is ``profile`` stochastically stable under ``policy``, and what is η?  Exact.
 
     Static policies: the potential DP (any n ≥ 3).  State-dependent ones: recurrent classes,
@@ -184,6 +186,8 @@ def validate(*, alpha: object, profile, policy: Policy, method: str = "exact", g
     prof = parse_profile(profile)
     if method != "exact":
         raise InvalidInput("method", f"only 'exact' is available, got {method!r}")
+    if not isinstance(policy, Policy):
+        raise InvalidInput("policy", "on a ring a policy is a Policy (a table or a plain placement needs graph=)")
     pol = check_policy(policy, len(prof))
     if pol.kind == "static":
         st = static_stability(len(prof), a, pol.x_adversaries, pol.y_adversaries)

@@ -30,7 +30,21 @@ MAX_SWEEP_CASES = 1_000_000
 OPERATIONS: dict[str, tuple[frozenset, frozenset]] = {
     "worst-case": (
         frozenset({"model", "alpha"}),
-        frozenset({"gamma", "budget", "graph", "k", "n", "ties", "method", "time_limit", "cross_check", "offensive"}),
+        frozenset(
+            {
+                "gamma",
+                "budget",
+                "graph",
+                "k",
+                "n",
+                "ties",
+                "method",
+                "time_limit",
+                "cross_check",
+                "offensive",
+                "randomized",
+            }
+        ),
     ),
     "curve": (frozenset({"model", "alpha"}), frozenset({"gammas", "points", "k", "n", "ties", "method", "offensive"})),
     "realize": (frozenset({"model", "alpha", "gamma", "n"}), frozenset({"ties", "offensive"})),

@@ -306,3 +306,21 @@ def test_bad_di_tables_over_http_name_the_field(client, policy, graph, field):
         body["graph"] = {"edges": SQUARE["edges"][:4]}
     r = client.post("/v1/validate", json=body)
     assert r.status_code == 422 and r.json()["errors"][0]["field"] == field, r.text
+
+
+def test_the_di_worst_case_on_a_graph_over_http_is_the_librarys(client):
+    from solvers import worst_case
+
+    path = {"family": "path", "n": 3}
+    body = {"model": "DI", "alpha": "1/2", "budget": 1, "graph": path, "time_limit": 3}
+    r = client.post("/v1/worst-case", json=body)
+    assert r.status_code == 200, r.text
+    got = r.json()
+    lib = worst_case("DI", alpha="1/2", budget=1, graph=path, time_limit=30)
+    assert got["efficiency"]["exact"] == str(lib.efficiency) == "1/3" and got["proven"]
+    assert got["dynamic"]["profile"] == lib.dynamic.profile and len(got["dynamic"]["table"]) == 8
+    assert got["dynamic"]["table"] == lib.dynamic.table
+    bad = client.post(
+        "/v1/worst-case", json={"model": "DI", "alpha": "1/2", "gamma": "3/5", "n": 10, "randomized": True}
+    )
+    assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "randomized"

@@ -28,18 +28,26 @@ from ...resistance_trees import StochasticPotentials, potentials
 from ..read.graphs import Graph
 from .policy import MAX_DI_AGENTS, DIPolicy, profile_code, state_profile
 
-__all__ = ["MAX_CLASSES", "resistance_table", "policy_potentials", "state_welfare", "evaluate_policy"]
+__all__ = [
+    "MAX_CLASSES",
+    "state_bits",
+    "weight_matrix",
+    "resistance_table",
+    "policy_potentials",
+    "state_welfare",
+    "evaluate_policy",
+]
 
 MAX_CLASSES = 400
 
 
-def _bits(n: int) -> np.ndarray:
+def state_bits(n: int) -> np.ndarray:
     """(2ⁿ, n) uint8: bit i of every state code (1 = y)."""
     codes = np.arange(1 << n, dtype=np.int64)
     return ((codes[:, None] >> np.arange(n)) & 1).astype(np.uint8)
 
 
-def _weights(graph: Graph) -> np.ndarray:
+def weight_matrix(graph: Graph) -> np.ndarray:
     w = np.zeros((graph.n, graph.n), np.int64)
     e, r = graph.edges, graph.edge_weights
     w[e[:, 0], e[:, 1]] = r
@@ -52,8 +60,8 @@ def resistance_table(graph: Graph, alpha: Fraction, policy: DIPolicy) -> np.ndar
     if policy.n != graph.n:
         raise InvalidInput("policy", f"the policy is for {policy.n} agents, the graph has {graph.n}")
     p, q, scale = alpha.numerator, alpha.denominator, graph.weight_scale
-    y = _bits(graph.n)
-    w = _weights(graph)
+    y = state_bits(graph.n)
+    w = weight_matrix(graph)
     ny = y.astype(np.int64) @ w
     nx = w.sum(axis=0)[None, :] - ny
     res = None

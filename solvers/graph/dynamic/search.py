@@ -1,0 +1,261 @@
+"""The exact worst case of the dynamic informed adversary on a small graph.
+
+**Method.**  The static worst case (SI) is a DI policy, so its η bounds the answer; its
+exact value comes first (:func:`solvers.graph.solve.solve_si`).  Then the targets t of
+lower welfare are taken in increasing welfare.  For each, column-and-constraint
+generation decides whether some policy makes t stochastically stable (``strict``: the only
+stable state):
+
+1. the master (:mod:`.master`) proposes a policy and a tree into t of cost C;
+2. the policy's exact stochastic potentials (:mod:`solvers.resistance_trees`) either show
+   t stable (uniquely) — then t is the answer, with the policy as its certificate — or
+   name the classes whose potential is below C (``strict``: not above it), and a least
+   tree into each (:mod:`.cuts`) enters the master as a cut;
+3. a master whose λ* falls below the threshold proves that no policy makes t stable.
+
+The first stable target is the worst case: every target of lower welfare was proven
+impossible, and η of the returned policy, evaluated again from scratch
+(:func:`.evaluate.evaluate_policy`), equals its welfare.  Without one the static worst
+case stands.  A run stopped by its time limit returns the best policy found and the welfare
+of the first undecided target as a proven lower bound.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numpy as np
+
+from ...errors import InvalidInput
+from ...resistance_trees import potentials
+from ..exact.automorphisms import automorphisms
+from ..read.graphs import Graph
+from ..solve import solve_si
+from .cuts import least_tree
+from .evaluate import MAX_CLASSES, evaluate_policy, state_welfare
+from .levels import Levels, move_levels, policy_from_levels
+from .master import Master
+from .policy import DIPolicy, profile_code, state_profile
+
+__all__ = ["MAX_SEARCH_AGENTS", "DISearch", "di_search"]
+
+MAX_SEARCH_AGENTS = 10
+
+
+@dataclass(frozen=True, eq=False)
+class DISearch:
+    """The DI worst case: η of ``policy`` at ``profile`` (exact), the proven lower bound,
+    and how the search went."""
+
+    efficiency: Fraction
+    lower_bound: Fraction
+    proven: bool
+    profile: str
+    policy: DIPolicy
+    static: bool  # the static worst case was not beaten
+    si_efficiency: Fraction
+    targets_decided: int
+    cut_rounds: int
+    seconds: float
+
+
+def _static_start(graph: Graph, alpha: Fraction, budget: int, ties: str, limit: float):
+    sol = solve_si(graph, alpha, budget, ties, time_limit=limit)
+    if sol.certificate.lower_bound is not None and sol.certificate.lower_bound < sol.attack.efficiency:
+        raise InvalidInput("graph", "the static worst case that starts the DI search was not proven in time")
+    att = sol.attack
+    sx, sy = np.zeros(graph.n, np.int64), np.zeros(graph.n, np.int64)
+    sx[list(att.x_adversaries)], sy[list(att.y_adversaries)] = 1, 1
+    return att.efficiency, "".join(att.profile), DIPolicy.static(graph.n, sx, sy)
+
+
+def _reach(edges: np.ndarray, start: np.ndarray, backward: bool) -> np.ndarray:
+    """States reached from ``start`` (bool) along moves marked in ``edges`` ((2ⁿ, n)),
+    or (``backward``) the states that reach it."""
+    codes = np.arange(edges.shape[0], dtype=np.int64)
+    seen = start.copy()
+    while True:
+        grown = seen.copy()
+        for i in range(edges.shape[1]):
+            dest = codes ^ (1 << i)
+            if backward:
+                grown |= edges[:, i] & seen[dest]
+            else:
+                grown[dest[seen & edges[:, i]]] = True
+        if (grown == seen).all():
+            return seen
+        seen = grown
+
+
+def impossible(levels: Levels, t: int, budget: int, strict: bool) -> bool:
+    """A target no policy makes stable, by its class alone.  A move with r⁺ = 0 happens at
+    no cost whatever the policy, so every state it leads to from t's class is in that
+    class, and every state of the class must come back to t by moves that can cost 0
+    (r⁻ = 0); a move out of t that costs 0 undefended and cannot come back must be
+    defended, at most B of them.  ``strict`` (t alone in its class): no forced move out of
+    t, and at most B moves out of t that cost 0 unless defended."""
+    forced, free = levels.plus == 0, levels.minus == 0
+    if strict:
+        return bool(forced[t].any()) or int((levels.zero[t] == 0).sum()) > budget
+    start = np.zeros(forced.shape[0], bool)
+    start[t] = True
+    back = _reach(free, start, backward=True)
+    if not back[_reach(forced, start, backward=False)].all():
+        return True
+    exits = t ^ (1 << np.arange(forced.shape[1]))
+    stuck = (levels.zero[t] == 0) & ~back[exits]  # a costless exit of no return must be defended
+    return int(stuck.sum()) > budget
+
+
+def _stray_sets(succ: np.ndarray, t: int) -> list[np.ndarray]:
+    """The states whose successors never reach t, and each cycle among them."""
+    reach = np.zeros(succ.size, bool)
+    reach[t] = True
+    for _ in range(succ.size):
+        step = ~reach & (succ >= 0)
+        grown = step & reach[np.where(succ >= 0, succ, t)]
+        if not grown.any():
+            break
+        reach |= grown
+    stray = np.flatnonzero(~reach)
+    if not stray.size:
+        return []
+    groups, seen = [stray], np.zeros(succ.size, bool)
+    for s0 in stray:
+        path, s = [], int(s0)
+        while not seen[s]:
+            seen[s] = True
+            path.append(s)
+            s = int(succ[s])
+        if s in path:
+            groups.append(np.array(path[path.index(s) :], np.int64))
+    return groups
+
+
+class _Pool:
+    """Trees into states (successor arrays): any tree into s ≠ t is a valid cut for target
+    t, whatever the policy, so the trees found for one target serve every later one, each
+    with its images under the graph's automorphisms."""
+
+    def __init__(self, graph: Graph):
+        n, codes = graph.n, np.arange(1 << graph.n, dtype=np.int64)
+        self.maps = []
+        for pi in automorphisms(graph, limit=8 * n, seconds=0.5):
+            image = np.zeros(codes.size, np.int64)
+            for i in range(n):
+                image |= ((codes >> i) & 1) << int(pi[i])
+            self.maps.append(image)
+        self.trees: list[tuple[int, np.ndarray]] = []
+        self.seen: set[bytes] = set()
+
+    def add(self, succ: np.ndarray) -> list[tuple[int, np.ndarray]]:
+        """Store ``succ`` and its images; return the new ones as (root, succ)."""
+        new = []
+        for image in self.maps:
+            mapped = np.full(succ.size, -1, np.int64)
+            has = succ >= 0
+            mapped[image[has]] = image[succ[has]]
+            key = mapped.tobytes()
+            if key not in self.seen:
+                self.seen.add(key)
+                tree = (int(np.flatnonzero(mapped < 0)[0]), mapped)
+                self.trees.append(tree)
+                new.append(tree)
+        return new
+
+
+def _decide(levels: Levels, t: int, budget: int, randomized: bool, strict: bool, deadline: float, pool: _Pool):
+    """(policy making t stable, rounds) / (None, rounds) when none does / (False, rounds) on time."""
+    thr = 1 if strict else 0
+    master = Master(levels, t, budget, randomized, thr)
+    for root, succ in pool.trees:
+        if root != t:
+            master.add_cut(succ)
+    rounds = 0
+    while True:
+        status, lam, defend, attack, succ, cost = master.solve(deadline - time.perf_counter())
+        rounds += 1
+        if status == "kInfeasible":
+            return None, rounds
+        if status != "kOptimal":
+            return False, rounds
+        stray = [master.add_subtour(group) for group in _stray_sets(succ, t)]
+        if any(stray):
+            continue  # the x were no tree into t: C undercounted it
+        res = np.where(defend, levels.plus, np.where(attack, levels.minus, levels.zero))
+        sp = potentials(res, MAX_CLASSES)
+        where = [k for k, c in enumerate(sp.classes) if t in c]
+        unique = len(sp.stable) == 1 and bool(where) and sp.classes[where[0]].size == 1
+        if where and where[0] in sp.stable and (not strict or unique):
+            return policy_from_levels(levels, defend, attack, budget, randomized), rounds
+        added = 0
+        for k, cls in enumerate(sp.classes):
+            roots = [int(cls[0])] if t not in cls else ([int(s) for s in cls if s != t][:1] if strict else [])
+            for r in roots:
+                if sp.potential[k] < cost + thr - 0.5:
+                    for root, succ in pool.add(least_tree(res, k, list(sp.classes), root=r)[1]):
+                        if root != t:
+                            master.add_cut(succ)
+                            added += 1
+        if not added:
+            raise RuntimeError("DI search: a candidate failed its exact check but gave no new cut")
+
+
+def di_search(
+    graph: Graph, alpha: Fraction, budget: int, *, ties: str, randomized: bool, time_limit: float
+) -> DISearch:
+    """The module docstring's search (arguments checked by the caller)."""
+    if graph.n > MAX_SEARCH_AGENTS:
+        raise InvalidInput(
+            "graph", f"the exact DI worst case is searched on graphs of at most {MAX_SEARCH_AGENTS} agents"
+        )
+    start = time.perf_counter()
+    deadline = start + time_limit
+    total = (alpha.numerator + alpha.denominator) * int(graph.edge_weights.sum())
+    si_eta, si_profile, si_policy = _static_start(graph, alpha, budget, ties, 0.5 * time_limit)
+    levels = move_levels(graph, alpha)
+    welfare = state_welfare(graph, alpha, np.arange(1 << graph.n))
+    order = [
+        int(s) for s in np.lexsort((np.arange(welfare.size), welfare)) if Fraction(int(welfare[s]), total) < si_eta
+    ]
+    rounds = decided = 0
+    pool = _Pool(graph)
+    done: set[int] = set()
+    for t in order:
+        if t in done:
+            continue
+        if impossible(levels, t, budget, ties == "strict"):
+            decided += 1
+            done.update(int(m[t]) for m in pool.maps)
+            continue
+        found, r = _decide(levels, t, budget, randomized, ties == "strict", deadline, pool)
+        rounds += r
+        if found is False:
+            bound = Fraction(int(welfare[t]), total)
+            return DISearch(
+                si_eta, bound, False, si_profile, si_policy, True, si_eta, decided, rounds, time.perf_counter() - start
+            )
+        decided += 1
+        done.update(int(m[t]) for m in pool.maps)  # a target's images under automorphisms share its verdict
+        if found is not None:
+            v = evaluate_policy(graph, alpha, found, state_profile(t, graph.n))
+            eta = Fraction(int(welfare[t]), total)
+            assert v.target_stable and v.efficiency == eta and (ties != "strict" or v.target_unique)
+            return DISearch(
+                eta,
+                eta,
+                True,
+                state_profile(t, graph.n),
+                found,
+                False,
+                si_eta,
+                decided,
+                rounds,
+                time.perf_counter() - start,
+            )
+    assert profile_code(si_profile) >= 0
+    return DISearch(
+        si_eta, si_eta, True, si_profile, si_policy, True, si_eta, decided, rounds, time.perf_counter() - start
+    )

@@ -1,0 +1,136 @@
+"""The exact DI worst case on small graphs (issue 22, item 2): against an exhaustive search
+over every policy on one edge, at most the static worst case, the returned policy
+re-evaluated from scratch, the cheap impossibility test never wrong, the input checks."""
+
+import itertools
+from fractions import Fraction
+
+import networkx as nx
+import numpy as np
+import pytest
+
+from solvers import InvalidInput, worst_case
+from solvers.graph.dynamic import DIPolicy, evaluate_policy, resistance_table, state_welfare
+from solvers.graph.dynamic.levels import move_levels
+from solvers.graph.dynamic.policy import state_profile
+from solvers.graph.dynamic.search import _decide, _Pool, impossible
+from solvers.graph.read.graphs import parse_graph
+
+EDGE = {"edges": [["a", "b"]]}
+PLACEMENTS = [(0, 0), (1, 0), (2, 0), (0, 1), (0, 2)]  # adversary on a, on b: 0 none, 1 x, 2 y
+
+
+def _stable_states(res: np.ndarray) -> list[int]:
+    """The Markov chain tree theorem on the 4 states, by every functional graph: ρ(r) is
+    the least weight of a choice of one move out of every other state that leads to r."""
+    rho = []
+    for r in range(4):
+        others, best = [s for s in range(4) if s != r], None
+        for moves in itertools.product((0, 1), repeat=3):
+            succ = {s: s ^ (1 << i) for s, i in zip(others, moves)}
+            if all(_reaches(succ, s, r) for s in succ):
+                w = sum(int(res[s, i]) for s, i in zip(others, moves))
+                best = w if best is None else min(best, w)
+        rho.append(best)
+    return [r for r in range(4) if rho[r] == min(rho)]
+
+
+def _reaches(succ: dict, s: int, r: int) -> bool:
+    for _ in range(4):
+        if s == r:
+            return True
+        s = succ[s]
+    return s == r
+
+
+def _exhaustive_edge(alpha: Fraction, budget: int, ties: str, randomized: bool) -> Fraction:
+    """min η over every stationary policy on one edge: each of the 4 states draws a support
+    of placements within the budget (randomized: any 1 or 2 of them, enough on 2 agents:
+    a support needs at most one placement per attacked agent), judged by the tree theorem
+    on all states directly (not by recurrent classes)."""
+    g = parse_graph(EDGE)
+    fits = [pl for pl in PLACEMENTS + [(a, b) for a in (1, 2) for b in (1, 2)] if sum(map(bool, pl)) <= budget]
+    supports = [[pl] for pl in fits] + ([list(p) for p in itertools.combinations(fits, 2)] if randomized else [])
+    welfare = state_welfare(g, alpha, np.arange(4))
+    total = alpha.numerator + alpha.denominator
+    rows = {}
+    for c in supports:
+        adv = np.array(c, np.uint8)[None, :, :].repeat(4, axis=0)
+        rows[tuple(c)] = resistance_table(g, alpha, DIPolicy(adv, budget))
+    best = Fraction(1)
+    for choice in itertools.product(supports, repeat=4):
+        res = np.stack([rows[tuple(c)][s] for s, c in enumerate(choice)])
+        stable = _stable_states(res)
+        if ties == "adversary" or len(stable) == 1:
+            best = min(best, Fraction(int(min(welfare[stable])), total))
+    return best
+
+
+@pytest.mark.parametrize("alpha", [Fraction(0), Fraction(3, 10), Fraction(1, 2), Fraction(9, 10)])
+@pytest.mark.parametrize(
+    "budget, randomized",
+    [(1, True), (1, False), (2, False)],
+    ids=["B1-randomized", "B1-deterministic", "B2-deterministic"],
+)
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+def test_one_edge_equals_the_exhaustive_search(alpha, budget, ties, randomized):
+    wc = worst_case("DI", alpha=alpha, budget=budget, graph=EDGE, ties=ties, randomized=randomized, time_limit=60)
+    assert wc.proven and wc.efficiency == _exhaustive_edge(alpha, budget, ties, randomized)
+
+
+def _small_graph(seed: int):
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(3, 5))
+    G = nx.gnm_random_graph(n, int(rng.integers(n - 1, n * (n - 1) // 2 + 1)), seed=seed)
+    if nx.number_of_isolates(G):
+        G = nx.path_graph(n)
+    return G, int(rng.integers(1, 3)), [Fraction(1, 5), Fraction(3, 10), Fraction(1, 2), Fraction(2, 3)][seed % 4]
+
+
+@pytest.mark.parametrize("seed", range(12))
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+def test_the_di_worst_case_is_at_most_si_and_its_policy_evaluates_to_it(seed, ties):
+    G, budget, alpha = _small_graph(seed)
+    wc = worst_case("DI", alpha=alpha, budget=budget, graph=G, ties=ties, time_limit=60)
+    si = worst_case("SI", alpha=alpha, budget=budget, graph=G, ties=ties)
+    assert wc.efficiency <= si.efficiency and wc.dynamic.si_efficiency == si.efficiency
+    g = parse_graph(G)
+    v = evaluate_policy(g, alpha, DIPolicy.from_table(g, wc.dynamic.table, budget), wc.dynamic.profile)
+    assert v.target_stable and (ties == "adversary" or v.target_unique)
+    if wc.proven:
+        assert v.efficiency == wc.efficiency == wc.lower_bound
+        assert wc.dynamic.deterministic or wc.dynamic.randomized
+
+
+@pytest.mark.parametrize("G", [nx.path_graph(3), nx.complete_graph(3), nx.star_graph(2)], ids=["P3", "K3", "star"])
+@pytest.mark.parametrize("alpha, budget", [(Fraction(3, 10), 1), (Fraction(1, 2), 2), (Fraction(0), 1)])
+def test_targets_the_quick_test_rules_out_are_ruled_out_by_the_search(G, alpha, budget):
+    g = parse_graph(G)
+    lv = move_levels(g, alpha)
+    for strict in (False, True):
+        for t in range(1 << g.n):
+            if impossible(lv, t, budget, strict):
+                found, _ = _decide(lv, t, budget, True, strict, float("inf"), _Pool(g))
+                assert found is None, state_profile(t, g.n)
+
+
+@pytest.mark.parametrize(
+    "kwargs, field",
+    [
+        (dict(graph={"family": "ring", "n": 11}), "graph"),
+        (dict(method="milp"), "method"),
+        (dict(protected=["a"]), "protected"),
+        (dict(randomized="yes"), "randomized"),
+    ],
+)
+def test_bad_di_graph_input_names_the_field(kwargs, field):
+    base = dict(alpha="1/2", budget=1, graph=EDGE)
+    with pytest.raises(InvalidInput, match=f"^{field}: "):
+        worst_case("DI", **{**base, **kwargs})
+
+
+def test_randomized_is_refused_off_a_graph_and_for_si():
+    with pytest.raises(InvalidInput, match="^randomized: "):
+        worst_case("DI", alpha="1/2", gamma="3/5", n=10, randomized=True)
+    with pytest.raises(InvalidInput, match="^randomized: "):
+        worst_case("SI", alpha="1/2", budget=1, graph=EDGE, randomized=False)
