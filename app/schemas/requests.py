@@ -354,8 +354,12 @@ class RealizeRequest(_Strict):
 class PlacementIn(_Strict):
     """One placement of a DI policy's support: disjoint sets of agents by label."""
 
-    x_adversaries: Annotated[list[Label], Field(max_length=16, description="agents with an x-adversary")] = []
-    y_adversaries: Annotated[list[Label], Field(max_length=16, description="agents with a y-adversary")] = []
+    x_adversaries: Annotated[
+        list[Label], Field(max_length=16, description="agents with an x-adversary", examples=[["b"]])
+    ] = []
+    y_adversaries: Annotated[
+        list[Label], Field(max_length=16, description="agents with a y-adversary", examples=[["a"]])
+    ] = []
 
 
 class PolicyIn(_Strict):
@@ -383,7 +387,10 @@ class PolicyIn(_Strict):
         | None
     ) = None
     budget: (
-        Annotated[StrictInt, Field(ge=0, le=16, description="kind table: the most adversaries a placement may use")]
+        Annotated[
+            StrictInt,
+            Field(ge=0, le=16, description="kind table: the most adversaries a placement may use", examples=[1]),
+        ]
         | None
     ) = None
     x_adversaries: Annotated[

@@ -39,7 +39,8 @@ def test_a_family_graph_equals_the_ring_solver(client):
 @pytest.mark.parametrize(
     "body, field",
     [
-        ({"model": "DI", "alpha": "1/2", "gamma": "1/2", "graph": SQUARE}, "model"),
+        ({"model": "SU", "alpha": "1/2", "gamma": "1/2", "graph": SQUARE}, "model"),
+        ({"model": "DI", "alpha": "1/2", "gamma": "1/2", "graph": {"family": "ring", "n": 11}}, "graph"),
         ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {"family": "ring", "n": 10**6}}, "graph"),
         ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {"edges": [[1, 1]]}}, "graph.edges[0]"),
         ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {"family": "ring"}}, "graph.n"),

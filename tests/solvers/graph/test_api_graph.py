@@ -40,7 +40,7 @@ def test_gamma_gives_the_floor_budget():
 @pytest.mark.parametrize(
     "kwargs, field",
     [
-        (dict(model="DI", gamma="1/2"), "model"),
+        (dict(model="DU", gamma="1/2"), "model"),
         (dict(model="SU", gamma="1/2"), "model"),
         (dict(gamma="1/2", budget=2), "budget"),
         (dict(), "budget"),

@@ -1,0 +1,105 @@
+"""The dynamic informed adversary on graphs: exact policy evaluation and the exact search.
+
+Run: .venv/bin/python bench/bench_dynamic.py [--limit S]
+
+1. Evaluation (``validate`` with a DI table) of a static placement on 16-agent graphs (a
+   path, a 4×4 grid, a random tree, a 2×8 ladder, a cycle): all 2¹⁶ states, beside the
+   minimum cut of the same placement (the static baseline) in the same run.
+2. The exact DI worst case (randomized policies) on small graphs at two (α, B, ties)
+   settings, beside the static worst case (SI) of the same instance in the same run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import time
+from fractions import Fraction
+
+import networkx as nx
+import numpy as np
+
+from solvers import worst_case
+from solvers.graph.api import validate_on_graph
+from solvers.graph.dynamic import DIPolicy, evaluate_policy, policy_potentials
+from solvers.graph.read.graphs import parse_graph
+
+EVAL_GRAPHS = [
+    ("path 16", nx.path_graph(16)),
+    ("grid 4×4", nx.grid_2d_graph(4, 4)),
+    ("random tree 16", nx.random_labeled_tree(16, seed=3)),
+    ("ladder 2×8", nx.ladder_graph(8)),
+    ("cycle 16", nx.cycle_graph(16)),
+]
+SEARCH_GRAPHS = [
+    ("edge", nx.path_graph(2)),
+    ("path 3", nx.path_graph(3)),
+    ("triangle", nx.complete_graph(3)),
+    ("cycle 4", nx.cycle_graph(4)),
+    ("path 4", nx.path_graph(4)),
+    ("star 4", nx.star_graph(3)),
+    ("cycle 5", nx.cycle_graph(5)),
+    ("path 5", nx.path_graph(5)),
+    ("cycle 6", nx.cycle_graph(6)),
+]
+SETTINGS = [("1/2", 1, "adversary"), ("3/10", 2, "strict")]
+
+
+def evaluation_rows() -> None:
+    print("| graph | agents | states | classes | evaluation s | min-cut s | same verdict |")
+    print("|---|---:|---:|---:|---:|---:|---|")
+    for name, G in EVAL_GRAPHS:
+        g = parse_graph(G)
+        rng = np.random.default_rng(1)
+        sy = (rng.random(g.n) < 0.3).astype(np.int64)
+        sx = ((rng.random(g.n) < 0.2) & (sy == 0)).astype(np.int64)
+        pol, alpha = DIPolicy.static(g.n, sx, sy), Fraction(1, 10)
+        start = time.perf_counter()
+        v = evaluate_policy(g, alpha, pol, "x" * g.n)
+        seconds = time.perf_counter() - start
+        classes = len(policy_potentials(g, alpha, pol).classes)
+        start = time.perf_counter()
+        labels = g.labels
+        m = validate_on_graph(
+            alpha=alpha,
+            profile="x" * g.n,
+            x_adversaries=[labels[i] for i in np.flatnonzero(sx)],
+            y_adversaries=[labels[i] for i in np.flatnonzero(sy)],
+            graph=g,
+        )
+        cut = time.perf_counter() - start
+        same = (v.efficiency, v.target_stable, v.target_unique) == (m.efficiency, m.target_stable, m.target_unique)
+        print(f"| {name} | {g.n} | {1 << g.n} | {classes} | {seconds:.2f} | {cut:.3f} | {'yes' if same else 'NO'} |")
+
+
+def search_rows(limit: float) -> None:
+    print("\n| graph | agents | α | B | ties | SI η | SI s | DI η | proven | lower bound | DI s | targets | solves |")
+    print("|---|---:|---|---:|---|---|---:|---|---|---|---:|---:|---:|")
+    for name, G in SEARCH_GRAPHS:
+        for alpha, budget, ties in SETTINGS:
+            start = time.perf_counter()
+            si = worst_case("SI", alpha=alpha, budget=budget, graph=G, ties=ties)
+            si_s = time.perf_counter() - start
+            start = time.perf_counter()
+            wc = worst_case("DI", alpha=alpha, budget=budget, graph=G, ties=ties, time_limit=limit)
+            di_s = time.perf_counter() - start
+            d = wc.dynamic
+            print(
+                f"| {name} | {G.number_of_nodes()} | {alpha} | {budget} | {ties} | {si.efficiency} | {si_s:.2f} | "
+                f"{wc.efficiency} | {'yes' if wc.proven else 'NO'} | {wc.lower_bound} | {di_s:.2f} | "
+                f"{d.targets_decided} | {d.cut_rounds} |",
+                flush=True,
+            )
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--limit", type=float, default=60.0, help="time limit of each DI search (s)")
+    args = parser.parse_args()
+    print(f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, HiGHS threads = 1")
+    evaluation_rows()
+    search_rows(args.limit)
+
+
+if __name__ == "__main__":
+    main()
