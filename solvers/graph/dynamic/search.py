@@ -1,8 +1,9 @@
 """The exact worst case of the dynamic informed adversary on a small graph.
 
 **Method.**  The static worst case (SI) is a DI policy, so its η bounds the answer; its
-exact value comes first (:func:`solvers.graph.solve.solve_si`).  Then the targets t of
-lower welfare are taken in increasing welfare.  For each, column-and-constraint
+exact value comes first (:func:`solvers.graph.solve.solve_si`), then the frontier policy
+built for the graph (:mod:`.constructed`), judged exactly, where it does better.  Then the
+targets t of lower welfare than the better of the two are taken in increasing welfare.  For each, column-and-constraint
 generation decides whether some policy makes t stochastically stable (``strict``: the only
 stable state):
 
@@ -15,8 +16,8 @@ stable state):
 
 The first stable target is the worst case: every target of lower welfare was proven
 impossible, and η of the returned policy, evaluated again from scratch
-(:func:`.evaluate.evaluate_policy`), equals its welfare.  Without one the static worst
-case stands.  A run stopped by its time limit returns the best policy found and the welfare
+(:func:`.evaluate.evaluate_policy`), equals its welfare.  Without one the starting policy
+stands.  A run stopped by its time limit returns the best policy found and the welfare
 of the first undecided target as a proven lower bound.
 """
 
@@ -33,11 +34,12 @@ from ...resistance_trees import potentials
 from ..exact.automorphisms import automorphisms
 from ..read.graphs import Graph
 from ..solve import solve_si
+from .constructed import frontier_policy
 from .cuts import least_tree
 from .evaluate import MAX_CLASSES, evaluate_policy, state_welfare
 from .levels import Levels, move_levels, policy_from_levels
 from .master import Master
-from .policy import DIPolicy, profile_code, state_profile
+from .policy import DIPolicy, state_profile
 
 __all__ = ["MAX_SEARCH_AGENTS", "DISearch", "di_search"]
 
@@ -216,9 +218,14 @@ def di_search(
     total = (alpha.numerator + alpha.denominator) * int(graph.edge_weights.sum())
     si_eta, si_profile, si_policy = _static_start(graph, alpha, budget, ties, 0.5 * time_limit)
     levels = move_levels(graph, alpha)
+    best_eta, best_profile, best_policy = si_eta, si_profile, si_policy
+    built = frontier_policy(levels, budget)
+    v = evaluate_policy(graph, alpha, built, "y" * graph.n)
+    if v.target_stable and (ties != "strict" or v.target_unique) and v.efficiency < si_eta:
+        best_eta, best_profile, best_policy = v.efficiency, v.worst_profile, built
     welfare = state_welfare(graph, alpha, np.arange(1 << graph.n))
     order = [
-        int(s) for s in np.lexsort((np.arange(welfare.size), welfare)) if Fraction(int(welfare[s]), total) < si_eta
+        int(s) for s in np.lexsort((np.arange(welfare.size), welfare)) if Fraction(int(welfare[s]), total) < best_eta
     ]
     rounds = decided = 0
     pool = _Pool(graph)
@@ -234,8 +241,18 @@ def di_search(
         rounds += r
         if found is False:
             bound = Fraction(int(welfare[t]), total)
+            static = best_policy is si_policy
             return DISearch(
-                si_eta, bound, False, si_profile, si_policy, True, si_eta, decided, rounds, time.perf_counter() - start
+                best_eta,
+                bound,
+                False,
+                best_profile,
+                best_policy,
+                static,
+                si_eta,
+                decided,
+                rounds,
+                time.perf_counter() - start,
             )
         decided += 1
         done.update(int(m[t]) for m in pool.maps)  # a target's images under automorphisms share its verdict
@@ -255,7 +272,16 @@ def di_search(
                 rounds,
                 time.perf_counter() - start,
             )
-    assert profile_code(si_profile) >= 0
+    static = best_policy is si_policy
     return DISearch(
-        si_eta, si_eta, True, si_profile, si_policy, True, si_eta, decided, rounds, time.perf_counter() - start
+        best_eta,
+        best_eta,
+        True,
+        best_profile,
+        best_policy,
+        static,
+        si_eta,
+        decided,
+        rounds,
+        time.perf_counter() - start,
     )

@@ -96,6 +96,8 @@ def test_the_di_worst_case_is_at_most_si_and_its_policy_evaluates_to_it(seed, ti
     assert wc.efficiency <= si.efficiency and wc.dynamic.si_efficiency == si.efficiency
     g = parse_graph(G)
     v = evaluate_policy(g, alpha, DIPolicy.from_table(g, wc.dynamic.table, budget), wc.dynamic.profile)
+    if wc.dynamic.static and wc.efficiency == 1:
+        return  # strict with no placement holding a unique state: counted as η = 1, as for SI
     assert v.target_stable and (ties == "adversary" or v.target_unique)
     if wc.proven:
         assert v.efficiency == wc.efficiency == wc.lower_bound
@@ -134,3 +136,15 @@ def test_randomized_is_refused_off_a_graph_and_for_si():
         worst_case("DI", alpha="1/2", gamma="3/5", n=10, randomized=True)
     with pytest.raises(InvalidInput, match="^randomized: "):
         worst_case("SI", alpha="1/2", budget=1, graph=EDGE, randomized=False)
+
+
+@pytest.mark.parametrize("n", [5, 6, 8])
+@pytest.mark.parametrize("alpha", [Fraction(2, 5), Fraction(1, 2), Fraction(3, 5)])
+def test_the_built_frontier_policy_holds_all_y_on_rings_as_the_paper_says(n, alpha):
+    """One adversary holds all-y on a ring iff α ≤ 1/2, uniquely iff α < 1/2 (the frontier
+    policy of the paper's DI all-y case); the built policy does the same on the ring graph."""
+    from solvers.graph.dynamic.constructed import frontier_policy
+
+    g = parse_graph({"family": "ring", "n": n})
+    v = evaluate_policy(g, alpha, frontier_policy(move_levels(g, alpha), 1), "y" * n)
+    assert v.target_stable == (alpha <= Fraction(1, 2)) and v.target_unique == (alpha < Fraction(1, 2))
