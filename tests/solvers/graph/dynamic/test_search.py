@@ -148,3 +148,14 @@ def test_the_built_frontier_policy_holds_all_y_on_rings_as_the_paper_says(n, alp
     g = parse_graph({"family": "ring", "n": n})
     v = evaluate_policy(g, alpha, frontier_policy(move_levels(g, alpha), 1), "y" * n)
     assert v.target_stable == (alpha <= Fraction(1, 2)) and v.target_unique == (alpha < Fraction(1, 2))
+
+
+def test_a_search_stopped_by_its_time_limit_answers_a_proven_interval():
+    """The 6-ring at α = 1/2 with one adversary is not decided in half a second: the answer
+    is the built frontier policy (2/3, evaluated exactly) over a proven lower bound."""
+    wc = worst_case("DI", alpha="1/2", budget=1, graph={"family": "ring", "n": 6}, time_limit=0.5)
+    assert not wc.proven and wc.certificate.status.value == "time_limit" and wc.method == "di-search"
+    assert wc.lower_bound is not None and wc.lower_bound <= wc.efficiency == Fraction(2, 3)
+    g = parse_graph({"family": "ring", "n": 6})
+    v = evaluate_policy(g, Fraction(1, 2), DIPolicy.from_table(g, wc.dynamic.table, 1), wc.dynamic.profile)
+    assert v.target_stable and v.efficiency == wc.efficiency and "NOT PROVEN" in wc.note
