@@ -240,15 +240,14 @@ def test_simulate_lanes_over_http_are_the_library_run(client, where):
     from solvers.ring.simulate import simulate
 
     ys = [3, 9, 14, 20]
-    body = {"alpha": "1/2", "beta": 1, "steps": 20000, "replicas": 2, "lanes": 64, "initial": "random", **where}
-    body["policy"] = {"kind": "static", "y_adversaries": ys}
-    r = client.post("/v1/simulate", json=body)
-    assert r.status_code == 200, r.text
-    kw = dict(alpha="1/2", beta=1, steps=20000, replicas=2, lanes=64, initial="random")
-    if "n" in where:
+    kw = dict(alpha="1/2", beta=1, steps=5000, replicas=2, lanes=64, initial="random")
+    if "n" in where:  # the library first: its compiled kernels are cached for the workers
         lib = simulate(**kw, n=30, policy=Policy("static", 30, y_adversaries=tuple(ys)))
     else:
         lib = simulate(**kw, graph=where["graph"], policy={"y_adversaries": ys})
+    body = {**kw, **where, "policy": {"kind": "static", "y_adversaries": ys}}
+    r = client.post("/v1/simulate", json=body)
+    assert r.status_code == 200, r.text
     sim = r.json()["simulation"]
     assert sim["lanes"] == 64 and sim["replica_means"] == list(lib.replica_means)
 

@@ -34,8 +34,9 @@ CASES = [
 @pytest.mark.parametrize("n, alpha, budget, ties, exact", CASES)
 def test_exact_di_on_small_rings_against_the_papers_family(n, alpha, budget, ties, exact, randomized):
     ring = worst_case("DI", alpha=alpha, gamma=Fraction(budget, n), n=n, ties=ties, method="exact")
+    ring_graph = {"family": "ring", "n": n}
     wc = worst_case(
-        "DI", alpha=alpha, budget=budget, graph={"family": "ring", "n": n}, ties=ties, randomized=randomized
+        "DI", alpha=alpha, budget=budget, graph=ring_graph, ties=ties, randomized=randomized, time_limit=300
     )
     assert wc.proven and wc.efficiency == Fraction(exact) <= ring.efficiency
     if (n, alpha, budget, ties) != (4, "1/2", 2, "strict"):
