@@ -6,7 +6,8 @@ someone, the number of steps to the next flip is geometric with parameter F
 (:func:`.tree.steps_to_flip`, drawn exactly), and the flipping agent is i with probability
 f_i / Σ f (:func:`.tree.tree_pick`).  So a switching probability of 1e-22 at β = 25 is
 sampled correctly, and the steps in between, in which nothing changes, are accounted for
-in one addition.  After a flip only i and its neighbours change rate.
+in one addition.  After a flip only i and its neighbours change rate — and, under a
+state-dependent policy, the agents whose adversary the policy moved (:mod:`.placed`).
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
+from .placed import placed_rate, re_place
 from .scalar import state_code
 from .tree import new_tree, steps_to_flip, tree_pick, tree_set
 
@@ -37,31 +39,32 @@ def flip(i, state, kx, indptr, indices, counts, target):
 
 
 @nb.njit(cache=True)
-def _rate(i, state, kx, adv, offset, to_x, to_y):
-    j = offset[i] + 3 * kx[i] + adv[i]
-    return to_y[j] if state[i] == 1 else to_x[j]
-
-
-@nb.njit(cache=True)
 def jump(
-    state, kx, indptr, indices, adv, offset, to_x, to_y, steps, max_flips, seed, reseed, counts, target, p, q, sums, occ
-):  # noqa: E501
-    """The jump chain (module docstring); the contract of :func:`.scalar.per_step`."""
+    state, kx, indptr, indices, adv, offset, to_x, to_y, steps, max_flips, seed, reseed,
+    counts, target, p, q, sums, occ, share, code, sx, sy, s0, s1, st, sd, nseg,
+):  # fmt: skip
+    """The jump chain (module docstring); the contract of :func:`.scalar.per_step`.  With a
+    state-dependent policy (``code`` ≥ 0, :mod:`.placed`) ``adv`` is its current placement,
+    re-placed after each flip, and ``share`` each agent's random y-adversary."""
     if reseed:
         np.random.seed(seed)
     n = state.size
+    dynamic = code >= 0
+    ring, ox, oy = (1 - state).astype(np.uint8), np.zeros(n, np.uint8), np.zeros(n, np.uint8)
+    if dynamic:
+        re_place(ring, code, sx, sy, s0, s1, st, sd, nseg, ox, oy, adv)
     tree, size = new_tree(n)
     for i in range(n):
-        tree_set(tree, size, i, _rate(i, state, kx, adv, offset, to_x, to_y))
+        tree_set(tree, size, i, placed_rate(i, state, kx, adv, share, offset, to_x, to_y))
     remaining, flips, acc, hits = steps, 0, 0.0, 0
-    code = state_code(state) if occ.size else 0
+    code_now = state_code(state) if occ.size else 0
     while remaining > 0:
         total = tree[1]
         stay = steps_to_flip(total, n, remaining)
         acc += stay * ((q + p) * counts[0] + q * counts[1])
         hits += stay if target.size and counts[2] == 0 else 0
         if occ.size:
-            occ[code] += stay
+            occ[code_now] += stay
         remaining -= stay
         if remaining == 0:
             break
@@ -69,17 +72,22 @@ def jump(
         while i >= n or tree[size + i] <= 0.0:  # rounding at a boundary: draw again
             i = tree_pick(tree, size, np.random.random() * total)
         flip(i, state, kx, indptr, indices, counts, target)
+        ring[i] = 1 - ring[i]
         flips += 1
         remaining -= 1
         acc += (q + p) * counts[0] + q * counts[1]
         hits += 1 if target.size and counts[2] == 0 else 0
         if occ.size:
-            code ^= np.int64(1) << i
-            occ[code] += 1
-        tree_set(tree, size, i, _rate(i, state, kx, adv, offset, to_x, to_y))
+            code_now ^= np.int64(1) << i
+            occ[code_now] += 1
+        if dynamic and re_place(ring, code, sx, sy, s0, s1, st, sd, nseg, ox, oy, adv):
+            for j in range(n):
+                if ox[j]:
+                    tree_set(tree, size, j, placed_rate(j, state, kx, adv, share, offset, to_x, to_y))
+        tree_set(tree, size, i, placed_rate(i, state, kx, adv, share, offset, to_x, to_y))
         for e in range(indptr[i], indptr[i + 1]):
             j = indices[e]
-            tree_set(tree, size, j, _rate(j, state, kx, adv, offset, to_x, to_y))
+            tree_set(tree, size, j, placed_rate(j, state, kx, adv, share, offset, to_x, to_y))
         if flips >= max_flips:
             break
     sums[0] += acc

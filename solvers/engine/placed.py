@@ -1,6 +1,6 @@
-"""The jump chain under a state-dependent placement (compiled): DI, DU and random policies.
+"""State-dependent placements for the jump chain (:mod:`.jump`): DI, DU and random policies.
 
-The chain of :mod:`.jump` (exact at any β, idle steps skipped) with two additions.
+What the chain adds for them (a static placement is the special case code −1, no share):
 
 - **Re-placement.** After every flip the policy places its adversaries again for the new
   state (:func:`.placements.place`, on a mirror of the state in the ring's convention,
@@ -18,12 +18,9 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
-from .jump import flip
 from .placements import place
-from .scalar import state_code
-from .tree import new_tree, steps_to_flip, tree_pick, tree_set
 
-__all__ = ["Placer", "jump_placed"]
+__all__ = ["Placer", "static_placer", "placed_rate", "re_place"]
 
 
 @dataclass(frozen=True)
@@ -42,11 +39,29 @@ class Placer:
 
     @property
     def arrays(self) -> tuple:
-        return (self.code, self.sx, self.sy, self.seg_start, self.seg_len, self.seg_type, self.seg_defend, self.nseg)
+        """What :func:`.jump.jump` takes: the share, then the arrays of ``place``."""
+        return (
+            self.share,
+            self.code,
+            self.sx,
+            self.sy,
+            self.seg_start,
+            self.seg_len,
+            self.seg_type,
+            self.seg_defend,
+            self.nseg,
+        )
+
+
+def static_placer(n: int) -> Placer:
+    """No re-placement (code −1) and no random share: the jump chain of a static placement."""
+    z, one = np.zeros(n, np.uint8), np.zeros(1, np.int64)
+    return Placer(-1, z, z, one, one, one, np.zeros(1, np.uint8), 0, np.zeros(n))
 
 
 @nb.njit(cache=True)
-def _rate(i, state, kx, adv, share, offset, to_x, to_y):
+def placed_rate(i, state, kx, adv, share, offset, to_x, to_y):
+    """Agent i's flip probability with its adversary and its random share."""
     j = offset[i] + 3 * kx[i]
     table = to_y if state[i] == 1 else to_x
     f = table[j + adv[i]]
@@ -54,7 +69,7 @@ def _rate(i, state, kx, adv, share, offset, to_x, to_y):
 
 
 @nb.njit(cache=True)
-def _placement(ring, code, sx, sy, s0, s1, st, sd, nseg, ox, oy, adv):
+def re_place(ring, code, sx, sy, s0, s1, st, sd, nseg, ox, oy, adv):
     """adv (0 none, 1 x, 2 y) of the policy in state ``ring``: the agents whose adversary
     changed are marked in ``ox`` (reused as scratch) and their count returned."""
     place(ring, code, sx, sy, s0, s1, st, sd, nseg, ox, oy)
@@ -65,57 +80,3 @@ def _placement(ring, code, sx, sy, s0, s1, st, sd, nseg, ox, oy, adv):
         changed += ox[i]
         adv[i] = a
     return changed
-
-
-@nb.njit(cache=True)
-def jump_placed(
-    state, kx, indptr, indices, adv, share, offset, to_x, to_y, steps, max_flips, seed, reseed,
-    counts, target, p, q, sums, occ, code, sx, sy, s0, s1, st, sd, nseg,
-):  # fmt: skip
-    """The contract of :func:`.jump.jump` (state 1 = x, ``adv`` kept as the current
-    placement), with the policy re-placed after each flip (module docstring)."""
-    if reseed:
-        np.random.seed(seed)
-    n = state.size
-    ring, ox, oy = (1 - state).astype(np.uint8), np.zeros(n, np.uint8), np.zeros(n, np.uint8)
-    _placement(ring, code, sx, sy, s0, s1, st, sd, nseg, ox, oy, adv)
-    tree, size = new_tree(n)
-    for i in range(n):
-        tree_set(tree, size, i, _rate(i, state, kx, adv, share, offset, to_x, to_y))
-    remaining, flips, acc, hits = steps, 0, 0.0, 0
-    code_now = state_code(state) if occ.size else 0
-    while remaining > 0:
-        total = tree[1]
-        stay = steps_to_flip(total, n, remaining)
-        acc += stay * ((q + p) * counts[0] + q * counts[1])
-        hits += stay if target.size and counts[2] == 0 else 0
-        if occ.size:
-            occ[code_now] += stay
-        remaining -= stay
-        if remaining == 0:
-            break
-        i = tree_pick(tree, size, np.random.random() * total)
-        while i >= n or tree[size + i] <= 0.0:  # rounding at a boundary: draw again
-            i = tree_pick(tree, size, np.random.random() * total)
-        flip(i, state, kx, indptr, indices, counts, target)
-        ring[i] = 1 - ring[i]
-        flips += 1
-        remaining -= 1
-        acc += (q + p) * counts[0] + q * counts[1]
-        hits += 1 if target.size and counts[2] == 0 else 0
-        if occ.size:
-            code_now ^= np.int64(1) << i
-            occ[code_now] += 1
-        if _placement(ring, code, sx, sy, s0, s1, st, sd, nseg, ox, oy, adv):
-            for j in range(n):
-                if ox[j]:
-                    tree_set(tree, size, j, _rate(j, state, kx, adv, share, offset, to_x, to_y))
-        tree_set(tree, size, i, _rate(i, state, kx, adv, share, offset, to_x, to_y))
-        for e in range(indptr[i], indptr[i + 1]):
-            j = indices[e]
-            tree_set(tree, size, j, _rate(j, state, kx, adv, share, offset, to_x, to_y))
-        if flips >= max_flips:
-            break
-    sums[0] += acc
-    sums[1] += hits
-    return flips, steps - remaining

@@ -10,7 +10,7 @@ least ``PER_STEP_RATE`` and the jump chain (:mod:`.jump`) otherwise; chunk bound
 only on the state, so the same arguments give the same result.  A weighted graph runs the
 weighted jump chain (:mod:`.weighted`); bit-packed lanes always run every revision.
 A state-dependent policy (``Setup.placer``: DI, DU and random policies on a ring) runs the
-jump chain that re-places its adversaries after every flip (:mod:`.placed`).
+jump chain, which re-places its adversaries after every flip (:mod:`.placed`).
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ from .packed import MAX_PACKED_DEGREE, pack, packed
 from .rng import reject_below, seed_state
 from .scalar import SMALL_DEGREE, per_step, per_step_small
 from .jump import jump
-from .placed import Placer, jump_placed
+from .placed import Placer, static_placer
 from .tables import Tables, prob_tables
 from .weighted import jump_weighted
 
@@ -89,6 +89,7 @@ class _Replica:
         self.sums, self.rng = np.zeros(2), seed_state(seed)
         self.flips, self.first_jump, self.done = 0, True, 0
         self.adv = setup.adv.copy()  # a state-dependent policy's current placement
+        self.static = static_placer(g.n)
         self.occ = np.zeros(1 << g.n if setup.occupancy else 0)
         self.reject = reject_below(g.n)
         span = (setup.q + setup.p) * int(g.edge_weights.sum()) * setup.lanes
@@ -105,7 +106,7 @@ class _Replica:
     def advance_to(self, end: int, clock: Clock) -> None:
         while self.done < end:
             if self.setup.placer is not None:
-                k, done = self._placed(end - self.done)
+                k, done = self._jump(end - self.done)
             elif self.setup.lanes > 1:
                 k, done = self._packed(end - self.done)
             elif self.setup.tables is None:
@@ -145,32 +146,15 @@ class _Replica:
         )
 
     def _jump(self, remaining: int) -> tuple[int, int]:
+        """The jump chain; a state-dependent policy re-places after each flip, which costs
+        O(n) a flip, so its chunks hold fewer flips."""
         s, t = self.setup, self.setup.tables
         assert t is not None
-        args = (self.state, self.kx, self.indptr, self.indices, s.adv, t.offset, t.to_x, t.to_y)
-        out = jump(
-            *args,
-            remaining,
-            _CHUNK_FLIPS,
-            self.seed,
-            self.first_jump,
-            self.counts,
-            s.target,
-            s.p,
-            s.q,
-            self.sums,
-            self.occ,
-        )
-        self.first_jump = False
-        return out
-
-    def _placed(self, remaining: int) -> tuple[int, int]:
-        s, t, pl = self.setup, self.setup.tables, self.setup.placer
-        assert t is not None and pl is not None
-        args = (self.state, self.kx, self.indptr, self.indices, self.adv, pl.share, t.offset, t.to_x, t.to_y)
-        max_flips = max(1, min(_CHUNK_FLIPS, _PLACED_WORK // self.state.size))  # a flip re-places all n
+        placer = s.placer or self.static
+        max_flips = _CHUNK_FLIPS if s.placer is None else max(1, min(_CHUNK_FLIPS, _PLACED_WORK // self.state.size))
+        args = (self.state, self.kx, self.indptr, self.indices, self.adv, t.offset, t.to_x, t.to_y)
         rest = (self.seed, self.first_jump, self.counts, s.target, s.p, s.q, self.sums, self.occ)
-        out = jump_placed(*args, remaining, max_flips, *rest, *pl.arrays)
+        out = jump(*args, remaining, max_flips, *rest, *placer.arrays)
         self.first_jump = False
         return out
 

@@ -228,6 +228,12 @@ def di_search(
         int(s) for s in np.lexsort((np.arange(welfare.size), welfare)) if Fraction(int(welfare[s]), total) < best_eta
     ]
     rounds = decided = 0
+
+    def result(eta: Fraction, bound: Fraction, profile: str, policy: DIPolicy) -> DISearch:
+        seconds = time.perf_counter() - start
+        static = policy is si_policy
+        return DISearch(eta, bound, eta == bound, profile, policy, static, si_eta, decided, rounds, seconds)
+
     pool = _Pool(graph)
     done: set[int] = set()
     for t in order:
@@ -240,48 +246,12 @@ def di_search(
         found, r = _decide(levels, t, budget, randomized, ties == "strict", deadline, pool)
         rounds += r
         if found is False:
-            bound = Fraction(int(welfare[t]), total)
-            static = best_policy is si_policy
-            return DISearch(
-                best_eta,
-                bound,
-                False,
-                best_profile,
-                best_policy,
-                static,
-                si_eta,
-                decided,
-                rounds,
-                time.perf_counter() - start,
-            )
+            return result(best_eta, Fraction(int(welfare[t]), total), best_profile, best_policy)
         decided += 1
         done.update(int(m[t]) for m in pool.maps)  # a target's images under automorphisms share its verdict
         if found is not None:
             v = evaluate_policy(graph, alpha, found, state_profile(t, graph.n))
             eta = Fraction(int(welfare[t]), total)
             assert v.target_stable and v.efficiency == eta and (ties != "strict" or v.target_unique)
-            return DISearch(
-                eta,
-                eta,
-                True,
-                state_profile(t, graph.n),
-                found,
-                False,
-                si_eta,
-                decided,
-                rounds,
-                time.perf_counter() - start,
-            )
-    static = best_policy is si_policy
-    return DISearch(
-        best_eta,
-        best_eta,
-        True,
-        best_profile,
-        best_policy,
-        static,
-        si_eta,
-        decided,
-        rounds,
-        time.perf_counter() - start,
-    )
+            return result(eta, eta, state_profile(t, graph.n), found)
+    return result(best_eta, best_eta, best_profile, best_policy)
