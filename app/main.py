@@ -20,7 +20,7 @@ from .config import Settings, settings
 from .errors import install_error_handlers
 from .middleware import BodySizeLimit
 from .pool import WorkerPool
-from .routes import attacks, figure, health, jobs, protect, solve, web
+from .routes import attacks, figure, health, jobs, protect, solve, uninformed, web
 from .schemas.responses import Problem
 
 DESCRIPTION = """Exact worst cases of adversarial influence on log-linear learning in graphical
@@ -100,7 +100,7 @@ def create_app(config: Settings = settings, *, start_workers: bool = True) -> Fa
     app.state.cache = ResultCache(config.cache_size)
     app.state.inflight = {}
     app.state.settings = config
-    for module in (health, solve, attacks, figure, protect, jobs):
+    for module in (health, solve, attacks, figure, protect, uninformed, jobs):
         app.include_router(module.router)
     _docs_routes(app)
     web.mount(app)

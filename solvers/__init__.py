@@ -32,12 +32,15 @@ __all__ = [
     "protection_curve",
     "SweepOutcome",
     "run_sweep",
+    "Uninformed",
+    "uninformed",
 ]
 
 _EXPORTS = {
     **dict.fromkeys(["Curve", "Pattern", "WorstCase", "curve", "worst_case"], ".api"),
     **dict.fromkeys(["Saturation", "saturation"], ".ring.closed_form"),
     **dict.fromkeys(["Protection", "ProtectionCurve", "protect", "protection_curve"], ".graph.protect.api"),
+    **dict.fromkeys(["Uninformed", "uninformed"], ".graph.uninformed.api"),
     "Policy": ".ring.policies",
     **dict.fromkeys(["RingAttack", "realize"], ".ring.realize"),
     **dict.fromkeys(["SimulationResult", "simulate"], ".ring.simulate"),

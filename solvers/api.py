@@ -238,7 +238,11 @@ def _on_graph(
 
     model = parse_model(model)
     if model not in ("SI", "DI"):
-        raise InvalidInput("model", f"on a graph SI and DI are solved so far; {model} on graphs is not available yet")
+        raise InvalidInput(
+            "model",
+            f"{model} on a graph has no single worst case (the adversary does not know where its agents land): "
+            "uninformed(...) gives the law of η over its placements (CLI: advcoord uninformed, HTTP: /v1/uninformed)",
+        )
     for field, value, default in (
         ("n", n, None),
         ("k", k, 1),

@@ -20,6 +20,8 @@ if TYPE_CHECKING:  # the JSON shapes need no solver loaded
 
 __all__ = [
     "rational_json",
+    "labels_json",
+    "graph_info_json",
     "certificate_json",
     "worst_case_json",
     "saturation_json",
@@ -110,14 +112,14 @@ def worst_case_json(wc: WorstCase) -> dict:
         "certificate": None if wc.certificate is None else certificate_json(wc.certificate),
         "graph": None if wc.graph is None else graph_info_json(wc.graph),
         "attack": None if wc.attack is None else graph_attack_json(wc.attack),
-        "protected": None if wc.protected is None else _labels_json(wc.protected),
+        "protected": None if wc.protected is None else labels_json(wc.protected),
         "dynamic": None if wc.dynamic is None else dynamic_attack_json(wc.dynamic),
     }
 
 
 def dynamic_attack_json(d) -> dict:
     def placement(pl: dict) -> dict:
-        return {k: _labels_json(pl[k]) for k in ("x_adversaries", "y_adversaries")}
+        return {k: labels_json(pl[k]) for k in ("x_adversaries", "y_adversaries")}
 
     return {
         "profile": d.profile,
@@ -131,7 +133,7 @@ def dynamic_attack_json(d) -> dict:
     }
 
 
-def _labels_json(labels) -> list:
+def labels_json(labels) -> list:
     """Agents' labels in their JSON form (a tuple such as (0, 2) as "0,2")."""
     from .graph.read.graphs import label_text
 
@@ -143,7 +145,7 @@ def graph_info_json(info) -> dict:
         "name": info.name,
         "agents": info.agents,
         "edges": info.edges,
-        "labels": _labels_json(info.labels),
+        "labels": labels_json(info.labels),
         "weighted": info.weighted,
     }
 
@@ -151,8 +153,8 @@ def graph_info_json(info) -> dict:
 def graph_attack_json(att) -> dict:
     return {
         "profile": att.profile,
-        "x_adversaries": _labels_json(att.x_adversaries),
-        "y_adversaries": _labels_json(att.y_adversaries),
+        "x_adversaries": labels_json(att.x_adversaries),
+        "y_adversaries": labels_json(att.y_adversaries),
         "efficiency": rational_json(att.efficiency),
         "unique": att.unique,
     }
@@ -265,7 +267,7 @@ def table1_cell_json(c) -> dict:
 
 def _protection_step_json(r) -> dict:
     return {
-        "protected": _labels_json(r.protected),
+        "protected": labels_json(r.protected),
         "upper_bound": rational_json(r.upper_bound),
         "response": _optional(r.response),
         "lower_bound": rational_json(r.lower_bound),
@@ -283,7 +285,7 @@ def protection_json(p) -> dict:
         "budget": p.budget,
         "protect": p.protect,
         "ties": p.ties,
-        "protected": _labels_json(p.protected),
+        "protected": labels_json(p.protected),
         "efficiency": rational_json(p.efficiency),
         "upper_bound": rational_json(p.upper_bound),
         "gap": rational_json(p.gap),

@@ -10,7 +10,9 @@ from .responses import _f
 
 __all__ = ["JobRequest", "JobProgress", "JobLive", "JobResponse", "JobList", "JobResults", "OPERATION_NAMES"]
 
-Operation = Literal["worst-case", "curve", "realize", "validate", "simulate", "protect", "protection-curve"]
+Operation = Literal[
+    "worst-case", "curve", "realize", "validate", "simulate", "protect", "protection-curve", "uninformed"
+]
 OPERATION_NAMES: tuple[str, ...] = get_args(Operation)
 
 
@@ -38,7 +40,7 @@ class JobRequest(BaseModel):
 
     operation: Operation = Field(
         description="the endpoint each case is a request body of: worst-case, curve, realize, validate, simulate, "
-        "protect or protection-curve (POST /v1/<operation>)",
+        "protect, protection-curve or uninformed (POST /v1/<operation>)",
         examples=["worst-case"],
     )
     cases: list[dict[str, Any]] | None = Field(

@@ -32,6 +32,7 @@ _HANDLERS = {
     "table1": ("simulation", "table1_command"),
     "figure": ("simulation", "figure_command"),
     "protect": ("protect", "protect_command"),
+    "uninformed": ("uninformed", "uninformed_command"),
     "sweep": ("sweep", "sweep_command"),
     "jobs": ("sweep", "jobs_command"),
 }

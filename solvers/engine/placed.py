@@ -53,10 +53,11 @@ class Placer:
         )
 
 
-def static_placer(n: int) -> Placer:
-    """No re-placement (code −1) and no random share: the jump chain of a static placement."""
+def static_placer(n: int, share: np.ndarray | None = None) -> Placer:
+    """No re-placement (code −1): the jump chain of a static placement, with each agent's
+    random share (none by default)."""
     z, one = np.zeros(n, np.uint8), np.zeros(1, np.int64)
-    return Placer(-1, z, z, one, one, one, np.zeros(1, np.uint8), 0, np.zeros(n))
+    return Placer(-1, z, z, one, one, one, np.zeros(1, np.uint8), 0, np.zeros(n) if share is None else share)
 
 
 @nb.njit(cache=True)

@@ -106,7 +106,9 @@ def simulate(
     ``graph=`` simulates on that graph (:mod:`solvers.graph.simulate.engine`): ``policy`` is a
     graph worst case (its attack, aimed at its target), or a static placement
     ``{"x_adversaries": [...], "y_adversaries": [...]}`` by label (``initial`` then
-    random, all-x, all-y or a profile).
+    random, all-x, all-y or a profile), with ``"random_adversaries": c`` for c more
+    y-adversaries drawn afresh at every step on uniform agents off the static ones (c = 1
+    with B − 1 static ones drawn uniformly: the DU policy of the proof of Theorem 2.2).
 
     ``trace=T`` (at most MAX_TRACE) also returns the efficiency over time: the run cut into
     min(T, steps) equal windows, each window's mean W_t/W_opt averaged over the replicas.
@@ -199,16 +201,22 @@ def _simulate_graph(
     if n is not None:
         raise InvalidInput("n", "does not apply to a graph (the graph gives the agents)")
     attack = getattr(policy, "attack", policy)  # a graph WorstCase carries its attack
+    extra = 0
     if hasattr(attack, "profile") and hasattr(attack, "y_adversaries"):
         xs, ys, target = attack.x_adversaries, attack.y_adversaries, attack.profile
     elif isinstance(policy, dict):
-        unknown = set(policy) - {"x_adversaries", "y_adversaries"}
+        unknown = set(policy) - {"x_adversaries", "y_adversaries", "random_adversaries"}
         if unknown:
-            raise InvalidInput(f"policy.{sorted(unknown)[0]}", "on a graph a policy is a static placement")
+            raise InvalidInput(
+                f"policy.{sorted(unknown)[0]}", "on a graph a policy is a static placement, with random_adversaries"
+            )
         xs, ys, target = policy.get("x_adversaries", ()), policy.get("y_adversaries", ()), None
+        extra = policy.get("random_adversaries", 0)
     else:
         raise InvalidInput(
-            "policy", "on a graph: a graph worst case, or {'x_adversaries': [...], 'y_adversaries': [...]}"
+            "policy",
+            "on a graph: a graph worst case, or {'x_adversaries': [...], 'y_adversaries': [...], "
+            "'random_adversaries': count}",
         )
     if target is None and initial == "target":
         initial = "random"
@@ -228,4 +236,5 @@ def _simulate_graph(
         trace=trace,
         occupancy=occupancy,
         lanes=lanes,
+        random_adversaries=extra,
     )

@@ -172,6 +172,13 @@ def _protection_figure(p: dict) -> dict:
     return {"data": render_protection_curve(protection_curve(**p), fmt=fmt)}
 
 
+def _uninformed(p: dict) -> dict:
+    from ..graph.uninformed.api import uninformed
+    from ..graph.uninformed.report import uninformed_json
+
+    return uninformed_json(uninformed(p.pop("model"), **p))
+
+
 def _figure(p: dict) -> dict:
     from ..ring.figure import render_figure
 
@@ -210,6 +217,7 @@ JOBS = {
     "protect": _protect,
     "protection_curve": _protection_curve,
     "protection_figure": _protection_figure,
+    "uninformed": _uninformed,
 }
 
 

@@ -30,6 +30,7 @@ _SYNC = {
     "simulate": "/v1/simulate",
     "validate": "/v1/validate",
     "curve": "/v1/curve",
+    "uninformed": "/v1/uninformed",
 }
 
 
@@ -88,7 +89,12 @@ def mixed_specs():
             for p in ("xxyyy", "yyyyy", "xxxxx", "xyxyx", "yyxxy")
         ],
     }
-    return [worst, realize, simulate, graph, validate]
+    uninformed = {
+        "operation": "uninformed",
+        "base": {"alpha": "3/10", "graph": {"family": "ring", "n": 10}, "samples": 20},
+        "grid": {"model": ["SU", "DU"], "gamma": ["1/5", "3/5"], "seed": [0, 1]},
+    }
+    return [worst, realize, simulate, graph, validate, uninformed]
 
 
 def test_a_sweep_of_200_mixed_cases_equals_the_cases_solved_one_by_one(client):

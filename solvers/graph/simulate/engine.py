@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...engine.placed import static_placer
 from ...engine.run import PER_STEP_RATE, make_setup, run_replicas
 from ...errors import InvalidInput
 from ...model import parse_alpha
@@ -44,6 +45,20 @@ def _initial(graph, initial, target, lanes):
     return lambda rng: np.tile(row, (lanes, 1))
 
 
+def _random_placer(g, adv: np.ndarray, count: int, lanes: int):
+    """The jump chain's random share: count/(agents off the static placement) each, or None."""
+    count = check_int(count, "random_adversaries", 0, g.n)
+    if count == 0:
+        return None
+    if g.weighted or lanes != 1:
+        raise InvalidInput("random_adversaries", "random adversaries run one lane on an unweighted graph")
+    free = adv == 0
+    room = int(free.sum())
+    if count > room:
+        raise InvalidInput("random_adversaries", f"at most the {room} agents without an adversary, got {count}")
+    return static_placer(g.n, np.where(free, count / room, 0.0))
+
+
 def simulate_on_graph(
     *,
     alpha,
@@ -61,10 +76,13 @@ def simulate_on_graph(
     trace: int = 0,
     occupancy: bool = False,
     lanes: int = 1,
+    random_adversaries: int = 0,
 ) -> SimulationResult:
     """Mean efficiency of log-linear learning on ``graph`` under a static placement
     (``trace``, ``occupancy`` and ``lanes`` as in :func:`solvers.ring.simulate.simulate`;
-    occupancy indexes a state by the bits of the agents playing y, in agent order)."""
+    occupancy indexes a state by the bits of the agents playing y, in agent order).
+    ``random_adversaries`` y-adversaries more are drawn afresh at every step on uniform
+    agents off the static ones: with one, the DU policy of the proof of Theorem 2.2."""
     a = parse_alpha(alpha)
     b = check_beta(beta)
     g = parse_graph(graph)
@@ -82,7 +100,8 @@ def simulate_on_graph(
         raise InvalidInput("target", f"expected {g.n} letters x/y (one per agent, in agent order)")
     target_arr = np.array([1 if c == "x" else 0 for c in target], np.uint8) if target else np.zeros(0, np.uint8)
     adv = (sx + 2 * sy).astype(np.int64)
-    setup = make_setup(g, adv, a.numerator, a.denominator, b, target_arr, occupancy, lanes)
+    placer = _random_placer(g, adv, random_adversaries, lanes)
+    setup = make_setup(g, adv, a.numerator, a.denominator, b, target_arr, occupancy, lanes, placer)
     start = _initial(g, initial, target, lanes)
     ends = trace_ends(trace, steps)
     clock = Clock(steps * replicas * lanes, time_limit, progress)

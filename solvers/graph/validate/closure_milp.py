@@ -15,13 +15,13 @@ import highspy
 import numpy as np
 
 from ...highs_banner import silence_highs_banner
+from .closures import free_edge_terms
 
 __all__ = ["least_welfare_closure"]
 
 
 def least_welfare_closure(graph, alpha, base, succ, members) -> np.ndarray:
     """The maximizer (1 = x) of least welfare among the closed sets (exact)."""
-    from .mincut import free_edge_terms
 
     p, q = alpha.numerator, alpha.denominator
     _, _, pairs = free_edge_terms(graph, base, members)

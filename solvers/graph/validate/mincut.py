@@ -32,8 +32,9 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import breadth_first_order, connected_components, maximum_flow
 
 from ..read.graphs import Graph
+from .closures import enumerate_closed
 
-__all__ = ["GraphStability", "graph_static_stability", "profile_welfare", "potential_scaled"]
+__all__ = ["GraphStability", "best_maximizer", "graph_static_stability", "profile_welfare", "potential_scaled"]
 
 _INT32 = 2**31 - 1
 
@@ -77,12 +78,12 @@ def _unary(graph: Graph, alpha: Fraction, sx, sy) -> tuple[np.ndarray, np.ndarra
     return d1.astype(np.int64), d0.astype(np.int64)
 
 
-def _network(graph: Graph, alpha: Fraction, delta: np.ndarray):
-    """Capacity matrix on nodes 0..n−1, s = n, t = n+1 (int64)."""
+def _network(graph: Graph, alpha: Fraction, delta: np.ndarray, edge_factor: int = 1):
+    """Capacity matrix on nodes 0..n−1, s = n, t = n+1 (int64); the edge arcs × ``edge_factor``."""
     p, q = alpha.numerator, alpha.denominator
     n = graph.n
     e = graph.edges
-    lam = (2 * q + p) * graph.edge_weights
+    lam = edge_factor * (2 * q + p) * graph.edge_weights
     src = np.flatnonzero(delta < 0)
     snk = np.flatnonzero(delta > 0)
     rows = np.concatenate([e[:, 0], e[:, 1], np.full(src.size, n), snk])
@@ -154,6 +155,26 @@ def graph_static_stability(
     return GraphStability(maximum, False, count, eff, worst, fx, fy)
 
 
+def best_maximizer(graph: Graph, alpha: Fraction, sx: np.ndarray, sy: np.ndarray) -> np.ndarray:
+    """A maximizer of φ(·;S) of greatest welfare (1 = x), by one lexicographic minimum cut.
+
+    The energy splits as E = E_W + E_S: E_W = −(scaled) Σ_E w·payoff, the edges' part, and
+    E_S the adversaries' unary terms.  E_W takes integer values in a range of width
+    R = 2(q+p)·Σ r_e, so with M = R + 1 the energy F = M·E + E_W = (M+1)·E_W + M·E_S is
+    minimized exactly by the maximizers of φ (they lower M·E by at least M > R) of least
+    E_W, i.e. of greatest welfare.  F is a cut energy like E (both parts are)."""
+    p, q, scale = alpha.numerator, alpha.denominator, graph.weight_scale
+    big = 2 * (q + p) * int(graph.edge_weights.sum()) + 1
+    d1 = -((big + 1) * p * graph.weighted_degrees + big * 2 * (q + p) * scale * sx)
+    d0 = -(big * 2 * q * scale * sy)
+    cap = _network(graph, alpha, (d1 - d0).astype(np.int64), big + 1)
+    _, residual = _max_flow(cap, graph.n)
+    reach = breadth_first_order(residual, graph.n, directed=True, return_predecessors=False)
+    b = np.zeros(graph.n, dtype=np.int64)
+    b[reach[reach < graph.n]] = 1
+    return b
+
+
 def _least_welfare(graph, alpha, residual, base, free, limit):
     """(least-welfare maximizer, number of maximizers or None) over the closed sets of the
     residual graph restricted to the free agents (closed: an x agent's residual
@@ -171,48 +192,10 @@ def _least_welfare(graph, alpha, residual, base, free, limit):
     succ = [set(dag[[c], :].indices.tolist()) - {c} for c in range(ncomp)]
     members = [idx[comp == c] for c in range(ncomp)]
     k = int(alone.sum())
-    if ncomp <= limit:
-        worst, count = _enumerate_closed(graph, alpha, base, succ, members)
-        return worst, (count * 2**k if k <= 60 else None)
+    found = enumerate_closed(graph, alpha, base, succ, members, limit)
+    if found is not None:
+        worst, count = found
+        return worst, (count * 2**k if k <= 60 and count < 2**60 else None)
     from .closure_milp import least_welfare_closure
 
     return least_welfare_closure(graph, alpha, base, succ, members), None
-
-
-def free_edge_terms(graph, base, members):
-    """(constant weight of x–x edges, of y–y edges, [(end_i, end_j, r_e)] of the edges
-    touching free agents), each end a component index or −1/−2 for an agent fixed at y/x."""
-    owner = np.where(base == 1, -2, -1).astype(np.int64)
-    for c, agents in enumerate(members):
-        owner[agents] = c
-    ei, ej = owner[graph.edges[:, 0]], owner[graph.edges[:, 1]]
-    r = graph.edge_weights
-    touching = (ei >= 0) | (ej >= 0)
-    fixed = ~touching
-    xx = int(r[fixed & (ei == -2) & (ej == -2)].sum())
-    yy = int(r[fixed & (ei == -1) & (ej == -1)].sum())
-    return xx, yy, list(zip(ei[touching].tolist(), ej[touching].tolist(), r[touching].tolist()))
-
-
-def _enumerate_closed(graph, alpha, base, succ, members):
-    ncomp = len(succ)
-    xx0, yy0, pairs = free_edge_terms(graph, base, members)
-    best, count = None, 0
-    for mask in range(1 << ncomp):
-        if any((mask >> c) & 1 and any(not (mask >> d) & 1 for d in succ[c]) for c in range(ncomp)):
-            continue
-        count += 1
-        xx, yy = xx0, yy0
-        for a, b, w in pairs:
-            va = 1 if a == -2 else 0 if a == -1 else (mask >> a) & 1
-            vb = 1 if b == -2 else 0 if b == -1 else (mask >> b) & 1
-            xx += w * (va & vb)
-            yy += w * ((1 - va) & (1 - vb))
-        welfare = (1 + alpha) * xx + yy
-        if best is None or welfare < best[0]:
-            best = (welfare, mask)
-    b = base.copy()
-    for c in range(ncomp):
-        if (best[1] >> c) & 1:
-            b[members[c]] = 1
-    return b, count

@@ -47,19 +47,22 @@ def _exhaustive_edge(alpha: Fraction, budget: int, ties: str, randomized: bool) 
     """min η over every stationary policy on one edge: each of the 4 states draws a support
     of placements within the budget (randomized: any 1 or 2 of them, enough on 2 agents:
     a support needs at most one placement per attacked agent), judged by the tree theorem
-    on all states directly (not by recurrent classes)."""
+    on all states directly (not by recurrent classes).  Only a state's resistances matter,
+    so each state ranges over the distinct rows its supports give."""
     g = parse_graph(EDGE)
     fits = [pl for pl in PLACEMENTS + [(a, b) for a in (1, 2) for b in (1, 2)] if sum(map(bool, pl)) <= budget]
     supports = [[pl] for pl in fits] + ([list(p) for p in itertools.combinations(fits, 2)] if randomized else [])
     welfare = state_welfare(g, alpha, np.arange(4))
     total = alpha.numerator + alpha.denominator
-    rows = {}
+    options: list[set] = [set() for _ in range(4)]  # the distinct resistance rows a state can get
     for c in supports:
         adv = np.array(c, np.uint8)[None, :, :].repeat(4, axis=0)
-        rows[tuple(c)] = resistance_table(g, alpha, DIPolicy(adv, budget))
+        table = resistance_table(g, alpha, DIPolicy(adv, budget))
+        for s in range(4):
+            options[s].add(tuple(table[s].tolist()))
     best = Fraction(1)
-    for choice in itertools.product(supports, repeat=4):
-        res = np.stack([rows[tuple(c)][s] for s, c in enumerate(choice)])
+    for choice in itertools.product(*options):
+        res = np.array(choice)
         stable = _stable_states(res)
         if ties == "adversary" or len(stable) == 1:
             best = min(best, Fraction(int(min(welfare[stable])), total))

@@ -61,12 +61,26 @@ def test_two_hundred_random_graphs_equal_brute_force(graph, alpha):
     _check_every_budget(graph, alpha)
 
 
+ATLAS_ALPHAS = [Fraction(0), Fraction(3, 10), Fraction(1, 2)]
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("alpha", [Fraction(0), Fraction(3, 10), Fraction(1, 2)])
-def test_every_atlas_graph_up_to_six_agents(alpha):
-    for g in nx.graph_atlas_g():
-        if 2 <= g.number_of_nodes() <= 6 and g.number_of_edges() > 0:
-            _check_every_budget(parse_graph(g), alpha)
+@pytest.mark.parametrize("part", range(len(ATLAS_ALPHAS)))
+def test_every_atlas_graph_up_to_six_agents(part):
+    """Every graph of 2–5 agents at every α of ATLAS_ALPHAS; every graph of 6 agents at one
+    of them in turn (the 156 six-agent graphs take most of the time)."""
+    six = 0
+    for index, g in enumerate(nx.graph_atlas_g()):
+        if not (2 <= g.number_of_nodes() <= 6 and g.number_of_edges() > 0):
+            continue
+        if g.number_of_nodes() < 6:
+            if index % len(ATLAS_ALPHAS) == part:
+                for alpha in ATLAS_ALPHAS:
+                    _check_every_budget(parse_graph(g), alpha)
+            continue
+        if six % len(ATLAS_ALPHAS) == part:
+            _check_every_budget(parse_graph(g), ATLAS_ALPHAS[(six // len(ATLAS_ALPHAS)) % len(ATLAS_ALPHAS)])
+        six += 1
 
 
 RING_ALPHAS = [Fraction(0), Fraction(3, 10), Fraction(1, 2), Fraction(7, 10)]

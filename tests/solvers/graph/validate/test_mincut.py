@@ -61,12 +61,15 @@ def test_on_rings_it_equals_the_ring_dp(alpha, n):
         assert got.unique == (ring.maximizers == 1)
 
 
-def test_many_tied_maximizers_use_the_closure_milp():
-    """An edgeless-like tie: 20 pendant pairs with no adversary at α = 0 tie 2^20 ways."""
+def test_many_tied_maximizers_are_counted_by_independent_groups_or_left_to_the_closure_milp():
+    """An edgeless-like tie: 20 pendant pairs with no adversary at α = 0 tie 2^20 ways.  The
+    pairs are independent groups, each enumerated; with no enumeration the MILP decides."""
     graph = parse_graph({"edges": [[2 * i, 2 * i + 1] for i in range(20)]})
     zero = np.zeros(graph.n, dtype=np.int64)
     st_ = graph_static_stability(graph, Fraction(0), zero, zero)
-    assert not st_.unique and st_.maximizers is None and st_.efficiency == 1  # all ties have equal welfare
+    assert not st_.unique and st_.maximizers == 2**20 and st_.efficiency == 1  # all ties have equal welfare
+    st_ = graph_static_stability(graph, Fraction(0), zero, zero, enumerate_limit=0)
+    assert not st_.unique and st_.maximizers is None and st_.efficiency == 1
     sy = zero.copy()
     sy[0] = 1
     st_ = graph_static_stability(graph, Fraction(1, 3), zero, sy)

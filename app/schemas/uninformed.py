@@ -1,0 +1,93 @@
+"""Request and response of ``POST /v1/uninformed``: SU and DU on a graph, as the law of η."""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, StrictInt
+
+from .requests import Alpha, GraphIn, Rational, Ties, _positive, _positive_schema, _Strict
+from .responses import GraphInfoOut, RationalOut, _d, _f
+
+__all__ = ["UninformedRequest", "UninformedResponse"]
+
+
+class UninformedRequest(_Strict):
+    model: Annotated[
+        Literal["SU", "DU"],
+        Field(
+            description="SU: a static placement of y-adversaries on uniform agents; DU: B − 1 of them static on "
+            "uniform agents and one re-attached to a random agent at every step (the proof of Theorem 2.2)",
+            examples=["SU"],
+        ),
+    ]
+    alpha: Alpha
+    gamma: Rational | None = Field(
+        None, description="the adversary budget as a fraction of the agents, B = ⌊γ|N|⌋ (give gamma or budget)"
+    )
+    budget: (
+        Annotated[
+            Annotated[StrictInt, Field(ge=0, le=1_000_000)],
+            Field(description="the budget as a number of agents (instead of gamma)", examples=[6]),
+        ]
+        | None
+    ) = None
+    graph: GraphIn = Field(description='the network (a ring is {"family": "ring", "n": 30}); DU: at most 16 agents')
+    ties: Ties = "adversary"
+    samples: Annotated[
+        StrictInt,
+        Field(ge=1, le=100_000, description="draws (every placement once when there are no more)", examples=[1000]),
+    ] = 1000
+    seed: Annotated[StrictInt, Field(ge=0, le=2**32 - 1, description="the draws' seed", examples=[0])] = 0
+    confidence: Rational = Field("19/20", description="the coverage of the mean's interval, in (0, 1)")
+    time_limit: Annotated[
+        float | int,
+        _positive(600),
+        _positive_schema(600, "seconds for the draws; past it the draws made so far are the answer", 20),
+    ] = 20.0
+
+    model_config = ConfigDict(
+        extra="forbid",
+        json_schema_extra={
+            "examples": [
+                {"model": "SU", "alpha": "3/10", "gamma": "1/5", "graph": {"family": "karate"}, "samples": 500},
+                {"model": "DU", "alpha": "1/5", "budget": 3, "graph": {"family": "ring", "n": 10}},
+            ]
+        },
+    )
+
+
+class DrawOut(BaseModel):
+    y_adversaries: list[int | str] = _f("SU: the agents drawn; DU: the static agents T drawn", [0, 5])
+    efficiency: RationalOut = _d("η of this draw, exact")
+    profile: str = _f("the stable state η was read from (x/y per agent, in agent order)", "xxyy")
+    unique: bool = _f("that state is the only stochastically stable one", True)
+
+
+class QuantileOut(BaseModel):
+    quantile: RationalOut = _d("u ∈ [0, 1]")
+    efficiency: RationalOut = _d("the ⌈u·N⌉-th smallest η of the draws")
+
+
+class UninformedResponse(BaseModel):
+    model: str = _f("SU or DU", "SU")
+    graph: GraphInfoOut = _d("the graph: name, size, agent labels")
+    alpha: RationalOut = _d("α")
+    gamma: RationalOut = _d("the budget as a fraction of the agents")
+    budget: int = _f("B, the number of adversaries", 6)
+    ties: str = _f("the tie rule: adversary (least η of the stable states) or strict (greatest)", "adversary")
+    method: str = _f("how each draw is evaluated: min-cut (SU) or resistance-trees (DU)", "min-cut")
+    samples: int = _f("draws asked for", 1000)
+    seed: int = _f("the draws' seed", 0)
+    complete: bool = _f("every draw asked for was made (false: the time limit stopped them)", True)
+    draws: int = _f("draws made", 1000)
+    exhaustive: bool = _f("every placement was drawn once: the law below is exact", False)
+    mean: RationalOut = _d("the draws' mean η, exact (the expectation itself when exhaustive)")
+    stderr: float = _f("the mean's standard error s/√N (0 when exhaustive)", 0.001)
+    confidence: RationalOut = _d("the interval's coverage")
+    interval: list[float] = _f("the mean's normal confidence interval (an estimate, not a proof)", [0.76, 0.77])
+    quantiles: list[QuantileOut] = _d("η at u = 0, 1/20, 1/4, 1/2, 3/4, 19/20, 1")
+    unique_share: RationalOut = _d("the share of draws whose stable state is unique")
+    worst: DrawOut = _d("a draw of least η")
+    best: DrawOut = _d("a draw of greatest η")
+    note: str = _f("what the numbers are not (a stopped run), or an unused weight attribute", "")

@@ -1,0 +1,80 @@
+"""The static uninformed adversary (SU) on a graph: η over placements drawn without knowing G.
+
+An SU adversary chooses how many adversaries to use, not where they go.  As in the proof of
+Theorem 2.1 it uses y-adversaries only (an x-adversary only strengthens the efficient
+action), and a draw puts its B adversaries on B distinct agents chosen uniformly at random.
+A draw is a static placement, so its stochastically stable states are the maximizers of the
+potential φ(·;S), found exactly by one minimum cut (:mod:`solvers.graph.validate.mincut`).
+Its η is the least efficiency among them under the ``adversary`` tie rule and the greatest
+under ``strict`` (a tie goes to the system; a lexicographic cut finds that maximizer).
+
+The paper's SU value on k-rings (Theorem 2.1) is the damage the adversary is sure of: the
+best case over allocations for the network, so every draw's η lies at or below the greatest
+η over all placements; with few enough placements every one is enumerated and the law is
+exact.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from fractions import Fraction
+from itertools import combinations
+from typing import Iterator
+
+import numpy as np
+
+from ..read.graphs import Graph
+from ..validate.mincut import best_maximizer, graph_static_stability, profile_welfare
+from .law import Draw, Tally
+
+__all__ = ["placements", "su_value", "su_draws", "su_label"]
+
+
+def placements(n: int, budget: int, samples: int, seed: int) -> tuple[Iterator[np.ndarray], bool]:
+    """(the drawn sets of agents, exhaustive): every B-subset once when there are at most
+    ``samples`` of them, else ``samples`` uniform B-subsets from ``default_rng(seed)``."""
+    if math.comb(n, budget) <= samples:
+        return (np.array(c, dtype=np.int64) for c in combinations(range(n), budget)), True
+    rng = np.random.default_rng(seed)
+    return (np.sort(rng.choice(n, size=budget, replace=False)) for _ in range(samples)), False
+
+
+def su_value(graph: Graph, alpha: Fraction, agents: np.ndarray, ties: str) -> tuple[Fraction, bool, np.ndarray]:
+    """(η, unique, the stable state read, 1 = x) of y-adversaries on ``agents`` (indices),
+    exactly (module docstring)."""
+    sx = np.zeros(graph.n, dtype=np.int64)
+    sy = np.zeros(graph.n, dtype=np.int64)
+    sy[agents] = 1
+    st = graph_static_stability(graph, alpha, sx, sy)
+    if ties == "strict" and not st.unique:
+        b = best_maximizer(graph, alpha, sx, sy)
+        return profile_welfare(graph, b, alpha) / ((1 + alpha) * graph.total_weight), False, b
+    return st.efficiency, st.unique, st.worst_profile
+
+
+def su_draws(
+    graph: Graph, alpha: Fraction, budget: int, ties: str, samples: int, seed: int, deadline: float
+) -> tuple[Tally, bool]:
+    """The draws made before ``deadline`` (``time.perf_counter()``; at least one), and
+    whether they enumerate every placement."""
+    sets, exhaustive = placements(graph.n, budget, samples, seed)
+    tally = Tally()
+    for agents in sets:
+        eff, unique, b = su_value(graph, alpha, agents, ties)
+        tally.add(eff, unique, (agents, b))
+        if time.perf_counter() > deadline:
+            return tally, exhaustive and len(tally.values) == math.comb(graph.n, budget)
+    return tally, exhaustive
+
+
+def su_label(graph: Graph):
+    """The :class:`Draw` of a tallied SU draw."""
+
+    def label(efficiency: Fraction, unique: bool, raw) -> Draw:
+        agents, b = raw
+        labels = graph.labels
+        profile = "".join("x" if v else "y" for v in b.tolist())
+        return Draw(tuple(labels[i] for i in agents.tolist()), efficiency, profile, unique)
+
+    return label

@@ -1,0 +1,42 @@
+"""POST /v1/uninformed (issue 22, item 5): the same law as the library, and bad input named."""
+
+import networkx as nx
+import pytest
+
+from solvers import uninformed
+from solvers.graph.uninformed.report import uninformed_json
+
+KARATE = {"model": "SU", "alpha": "3/10", "gamma": "1/5", "graph": {"family": "karate"}, "samples": 40, "seed": 7}
+
+
+def test_su_over_http_is_the_library_law(client):
+    r = client.post("/v1/uninformed", json=KARATE)
+    assert r.status_code == 200, r.text
+    lib = uninformed_json(uninformed("SU", alpha="3/10", gamma="1/5", graph=nx.karate_club_graph(), samples=40, seed=7))
+    body = r.json()
+    for key in ("mean", "quantiles", "worst", "best", "draws", "unique_share", "exhaustive", "budget"):
+        assert body[key] == lib[key], key
+    assert body["complete"] and body["method"] == "min-cut" and body["graph"]["agents"] == 34
+
+
+def test_du_over_http_enumerates_a_small_ring(client):
+    body = {"model": "DU", "alpha": "1/5", "budget": 2, "graph": {"family": "ring", "n": 8}}
+    r = client.post("/v1/uninformed", json=body).json()
+    assert r["exhaustive"] and r["draws"] == 8 and r["method"] == "resistance-trees"
+    assert r["mean"]["exact"] == "5/6" and r["worst"]["profile"] == "y" * 8
+
+
+@pytest.mark.parametrize(
+    "body, field",
+    [
+        ({**KARATE, "model": "SI"}, "model"),
+        ({**KARATE, "samples": 0}, "samples"),
+        ({**KARATE, "confidence": "1"}, "confidence"),
+        ({**KARATE, "model": "DU"}, "graph"),
+        ({**KARATE, "gamma": None}, "budget"),
+        ({**KARATE, "time_limit": 100}, "time_limit"),
+    ],
+)
+def test_bad_requests_name_the_field(client, body, field):
+    r = client.post("/v1/uninformed", json=body)
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == field, r.text

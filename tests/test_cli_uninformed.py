@@ -1,0 +1,48 @@
+"""``advcoord uninformed`` (issue 22, item 5): text, JSON (the HTTP shape), exit codes."""
+
+import json
+
+import networkx as nx
+import pytest
+
+from solvers import uninformed
+from solvers.cli import main
+from solvers.graph.uninformed.report import uninformed_json
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_du_text_on_a_small_ring(capsys):
+    code, out, _ = run(
+        capsys, "uninformed", "--model", "DU", "--alpha", "1/5", "--budget", "3", "--family", "ring", "--param", "n=10"
+    )
+    assert code == 0
+    assert "every placement once (exact law)" in out and "mean η = 5/6" in out
+    assert "worst draw: η = 5/6" in out and "stable state yyyyyyyyyy" in out
+
+
+def test_su_json_is_the_library_law(capsys):
+    argv = ["uninformed", "--model", "SU", "--alpha", "3/10", "--gamma", "1/2", "--family", "path", "--param", "n=30"]
+    code, out, _ = run(capsys, *argv, "--samples", "50", "--seed", "4", "--ties", "strict", "--json")
+    assert code == 0
+    lib = uninformed("SU", alpha="3/10", gamma="1/2", graph=nx.path_graph(30), samples=50, seed=4, ties="strict")
+    data, want = json.loads(out), uninformed_json(lib)
+    assert data["mean"] == want["mean"] and data["quantiles"] == want["quantiles"] and data["draws"] == 50
+    assert data["graph"]["agents"] == 30 and not data["exhaustive"]
+
+
+@pytest.mark.parametrize(
+    ("argv", "field"),
+    [
+        (["--model", "DU", "--family", "ring", "--param", "n=20", "--budget", "2"], "graph"),
+        (["--model", "SU", "--budget", "2"], "graph"),
+        (["--model", "SU", "--family", "ring", "--param", "n=8", "--budget", "2", "--samples", "0"], "samples"),
+    ],
+)
+def test_bad_input_exits_2_naming_the_field(capsys, argv, field):
+    code, _, err = run(capsys, "uninformed", "--alpha", "1/5", *argv)
+    assert code == 2 and f"error: {field}:" in err
