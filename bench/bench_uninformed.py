@@ -3,8 +3,8 @@
 Run: .venv/bin/python bench/bench_uninformed.py [--samples N]
 
 1. SU: ``uninformed("SU", ...)`` with N draws (default 1000) on graphs of about 10⁴ agents
-   (a random tree, a 100×100 grid, a random geometric graph of mean degree ≈ 4, a
-   Barabási–Albert graph), beside the plain baseline in the same run: networkx's maximum
+   (a random tree, a 100×100 grid, the largest component of a random geometric graph of mean
+   degree ≈ 6, a Barabási–Albert graph), beside the plain baseline in the same run: networkx's maximum
    flow (preflow-push) on the same network for the first 20 draws, which must give the same
    max φ.
 2. DU: the exact law over every static set on rings and small graphs (resistance trees).
@@ -33,7 +33,7 @@ from solvers.graph.validate.mincut import graph_static_stability  # noqa: E402
 SU_GRAPHS = [
     ("random tree 10⁴", lambda: nx.random_labeled_tree(10_000, seed=1)),
     ("grid 100×100", lambda: nx.grid_2d_graph(100, 100)),
-    ("RGG 10⁴, degree ≈ 4", lambda: _rgg(10_000, 4.0, 2)),
+    ("RGG, degree ≈ 6 (largest component)", lambda: _rgg(12_000, 6.0, 2)),
     ("Barabási–Albert 10⁴, m = 2", lambda: nx.barabasi_albert_graph(10_000, 2, seed=3)),
 ]
 SU_SETTINGS = [("3/10", "1/5"), ("1/10", "3/5")]

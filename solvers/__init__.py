@@ -34,6 +34,8 @@ __all__ = [
     "run_sweep",
     "Uninformed",
     "uninformed",
+    "Comparison",
+    "compare",
 ]
 
 _EXPORTS = {
@@ -41,6 +43,7 @@ _EXPORTS = {
     **dict.fromkeys(["Saturation", "saturation"], ".ring.closed_form"),
     **dict.fromkeys(["Protection", "ProtectionCurve", "protect", "protection_curve"], ".graph.protect.api"),
     **dict.fromkeys(["Uninformed", "uninformed"], ".graph.uninformed.api"),
+    **dict.fromkeys(["Comparison", "compare"], ".graph.comparison"),
     "Policy": ".ring.policies",
     **dict.fromkeys(["RingAttack", "realize"], ".ring.realize"),
     **dict.fromkeys(["SimulationResult", "simulate"], ".ring.simulate"),

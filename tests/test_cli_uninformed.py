@@ -46,3 +46,19 @@ def test_su_json_is_the_library_law(capsys):
 def test_bad_input_exits_2_naming_the_field(capsys, argv, field):
     code, _, err = run(capsys, "uninformed", "--alpha", "1/5", *argv)
     assert code == 2 and f"error: {field}:" in err
+
+
+def test_compare_text_json_and_figure(capsys, tmp_path):
+    from solvers import compare
+    from solvers.graph.comparison_report import comparison_json
+
+    argv = ["compare", "--alpha", "3/10", "--family", "ring", "--param", "n=8", "--points", "9", "--samples", "30"]
+    fig = tmp_path / "c.png"
+    code, out, _ = run(capsys, *argv, "--models", "SI,SU,DU", "--figure", str(fig))
+    assert code == 0 and "sophistication" in out and "information" in out
+    assert "SI and DU cross between γ = 1/4 and 5/8" in out and fig.read_bytes().startswith(b"\x89PNG")
+    code, out, _ = run(capsys, *argv, "--models", "SI,SU,DU", "--json")
+    lib = compare(alpha="3/10", graph=nx.cycle_graph(8), points=9, samples=30, models=["SI", "SU", "DU"])
+    assert code == 0 and json.loads(out)["points"] == comparison_json(lib)["points"]
+    code, _, err = run(capsys, *argv, "--models", "XI")
+    assert code == 2 and "error: models:" in err

@@ -27,12 +27,12 @@ from ..dispatch import Limits, Prepared
 from ..errors import PROBLEM_RESPONSES, field_message, field_path
 from ..schemas.jobs import JobList, JobRequest, JobResponse, JobResults
 from ..schemas.protect import ProtectionCurveRequest, ProtectRequest
-from ..schemas.uninformed import UninformedRequest
+from ..schemas.uninformed import CompareRequest, UninformedRequest
 from ..schemas.requests import CurveRequest, RealizeRequest, SimulateRequest, ValidateRequest, WorstCaseRequest
 from .attacks import prepare_realize, prepare_simulate, prepare_validate
 from .protect import prepare_protect, prepare_protection_curve
 from .solve import prepare_curve, prepare_worst_case
-from .uninformed import prepare_uninformed
+from .uninformed import prepare_compare, prepare_uninformed
 
 router = APIRouter(prefix="/v1", tags=["jobs"])
 
@@ -46,6 +46,7 @@ _OPERATIONS: dict[str, tuple[type[BaseModel], Callable[[Any, Limits], Prepared]]
     "protect": (ProtectRequest, prepare_protect),
     "protection-curve": (ProtectionCurveRequest, prepare_protection_curve),
     "uninformed": (UninformedRequest, prepare_uninformed),
+    "compare": (CompareRequest, prepare_compare),
 }
 _NOT_FOUND = {**PROBLEM_RESPONSES[413], "description": "No such job"}
 _JobId = Path(pattern="^[0-9a-f]{16}$", description="the job's id", examples=["3f2a9c0d1e4b5a6c"])

@@ -11,7 +11,7 @@ from .responses import _f
 __all__ = ["JobRequest", "JobProgress", "JobLive", "JobResponse", "JobList", "JobResults", "OPERATION_NAMES"]
 
 Operation = Literal[
-    "worst-case", "curve", "realize", "validate", "simulate", "protect", "protection-curve", "uninformed"
+    "worst-case", "curve", "realize", "validate", "simulate", "protect", "protection-curve", "uninformed", "compare"
 ]
 OPERATION_NAMES: tuple[str, ...] = get_args(Operation)
 
@@ -40,7 +40,7 @@ class JobRequest(BaseModel):
 
     operation: Operation = Field(
         description="the endpoint each case is a request body of: worst-case, curve, realize, validate, simulate, "
-        "protect, protection-curve or uninformed (POST /v1/<operation>)",
+        "protect, protection-curve, uninformed or compare (POST /v1/<operation>)",
         examples=["worst-case"],
     )
     cases: list[dict[str, Any]] | None = Field(

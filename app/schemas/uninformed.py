@@ -9,7 +9,7 @@ from pydantic import BaseModel, ConfigDict, Field, StrictInt
 from .requests import Alpha, GraphIn, Rational, Ties, _positive, _positive_schema, _Strict
 from .responses import GraphInfoOut, RationalOut, _d, _f
 
-__all__ = ["UninformedRequest", "UninformedResponse"]
+__all__ = ["UninformedRequest", "UninformedResponse", "CompareRequest", "CompareResponse"]
 
 
 class UninformedRequest(_Strict):
@@ -91,3 +91,80 @@ class UninformedResponse(BaseModel):
     worst: DrawOut = _d("a draw of least η")
     best: DrawOut = _d("a draw of greatest η")
     note: str = _f("what the numbers are not (a stopped run), or an unused weight attribute", "")
+
+
+class CompareRequest(_Strict):
+    alpha: Alpha
+    graph: GraphIn = Field(description='the network (a ring is {"family": "ring", "n": 12})')
+    points: (
+        Annotated[StrictInt, Field(ge=2, le=101, description="budgets γ = 0, 1/(P−1), …, 1", examples=[11])] | None
+    ) = None
+    gammas: (
+        Annotated[
+            list[Rational],
+            Field(min_length=1, max_length=101, description="the budgets instead of points", examples=[["1/5", "3/5"]]),
+        ]
+        | None
+    ) = None
+    ties: Ties = "adversary"
+    models: Annotated[
+        list[Literal["SI", "DI", "SU", "DU"]],
+        Field(
+            min_length=1,
+            max_length=4,
+            description="the classes to compute (DI's exact search is the slow one)",
+            examples=[["SI", "SU", "DU"]],
+        ),
+    ] = ["SI", "DI", "SU", "DU"]
+    samples: Annotated[StrictInt, Field(ge=1, le=100_000, description="SU and DU draws per budget", examples=[200])] = (
+        200
+    )
+    seed: Annotated[StrictInt, Field(ge=0, le=2**32 - 1, description="the draws' seed", examples=[0])] = 0
+    time_limit: Annotated[
+        float | int,
+        _positive(600),
+        _positive_schema(600, "seconds for the whole comparison, shared by the budgets and classes", 20),
+    ] = 20.0
+
+    model_config = ConfigDict(
+        extra="forbid",
+        json_schema_extra={
+            "examples": [{"alpha": "3/10", "graph": {"family": "ring", "n": 8}, "points": 9, "samples": 100}]
+        },
+    )
+
+
+class ClassValueOut(BaseModel):
+    efficiency: RationalOut | None = _d("SI, DI: the worst case found; SU, DU: the draws' mean; null: not available")
+    lower: RationalOut | None = _d("SI, DI: the proven lower bound (equal to efficiency when proven)")
+    proven: bool = _f("SI, DI: the worst case is proven; SU, DU: every placement was drawn (the exact mean)", True)
+    interval: list[float] | None = _f("SU, DU: the mean's 95 % confidence interval", [0.76, 0.77])
+    note: str = _f("why a value is missing, or what it is", "")
+
+
+class ComparePointOut(BaseModel):
+    gamma: RationalOut = _d("γ")
+    budget: int = _f("B = ⌊γ|N|⌋", 2)
+    si: ClassValueOut = _d("the informed static adversary")
+    di: ClassValueOut = _d("the informed dynamic adversary (graphs of at most 10 agents)")
+    su: ClassValueOut = _d("the uninformed static adversary")
+    du: ClassValueOut = _d("the uninformed dynamic adversary (graphs of at most 16 agents)")
+    order: str = _f(
+        "information (SI below DU), sophistication (DU below SI), tie, or undecided (SI not proven or DU's interval "
+        "overlapping SI)",
+        "sophistication",
+    )
+
+
+class CompareResponse(BaseModel):
+    graph: GraphInfoOut = _d("the graph: name, size, agent labels")
+    alpha: RationalOut = _d("α")
+    ties: str = _f("the tie rule of every class", "adversary")
+    samples: int = _f("SU and DU draws per budget", 200)
+    seed: int = _f("the draws' seed", 0)
+    points: list[ComparePointOut] = _d("one entry per budget, in increasing γ")
+    crossings: list[list[RationalOut]] = _f(
+        "[γ before, γ after] where the decided order of SI and DU changes",
+        [[{"exact": "1/4", "value": 0.25}, {"exact": "5/8", "value": 0.625}]],
+    )
+    note: str = _f("what is not available on this graph", "")

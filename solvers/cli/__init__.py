@@ -33,6 +33,7 @@ _HANDLERS = {
     "figure": ("simulation", "figure_command"),
     "protect": ("protect", "protect_command"),
     "uninformed": ("uninformed", "uninformed_command"),
+    "compare": ("compare", "compare_command"),
     "sweep": ("sweep", "sweep_command"),
     "jobs": ("sweep", "jobs_command"),
 }

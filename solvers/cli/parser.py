@@ -285,6 +285,7 @@ def build_parser() -> argparse.ArgumentParser:
     _figure_parser(sub)
     _protect_parser(sub)
     _uninformed_parser(sub)
+    _compare_parser(sub)
     add_sweep_parsers(sub, _parser)
     return parser
 
@@ -334,4 +335,26 @@ def _uninformed_parser(sub) -> None:
     p.add_argument("--confidence", default="19/20", help="coverage of the mean's confidence interval")
     p.add_argument("--time-limit", type=float, default=60.0, help="seconds for the draws (those made by then are kept)")
     _graph_options(p)
+    p.add_argument("--json", action="store_true", help="print the result as JSON (the HTTP API's shape)")
+
+
+def _compare_parser(sub) -> None:
+    p = _parser(
+        sub,
+        "compare",
+        "SI, DI, SU and DU on one graph along the budget: is it more exposed to an informed "
+        "adversary or to a sophisticated one?",
+    )
+    p.add_argument("--alpha", required=True, help="payoff bonus α ∈ [0,1), e.g. 3/10")
+    p.add_argument("--points", type=int, default=11, help="budgets γ = 0, 1/(P−1), …, 1")
+    p.add_argument("--gammas", help="the budgets instead, comma-separated, e.g. 1/10,1/5,2/5")
+    p.add_argument("--ties", default="adversary", choices=_TIES, help="the tie rule of every class")
+    p.add_argument(
+        "--models", default="SI,DI,SU,DU", help="the classes to compute, comma-separated (DI is the slow one)"
+    )
+    p.add_argument("--samples", type=int, default=200, help="SU and DU draws per budget")
+    p.add_argument("--seed", type=int, default=0, help="the draws' seed")
+    p.add_argument("--time-limit", type=float, default=120.0, help="seconds for the whole comparison")
+    _graph_options(p)
+    p.add_argument("--figure", help="write the four classes against γ (.png/.svg/.pdf)")
     p.add_argument("--json", action="store_true", help="print the result as JSON (the HTTP API's shape)")

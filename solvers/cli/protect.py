@@ -11,10 +11,11 @@ from .commands import graph_from_args
 from .text import dump_json, shown_labels
 from .exits import EXIT_NOT_PROVEN
 
-__all__ = ["protect_command"]
+__all__ = ["protect_command", "figure_format"]
 
 
-def _fmt(path: str, field: str) -> str:
+def figure_format(path: str, field: str) -> str:
+    """The picture format of ``path`` from its suffix (png, svg or pdf), named ``field`` when unknown."""
     from ..ring.figure import FORMATS
 
     fmt = Path(path).suffix.lstrip(".").lower()
@@ -49,7 +50,7 @@ def protect_command(args) -> int:
         if args.figure:
             from ..graph.draw.pictures import render_protection_curve
 
-            Path(args.figure).write_bytes(render_protection_curve(curve, fmt=_fmt(args.figure, "figure")))
+            Path(args.figure).write_bytes(render_protection_curve(curve, fmt=figure_format(args.figure, "figure")))
     else:
         steps = (protect(protect=args.protect, **kwargs),)
     last = steps[-1]
@@ -85,7 +86,7 @@ def _picture(path: str, graph, p, labels: bool = False) -> None:
         att.profile,
         [graph.index(x) for x in att.x_adversaries],
         [graph.index(y) for y in att.y_adversaries],
-        fmt=_fmt(path, "picture"),
+        fmt=figure_format(path, "picture"),
         protected=[graph.index(v) for v in p.protected],
         labels=labels,
         title=f"{graph.name}: {len(p.protected)} protected (K = {p.protect}), {p.budget} adversaries, α = {p.alpha}: "

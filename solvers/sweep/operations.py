@@ -179,6 +179,21 @@ def _uninformed(p: dict) -> dict:
     return uninformed_json(uninformed(p.pop("model"), **p))
 
 
+def _compare(p: dict) -> dict:
+    from ..graph.comparison import compare
+    from ..graph.comparison_report import comparison_json
+
+    return comparison_json(compare(**p))
+
+
+def _compare_figure(p: dict) -> dict:
+    from ..graph.comparison import compare
+    from ..graph.draw.comparison_figure import render_comparison
+
+    fmt = p.pop("fmt")
+    return {"data": render_comparison(compare(**p), fmt=fmt)}
+
+
 def _figure(p: dict) -> dict:
     from ..ring.figure import render_figure
 
@@ -218,6 +233,8 @@ JOBS = {
     "protection_curve": _protection_curve,
     "protection_figure": _protection_figure,
     "uninformed": _uninformed,
+    "compare": _compare,
+    "compare_figure": _compare_figure,
 }
 
 

@@ -62,6 +62,10 @@ OPERATIONS: dict[str, tuple[frozenset, frozenset]] = {
         frozenset({"model", "alpha", "graph"}),
         frozenset({"gamma", "budget", "ties", "samples", "seed", "confidence", "time_limit"}),
     ),
+    "compare": (
+        frozenset({"alpha", "graph"}),
+        frozenset({"points", "gammas", "ties", "samples", "seed", "time_limit", "models"}),
+    ),
 }
 
 
@@ -216,8 +220,8 @@ def library_case(op: str, body: dict, *, time_limit: float = 600.0) -> tuple[str
                 policy = {"x_adversaries": [], "y_adversaries": [], **policy}
             return "validate_graph", {**body, "policy": policy}, 0.01
         return "validate", {**body, "policy": _policy(body["policy"], len(str(body["profile"])))}, 0.01
-    if op == "uninformed":
-        return "uninformed", {"time_limit": 60.0, **body}, float(body.get("time_limit", 60.0))
+    if op in ("uninformed", "compare"):
+        return op, {"time_limit": 60.0, **body}, float(body.get("time_limit", 60.0))
     if op in ("protect", "protection-curve"):
         return op.replace("-", "_"), {"time_limit": 20.0, **body}, float(body.get("time_limit", 20.0))
     if op == "worst-case" and "graph" in body:

@@ -211,7 +211,7 @@ def test_committed_openapi_is_current_and_valid():
     assert SPEC_PATH.read_text() == render(), "run `make openapi` and commit openapi/openapi.json"
     validate(default_app.openapi())
     ops = [op["operationId"] for path in default_app.openapi()["paths"].values() for op in path.values()]
-    assert len(ops) == len(set(ops)) == 22
+    assert len(ops) == len(set(ops)) == 24
     for path in default_app.openapi()["paths"].values():
         for op in path.values():
             assert op["summary"] and op["summary"] != op["operationId"]

@@ -40,3 +40,39 @@ def test_du_over_http_enumerates_a_small_ring(client):
 def test_bad_requests_name_the_field(client, body, field):
     r = client.post("/v1/uninformed", json=body)
     assert r.status_code == 422 and r.json()["errors"][0]["field"] == field, r.text
+
+
+RING8 = {"alpha": "3/10", "graph": {"family": "ring", "n": 8}, "points": 9, "samples": 30, "models": ["SI", "SU", "DU"]}
+
+
+def test_compare_over_http_is_the_library_comparison(client):
+    from solvers import compare
+    from solvers.graph.comparison_report import comparison_json
+
+    r = client.post("/v1/compare", json=RING8)
+    assert r.status_code == 200, r.text
+    lib = comparison_json(
+        compare(alpha="3/10", graph=nx.cycle_graph(8), points=9, samples=30, models=["SI", "SU", "DU"])
+    )
+    body = r.json()
+    assert body["points"] == lib["points"] and body["crossings"] == lib["crossings"]
+    assert [p["order"] for p in body["points"]][1:3] == ["sophistication"] * 2
+    pic = client.post("/v1/compare-figure.svg", json=RING8)
+    assert (
+        pic.status_code == 200
+        and pic.headers["content-type"].startswith("image/svg")
+        and b"SI and DU cross" in pic.content
+    )
+
+
+@pytest.mark.parametrize(
+    "body, field",
+    [
+        ({**RING8, "points": 101}, "points"),
+        ({**RING8, "models": ["XI"]}, "models[0]"),
+        ({**RING8, "gammas": ["1/2"]}, "points"),
+    ],
+)
+def test_bad_compare_requests_name_the_field(client, body, field):
+    r = client.post("/v1/compare", json=body)
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == field, r.text

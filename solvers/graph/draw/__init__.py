@@ -1,4 +1,5 @@
-"""Drawing graphs: positions (layout) and pictures of attacks and of the price of protection."""
+"""Drawing graphs: positions (layout), pictures of attacks, of the price of
+protection and of the four adversary classes compared."""
 
 from ...lazy import lazy_exports
 
@@ -7,6 +8,7 @@ _EXPORTS = {
     "SMALL_GRAPH": ".layout",
     "layout": ".layout",
     "render_attack": ".pictures",
+    "render_comparison": ".comparison_figure",
     "render_protection_curve": ".pictures",
 }
 __all__ = sorted(_EXPORTS)

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 
 from ...errors import InvalidInput
+from ...simulation import check_int
 from ...model import parse_alpha
 from ...ring.segments import parse_model, parse_ties
 from ..api import GraphInfo, graph_budget, with_weight_note
@@ -16,7 +17,7 @@ from .dynamic import du_draws, du_label
 from .law import EtaLaw
 from .static import su_draws, su_label
 
-__all__ = ["MAX_SAMPLES", "MAX_UNINFORMED_SECONDS", "Uninformed", "uninformed"]
+__all__ = ["MAX_SAMPLES", "MAX_UNINFORMED_SECONDS", "Uninformed", "check_time_limit", "uninformed"]
 
 MAX_SAMPLES = 100_000
 MAX_UNINFORMED_SECONDS = 3600.0
@@ -46,12 +47,6 @@ class Uninformed:
     note: str
 
 
-def _check_int(value, field: str, lo: int, hi: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or not lo <= value <= hi:
-        raise InvalidInput(field, f"must be an integer in [{lo}, {hi}], got {value!r}")
-    return value
-
-
 def _check_confidence(value) -> Fraction:
     try:
         c = Fraction(str(value)) if not isinstance(value, Fraction) else value
@@ -62,7 +57,8 @@ def _check_confidence(value) -> Fraction:
     return c
 
 
-def _check_time_limit(value) -> float:
+def check_time_limit(value) -> float:
+    """``time_limit`` in (0, MAX_UNINFORMED_SECONDS] seconds, named when it is not."""
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value <= MAX_UNINFORMED_SECONDS:
         raise InvalidInput(
             "time_limit", f"must be a number of seconds in (0, {MAX_UNINFORMED_SECONDS:g}], got {value!r}"
@@ -93,9 +89,9 @@ def uninformed(
     a, ties = parse_alpha(alpha), parse_ties(ties)
     g = parse_graph(graph, weight=weight)
     gam, b = graph_budget(gamma, budget, g)
-    samples = _check_int(samples, "samples", 1, MAX_SAMPLES)
-    seed = _check_int(seed, "seed", 0, 2**32 - 1)
-    conf, limit = _check_confidence(confidence), _check_time_limit(time_limit)
+    samples = check_int(samples, "samples", 1, MAX_SAMPLES)
+    seed = check_int(seed, "seed", 0, 2**32 - 1)
+    conf, limit = _check_confidence(confidence), check_time_limit(time_limit)
     if model == "DU" and g.n > MAX_DI_AGENTS:
         raise InvalidInput(
             "graph",
