@@ -13,8 +13,9 @@ from fastapi.staticfiles import StaticFiles
 __all__ = ["WEB_ASSETS", "CONTENT_SECURITY_POLICY", "mount"]
 
 WEB_ASSETS = "/static/web"
+# blob: images: the figures the page fetches from the API (POST) and shows from memory
 CONTENT_SECURITY_POLICY = (
-    "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self'; "
+    "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' blob:; "
     "connect-src 'self'; font-src 'self'; object-src 'none'; base-uri 'none'; "
     "form-action 'self'; frame-ancestors 'none'"
 )

@@ -40,12 +40,33 @@ def _stop_job_cluster():
         runner.close()
 
 
-@schema.parametrize()
-@settings(
-    max_examples=int(os.environ.get("SCHEMATHESIS_EXAMPLES", "25")),
-    deadline=None,
-    suppress_health_check=list(HealthCheck),
-)
+@pytest.fixture(scope="module", autouse=True)
+def _one_worker_pool_for_the_module():
+    """Each operation's test runs the app's lifespan, whose end stops the solver workers:
+    they are kept for the whole module instead (one warm-up rather than one per operation)
+    and stopped at its end."""
+    pool = APP.state.pool
+    stop = pool.stop
+    pool.stop = lambda: None
+    yield
+    del pool.stop
+    stop()
+
+
+EXAMPLES = int(os.environ.get("SCHEMATHESIS_EXAMPLES", "25"))
+# A comparison runs every class at every budget until its time limit (seconds each): fewer examples.
+SLOW = ["compareAdversaries", "drawComparison"]
+
+
+@schema.exclude(operation_id=SLOW).parametrize()
+@settings(max_examples=EXAMPLES, deadline=None, suppress_health_check=list(HealthCheck))
 def test_api_conforms_to_its_schema(case):
-    APP.state.pool.start()  # each test's lifespan restarts the workers: wait until they are warm
+    APP.state.pool.start()  # the first test's lifespan starts the workers: wait until they are warm
+    case.call_and_validate()
+
+
+@schema.include(operation_id=SLOW).parametrize()
+@settings(max_examples=max(1, EXAMPLES // 3), deadline=None, suppress_health_check=list(HealthCheck))
+def test_the_comparison_conforms_to_its_schema(case):
+    APP.state.pool.start()
     case.call_and_validate()

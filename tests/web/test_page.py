@@ -291,3 +291,21 @@ def test_jumps_are_drawn_as_jumps_and_gamma_sat_is_marked(page):
     sat = page.request.get("/v1/saturation?alpha=1/2").json()
     assert page.locator("#curves-plot .sat[data-model=SI]").get_attribute("data-gamma") == sat["gamma_sat_si"]["exact"]
     assert page.locator("#curves-plot .sat[data-model=DI]").get_attribute("data-gamma") == sat["gamma_sat_di"]["exact"]
+
+
+def test_the_four_classes_are_compared_on_the_graph_as_the_api_answers(page, screenshots):
+    panel = _open(page, "graph")
+    _wait_idle(panel)
+    page.select_option("#graph-source", "ring")
+    page.fill("#graph-n", "8")
+    page.click("#graph-compare")
+    rows = page.locator("#graph-comparison table.compare tbody tr")
+    expect(rows).to_have_count(6, timeout=60_000)
+    body = {"alpha": "3/10", "graph": {"family": "ring", "n": 8}, "ties": "adversary", "points": 6, "samples": 100}
+    c = _post(page, "/v1/compare", {**body, "models": ["SI", "SU", "DU"]})
+    assert [rows.nth(i).get_attribute("data-order") for i in range(6)] == [p["order"] for p in c["points"]]
+    expect(page.locator("#graph-comparison .crossing")).to_have_text(
+        "SI and DU cross between γ = " + "; ".join(f"{a['exact']} and {b['exact']}" for a, b in c["crossings"])
+    )
+    expect(page.locator("#graph-comparison img.compare-figure")).to_be_visible()
+    panel.screenshot(path=str(screenshots / "desktop-graph-compare.png"))

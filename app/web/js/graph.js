@@ -2,6 +2,7 @@
 // POST /v1/worst-case (SI on the graph), or POST /v1/protect with K > 0; the attack drawn as SVG.
 
 import { api, badge, busy, clearErrors, el, facts, intOrText, isAbort, latest, showError } from "./api.js";
+import { setupCompare } from "./compare.js";
 import { clear, s } from "./plot.js";
 
 export const FAMILIES = {
@@ -133,6 +134,9 @@ export function setupGraph(panel, onAttack) {
     }
   }
   form.addEventListener("submit", (ev) => { ev.preventDefault(); solve(); });
+  setupCompare(panel, form, panel.querySelector("#graph-compare"), panel.querySelector("#graph-comparison"), () => ({
+    alpha: form.alpha.value.trim(), graph: graphBody(form), ties: form.ties.value, points: 6, samples: 100,
+    models: form.compare_di.checked ? ["SI", "DI", "SU", "DU"] : ["SI", "SU", "DU"] }));
   simulate.addEventListener("click", () => shown && onAttack(shown));
   form.source.value = "florentine";
   showParams();

@@ -81,7 +81,7 @@ def test_random_draws_are_seeded_subsets_of_the_placements(seed):
 
 
 @pytest.mark.parametrize("k", [1, 2])
-@pytest.mark.parametrize("n", [9, 12])
+@pytest.mark.parametrize("n", [9, 11])
 @pytest.mark.parametrize("alpha", [Fraction(1, 10), Fraction(1, 5), Fraction(3, 10), Fraction(1, 2)])
 def test_no_placement_on_a_k_ring_beats_theorem_2_1(k, n, alpha):
     """Theorem 2.1's value is the best case over allocations for the network: no placement
