@@ -16,7 +16,6 @@ graphs run the same policy by simulation (``simulate(graph=..., policy={"y_adver
 
 from __future__ import annotations
 
-import math
 import time
 from fractions import Fraction
 
@@ -26,7 +25,7 @@ from ..dynamic.evaluate import policy_potentials, state_welfare
 from ..dynamic.policy import DIPolicy, state_profile
 from ..read.graphs import Graph
 from .law import Draw, Tally
-from .static import placements
+from .static import placements, subsets_at_most
 
 __all__ = ["du_policy", "du_value", "du_draws", "du_label"]
 
@@ -68,7 +67,7 @@ def du_draws(
         eff, unique, code = du_value(graph, alpha, static, budget, ties)
         tally.add(eff, unique, (static, code))
         if time.perf_counter() > deadline:
-            return tally, exhaustive and len(tally.values) == math.comb(graph.n, size)
+            return tally, exhaustive and subsets_at_most(graph.n, size, len(tally.values))
     return tally, exhaustive
 
 

@@ -4,7 +4,8 @@ An SU adversary chooses how many adversaries to use, not where they go.  As in t
 Theorem 2.1 it uses y-adversaries only (an x-adversary only strengthens the efficient
 action), and a draw puts its B adversaries on B distinct agents chosen uniformly at random.
 A draw is a static placement, so its stochastically stable states are the maximizers of the
-potential φ(·;S), found exactly by one minimum cut (:mod:`solvers.graph.validate.mincut`).
+potential φ(·;S), found exactly by one minimum cut (:mod:`solvers.graph.validate.mincut`),
+or on a forest by a linear recursion (:mod:`solvers.graph.validate.forest`).
 Its η is the least efficiency among them under the ``adversary`` tie rule and the greatest
 under ``strict`` (a tie goes to the system; a lexicographic cut finds that maximizer).
 
@@ -16,7 +17,6 @@ exact.
 
 from __future__ import annotations
 
-import math
 import time
 from fractions import Fraction
 from itertools import combinations
@@ -25,27 +25,45 @@ from typing import Iterator
 import numpy as np
 
 from ..read.graphs import Graph
+from ..exact.forest import is_forest
+from ..validate.forest import RootedArrays, fits_int64, forest_stability, rooted_arrays
 from ..validate.mincut import best_maximizer, graph_static_stability, profile_welfare
 from .law import Draw, Tally
 
-__all__ = ["placements", "su_value", "su_draws", "su_label"]
+__all__ = ["placements", "subsets_at_most", "su_value", "su_draws", "su_label"]
+
+
+def subsets_at_most(n: int, size: int, limit: int) -> bool:
+    """Are there at most ``limit`` subsets of ``size`` of n agents?  (C(n, k) built up factor
+    by factor, stopped once past ``limit``: C(10⁶, 5·10⁵) is never computed.)"""
+    k, count = min(size, n - size), 1
+    for i in range(k):
+        count = count * (n - i) // (i + 1)
+        if count > limit:
+            return False
+    return count <= limit
 
 
 def placements(n: int, budget: int, samples: int, seed: int) -> tuple[Iterator[np.ndarray], bool]:
     """(the drawn sets of agents, exhaustive): every B-subset once when there are at most
     ``samples`` of them, else ``samples`` uniform B-subsets from ``default_rng(seed)``."""
-    if math.comb(n, budget) <= samples:
+    if subsets_at_most(n, budget, samples):
         return (np.array(c, dtype=np.int64) for c in combinations(range(n), budget)), True
     rng = np.random.default_rng(seed)
     return (np.sort(rng.choice(n, size=budget, replace=False)) for _ in range(samples)), False
 
 
-def su_value(graph: Graph, alpha: Fraction, agents: np.ndarray, ties: str) -> tuple[Fraction, bool, np.ndarray]:
+def su_value(
+    graph: Graph, alpha: Fraction, agents: np.ndarray, ties: str, forest: RootedArrays | None = None
+) -> tuple[Fraction, bool, np.ndarray]:
     """(η, unique, the stable state read, 1 = x) of y-adversaries on ``agents`` (indices),
-    exactly (module docstring)."""
+    exactly (module docstring); on a forest (``forest``: its rooted arrays) by the linear
+    recursion of :mod:`solvers.graph.validate.forest` instead of a cut."""
     sx = np.zeros(graph.n, dtype=np.int64)
     sy = np.zeros(graph.n, dtype=np.int64)
     sy[agents] = 1
+    if forest is not None:
+        return forest_stability(graph, forest, alpha, sx, sy, ties)
     st = graph_static_stability(graph, alpha, sx, sy)
     if ties == "strict" and not st.unique:
         b = best_maximizer(graph, alpha, sx, sy)
@@ -59,12 +77,13 @@ def su_draws(
     """The draws made before ``deadline`` (``time.perf_counter()``; at least one), and
     whether they enumerate every placement."""
     sets, exhaustive = placements(graph.n, budget, samples, seed)
+    forest = rooted_arrays(graph) if is_forest(graph) and fits_int64(graph, alpha) else None
     tally = Tally()
     for agents in sets:
-        eff, unique, b = su_value(graph, alpha, agents, ties)
+        eff, unique, b = su_value(graph, alpha, agents, ties, forest)
         tally.add(eff, unique, (agents, b))
         if time.perf_counter() > deadline:
-            return tally, exhaustive and len(tally.values) == math.comb(graph.n, budget)
+            return tally, exhaustive and subsets_at_most(graph.n, budget, len(tally.values))
     return tally, exhaustive
 
 

@@ -149,3 +149,28 @@ def test_bad_input_names_its_field(kwargs, field):
     with pytest.raises(InvalidInput) as err:
         uninformed(args.pop("model"), **args)
     assert err.value.field == field
+
+
+@pytest.mark.parametrize("n", [1, 5, 12, 30])
+def test_counting_placements_stops_early_and_agrees_with_the_binomial(n):
+    from solvers.graph.uninformed.static import subsets_at_most
+
+    for size in range(n + 1):
+        for limit in (0, 1, 7, 100, 10**6):
+            assert subsets_at_most(n, size, limit) == (math.comb(n, size) <= limit)
+    assert not subsets_at_most(10**6, 5 * 10**5, 10**5)  # answered without the 300 000-digit binomial
+
+
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+@pytest.mark.parametrize("seed", range(6))
+def test_on_a_forest_the_recursion_gives_the_law_the_cut_gives(seed, ties, monkeypatch):
+    import solvers.graph.uninformed.static as static
+
+    G = nx.random_labeled_tree(60, seed=seed)
+    kwargs = dict(alpha=ALPHAS[seed % len(ALPHAS)], graph=G, budget=10 + 7 * seed, ties=ties, samples=40, seed=seed)
+    fast = uninformed("SU", **kwargs).law
+    monkeypatch.setattr(static, "is_forest", lambda graph: False)
+    slow = uninformed("SU", **kwargs).law
+    assert (fast.mean, fast.quantiles, fast.unique_share) == (slow.mean, slow.quantiles, slow.unique_share)
+    for a, b in ((fast.worst, slow.worst), (fast.best, slow.best)):  # the same draws (a tied profile may differ)
+        assert (a.y_adversaries, a.efficiency, a.unique) == (b.y_adversaries, b.efficiency, b.unique)
