@@ -182,7 +182,11 @@ def _simulate_graph(body: SimulateRequest, lim: Limits) -> dict:
         payload["attack"] = {"gamma": gamma_text(body.attack.gamma, "attack.gamma"), "ties": body.attack.ties}
     else:
         assert body.policy is not None  # exactly one of attack and policy (prepare_simulate)
-        if body.policy.kind != "static":
-            raise InvalidInput("policy.kind", "on a graph only static placements are simulated")
+        if body.policy.kind not in ("static", "random-uninformed"):
+            raise InvalidInput(
+                "policy.kind", "on a graph static placements and random-uninformed (DU's policy) are simulated"
+            )
         payload["policy"] = {"x_adversaries": body.policy.x_adversaries, "y_adversaries": body.policy.y_adversaries}
+        if body.policy.kind == "random-uninformed":
+            payload["policy"]["random_adversaries"] = body.policy.random_count
     return payload

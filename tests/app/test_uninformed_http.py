@@ -76,3 +76,24 @@ def test_compare_over_http_is_the_library_comparison(client):
 def test_bad_compare_requests_name_the_field(client, body, field):
     r = client.post("/v1/compare", json=body)
     assert r.status_code == 422 and r.json()["errors"][0]["field"] == field, r.text
+
+
+def test_du_by_simulation_over_http_is_the_library_run(client):
+    from solvers import simulate
+
+    policy = {"kind": "random-uninformed", "y_adversaries": [0, 5], "random_count": 1}
+    body = {"alpha": "1/5", "beta": 2, "steps": 20000, "replicas": 2, "seed": 3, "initial": "all-x"}
+    r = client.post("/v1/simulate", json={**body, "graph": {"family": "ring", "n": 12}, "policy": policy})
+    assert r.status_code == 200, r.text
+    lib = simulate(
+        alpha="1/5",
+        beta=2,
+        graph=nx.cycle_graph(12),
+        policy={"y_adversaries": [0, 5], "random_adversaries": 1},
+        steps=20000,
+        replicas=2,
+        seed=3,
+        initial="all-x",
+    )
+    sim = r.json()["simulation"]
+    assert sim["flips"] == lib.flips and sim["mean_efficiency"] == lib.mean_efficiency
