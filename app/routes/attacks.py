@@ -186,7 +186,8 @@ def _simulate_graph(body: SimulateRequest, lim: Limits) -> dict:
             raise InvalidInput(
                 "policy.kind", "on a graph static placements and random-uninformed (DU's policy) are simulated"
             )
-        payload["policy"] = {"x_adversaries": body.policy.x_adversaries, "y_adversaries": body.policy.y_adversaries}
+        placement: dict = {"x_adversaries": body.policy.x_adversaries, "y_adversaries": body.policy.y_adversaries}
         if body.policy.kind == "random-uninformed":
-            payload["policy"]["random_adversaries"] = body.policy.random_count
+            placement["random_adversaries"] = body.policy.random_count
+        payload["policy"] = placement
     return payload

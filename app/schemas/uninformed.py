@@ -146,7 +146,7 @@ class ComparePointOut(BaseModel):
     gamma: RationalOut = _d("γ")
     budget: int = _f("B = ⌊γ|N|⌋", 2)
     si: ClassValueOut = _d("the informed static adversary")
-    di: ClassValueOut = _d("the informed dynamic adversary (graphs of at most 10 agents)")
+    di: ClassValueOut = _d("the informed dynamic adversary (exact on at most 10 agents, an interval on 11–16)")
     su: ClassValueOut = _d("the uninformed static adversary")
     du: ClassValueOut = _d("the uninformed dynamic adversary (graphs of at most 16 agents)")
     order: str = _f(

@@ -7,7 +7,8 @@ side by side on the user's graph along the budget:
 
 - **SI**: the worst case (:func:`solvers.api.worst_case`), proven or an interval.
 - **DI**: the exact worst case over every stationary policy, on graphs of at most 10 agents
-  (:mod:`solvers.graph.dynamic`); not available beyond.
+  (:mod:`solvers.graph.dynamic`); on 11–16 agents an interval whose upper end a built policy
+  achieves; not available beyond.
 - **SU**, **DU**: the mean η over the uninformed adversary's random placements, each draw
   exact (:mod:`solvers.graph.uninformed`): the expected damage, with its confidence interval
   (the exact expectation when every placement is enumerated); DU on at most 16 agents.
@@ -28,7 +29,6 @@ from fractions import Fraction
 from ..defaults import DEFAULT_COMPARE_POINTS
 from ..errors import InvalidInput
 from .api import GraphInfo
-from .dynamic.search import MAX_SEARCH_AGENTS
 from .dynamic.policy import MAX_DI_AGENTS
 from .read.graphs import Graph, parse_graph
 
@@ -82,10 +82,8 @@ _LATE = ClassValue(None, None, False, None, "not computed: the time limit was re
 def _informed(model: str, alpha, budget: int, g: Graph, ties: str, seconds: float) -> ClassValue:
     from ..api import worst_case
 
-    if model == "DI" and g.n > MAX_SEARCH_AGENTS:
-        return ClassValue(
-            None, None, False, None, f"the exact DI search takes graphs of at most {MAX_SEARCH_AGENTS} agents"
-        )
+    if model == "DI" and g.n > MAX_DI_AGENTS:
+        return ClassValue(None, None, False, None, f"DI is searched on graphs of at most {MAX_DI_AGENTS} agents")
     wc = worst_case(model, alpha=alpha, budget=budget, graph=g, ties=ties, time_limit=max(seconds, 0.2))
     lower = wc.efficiency if wc.proven else wc.lower_bound
     return ClassValue(wc.efficiency, lower, wc.proven, None, "" if wc.proven else "not proven: [lower, efficiency]")
@@ -196,7 +194,7 @@ def compare(
         out.append(ComparisonPoint(gam, b, si, di, su, du, _order(si, du)))
     decided = [p for p in out if p.order in ("information", "sophistication")]
     crossings = tuple((p.gamma, q.gamma) for p, q in zip(decided, decided[1:]) if p.order != q.order)
-    note = "" if g.n <= MAX_DI_AGENTS else "DU (and DI beyond 10 agents) is not available on a graph this large"
+    note = "" if g.n <= MAX_DI_AGENTS else f"DI and DU are not available on a graph of more than {MAX_DI_AGENTS} agents"
     return Comparison(
         GraphInfo(g.name, g.n, g.m, g.labels, g.weighted), a, ties, samples, seed, tuple(out), crossings, note
     )

@@ -9,7 +9,7 @@ from ...certificate import Certificate, Status
 from ...errors import InvalidInput
 from ..api import GraphInfo, graph_budget, with_weight_note
 from ..read.graphs import Graph
-from .policy import DIPolicy
+from .policy import MAX_DI_AGENTS, DIPolicy
 from .search import MAX_SEARCH_AGENTS, di_search
 
 __all__ = ["DynamicAttack", "di_worst_case_fields"]
@@ -40,11 +40,11 @@ def di_worst_case_fields(
 ) -> dict:
     if method not in ("auto", "exact"):
         raise InvalidInput("method", f"DI on a graph is searched exactly (auto or exact), got {method!r}")
-    if graph.n > MAX_SEARCH_AGENTS:
+    if graph.n > MAX_DI_AGENTS:
         raise InvalidInput(
             "graph",
-            f"the exact DI worst case is searched on graphs of at most {MAX_SEARCH_AGENTS} agents, got {graph.n}; "
-            "a given DI policy is evaluated on up to 16 (validate with policy={'table': ...})",
+            f"DI on a graph is searched exactly on at most {MAX_SEARCH_AGENTS} agents and answered by built "
+            f"policies, judged exactly, on at most {MAX_DI_AGENTS}; got {graph.n}",
         )
     gam, b = graph_budget(gamma, budget, graph)
     found = di_search(graph, alpha, b, ties=ties, randomized=randomized, time_limit=time_limit)
@@ -53,7 +53,13 @@ def di_worst_case_fields(
         "di-search", status, (), 0.0, 0, found.cut_rounds, 0.0, found.seconds, "", None, found.lower_bound
     )
     note = ""
-    if not found.proven:
+    if not found.proven and graph.n > MAX_SEARCH_AGENTS:
+        note = (
+            f"NOT PROVEN: beyond the exact search ({MAX_SEARCH_AGENTS} agents) the answer is achieved by the better of "
+            "the static worst case and the frontier policy built for the graph, each evaluated exactly (an upper "
+            f"bound); proven lower bound, from the targets no policy can hold: {found.lower_bound}"
+        )
+    elif not found.proven:
         note = (
             f"NOT PROVEN: the DI search stopped at its time limit; the policy shown is the best found (evaluated "
             f"exactly), its efficiency an upper bound; proven lower bound: {found.lower_bound}"

@@ -39,7 +39,7 @@ from .cuts import least_tree
 from .evaluate import MAX_CLASSES, evaluate_policy, state_welfare
 from .levels import Levels, move_levels, policy_from_levels
 from .master import Master
-from .policy import DIPolicy, state_profile
+from .policy import MAX_DI_AGENTS, DIPolicy, state_profile
 
 __all__ = ["MAX_SEARCH_AGENTS", "DISearch", "di_search"]
 
@@ -174,7 +174,9 @@ def _decide(levels: Levels, t: int, budget: int, randomized: bool, strict: bool,
     master = Master(levels, t, budget, randomized, thr)
     for root, succ in pool.trees:
         if root != t:
-            master.add_cut(succ)
+            master.add_cut(succ)  # a dense row (the tree cost C over every move): milliseconds each
+            if time.perf_counter() > deadline:
+                return False, 0
     rounds = 0
     while True:
         status, lam, defend, attack, succ, cost = master.solve(deadline - time.perf_counter())
@@ -201,6 +203,8 @@ def _decide(levels: Levels, t: int, budget: int, randomized: bool, strict: bool,
                         if root != t:
                             master.add_cut(succ)
                             added += 1
+                    if time.perf_counter() > deadline:
+                        return False, rounds
         if not added:
             raise RuntimeError("DI search: a candidate failed its exact check but gave no new cut")
 
@@ -208,11 +212,13 @@ def _decide(levels: Levels, t: int, budget: int, randomized: bool, strict: bool,
 def di_search(
     graph: Graph, alpha: Fraction, budget: int, *, ties: str, randomized: bool, time_limit: float
 ) -> DISearch:
-    """The module docstring's search (arguments checked by the caller)."""
-    if graph.n > MAX_SEARCH_AGENTS:
-        raise InvalidInput(
-            "graph", f"the exact DI worst case is searched on graphs of at most {MAX_SEARCH_AGENTS} agents"
-        )
+    """The module docstring's search (arguments checked by the caller).  Past
+    :data:`MAX_SEARCH_AGENTS` (up to :data:`~.policy.MAX_DI_AGENTS`) only the quick test
+    decides targets: the answer is the better starting policy, proven when no target below
+    it survives the test, else an interval whose lower end is the first target it leaves."""
+    if graph.n > MAX_DI_AGENTS:
+        raise InvalidInput("graph", f"DI policies are evaluated on graphs of at most {MAX_DI_AGENTS} agents")
+    exact = graph.n <= MAX_SEARCH_AGENTS
     start = time.perf_counter()
     deadline = start + time_limit
     total = (alpha.numerator + alpha.denominator) * int(graph.edge_weights.sum())
@@ -234,15 +240,20 @@ def di_search(
         static = policy is si_policy
         return DISearch(eta, bound, eta == bound, profile, policy, static, si_eta, decided, rounds, seconds)
 
-    pool = _Pool(graph)
+    pool = _Pool(graph) if exact else None
     done: set[int] = set()
     for t in order:
         if t in done:
             continue
         if impossible(levels, t, budget, ties == "strict"):
             decided += 1
-            done.update(int(m[t]) for m in pool.maps)
+            if pool is not None:
+                done.update(int(m[t]) for m in pool.maps)
+            if time.perf_counter() > deadline:  # t is ruled out: its welfare bounds every target left
+                return result(best_eta, Fraction(int(welfare[t]), total), best_profile, best_policy)
             continue
+        if pool is None:  # beyond the exact search: t is the first target the quick test leaves
+            return result(best_eta, Fraction(int(welfare[t]), total), best_profile, best_policy)
         found, r = _decide(levels, t, budget, randomized, ties == "strict", deadline, pool)
         rounds += r
         if found is False:

@@ -51,7 +51,7 @@ def test_the_time_limit_leaves_later_classes_out_and_says_so():
     late = [p for p in c.points if p.su.efficiency is None]
     assert late and all("time limit" in p.su.note for p in late)
     assert all(p.order == "undecided" for p in c.points)  # DU is not available on 30 agents
-    assert "DU" in c.note
+    assert "DU" in c.note and "16" in c.note
 
 
 def test_the_figure_draws_every_class(ring8):

@@ -122,7 +122,7 @@ def test_targets_the_quick_test_rules_out_are_ruled_out_by_the_search(G, alpha, 
 @pytest.mark.parametrize(
     "kwargs, field",
     [
-        (dict(graph={"family": "ring", "n": 11}), "graph"),
+        (dict(graph={"family": "ring", "n": 17}), "graph"),
         (dict(method="milp"), "method"),
         (dict(protected=["a"]), "protected"),
         (dict(randomized="yes"), "randomized"),
@@ -162,3 +162,31 @@ def test_a_search_stopped_by_its_time_limit_answers_a_proven_interval():
     g = parse_graph({"family": "ring", "n": 6})
     v = evaluate_policy(g, Fraction(1, 2), DIPolicy.from_table(g, wc.dynamic.table, 1), wc.dynamic.profile)
     assert v.target_stable and v.efficiency == wc.efficiency and "NOT PROVEN" in wc.note
+
+
+def test_beyond_the_exact_search_a_built_policy_answers_with_a_proven_interval():
+    """A 12-ring (past the exact search's 10 agents): the frontier policy holds all-y with three
+    adversaries (the static worst case cannot), judged exactly; the lower bound is the first
+    target the quick test leaves, and every target below it is one no policy can hold."""
+    G = nx.cycle_graph(12)
+    wc = worst_case("DI", alpha="3/10", budget=3, graph=G, ties="strict", time_limit=60)
+    g = parse_graph(G)
+    assert not wc.proven and wc.efficiency == Fraction(10, 13) and wc.dynamic.si_efficiency == 1
+    assert wc.lower_bound is not None and wc.lower_bound < wc.efficiency and "beyond the exact search" in wc.note
+    v = evaluate_policy(g, Fraction(3, 10), DIPolicy.from_table(g, wc.dynamic.table, 3), wc.dynamic.profile)
+    assert v.target_stable and v.target_unique and v.efficiency == wc.efficiency
+    lv, total = move_levels(g, Fraction(3, 10)), 13 * 12
+    welfare = state_welfare(g, Fraction(3, 10), np.arange(1 << 12))
+    below = np.flatnonzero(welfare < wc.lower_bound * total)
+    assert below.size and all(impossible(lv, int(t), 3, True) for t in below)
+
+
+def test_a_di_search_keeps_its_time_limit_while_it_adds_cuts():
+    """The Petersen graph's 120 automorphisms multiply the shared cuts (dense rows): the
+    limit is checked between them: 3 s took about 4 s, and 24 s before the check (the bound
+    here is generous, for a busy machine)."""
+    import time
+
+    start = time.perf_counter()
+    wc = worst_case("DI", alpha="1/2", budget=1, graph=nx.petersen_graph(), time_limit=3)
+    assert time.perf_counter() - start < 12 and wc.lower_bound <= wc.efficiency
