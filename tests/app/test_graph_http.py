@@ -40,7 +40,7 @@ def test_a_family_graph_equals_the_ring_solver(client):
     "body, field",
     [
         ({"model": "SU", "alpha": "1/2", "gamma": "1/2", "graph": SQUARE}, "model"),
-        ({"model": "DI", "alpha": "1/2", "gamma": "1/2", "graph": {"family": "ring", "n": 11}}, "graph"),
+        ({"model": "DI", "alpha": "1/2", "gamma": "1/2", "graph": {"family": "ring", "n": 17}}, "graph"),
         ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {"family": "ring", "n": 10**6}}, "graph"),
         ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {"edges": [[1, 1]]}}, "graph.edges[0]"),
         ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {"family": "ring"}}, "graph.n"),
