@@ -26,6 +26,7 @@ __all__ = [
     "field_message",
     "install_error_handlers",
     "PROBLEM_RESPONSES",
+    "picture_response",
 ]
 
 PROBLEM = "application/problem+json"
@@ -162,3 +163,11 @@ PROBLEM_RESPONSES: dict[int | str, dict[str, Any]] = {
     },
     504: {"description": "The solve ran past the time limit and was stopped", **_PROBLEM_SCHEMA},
 }
+
+
+def picture_response(description: str) -> dict:
+    """The 200 response of a route that answers a picture in its path's format (png, svg, pdf)."""
+    from solvers.ring.figure import FORMATS
+
+    binary = {"schema": {"type": "string", "format": "binary"}}
+    return {"content": {media: binary for media in FORMATS.values()}, "description": description}

@@ -13,7 +13,7 @@ from solvers.cost import figure_seconds
 from solvers.ring.figure import FORMATS, MODEL_NAMES
 
 from ..dispatch import alpha_text, check_ring, graph_spec, refuse_if_too_long, run_job, sync_limits
-from ..errors import PROBLEM_RESPONSES
+from ..errors import PROBLEM_RESPONSES, picture_response
 from ..schemas.figures import FigureDataResponse, LayoutRequest, LayoutResponse
 from ..schemas.requests import AttackFigureRequest
 
@@ -61,10 +61,7 @@ def _figure_payload(
     response_class=Response,
     summary="Figure 1: worst-case efficiency against γ",
     responses={
-        200: {
-            "content": {media: {"schema": {"type": "string", "format": "binary"}} for media in FORMATS.values()},
-            "description": "The figure in the format of the path's suffix",
-        },
+        200: picture_response("The figure in the format of the path's suffix"),
         **PROBLEM_RESPONSES,
     },
 )
@@ -117,10 +114,7 @@ async def get_figure_data(
     response_class=Response,
     summary="A picture of a static attack on a graph",
     responses={
-        200: {
-            "content": {media: {"schema": {"type": "string", "format": "binary"}} for media in FORMATS.values()},
-            "description": "Agents coloured by action, adversaries drawn beside the agents they influence",
-        },
+        200: picture_response("Agents coloured by action, adversaries drawn beside the agents they influence"),
         **PROBLEM_RESPONSES,
     },
 )

@@ -24,7 +24,7 @@ from solvers.sweep.rows import flat_row, json_record, plot_rows, rows_csv, rows_
 from solvers.sweep.spec import Case, case_field, expand
 
 from ..dispatch import Limits, Prepared
-from ..errors import PROBLEM_RESPONSES, field_message, field_path
+from ..errors import PROBLEM_RESPONSES, picture_response, field_message, field_path
 from ..schemas.jobs import JobList, JobRequest, JobResponse, JobResults
 from ..schemas.protect import ProtectionCurveRequest, ProtectRequest
 from ..schemas.uninformed import CompareRequest, UninformedRequest
@@ -240,10 +240,7 @@ async def get_results(
     response_class=Response,
     summary="A job's results plotted: one column against another, a line per value of a third",
     responses={
-        200: {
-            "content": {media: {"schema": {"type": "string", "format": "binary"}} for media in FORMATS.values()},
-            "description": "The figure",
-        },
+        200: picture_response("The figure"),
         404: _NOT_FOUND,
         **PROBLEM_RESPONSES,
     },

@@ -21,7 +21,7 @@ from ..dispatch import (
     search_seconds,
     sync_limits,
 )
-from ..errors import PROBLEM_RESPONSES
+from ..errors import PROBLEM_RESPONSES, picture_response
 from ..schemas.protect import ProtectionCurveRequest, ProtectionCurveResponse, ProtectionResponse, ProtectRequest
 
 router = APIRouter(prefix="/v1", tags=["protection"])
@@ -89,10 +89,7 @@ async def post_protection_curve(body: ProtectionCurveRequest, request: Request) 
     response_class=Response,
     summary="V(K) against K, drawn",
     responses={
-        200: {
-            "content": {media: {"schema": {"type": "string", "format": "binary"}} for media in FORMATS.values()},
-            "description": "The price of protection with V(0) and 1 marked; an unproven K as its interval",
-        },
+        200: picture_response("The price of protection with V(0) and 1 marked; an unproven K as its interval"),
         **PROBLEM_RESPONSES,
     },
 )

@@ -24,7 +24,7 @@ from ..dispatch import (
     search_seconds,
     sync_limits,
 )
-from ..errors import PROBLEM_RESPONSES
+from ..errors import PROBLEM_RESPONSES, picture_response
 from ..schemas.uninformed import CompareRequest, CompareResponse, UninformedRequest, UninformedResponse
 
 router = APIRouter(prefix="/v1", tags=["uninformed"])
@@ -98,10 +98,9 @@ async def post_compare(body: CompareRequest, request: Request) -> dict:
     response_class=Response,
     summary="The four adversary classes on one graph against γ, drawn",
     responses={
-        200: {
-            "content": {media: {"schema": {"type": "string", "format": "binary"}} for media in FORMATS.values()},
-            "description": "SI, DI, SU and DU against γ; unproven worst cases as intervals, means with their intervals",
-        },
+        200: picture_response(
+            "SI, DI, SU and DU against γ; unproven worst cases as intervals, means with their intervals"
+        ),
         **PROBLEM_RESPONSES,
     },
 )

@@ -16,7 +16,6 @@ graphs run the same policy by simulation (``simulate(graph=..., policy={"y_adver
 
 from __future__ import annotations
 
-import time
 from fractions import Fraction
 
 import numpy as np
@@ -25,7 +24,7 @@ from ..dynamic.evaluate import policy_potentials, state_welfare
 from ..dynamic.policy import DIPolicy, state_profile
 from ..read.graphs import Graph
 from .law import Draw, Tally
-from .static import placements, subsets_at_most
+from .static import tally_sets
 
 __all__ = ["du_policy", "du_value", "du_draws", "du_label"]
 
@@ -61,14 +60,9 @@ def du_draws(
     """The draws of T (B − 1 agents) made before ``deadline`` (at least one), and whether
     they enumerate every set."""
     size = max(budget - 1, 0)
-    sets, exhaustive = placements(graph.n, size, samples, seed)
-    tally = Tally()
-    for static in sets:
-        eff, unique, code = du_value(graph, alpha, static, budget, ties)
-        tally.add(eff, unique, (static, code))
-        if time.perf_counter() > deadline:
-            return tally, exhaustive and subsets_at_most(graph.n, size, len(tally.values))
-    return tally, exhaustive
+    return tally_sets(
+        graph.n, size, samples, seed, deadline, lambda static: du_value(graph, alpha, static, budget, ties)
+    )
 
 
 def du_label(graph: Graph):

@@ -30,7 +30,7 @@ from ..validate.forest import RootedArrays, fits_int64, forest_stability, rooted
 from ..validate.mincut import best_maximizer, graph_static_stability, profile_welfare
 from .law import Draw, Tally
 
-__all__ = ["placements", "subsets_at_most", "su_value", "su_draws", "su_label"]
+__all__ = ["placements", "subsets_at_most", "tally_sets", "su_value", "su_draws", "su_label"]
 
 
 def subsets_at_most(n: int, size: int, limit: int) -> bool:
@@ -76,14 +76,23 @@ def su_draws(
 ) -> tuple[Tally, bool]:
     """The draws made before ``deadline`` (``time.perf_counter()``; at least one), and
     whether they enumerate every placement."""
-    sets, exhaustive = placements(graph.n, budget, samples, seed)
     forest = rooted_arrays(graph) if is_forest(graph) and fits_int64(graph, alpha) else None
+    return tally_sets(
+        graph.n, budget, samples, seed, deadline, lambda agents: su_value(graph, alpha, agents, ties, forest)
+    )
+
+
+def tally_sets(n: int, size: int, samples: int, seed: int, deadline: float, value) -> tuple[Tally, bool]:
+    """``value(agents)`` = (η, unique, raw) tallied over the sets of :func:`placements` made
+    before ``deadline`` (at least one; a draw's raw data is (agents, raw)), and whether they
+    enumerate every set."""
+    sets, exhaustive = placements(n, size, samples, seed)
     tally = Tally()
     for agents in sets:
-        eff, unique, b = su_value(graph, alpha, agents, ties, forest)
-        tally.add(eff, unique, (agents, b))
+        eff, unique, raw = value(agents)
+        tally.add(eff, unique, (agents, raw))
         if time.perf_counter() > deadline:
-            return tally, exhaustive and subsets_at_most(graph.n, budget, len(tally.values))
+            return tally, exhaustive and subsets_at_most(n, size, len(tally.values))
     return tally, exhaustive
 
 
