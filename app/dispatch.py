@@ -111,6 +111,20 @@ def search_seconds(lim: Limits, time_limit: float, *, reserve: float = 0.0) -> f
     return max(min(time_limit, lim.timeout_s - margin) - reserve, 0.25 * time_limit)
 
 
+def graph_search_payload(body, lim: Limits, *, agents_limit: str = "max_graph_agents", reserve: float = 0.0) -> dict:
+    """The worker payload of a search on a graph (protection, the uninformed law, the
+    comparison): the body's fields with α and γ normalized, the graph checked against
+    ``agents_limit`` and the time limit capped and ended early (:func:`search_seconds`)."""
+    cap_time_limit(body, lim)
+    payload = body.model_dump(exclude={"graph"})
+    payload["alpha"] = alpha_text(lim, body.alpha)
+    if "gamma" in payload:
+        payload["gamma"] = None if body.gamma is None else gamma_text(body.gamma)
+    payload["graph"] = graph_spec(lim, body.graph, agents_limit=agents_limit)
+    payload["time_limit"] = search_seconds(lim, body.time_limit, reserve=reserve)
+    return payload
+
+
 def check_ring(lim: Limits, n: int | None, field: str = "n") -> None:
     most = lim.settings.max_ring_n
     if n is not None and n > most:

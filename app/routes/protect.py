@@ -9,16 +9,12 @@ from fastapi import APIRouter, Path, Request, Response
 from solvers.ring.figure import FORMATS
 
 from ..dispatch import (
+    graph_search_payload,
     RENDER_RESERVE_S,
     Limits,
     Prepared,
-    alpha_text,
-    cap_time_limit,
-    gamma_text,
-    graph_spec,
     run_job,
     run_prepared,
-    search_seconds,
     sync_limits,
 )
 from ..errors import PROBLEM_RESPONSES, picture_response
@@ -30,13 +26,7 @@ __all__ = ["router", "prepare_protect", "prepare_protection_curve"]
 
 
 def _payload(body, lim: Limits, reserve: float = 0.0) -> dict:
-    cap_time_limit(body, lim)
-    payload = body.model_dump(exclude={"graph"})
-    payload["alpha"] = alpha_text(lim, body.alpha)
-    payload["gamma"] = None if body.gamma is None else gamma_text(body.gamma)
-    payload["graph"] = graph_spec(lim, body.graph, agents_limit="max_graph_milp_agents")
-    payload["time_limit"] = search_seconds(lim, body.time_limit, reserve=reserve)
-    return payload
+    return graph_search_payload(body, lim, agents_limit="max_graph_milp_agents", reserve=reserve)
 
 
 def prepare_protect(body: ProtectRequest, lim: Limits) -> Prepared:

@@ -12,16 +12,13 @@ from solvers.defaults import DEFAULT_COMPARE_POINTS
 from solvers.ring.figure import FORMATS
 
 from ..dispatch import (
+    graph_search_payload,
     Limits,
     Prepared,
-    alpha_text,
-    cap_time_limit,
     gamma_text,
-    graph_spec,
     refuse_if_too_long,
     run_job,
     run_prepared,
-    search_seconds,
     sync_limits,
 )
 from ..errors import PROBLEM_RESPONSES, picture_response
@@ -33,13 +30,8 @@ __all__ = ["router", "prepare_uninformed", "prepare_compare"]
 
 
 def prepare_uninformed(body: UninformedRequest, lim: Limits) -> Prepared:
-    cap_time_limit(body, lim)
-    payload = body.model_dump(exclude={"graph"})
-    payload["alpha"] = alpha_text(lim, body.alpha)
-    payload["gamma"] = None if body.gamma is None else gamma_text(body.gamma)
+    payload = graph_search_payload(body, lim)
     payload["confidence"] = str(body.confidence)
-    payload["graph"] = graph_spec(lim, body.graph)
-    payload["time_limit"] = search_seconds(lim, body.time_limit)
     return Prepared("uninformed", payload, payload["time_limit"], keep=lambda r: r["complete"])
 
 
@@ -66,14 +58,10 @@ than the request time limit allows are refused up front."""
 
 
 def prepare_compare(body: CompareRequest, lim: Limits) -> Prepared:
-    cap_time_limit(body, lim)
-    payload = body.model_dump(exclude={"graph"})
-    payload["alpha"] = alpha_text(lim, body.alpha)
+    payload = graph_search_payload(body, lim, agents_limit="max_graph_milp_agents", reserve=0.5)
     payload["gammas"] = None if body.gammas is None else [gamma_text(g) for g in body.gammas]
     if body.gammas is None and body.points is None:
         payload["points"] = DEFAULT_COMPARE_POINTS
-    payload["graph"] = graph_spec(lim, body.graph, agents_limit="max_graph_milp_agents")
-    payload["time_limit"] = search_seconds(lim, body.time_limit, reserve=0.5)
     budgets = len(body.gammas) if body.gammas is not None else payload["points"]
     refuse_if_too_long(lim, COMPARE_SECONDS_PER_BUDGET * budgets, "points")
     return Prepared("compare", payload, payload["time_limit"])
