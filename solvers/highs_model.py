@@ -10,7 +10,6 @@ with ``mip_rel_gap = 0``; objectives are integer-valued, so ``mip_abs_gap = 1/2`
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass
 
 import highspy
@@ -20,6 +19,7 @@ from pyomo.repn import generate_standard_repn
 
 from .certificate import Status, status_from_highs
 from .highs_banner import silence_highs_banner
+from .highs_run import run_highs
 
 __all__ = ["MAX_EXACT_COEFFICIENT", "HighsSolve", "HighsModel", "silence_highs_banner"]
 
@@ -89,10 +89,7 @@ class HighsModel:
         names = [v.name for v in self.columns]
         vec = np.array([float(costs.get(name, 0)) for name in names])
         self.highs.changeColsCost(len(names), np.arange(len(names), dtype=np.int32), vec)
-        self.highs.setOptionValue("time_limit", max(float(time_limit), 1e-6))
-        start = time.perf_counter()
-        self.highs.run()
-        seconds = time.perf_counter() - start
+        seconds = run_highs(self.highs, time_limit)
         status = status_from_highs(self.highs.getModelStatus())
         info = self.highs.getInfo()
         values = {}

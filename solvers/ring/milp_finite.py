@@ -30,6 +30,7 @@ from ..certificate import Certificate, Status, status_from_highs
 from ..errors import SolverFailure
 from .finite import FiniteWorstCase, all_y_option, dynamic_budget, single_pair_option
 from ..highs_banner import silence_highs_banner
+from ..highs_run import run_highs
 from .segments import feasible_pattern_cost, x_segment_cost, y_segment_cost
 
 __all__ = ["solve_finite"]
@@ -100,9 +101,7 @@ def _segments_ilp(model, alpha, ties, n, avail, time_limit):
     if avail < 0 or not len(xr) or not len(yr) or xr[0, 0] + yr[0, 0] > n:
         return Status.INFEASIBLE, 0.0, 0, 0.0, None
     h = _highs(*_matrices(xr, yr, n, avail, alpha), time_limit)  # z = [k_x, L_x, k_y, L_y]
-    start = time.perf_counter()
-    h.run()
-    seconds = time.perf_counter() - start
+    seconds = run_highs(h, time_limit)
     status = status_from_highs(h.getModelStatus())
     info = h.getInfo()
     gap = float(info.mip_gap) if status is Status.OPTIMAL else float("inf")

@@ -28,6 +28,7 @@ import highspy
 import numpy as np
 
 from ...highs_banner import silence_highs_banner
+from ...highs_run import run_highs
 from .levels import Levels
 
 __all__ = ["Master"]
@@ -139,8 +140,7 @@ class Master:
     def solve(self, time_limit: float):
         """(status name, λ*, defend, attack (bool (2ⁿ, n)), successor per state in the tree
         (−1 at t), C) of the current master."""
-        self.h.setOptionValue("time_limit", max(time_limit, 1e-3))
-        self.h.run()
+        run_highs(self.h, time_limit)
         status = self.h.getModelStatus().name
         if status == "kInfeasible":
             return status, -float("inf"), None, None, None, float("nan")

@@ -21,6 +21,7 @@ import numpy as np
 from ...certificate import Certificate, Status, status_from_highs
 from ...errors import SolverFailure
 from ...highs_banner import silence_highs_banner
+from ...highs_run import run_highs
 from .bilevel import BilevelModel, build_model
 from .fold import MAX_MENU_OPTIONS, PendantFold, two_core
 from .folded import ChainFold, FoldedModel
@@ -101,9 +102,10 @@ def model_rows(graph: Graph) -> int:
 def _all_y(graph, alpha, budget, ties, time_limit) -> tuple[GraphAttack | None, Fraction | None]:
     """(a placement holding all-y within the budget or None, a lower bound on the all-y
     branch: 1/(1+α) unless the MILP with every a_i = 0 proves all-y cannot be held)."""
-    deadline = time.perf_counter() + _BUILD_SHARE * time_limit
+    start = time.perf_counter()
+    deadline = start + _BUILD_SHARE * time_limit
     h = _highs(build_model(graph, alpha, budget, ties, profile="all-y", deadline=deadline), time_limit, None)
-    h.run()
+    run_highs(h, time_limit - (time.perf_counter() - start))
     status = status_from_highs(h.getModelStatus())
     if status is Status.INFEASIBLE:
         return None, None
@@ -213,7 +215,7 @@ def solve_graph(
             deadline=t0 + 2 * _BUILD_SHARE * time_limit,
             integer_products=strengthen,
         )
-    h = _highs(model, time_limit - (time.perf_counter() - t0), warm)
+    h = _highs(model, time_limit, warm)
     if cutoff is not None:
         h.setOptionValue("objective_bound", float(_objective_of_efficiency(cutoff, graph, alpha)) - 0.5)
     if target is not None:
@@ -222,9 +224,7 @@ def solve_graph(
         h.setOptionValue("mip_improving_solution_save", True)
     _watch(h, graph, alpha, warm)
     build = time.perf_counter() - t0
-    start = time.perf_counter()
-    h.run()
-    seconds = time.perf_counter() - start
+    seconds = run_highs(h, time_limit - (time.perf_counter() - t0))
     best = base if warm is None or warm.efficiency >= base.efficiency else warm
     status, bound, best, message = _conclude(h, model, graph, alpha, ties, best, base, cutoff, branch_bound)
     if status is Status.TIME_LIMIT and bound == best.efficiency:

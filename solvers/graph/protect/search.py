@@ -47,6 +47,7 @@ import numpy as np
 
 from ...certificate import Status
 from ...highs_banner import silence_highs_banner
+from ...highs_run import run_highs
 from ..read.graphs import Graph
 from ..solve import solve_si
 from ..validate.attack import GraphAttack, no_attack
@@ -111,7 +112,6 @@ def _master(
     h.setOptionValue("threads", 1)
     h.setOptionValue("mip_abs_gap", 0.5)
     h.setOptionValue("mip_rel_gap", 0.0)
-    h.setOptionValue("time_limit", max(time_limit, 1e-3))
     lb = np.zeros(n + 1)
     ub = np.concatenate([np.ones(n), [w_max]])
     if fix_zero:
@@ -124,7 +124,7 @@ def _master(
     h.addRow(-np.inf, float(k), n, np.arange(n, dtype=np.int32), np.ones(n))
     if pool.best:
         _add_attack_rows(h, pool, alpha, n, w_max)
-    h.run()
+    run_highs(h, time_limit)
     if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
         return None
     col = np.array(h.getSolution().col_value)
