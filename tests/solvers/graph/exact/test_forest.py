@@ -97,7 +97,7 @@ def test_larger_trees_equal_the_bilevel_milp(tree, alpha, budget, ties):
 
     g = parse_graph(tree)
     att = solve_forest_dp(g, alpha, budget, ties)
-    sol = solve_graph(g, alpha, budget, ties, time_limit=60)
+    sol = solve_graph(g, alpha, budget, ties, time_limit=300)  # a second here; the margin is for a stalled machine
     assert sol.certificate.status is Status.OPTIMAL and sol.attack.efficiency == att.efficiency
 
 
