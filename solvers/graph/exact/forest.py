@@ -49,6 +49,7 @@ from scipy.sparse.csgraph import connected_components
 from ..read.graphs import Graph
 from .allocator import keep_freed_blocks
 from .forest_kernel import INF
+from .leaf_groups import leaf_runs
 from .tree_tables import (
     RootedForest,
     ScaledGame,
@@ -114,15 +115,23 @@ def forest_cost(
     rows = np.minimum(rooted.size, budget) + 1
     pairs = volume = kept = widest = 0.0
     for v in rooted.order:
+        children = rooted.children[v]
         for a in (0, 1):
             lo, hi = margin_window(game, rooted, v, a)
             kept += float(rows[v]) * (hi - lo + 1)
             acc, width = 1, 1
             windows = partial_windows(game, rooted, v, a, lo, hi, True)
-            for c, (nlo, nhi) in zip(rooted.children[v], windows):
-                big, small, _, _ = offer_range(game, rooted, c, a)
-                pairs += min(acc, budget + 1) * width * float(rows[c]) * (big + small + 1)
-                acc += int(rooted.size[c])
+            for start, end in leaf_runs(rooted, game, v):
+                big, small, _, _ = offer_range(game, rooted, children[start], a)
+                count = end - start
+                nlo, nhi = windows[end - 1]
+                if count == 1:
+                    offer_rows, offer_width = float(rows[children[start]]), big + small + 1
+                else:
+                    offer_rows, offer_width = min(count, budget) + 1, min(count * (big + small), nhi - nlo + width) + 1
+                pairs += min(acc, budget + 1) * width * float(offer_rows) * offer_width
+                pairs += offer_rows * offer_rows / 2 if count > 1 else 0.0  # the group's counts
+                acc += int(rooted.size[children[start:end]].sum())
                 width = nhi - nlo + 1
                 widest = max(widest, min(acc, budget + 1) * float(width))
                 volume += min(acc, budget + 1) * float(width)

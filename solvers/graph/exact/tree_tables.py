@@ -16,6 +16,7 @@ import numpy as np
 
 from ..read.graphs import Graph
 from .forest_kernel import INF, add_own, contribution_table, find_own, find_split, merge
+from .leaf_groups import group_counts, group_table, leaf_entries, leaf_runs
 
 __all__ = [
     "RootedForest",
@@ -99,6 +100,10 @@ class RootedForest:
             u = self.parent[v]
             if u >= 0:
                 self.size[u] += self.size[v]
+        weights = graph.edge_weights
+        for v in range(n):  # leaves first, by edge weight: identical leaves are merged as runs
+            if len(self.children[v]) > 1:
+                self.children[v].sort(key=lambda c: (int(self.size[c]) > 1, int(weights[self.parent_edge[c]])))
 
     def partial_first_rows(self, v: int, first: int) -> list[int]:
         """The first row of each of v's partial tables (children 1…j merged, j = 0…m) that
@@ -221,29 +226,58 @@ def merged_children(
     keep: bool = True,
     deadline: float | None = None,
 ):
-    """The partial tables of v at action a, child by child: [(P, lo, hi, G, glo)], and the
-    final window (lo, hi): :func:`margin_window`'s unless ``window`` is given; ``own=False``
-    when no own adversary of v follows (v's adversary is decided elsewhere).  Rows of v's
-    table below ``first`` are not needed: the partials are computed from the rows that
-    :meth:`RootedForest.partial_first_rows` says row ``first`` needs (INF below).  With
-    ``keep=False`` the partials are not kept (the steps come back empty): an agent with
-    thousands of children would hold them all.  Past ``deadline`` (``time.perf_counter()``)
-    it raises :class:`TimeoutError` between two merges."""
+    """The partial tables of v at action a, child by child (a run of identical leaves at
+    once: :mod:`solvers.graph.exact.leaf_groups`): [(P, lo, hi, G, glo, members, entries)],
+    and the final window (lo, hi): :func:`margin_window`'s unless ``window`` is given;
+    ``own=False`` when no own adversary of v follows (v's adversary is decided elsewhere).
+    Rows of v's table below ``first`` are not needed: the partials are computed from the
+    rows that :meth:`RootedForest.partial_first_rows` says row ``first`` needs (INF below).
+    With ``keep=False`` the partials are not kept (the steps come back empty): an agent
+    with thousands of children would hold them all.  Past ``deadline``
+    (``time.perf_counter()``) it raises :class:`TimeoutError` between two merges."""
     lo, hi = margin_window(game, rooted, v, a) if window is None else window
-    offers = [child_offer(game, rooted, tables, c, a) for c in rooted.children[v]]
+    children = rooted.children[v]
     windows = partial_windows(game, rooted, v, a, lo, hi, own)
+    rows = rooted.partial_first_rows(v, first + (0 if own else 1))
     P = np.zeros((1, 1), dtype=np.int64)
     plo = 0
     steps = []
-    rows = rooted.partial_first_rows(v, first + (0 if own else 1))
-    for (G, g_lo), (nlo, nhi), olo in zip(offers, windows, rows[1:]):
+    for start, end, entries in _units(game, rooted, tables, v, a):
         if deadline is not None and time.perf_counter() > deadline:
             raise TimeoutError
-        nxt = merge(P, plo, G, g_lo, kcap, nlo, nhi, olo)
+        nlo, nhi = windows[end - 1]
+        if entries is None:
+            G, g_lo = child_offer(game, rooted, tables, children[start], a)
+        else:
+            G, g_lo = _group_offer(entries, end - start, kcap, plo, P, nlo, nhi)
+        nxt = merge(P, plo, G, g_lo, kcap, nlo, nhi, rows[end])
         if keep:
-            steps.append((P, plo, G, g_lo, nlo, nhi))
+            steps.append((P, plo, G, g_lo, nlo, nhi, tuple(children[start:end]), entries))
         P, plo = nxt, nlo
     return P, plo, steps, (lo, hi)
+
+
+def _units(game, rooted, tables, v, a) -> list[tuple[int, int, np.ndarray | None]]:
+    """(start, end, entries) over ``rooted.children[v]``: a run of identical leaves merged as
+    a group (its leaf's offer ``entries``), or one child (None)."""
+    out: list[tuple[int, int, np.ndarray | None]] = []
+    for start, end in leaf_runs(rooted, game, v):
+        entries = None
+        if end - start > 1:
+            entries = leaf_entries(*child_offer(game, rooted, tables, rooted.children[v][start], a))
+        if entries is None:
+            out.extend((t, t + 1, None) for t in range(start, end))
+        else:
+            out.append((start, end, entries))
+    return out
+
+
+def _group_offer(entries, count, kcap, plo, P, nlo, nhi):
+    """(G, g_lo): ``count`` identical leaves' group table over the contributions that can
+    land in [nlo, nhi] after the partial P (margins from ``plo``)."""
+    lo = max(nlo - (plo + P.shape[1] - 1), count * int(entries[:, 1].min()))
+    hi = max(min(nhi - plo, count * int(entries[:, 1].max())), lo)
+    return group_table(entries, count, kcap, lo, hi), lo
 
 
 def with_own(game: ScaledGame, P, plo, a: int, kcap: int, lo: int, hi: int, allowed: bool, first: int = 0):
@@ -279,11 +313,22 @@ def split_children(game, rooted, tables, v, a, steps, k, d, value) -> list[tuple
     """The children's states (child, action, k, margin, value) behind entry (k, d) = ``value``
     of v's merged partial (``steps`` from :func:`merged_children`)."""
     out = []
-    for child, (Pp, pp_lo, G, g_lo, nlo, nhi) in zip(reversed(rooted.children[v]), reversed(steps)):
+    for Pp, pp_lo, G, g_lo, nlo, nhi, members, entries in reversed(steps):
         k1, d1, kc, cc = find_split(Pp, pp_lo, G, g_lo, k, d, value, nlo, nhi)
         if k1 < 0 or Pp[k1, d1 - pp_lo] + G[kc, cc - g_lo] != value:
             raise AssertionError("forest DP: no split behind a partial entry")
-        out.append(child_state(game, rooted, tables, child, a, kc, cc, int(G[kc, cc - g_lo])))
+        offer = int(G[kc, cc - g_lo])
+        if entries is None:
+            out.append(child_state(game, rooted, tables, members[0], a, kc, cc, offer))
+        else:
+            hi = g_lo + G.shape[1] - 1
+            counts = group_counts(entries, len(members), kc, cc, offer, g_lo, hi)
+            if counts[0] < 0:
+                raise AssertionError("forest DP: no counts behind a group entry")
+            kinds = [0] * counts[0] + [1] * counts[1] + [2] * counts[2]
+            for c, t in zip(members, kinds):
+                kt, ct, wt = (int(x) for x in entries[t])
+                out.append(child_state(game, rooted, tables, c, a, kt, ct, wt))
         k, d, value = k1, d1, int(Pp[k1, d1 - pp_lo])
     return out
 

@@ -129,7 +129,7 @@ def test_the_cost_estimate_grows_with_the_budget_the_denominator_and_the_childre
         a.pairs < b.pairs and a.volume < b.volume and a.table_bytes < b.table_bytes for a, b in zip(cost, cost[1:])
     )
     star, path = parse_graph(nx.star_graph(299)), parse_graph(nx.path_graph(300))
-    assert forest_cost(star, Fraction(1, 2), 100).pairs > 100 * forest_cost(path, Fraction(1, 2), 100).pairs
+    assert forest_cost(star, Fraction(1, 2), 100).pairs < forest_cost(path, Fraction(1, 2), 100).pairs / 10  # one group
 
 
 def test_a_forest_whose_tables_exceed_the_memory_limit_is_not_given_to_the_dp():
@@ -144,10 +144,10 @@ def test_a_forest_whose_tables_exceed_the_memory_limit_is_not_given_to_the_dp():
     assert wc.certificate.method != "forest-dp" and wc.lower_bound <= wc.efficiency
 
 
-def test_an_agent_with_thousands_of_children_stops_the_dp_at_its_limit():
-    """A 2000-leaf star's partial tables grow wide (≈ 66 s of budgeted work at α = 3/10):
-    auto does not start the DP, exact stops it between two merges at the limit."""
-    graph = nx.star_graph(1999)
+def test_a_long_path_stops_the_dp_at_its_limit():
+    """A 3000-agent path's tables are long (≈ 3 s of budgeted work at α = 3/10, γ = 3/5):
+    auto does not start the DP within 2 s, exact stops it between two merges at the limit."""
+    graph = nx.path_graph(3000)
     auto = worst_case("SI", alpha="3/10", gamma="3/5", graph=graph, time_limit=2)
     assert auto.certificate.method != "forest-dp" and auto.lower_bound <= auto.efficiency
     start = time.perf_counter()
