@@ -26,7 +26,7 @@ from fractions import Fraction
 import numba as nb
 import numpy as np
 
-from ..exact.tree_tables import RootedForest
+from ..exact.rooted import RootedForest
 from ..read.graphs import Graph
 
 __all__ = ["RootedArrays", "rooted_arrays", "fits_int64", "forest_stability"]
