@@ -62,3 +62,25 @@ def test_compare_text_json_and_figure(capsys, tmp_path):
     assert code == 0 and json.loads(out)["points"] == comparison_json(lib)["points"]
     code, _, err = run(capsys, *argv, "--models", "XI")
     assert code == 2 and "error: models:" in err
+
+
+def test_di_simulated_on_a_graph_is_the_frontier_policy_run(capsys):
+    """``simulate --model DI`` on a graph runs the frontier policy (issue 22, item 4)."""
+    from solvers import simulate
+
+    argv = ["simulate", "--model", "DI", "--alpha", "3/10", "--budget", "5", "--family", "karate"]
+    code, out, _ = run(capsys, *argv, "--beta", "1", "--steps", "20000", "--seed", "2", "--json")
+    body = json.loads(out)
+    lib = simulate(
+        alpha="3/10",
+        beta=1,
+        graph=nx.karate_club_graph(),
+        policy={"kind": "frontier", "budget": 5},
+        steps=20000,
+        seed=2,
+        initial="random",
+    )
+    assert code == 0 and body["policy"] == {"kind": "frontier", "budget": 5}
+    assert body["simulation"]["flips"] == lib.flips and body["simulation"]["mean_efficiency"] == lib.mean_efficiency
+    code, out, _ = run(capsys, *argv, "--beta", "1", "--steps", "2000")
+    assert code == 0 and "simulated, not a worst case" in out and "at all-y" in out

@@ -182,12 +182,26 @@ def _simulate_graph(body: SimulateRequest, lim: Limits) -> dict:
         payload["attack"] = {"gamma": gamma_text(body.attack.gamma, "attack.gamma"), "ties": body.attack.ties}
     else:
         assert body.policy is not None  # exactly one of attack and policy (prepare_simulate)
-        if body.policy.kind not in ("static", "random-uninformed"):
-            raise InvalidInput(
-                "policy.kind", "on a graph static placements and random-uninformed (DU's policy) are simulated"
-            )
-        placement: dict = {"x_adversaries": body.policy.x_adversaries, "y_adversaries": body.policy.y_adversaries}
-        if body.policy.kind == "random-uninformed":
-            placement["random_adversaries"] = body.policy.random_count
-        payload["policy"] = placement
+        payload["policy"] = _graph_policy(body.policy)
     return payload
+
+
+def _graph_policy(pol) -> dict:
+    """The library's policy dict for a graph: a static placement, DU's policy, or the DI
+    frontier policy (its budget only)."""
+    if pol.kind == "frontier":
+        for field in ("x_adversaries", "y_adversaries"):
+            if getattr(pol, field):
+                raise InvalidInput(f"policy.{field}", "the frontier policy places all its adversaries itself")
+        if pol.budget is None:
+            raise InvalidInput("policy.budget", "the frontier policy needs its number of adversaries")
+        return {"kind": "frontier", "budget": pol.budget}
+    if pol.kind not in ("static", "random-uninformed"):
+        raise InvalidInput(
+            "policy.kind",
+            "on a graph static placements, random-uninformed (DU's policy) and frontier (a DI policy) are simulated",
+        )
+    placement: dict = {"x_adversaries": pol.x_adversaries, "y_adversaries": pol.y_adversaries}
+    if pol.kind == "random-uninformed":
+        placement["random_adversaries"] = pol.random_count
+    return placement

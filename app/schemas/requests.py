@@ -364,12 +364,14 @@ class PlacementIn(_Strict):
 
 class PolicyIn(_Strict):
     """An adversary policy on the ring of the profile (its n is the profile's length), or on
-    the request's graph (agents by label) a static placement or a DI policy state by state."""
+    the request's graph (agents by label) a static placement, a DI policy state by state, or
+    (simulate) DU's policy and the DI frontier policy."""
 
     kind: Literal["static", "aggressive", "frontier", "aggressive-all-y", "random-uninformed", "table"] = Field(
         "static",
         description="static (the default): fixed placement; aggressive: Definition 3 aimed at target; frontier / "
-        "aggressive-all-y: the dynamic all-y policies; random-uninformed: y_adversaries plus "
+        "aggressive-all-y: the dynamic all-y policies (on a graph: frontier with `budget` adversaries, "
+        "simulated); random-uninformed: y_adversaries plus "
         "random_count drawn each step; table (on a graph of at most 16 agents): a DI policy given "
         "state by state in `table`",
         examples=["static"],
@@ -389,7 +391,13 @@ class PolicyIn(_Strict):
     budget: (
         Annotated[
             StrictInt,
-            Field(ge=0, le=16, description="kind table: the most adversaries a placement may use", examples=[1]),
+            Field(
+                ge=0,
+                le=100_000,
+                description="kind table: the most adversaries a placement may use; kind frontier on a graph: "
+                "the policy's adversaries",
+                examples=[1],
+            ),
         ]
         | None
     ) = None

@@ -226,7 +226,8 @@ def _simulation_parsers(sub) -> None:
     p = _parser(
         sub,
         "simulate",
-        "realize the worst-case attack (on an n-ring, or SI on a graph) and simulate log-linear learning",
+        "realize the worst-case attack (on an n-ring, or SI on a graph; DI on a graph: the frontier policy) "
+        "and simulate log-linear learning",
     )
     _ring(p, k=False)
     p.add_argument("--gamma", help="budget: fraction γ ∈ [0,1] of the agents")

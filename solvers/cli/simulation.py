@@ -20,9 +20,49 @@ def _runs(res) -> str:
     return f"{res.replicas}{lanes} × {res.steps}"
 
 
+def _simulate_frontier_command(args, graph) -> int:
+    """DI on a graph: the frontier policy simulated (what it achieves, not a worst case)."""
+    from ..graph.api import graph_budget
+    from ..graph.read.graphs import parse_graph
+    from ..ring.simulate import simulate
+
+    g = parse_graph(graph)
+    _, budget = graph_budget(args.gamma, args.budget, g)
+    bar = Progress("simulate")
+    try:
+        res = simulate(
+            alpha=args.alpha,
+            beta=args.beta,
+            graph=g,
+            policy={"kind": "frontier", "budget": budget},
+            steps=args.steps,
+            replicas=args.replicas,
+            seed=args.seed,
+            initial=args.initial or "random",
+            time_limit=args.time_limit,
+            progress=bar.update,
+            lanes=args.lanes,
+        )
+    finally:
+        bar.close()
+    if args.json:
+        dump_json({"policy": {"kind": "frontier", "budget": budget}, "simulation": simulation_json(res)})
+        return 0
+    print(f"DI frontier policy on {g.name}  α = {args.alpha}  budget {budget}: simulated, not a worst case")
+    err = "" if res.stderr is None else f" ± {res.stderr:.4f}"
+    print(
+        f"simulated η = {res.mean_efficiency:.4f}{err} (β = {res.beta:g}, {_runs(res)} steps, "
+        f"at all-y {res.time_at_target:.4f} of the time)"
+    )
+    print(f"speed: {res.steps_per_second:.3g} revision steps/s, {res.flips_per_second:.3g} flips/s ({res.flips} flips)")
+    return 0
+
+
 def _simulate_graph_command(args, graph) -> int:
     from ..ring.simulate import simulate
 
+    if args.model == "DI":
+        return _simulate_frontier_command(args, graph)
     wc = worst_case(args.model, alpha=args.alpha, gamma=args.gamma, budget=args.budget, ties=args.ties, graph=graph)
     bar = Progress("simulate")
     try:

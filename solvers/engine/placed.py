@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
+from .graph_policies import GRAPH_FRONTIER, frontier_place
 from .placements import place
 
 __all__ = ["Placer", "static_placer", "placed_rate", "re_place"]
@@ -36,6 +37,7 @@ class Placer:
     seg_defend: np.ndarray
     nseg: int
     share: np.ndarray  # float64 per agent
+    budget: int = 0  # the graph policies' adversaries (:mod:`.graph_policies`)
 
     @property
     def arrays(self) -> tuple:
@@ -50,6 +52,7 @@ class Placer:
             self.seg_type,
             self.seg_defend,
             self.nseg,
+            self.budget,
         )
 
 
@@ -70,10 +73,15 @@ def placed_rate(i, state, kx, adv, share, offset, to_x, to_y):
 
 
 @nb.njit(cache=True)
-def re_place(ring, code, sx, sy, s0, s1, st, sd, nseg, ox, oy, adv):
-    """adv (0 none, 1 x, 2 y) of the policy in state ``ring``: the agents whose adversary
-    changed are marked in ``ox`` (reused as scratch) and their count returned."""
-    place(ring, code, sx, sy, s0, s1, st, sd, nseg, ox, oy)
+def re_place(state, ring, kx, indptr, p, q, code, sx, sy, s0, s1, st, sd, nseg, budget, ox, oy, adv):
+    """adv (0 none, 1 x, 2 y) of the policy in ``state`` (1 = x; ``ring`` its mirror, 0 = x):
+    the agents whose adversary changed are marked in ``ox`` (reused as scratch) and their
+    count returned.  A ring policy reads the mirror, a graph policy the state, each agent's
+    x neighbours ``kx`` and the graph's row starts."""
+    if code == GRAPH_FRONTIER:
+        frontier_place(state, kx, indptr, p, q, budget, ox, oy)
+    else:
+        place(ring, code, sx, sy, s0, s1, st, sd, nseg, ox, oy)
     changed = 0
     for i in range(adv.size):
         a = 1 if ox[i] else (2 if oy[i] else 0)

@@ -201,24 +201,33 @@ def _simulate_graph(
     if n is not None:
         raise InvalidInput("n", "does not apply to a graph (the graph gives the agents)")
     attack = getattr(policy, "attack", policy)  # a graph WorstCase carries its attack
-    extra = 0
+    extra, frontier = 0, None
     if hasattr(attack, "profile") and hasattr(attack, "y_adversaries"):
         xs, ys, target = attack.x_adversaries, attack.y_adversaries, attack.profile
+    elif isinstance(policy, dict) and policy.get("kind") == "frontier":
+        unknown = set(policy) - {"kind", "budget"}
+        if unknown:
+            raise InvalidInput(f"policy.{sorted(unknown)[0]}", "the frontier policy takes its budget only")
+        xs, ys, target, frontier = (), (), None, policy.get("budget")
+        if frontier is None:
+            raise InvalidInput("policy.budget", "the frontier policy needs its number of adversaries")
     elif isinstance(policy, dict):
         unknown = set(policy) - {"x_adversaries", "y_adversaries", "random_adversaries"}
         if unknown:
             raise InvalidInput(
-                f"policy.{sorted(unknown)[0]}", "on a graph a policy is a static placement, with random_adversaries"
+                f"policy.{sorted(unknown)[0]}",
+                "on a graph a policy is a static placement, with random_adversaries, or {'kind': 'frontier', "
+                "'budget': B}",
             )
         xs, ys, target = policy.get("x_adversaries", ()), policy.get("y_adversaries", ()), None
         extra = policy.get("random_adversaries", 0)
     else:
         raise InvalidInput(
             "policy",
-            "on a graph: a graph worst case, or {'x_adversaries': [...], 'y_adversaries': [...], "
-            "'random_adversaries': count}",
+            "on a graph: a graph worst case, {'x_adversaries': [...], 'y_adversaries': [...], "
+            "'random_adversaries': count} or {'kind': 'frontier', 'budget': B}",
         )
-    if target is None and initial == "target":
+    if target is None and initial == "target" and frontier is None:
         initial = "random"
     return simulate_on_graph(
         alpha=alpha,
@@ -237,4 +246,5 @@ def _simulate_graph(
         occupancy=occupancy,
         lanes=lanes,
         random_adversaries=extra,
+        frontier_budget=frontier,
     )

@@ -1,15 +1,18 @@
-"""Log-linear learning on any graph under a static attack: ``simulate(graph=...)``.
+"""Log-linear learning on any graph under a static attack or a DI policy: ``simulate(graph=...)``.
 
 The graph door of the simulation engine (:mod:`solvers.engine.run`, which the ring door
-shares): this module reads the placement, the target and the initial profiles.
-Replica r uses seed ``seed + r``.
+shares): this module reads the placement or the policy, the target and the initial
+profiles.  The DI policy is the frontier policy aimed at all-y
+(:mod:`solvers.engine.graph_policies`), re-placed after every flip, on graphs of any size:
+what it achieves there is a simulation, not a worst case.  Replica r uses seed ``seed + r``.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from ...engine.placed import static_placer
+from ...engine.graph_policies import GRAPH_FRONTIER
+from ...engine.placed import Placer, static_placer
 from ...engine.run import PER_STEP_RATE, make_setup, run_replicas
 from ...errors import InvalidInput
 from ...model import parse_alpha
@@ -59,6 +62,17 @@ def _random_placer(g, adv: np.ndarray, count: int, lanes: int):
     return static_placer(g.n, np.where(free, count / room, 0.0))
 
 
+def _frontier_placer(g, budget, adv: np.ndarray, random_adversaries) -> Placer:
+    """The frontier policy with ``budget`` adversaries, alone (no static or random ones)."""
+    budget = check_int(budget, "policy.budget", 0, g.n)
+    if adv.any() or random_adversaries:
+        raise InvalidInput("policy.budget", "the frontier policy places all its adversaries itself")
+    if g.weighted:
+        raise InvalidInput("policy.kind", "the frontier policy is simulated on unweighted graphs")
+    z, one = np.zeros(g.n, np.uint8), np.zeros(1, np.int64)
+    return Placer(GRAPH_FRONTIER, z, z, one, one, one, np.zeros(1, np.uint8), 0, np.zeros(g.n), budget)
+
+
 def simulate_on_graph(
     *,
     alpha,
@@ -77,12 +91,15 @@ def simulate_on_graph(
     occupancy: bool = False,
     lanes: int = 1,
     random_adversaries: int = 0,
+    frontier_budget: int | None = None,
 ) -> SimulationResult:
     """Mean efficiency of log-linear learning on ``graph`` under a static placement
     (``trace``, ``occupancy`` and ``lanes`` as in :func:`solvers.ring.simulate.simulate`;
     occupancy indexes a state by the bits of the agents playing y, in agent order).
     ``random_adversaries`` y-adversaries more are drawn afresh at every step on uniform
-    agents off the static ones: with one, the DU policy of the proof of Theorem 2.2."""
+    agents off the static ones: with one, the DU policy of the proof of Theorem 2.2.
+    ``frontier_budget`` B runs the DI frontier policy with B adversaries instead (no static
+    placement; the target defaults to all-y, so the time there is reported)."""
     a = parse_alpha(alpha)
     b = check_beta(beta)
     g = parse_graph(graph)
@@ -100,7 +117,12 @@ def simulate_on_graph(
         raise InvalidInput("target", f"expected {g.n} letters x/y (one per agent, in agent order)")
     target_arr = np.array([1 if c == "x" else 0 for c in target], np.uint8) if target else np.zeros(0, np.uint8)
     adv = (sx + 2 * sy).astype(np.int64)
-    placer = _random_placer(g, adv, random_adversaries, lanes)
+    if frontier_budget is not None:
+        placer = _frontier_placer(g, frontier_budget, adv, random_adversaries)
+        if target is None:
+            target, target_arr = "y" * g.n, np.zeros(g.n, np.uint8)
+    else:
+        placer = _random_placer(g, adv, random_adversaries, lanes)
     setup = make_setup(g, adv, a.numerator, a.denominator, b, target_arr, occupancy, lanes, placer)
     start = _initial(g, initial, target, lanes)
     ends = trace_ends(trace, steps)

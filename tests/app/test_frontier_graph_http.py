@@ -1,0 +1,33 @@
+"""The DI frontier policy simulated on a graph over HTTP (issue 22, item 4): the library's run."""
+
+import networkx as nx
+import pytest
+
+from solvers import simulate
+
+RUN = {"alpha": "3/10", "beta": 1, "steps": 20000, "replicas": 2, "seed": 3, "initial": "all-x"}
+
+
+def test_the_frontier_policy_over_http_is_the_library_run(client):
+    policy = {"kind": "frontier", "budget": 4}
+    r = client.post("/v1/simulate", json={**RUN, "graph": {"family": "karate"}, "policy": policy})
+    assert r.status_code == 200, r.text
+    lib = simulate(graph=nx.karate_club_graph(), policy={"kind": "frontier", "budget": 4}, **RUN)
+    sim = r.json()["simulation"]
+    assert sim["flips"] == lib.flips > 0 and sim["mean_efficiency"] == lib.mean_efficiency
+    assert sim["time_at_target"] == lib.time_at_target
+
+
+@pytest.mark.parametrize(
+    "policy, field",
+    [
+        ({"kind": "frontier"}, "policy.budget"),
+        ({"kind": "frontier", "budget": 35}, "policy.budget"),
+        ({"kind": "frontier", "budget": 1, "y_adversaries": [0]}, "policy.y_adversaries"),
+        ({"kind": "aggressive"}, "policy.kind"),
+    ],
+)
+def test_bad_graph_policies_name_the_field(client, policy, field):
+    r = client.post("/v1/simulate", json={**RUN, "graph": {"family": "karate"}, "policy": policy})
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == field, r.text
+    assert r.headers["content-type"].startswith("application/problem+json")
