@@ -26,6 +26,7 @@ import numpy as np
 
 from ..read.graphs import Graph
 from ..exact.forest import is_forest
+from ..validate.cut_network import CutNetwork
 from ..validate.forest import RootedArrays, fits_int64, forest_stability, rooted_arrays
 from ..validate.mincut import best_maximizer, graph_static_stability, profile_welfare
 from .law import Draw, Tally
@@ -54,16 +55,26 @@ def placements(n: int, budget: int, samples: int, seed: int) -> tuple[Iterator[n
 
 
 def su_value(
-    graph: Graph, alpha: Fraction, agents: np.ndarray, ties: str, forest: RootedArrays | None = None
+    graph: Graph,
+    alpha: Fraction,
+    agents: np.ndarray,
+    ties: str,
+    forest: RootedArrays | None = None,
+    network: CutNetwork | None = None,
 ) -> tuple[Fraction, bool, np.ndarray]:
     """(η, unique, the stable state read, 1 = x) of y-adversaries on ``agents`` (indices),
     exactly (module docstring); on a forest (``forest``: its rooted arrays) by the linear
-    recursion of :mod:`solvers.graph.validate.forest` instead of a cut."""
+    recursion of :mod:`solvers.graph.validate.forest` instead of a cut; with ``network``
+    (the graph's, built once) a unique maximizer is found on it first."""
     sx = np.zeros(graph.n, dtype=np.int64)
     sy = np.zeros(graph.n, dtype=np.int64)
     sy[agents] = 1
     if forest is not None:
         return forest_stability(graph, forest, alpha, sx, sy, ties)
+    if network is not None:
+        b = network.unique_maximizer(sx, sy)
+        if b is not None:
+            return profile_welfare(graph, b, alpha) / ((1 + alpha) * graph.total_weight), True, b
     st = graph_static_stability(graph, alpha, sx, sy)
     if ties == "strict" and not st.unique:
         b = best_maximizer(graph, alpha, sx, sy)
@@ -77,8 +88,9 @@ def su_draws(
     """The draws made before ``deadline`` (``time.perf_counter()``; at least one), and
     whether they enumerate every placement."""
     forest = rooted_arrays(graph) if is_forest(graph) and fits_int64(graph, alpha) else None
+    network = CutNetwork(graph, alpha) if forest is None else None
     return tally_sets(
-        graph.n, budget, samples, seed, deadline, lambda agents: su_value(graph, alpha, agents, ties, forest)
+        graph.n, budget, samples, seed, deadline, lambda agents: su_value(graph, alpha, agents, ties, forest, network)
     )
 
 
