@@ -1,5 +1,6 @@
 PYTHON ?= python3.11
 VENV := .venv
+PORT ?= 8000
 # pytest worker processes for `make test` (pytest-xdist): one per core by default
 TEST_WORKERS ?= auto
 PY := $(VENV)/bin/python
@@ -43,7 +44,7 @@ browser:
 	    chromium fonts-dejavu-core >/dev/null; }
 
 serve: $(STAMP)
-	$(VENV)/bin/uvicorn app.main:app --host 127.0.0.1 --port 8000
+	$(VENV)/bin/uvicorn app.main:app --host 127.0.0.1 --port $(PORT)
 
 test: lint browser
 	$(PY) -m pytest -n $(TEST_WORKERS) -m "slow or not slow"

@@ -151,8 +151,9 @@ def with_weight_note(note: str, graph: Graph) -> str:
     if graph.unused_weight is None:
         return note
     extra = (
-        f"the edges carry a {graph.unused_weight!r} attribute that this unweighted call does not use (pass "
-        f"weight={graph.unused_weight!r} to weigh the edges)"
+        f"the edges carry a {graph.unused_weight!r} attribute that this unweighted call does not use (name it "
+        f"as the weight to weigh the edges: weight={graph.unused_weight!r} in Python, --weight "
+        f'{graph.unused_weight} on the command line, "weight": "{graph.unused_weight}" over HTTP)'
     )
     return f"{note}; {extra}" if note else extra
 

@@ -324,3 +324,14 @@ def test_the_di_worst_case_on_a_graph_over_http_is_the_librarys(client):
         "/v1/worst-case", json={"model": "DI", "alpha": "1/2", "gamma": "3/5", "n": 10, "randomized": True}
     )
     assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "randomized"
+
+
+def test_an_edge_list_is_counted_by_its_agents_not_its_edges(client):
+    """A 2000-agent star as 1999 edges is within the 2000-agent limit (it was refused as
+    'up to 3998 agents'); one more leaf is over it."""
+    star = {"model": "SI", "alpha": "1/2", "gamma": "1/5"}
+    r = client.post("/v1/worst-case", json={**star, "graph": {"edges": [[0, j] for j in range(1, 2000)]}})
+    assert r.status_code == 200, r.text
+    assert r.json()["proven"] and r.json()["certificate"]["method"] == "forest-dp"
+    r = client.post("/v1/worst-case", json={**star, "graph": {"edges": [[0, j] for j in range(1, 2001)]}})
+    assert r.status_code == 422 and "got up to 2001" in r.json()["errors"][0]["message"]

@@ -125,6 +125,19 @@ _DATA_SETS = {
 }
 
 
+def _listed_agents(nodes, edges) -> int:
+    """The distinct labels among ``nodes`` and the edges' two ends (2 per edge, plus the
+    nodes, when an entry cannot be read so: the reader will refuse it anyway)."""
+    try:
+        labels = {repr(v) for v in nodes}
+        for e in edges:
+            labels.add(repr(e[0]))
+            labels.add(repr(e[1]))
+        return len(labels)
+    except (TypeError, IndexError, KeyError):
+        return len(nodes) + 2 * len(edges)
+
+
 def size_bound(spec: dict) -> tuple[int, int]:
     """Upper bounds on (agents, edges) of a graph specification, without building it (so
     that a service can refuse a graph over its limits before any work)."""
@@ -133,7 +146,7 @@ def size_bound(spec: dict) -> tuple[int, int]:
         return 2 * lines, lines
     if "family" not in spec:
         edges = spec.get("edges") or []
-        return len(spec.get("nodes") or []) + 2 * len(edges), len(edges)
+        return _listed_agents(spec.get("nodes") or [], edges), len(edges)
     fam = spec["family"]
     if fam in _DATA_SETS:
         return _DATA_SETS[fam]

@@ -113,3 +113,16 @@ def test_files(tmp_path):
         read_graph_file(tmp_path / "bad.txt")
     with pytest.raises(InvalidInput, match="no such file"):
         read_graph_file(tmp_path / "missing.txt")
+
+
+@pytest.mark.parametrize(
+    "spec, agents",
+    [
+        ({"edges": [[0, j] for j in range(1, 2000)]}, 2000),  # a star: its agents, not twice its edges
+        ({"edges": [["a", "b"], ["b", 3]], "nodes": ["z", "a"]}, 4),
+        ({"edges": [[1, 2, "3/2"], ["1", 2]]}, 3),  # 1 and "1" are two labels
+        ({"edges": [[1], [2, 3]]}, 4),  # unreadable: the loose bound (the reader refuses it)
+    ],
+)
+def test_an_edge_lists_bound_counts_its_distinct_labels(spec, agents):
+    assert size_bound(spec)[0] == agents
