@@ -309,3 +309,19 @@ def test_the_four_classes_are_compared_on_the_graph_as_the_api_answers(page, scr
     )
     expect(page.locator("#graph-comparison img.compare-figure")).to_be_visible()
     panel.screenshot(path=str(screenshots / "desktop-graph-compare.png"))
+
+
+def test_the_comparisons_budgets_are_chosen_on_the_page(page):
+    panel = _open(page, "graph")
+    _wait_idle(panel)
+    page.select_option("#graph-source", "ring")
+    page.fill("#graph-n", "8")
+    page.fill("#graph-compare-points", "3")
+    page.click("#graph-compare")
+    rows = page.locator("#graph-comparison table.compare tbody tr")
+    expect(rows).to_have_count(3, timeout=60_000)
+    expect(rows.nth(1).locator("td").first).to_have_text("1/2")
+    page.watch.allow_client_errors = True
+    page.fill("#graph-compare-points", "1")
+    page.click("#graph-compare")
+    expect(panel.locator('[data-field="compare"] .error')).to_contain_text("points")

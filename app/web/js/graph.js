@@ -135,7 +135,7 @@ export function setupGraph(panel, onAttack) {
   }
   form.addEventListener("submit", (ev) => { ev.preventDefault(); solve(); });
   setupCompare(panel, form, panel.querySelector("#graph-compare"), panel.querySelector("#graph-comparison"), () => ({
-    alpha: form.alpha.value.trim(), graph: graphBody(form), ties: form.ties.value, points: 6, samples: 100,
+    alpha: form.alpha.value.trim(), graph: graphBody(form), ties: form.ties.value, points: Number(form.compare_points.value), samples: 100,
     models: form.compare_di.checked ? ["SI", "DI", "SU", "DU"] : ["SI", "SU", "DU"] }));
   simulate.addEventListener("click", () => shown && onAttack(shown));
   form.source.value = "florentine";
