@@ -186,7 +186,9 @@ def _run(game: _Steps, chain: Chain, a0: int, local, budget: int, deadline):
     for j in range(L):
         r, r_next = chain.weights[j], chain.weights[j + 1]
         new: dict = {}
-        for key, kmap in states.items():
+        for count, (key, kmap) in enumerate(states.items()):
+            if count % 64 == 63 and deadline is not None and time.perf_counter() > deadline:
+                return None
             A, R = key
             for A2 in (0, 1):
                 edge = game.e(A, A2, r)

@@ -125,15 +125,35 @@ class ChainFold:
 
 
 def _undominated_local(opts: list[tuple]) -> list[tuple]:
-    """Options no other beats in (fewer adversaries, larger margin, less welfare)."""
-    out = []
-    for i, (k, g, f, tag) in enumerate(opts):
-        if not any(
-            (k2, -g2, f2) != (k, -g, f) and k2 <= k and g2 >= g and f2 <= f or ((k2, g2, f2) == (k, g, f) and j < i)
-            for j, (k2, g2, f2, _) in enumerate(opts)
-        ):
-            out.append((k, g, f, tag))
-    return out
+    """Options no other beats in (fewer adversaries, larger margin, less welfare); of equal
+    ones the first, in their given order.
+
+    Swept in (k, −margin, welfare, index) order, every option's dominators come before it, so
+    it is dominated iff an option already swept has a margin at least its own and a welfare
+    at most its own: a suffix minimum of welfare over the margins (a Fenwick tree over the
+    margins' ranks), O(m log m)."""
+    if len(opts) < 2:
+        return list(opts)
+    margins = sorted({g for _, g, _, _ in opts}, reverse=True)
+    rank = {g: i + 1 for i, g in enumerate(margins)}  # 1: the largest margin
+    tree = [None] * (len(margins) + 1)  # prefix minima of welfare over ranks ≤ r
+    kept = []
+    for i in sorted(range(len(opts)), key=lambda i: (opts[i][0], -opts[i][1], opts[i][2], i)):
+        _, g, f, _ = opts[i]
+        r, best = rank[g], None
+        while r > 0:
+            if tree[r] is not None and (best is None or tree[r] < best):
+                best = tree[r]
+            r -= r & -r
+        if best is not None and best <= f:
+            continue
+        kept.append(i)
+        r = rank[g]
+        while r < len(tree):
+            if tree[r] is None or f < tree[r]:
+                tree[r] = f
+            r += r & -r
+    return [opts[i] for i in sorted(kept)]
 
 
 class FoldedModel:
