@@ -238,7 +238,8 @@ async def get_results(
     "/jobs/{job_id}/figure.{fmt}",
     operation_id="drawJobResults",
     response_class=Response,
-    summary="A job's results plotted: one column against another, a line per value of a third",
+    summary="A job's results plotted: one column against another, a line per value of a third (a compare "
+    "job: one case's comparison figure)",
     responses={
         200: picture_response("The figure"),
         404: _NOT_FOUND,
@@ -249,12 +250,32 @@ async def get_job_figure(
     request: Request,
     job_id: str = _JobId,
     fmt: Literal["png", "svg", "pdf"] = Path(description="png, svg or pdf"),
-    x: str = Query(..., max_length=200, description="the CSV column along x", examples=["gamma"]),
+    x: str | None = Query(
+        None, max_length=200, description="the CSV column along x (required but for a compare job)", examples=["gamma"]
+    ),
     y: str = Query("efficiency", max_length=200, description="the CSV column along y"),
     by: str | None = Query(None, max_length=200, description="one line per value of this column", examples=["model"]),
+    case: int = Query(0, ge=0, description="a compare job: the case whose comparison is drawn (SI, DI, SU, DU against γ)"),
 ):
-    _record(request, job_id)
+    rec = _record(request, job_id)
     results = await asyncio.to_thread(request.app.state.store.results, job_id)
+    if rec.operation == "compare":
+        data = await asyncio.to_thread(_comparison_figure, results, case, fmt)
+        return Response(data, media_type=FORMATS[fmt])
+    if x is None:
+        raise InvalidInput("x", "the column to draw along x is required (a compare job draws its cases instead)")
     rows = [flat_row(r.index, r.body, r.ok, r.result, r.error, r.seconds) for r in results]
     data = await asyncio.to_thread(plot_rows, rows, x=x, y=y, by=by, fmt=fmt, title=f"job {job_id}")
     return Response(data, media_type=FORMATS[fmt])
+
+
+def _comparison_figure(results, case: int, fmt: str) -> bytes:
+    """The stored comparison of case ``case`` drawn as ``compare-figure`` draws it."""
+    from solvers.graph.comparison_report import comparison_from_json
+    from solvers.graph.draw.comparison_figure import render_comparison
+
+    found = [r for r in results if r.index == case]
+    if not found or not found[0].ok:
+        done = sorted(r.index for r in results if r.ok)
+        raise InvalidInput("case", f"no finished case {case} in this job (finished: {done[:20]})")
+    return render_comparison(comparison_from_json(found[0].result), fmt=fmt)

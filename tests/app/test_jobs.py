@@ -253,3 +253,27 @@ def test_a_running_milp_reports_its_incumbent_and_bound_and_cancel_stops_it_with
     assert job["state"] == "cancelled" and job["progress"]["done"] == 0
     again = client.delete(f"/v1/jobs/{job_id}")
     assert again.status_code == 409 and again.json()["detail"].startswith(f"id: job {job_id} has already ended")
+
+
+def test_a_compare_jobs_figure_is_its_cases_comparison(client):
+    """GET /v1/jobs/{id}/figure.png of a compare job draws one case as /v1/compare-figure.png
+    draws the same body (the same bytes), from the stored result."""
+    body = {"alpha": "3/10", "graph": {"family": "ring", "n": 8}, "points": 5, "samples": 50, "models": ["SI", "SU", "DU"]}
+    spec = {"operation": "compare", "cases": [body, {**body, "alpha": "1/2"}]}
+    job_id = client.post("/v1/jobs", json=spec).json()["id"]
+    assert wait(client, job_id)["state"] == "done"
+    for case, alpha in ((0, "3/10"), (1, "1/2")):
+        png = client.get(f"/v1/jobs/{job_id}/figure.png?case={case}")
+        direct = client.post("/v1/compare-figure.png", json={**body, "alpha": alpha})
+        assert png.status_code == 200 and png.content[:8] == b"\x89PNG\r\n\x1a\n"
+        assert png.content == direct.content
+    bad = client.get(f"/v1/jobs/{job_id}/figure.png?case=2")
+    assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "case"
+
+
+def test_a_jobs_figure_needs_its_column_but_for_a_compare_job(client):
+    spec = {"operation": "worst-case", "cases": [{"model": "SI", "alpha": "1/2", "gamma": "1/5", "n": 10}]}
+    job_id = client.post("/v1/jobs", json=spec).json()["id"]
+    wait(client, job_id)
+    r = client.get(f"/v1/jobs/{job_id}/figure.png")
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == "x"
