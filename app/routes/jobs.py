@@ -255,7 +255,9 @@ async def get_job_figure(
     ),
     y: str = Query("efficiency", max_length=200, description="the CSV column along y"),
     by: str | None = Query(None, max_length=200, description="one line per value of this column", examples=["model"]),
-    case: int = Query(0, ge=0, description="a compare job: the case whose comparison is drawn (SI, DI, SU, DU against γ)"),
+    case: int = Query(
+        0, ge=0, description="a compare job: the case whose comparison is drawn (SI, DI, SU, DU against γ)"
+    ),
 ):
     rec = _record(request, job_id)
     results = await asyncio.to_thread(request.app.state.store.results, job_id)

@@ -258,7 +258,8 @@ def test_a_running_milp_reports_its_incumbent_and_bound_and_cancel_stops_it_with
 def test_a_compare_jobs_figure_is_its_cases_comparison(client):
     """GET /v1/jobs/{id}/figure.png of a compare job draws one case as /v1/compare-figure.png
     draws the same body (the same bytes), from the stored result."""
-    body = {"alpha": "3/10", "graph": {"family": "ring", "n": 8}, "points": 5, "samples": 50, "models": ["SI", "SU", "DU"]}
+    body = {"alpha": "3/10", "graph": {"family": "ring", "n": 8}, "points": 5, "samples": 50}
+    body["models"] = ["SI", "SU", "DU"]
     spec = {"operation": "compare", "cases": [body, {**body, "alpha": "1/2"}]}
     job_id = client.post("/v1/jobs", json=spec).json()["id"]
     assert wait(client, job_id)["state"] == "done"
