@@ -137,9 +137,11 @@ _LARGER = (
 )
 
 
-def graph_spec(lim: Limits, graph, *, agents_limit: str = "max_graph_agents") -> dict:
+def graph_spec(lim: Limits, graph, *, agents_limit: str = "max_graph_agents", unless=None) -> dict:
     """The solver's specification of a request's graph, refused (422 on graph) over the
-    service's agents and edges limits before any work."""
+    service's agents and edges limits before any work; over ``agents_limit`` but within
+    the service's graph limit, ``unless(spec)`` true accepts it (a forest the dynamic
+    program answers in time needs no MILP)."""
     from solvers.graph.read.families import size_bound
 
     spec = graph.spec()
@@ -150,10 +152,17 @@ def graph_spec(lim: Limits, graph, *, agents_limit: str = "max_graph_agents") ->
     cfg = lim.settings
     agents, edges = size_bound(spec)
     most_agents = getattr(cfg, agents_limit)
-    if agents > most_agents:
+    if agents > most_agents and not (
+        unless is not None and agents <= cfg.max_graph_agents and edges <= cfg.max_graph_edges and unless(spec)
+    ):
+        forests = (
+            f" (a forest the dynamic program answers within the time limit: up to {cfg.max_graph_agents})"
+            if unless is not None
+            else ""
+        )
         raise InvalidInput(
             "graph",
-            f"at most {most_agents} agents for this operation in this service, got up to "
+            f"at most {most_agents} agents for this operation in this service{forests}, got up to "
             f"{agents}; {_LARGER % ('ADVCOORD_' + agents_limit.upper())}",
         )
     if edges > cfg.max_graph_edges:

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import asyncio
+from functools import partial
+
 from fractions import Fraction
 
 from fastapi import APIRouter, Query, Request
@@ -36,6 +39,21 @@ def _proven(result: dict) -> bool:
     return result["proven"]
 
 
+def _forest_dp_answers(alpha: str, gamma, budget, seconds: float, spec: dict) -> bool:
+    """Is the graph a forest whose dynamic program fits the time limit?  (Then its size is
+    no reason to refuse it: no MILP runs.)  Unreadable input answers no and is refused."""
+    from solvers.graph.api import graph_budget
+    from solvers.graph.read.graphs import parse_graph
+    from solvers.graph.structure import forest_fits
+
+    try:
+        g = parse_graph(spec)
+        _, b = graph_budget(gamma, budget, g)
+        return forest_fits(g, Fraction(alpha), b, seconds)
+    except ValueError:
+        return False
+
+
 def prepare_worst_case(body: WorstCaseRequest, lim: Limits) -> Prepared:
     """A worst-case request checked against the limits, its payload and estimate."""
     cap_time_limit(body, lim)
@@ -44,8 +62,12 @@ def prepare_worst_case(body: WorstCaseRequest, lim: Limits) -> Prepared:
     payload["alpha"] = alpha_text(lim, body.alpha)
     payload["gamma"] = None if body.gamma is None else gamma_text(body.gamma)
     if body.graph is not None:  # the MILP stops at time_limit: no estimate needed
-        payload["graph"] = graph_spec(lim, body.graph, agents_limit="max_graph_milp_agents")
-        payload["time_limit"] = search_seconds(lim, body.time_limit)
+        seconds = search_seconds(lim, body.time_limit)
+        exact_forest = None
+        if body.model == "SI" and body.method != "milp":
+            exact_forest = partial(_forest_dp_answers, payload["alpha"], body.gamma, body.budget, seconds)
+        payload["graph"] = graph_spec(lim, body.graph, agents_limit="max_graph_milp_agents", unless=exact_forest)
+        payload["time_limit"] = seconds
         return Prepared("worst_case", payload, payload["time_limit"], keep=_proven)
     if body.gamma is None:
         raise InvalidInput("gamma", "required on a ring (budget is for graphs)")
@@ -75,7 +97,8 @@ def prepare_worst_case(body: WorstCaseRequest, lim: Limits) -> Prepared:
 async def post_worst_case(body: WorstCaseRequest, request: Request) -> dict:
     """The least efficiency an adversary of `model` can force (n → ∞, or on an n-ring with
     budget ⌊γn⌋).  The default method `auto` never returns an unproven number."""
-    return await run_prepared(request, prepare_worst_case(body, sync_limits(request)))
+    prepared = await asyncio.to_thread(prepare_worst_case, body, sync_limits(request))  # may read a large forest
+    return await run_prepared(request, prepared)
 
 
 @router.get(

@@ -333,5 +333,22 @@ def test_an_edge_list_is_counted_by_its_agents_not_its_edges(client):
     r = client.post("/v1/worst-case", json={**star, "graph": {"edges": [[0, j] for j in range(1, 2000)]}})
     assert r.status_code == 200, r.text
     assert r.json()["proven"] and r.json()["certificate"]["method"] == "forest-dp"
-    r = client.post("/v1/worst-case", json={**star, "graph": {"edges": [[0, j] for j in range(1, 2001)]}})
+    ring = {"edges": [[j, (j + 1) % 2001] for j in range(2001)]}
+    r = client.post("/v1/worst-case", json={**star, "graph": ring})
     assert r.status_code == 422 and "got up to 2001" in r.json()["errors"][0]["message"]
+
+
+def test_a_forest_past_the_milp_limit_is_answered_by_its_dynamic_program(client):
+    """No MILP runs on a forest the DP answers in time, so the MILP's agent limit does not
+    apply to it (up to the service's graph limit); its answer equals the library's."""
+    from solvers import worst_case
+
+    tree = {"family": "path", "n": 2500}
+    r = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "gamma": "1/5", "graph": tree})
+    assert r.status_code == 200, r.text
+    lib = worst_case("SI", alpha="1/2", gamma="1/5", graph=tree, time_limit=3)
+    assert r.json()["proven"] and r.json()["efficiency"]["exact"] == str(lib.efficiency)
+    milp = client.post(
+        "/v1/worst-case", json={"model": "SI", "alpha": "1/2", "gamma": "1/5", "graph": tree, "method": "milp"}
+    )
+    assert milp.status_code == 422 and "got up to 2500" in milp.json()["errors"][0]["message"]
