@@ -76,6 +76,30 @@ def test_folded_graphs_with_protected_agents_equal_brute_force(graph, alpha, fol
     check_milp(graph, alpha, protected_worst_cases(graph, alpha, protected), protected=mask)
 
 
+def _bushy_core(rng: random.Random) -> nx.Graph:
+    """A cycle of 3–4 agents whose agents carry bunches of 2–3 identical leaves (one weight
+    per bunch): runs of identical leaves folded at once (solvers.graph.exact.leaf_groups)."""
+    core = rng.randint(3, 4)
+    g = nx.cycle_graph(core)
+    for u, v in g.edges:
+        g.edges[u, v]["weight"] = "1"
+    nxt = core
+    while nxt < 9:
+        hub, weight = rng.randrange(core), rng.choice(["1", "2", "1/2"])
+        for _ in range(min(rng.randint(2, 3), 9 - nxt)):
+            g.add_edge(hub, nxt, weight=weight)
+            nxt += 1
+    return g
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_cores_with_bunches_of_leaves_equal_brute_force(seed, fold_used):
+    rng = random.Random(seed)
+    graph = parse_graph(_bushy_core(rng), weight="weight")
+    alpha = rng.choice(ALPHAS)
+    check_milp(graph, alpha, worst_cases(graph, alpha))
+
+
 def test_the_two_core_peels_trees_and_keeps_cycles():
     g = nx.cycle_graph(4)
     g.add_edges_from([(0, 4), (4, 5), (4, 6), (7, 8)])
