@@ -41,7 +41,7 @@ def flip(i, state, kx, indptr, indices, counts, target):
 @nb.njit(cache=True)
 def jump(
     state, kx, indptr, indices, adv, offset, to_x, to_y, steps, max_flips, seed, reseed,
-    counts, target, p, q, sums, occ, share, code, sx, sy, s0, s1, st, sd, nseg, budget,
+    counts, target, p, q, sums, occ, share, code, sx, sy, s0, s1, st, sd, nseg, budget, goal,
 ):  # fmt: skip
     """The jump chain (module docstring); the contract of :func:`.scalar.per_step`.  With a
     state-dependent policy (``code`` ≥ 0, :mod:`.placed`) ``adv`` is its current placement,
@@ -52,7 +52,7 @@ def jump(
     dynamic = code >= 0
     ring, ox, oy = (1 - state).astype(np.uint8), np.zeros(n, np.uint8), np.zeros(n, np.uint8)
     if dynamic:
-        re_place(state, ring, kx, indptr, p, q, code, sx, sy, s0, s1, st, sd, nseg, budget, ox, oy, adv)
+        re_place(state, ring, kx, indptr, p, q, code, sx, sy, s0, s1, st, sd, nseg, budget, goal, ox, oy, adv)
     tree, size = new_tree(n)
     for i in range(n):
         tree_set(tree, size, i, placed_rate(i, state, kx, adv, share, offset, to_x, to_y))
@@ -80,7 +80,7 @@ def jump(
         if occ.size:
             code_now ^= np.int64(1) << i
             occ[code_now] += 1
-        if dynamic and re_place(state, ring, kx, indptr, p, q, code, sx, sy, s0, s1, st, sd, nseg, budget, ox, oy, adv):
+        if dynamic and re_place(state, ring, kx, indptr, p, q, code, sx, sy, s0, s1, st, sd, nseg, budget, goal, ox, oy, adv):
             for j in range(n):
                 if ox[j]:
                     tree_set(tree, size, j, placed_rate(j, state, kx, adv, share, offset, to_x, to_y))

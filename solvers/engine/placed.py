@@ -38,6 +38,7 @@ class Placer:
     nseg: int
     share: np.ndarray  # float64 per agent
     budget: int = 0  # the graph policies' adversaries (:mod:`.graph_policies`)
+    goal: np.ndarray | None = None  # the graph policies' target (uint8 per agent, 1 = x)
 
     @property
     def arrays(self) -> tuple:
@@ -53,6 +54,7 @@ class Placer:
             self.seg_defend,
             self.nseg,
             self.budget,
+            np.zeros(0, np.uint8) if self.goal is None else self.goal,
         )
 
 
@@ -73,13 +75,13 @@ def placed_rate(i, state, kx, adv, share, offset, to_x, to_y):
 
 
 @nb.njit(cache=True)
-def re_place(state, ring, kx, indptr, p, q, code, sx, sy, s0, s1, st, sd, nseg, budget, ox, oy, adv):
+def re_place(state, ring, kx, indptr, p, q, code, sx, sy, s0, s1, st, sd, nseg, budget, goal, ox, oy, adv):
     """adv (0 none, 1 x, 2 y) of the policy in ``state`` (1 = x; ``ring`` its mirror, 0 = x):
     the agents whose adversary changed are marked in ``ox`` (reused as scratch) and their
     count returned.  A ring policy reads the mirror, a graph policy the state, each agent's
-    x neighbours ``kx`` and the graph's row starts."""
+    x neighbours ``kx``, the graph's row starts and its target ``goal``."""
     if code == GRAPH_FRONTIER:
-        frontier_place(state, kx, indptr, p, q, budget, ox, oy)
+        frontier_place(state, kx, indptr, p, q, budget, goal, ox, oy)
     else:
         place(ring, code, sx, sy, s0, s1, st, sd, nseg, ox, oy)
     changed = 0

@@ -205,12 +205,14 @@ def _simulate_graph(
     if hasattr(attack, "profile") and hasattr(attack, "y_adversaries"):
         xs, ys, target = attack.x_adversaries, attack.y_adversaries, attack.profile
     elif isinstance(policy, dict) and policy.get("kind") == "frontier":
-        unknown = set(policy) - {"kind", "budget"}
+        unknown = set(policy) - {"kind", "budget", "target"}
         if unknown:
-            raise InvalidInput(f"policy.{sorted(unknown)[0]}", "the frontier policy takes its budget only")
-        xs, ys, target, frontier = (), (), None, policy.get("budget")
+            raise InvalidInput(f"policy.{sorted(unknown)[0]}", "the frontier policy takes its budget and target only")
+        xs, ys, target, frontier = (), (), policy.get("target"), policy.get("budget")
         if frontier is None:
             raise InvalidInput("policy.budget", "the frontier policy needs its number of adversaries")
+        if target is not None and (not isinstance(target, str) or len(target) != graph.n or set(target) - {"x", "y"}):
+            raise InvalidInput("policy.target", f"expected {graph.n} letters x/y (one per agent, in agent order)")
     elif isinstance(policy, dict):
         unknown = set(policy) - {"x_adversaries", "y_adversaries", "random_adversaries"}
         if unknown:

@@ -242,27 +242,50 @@ def di_search(
 
     pool = _Pool(graph) if exact else None
     done: set[int] = set()
+    left = None  # beyond the exact search: the first target the quick test leaves
     for t in order:
         if t in done:
             continue
+        eta = Fraction(int(welfare[t]), total)
         if impossible(levels, t, budget, ties == "strict"):
             decided += 1
             if pool is not None:
                 done.update(int(m[t]) for m in pool.maps)
             if time.perf_counter() > deadline:  # t is ruled out: its welfare bounds every target left
-                return result(best_eta, Fraction(int(welfare[t]), total), best_profile, best_policy)
+                return result(
+                    best_eta, eta if left is None else Fraction(int(welfare[left]), total), best_profile, best_policy
+                )
             continue
-        if pool is None:  # beyond the exact search: t is the first target the quick test leaves
-            return result(best_eta, Fraction(int(welfare[t]), total), best_profile, best_policy)
+        aimed = _aimed_policy(graph, alpha, levels, budget, t, eta, ties)
+        if aimed is not None:  # every target below t is ruled out, or left (then its welfare is the bound)
+            return result(
+                eta, eta if left is None else Fraction(int(welfare[left]), total), state_profile(t, graph.n), aimed
+            )
+        if pool is None:
+            left = t if left is None else left
+            if time.perf_counter() > deadline:
+                break
+            continue
         found, r = _decide(levels, t, budget, randomized, ties == "strict", deadline, pool)
         rounds += r
         if found is False:
-            return result(best_eta, Fraction(int(welfare[t]), total), best_profile, best_policy)
+            return result(best_eta, eta, best_profile, best_policy)
         decided += 1
         done.update(int(m[t]) for m in pool.maps)  # a target's images under automorphisms share its verdict
         if found is not None:
             v = evaluate_policy(graph, alpha, found, state_profile(t, graph.n))
-            eta = Fraction(int(welfare[t]), total)
             assert v.target_stable and v.efficiency == eta and (ties != "strict" or v.target_unique)
             return result(eta, eta, state_profile(t, graph.n), found)
-    return result(best_eta, best_eta, best_profile, best_policy)
+    return result(
+        best_eta, best_eta if left is None else Fraction(int(welfare[left]), total), best_profile, best_policy
+    )
+
+
+def _aimed_policy(graph, alpha, levels: Levels, budget: int, t: int, eta: Fraction, ties: str) -> DIPolicy | None:
+    """The frontier policy aimed at target t (:mod:`.constructed`) when, judged exactly, it
+    makes t stochastically stable (``strict``: uniquely) with η the welfare of t."""
+    policy = frontier_policy(levels, budget, levels.y[t].astype(bool))
+    v = evaluate_policy(graph, alpha, policy, state_profile(t, graph.n))
+    if v.target_stable and (ties != "strict" or v.target_unique) and v.efficiency == eta:
+        return policy
+    return None

@@ -62,15 +62,16 @@ def _random_placer(g, adv: np.ndarray, count: int, lanes: int):
     return static_placer(g.n, np.where(free, count / room, 0.0))
 
 
-def _frontier_placer(g, budget, adv: np.ndarray, random_adversaries) -> Placer:
-    """The frontier policy with ``budget`` adversaries, alone (no static or random ones)."""
+def _frontier_placer(g, budget, adv: np.ndarray, random_adversaries, goal: np.ndarray) -> Placer:
+    """The frontier policy with ``budget`` adversaries aimed at ``goal`` (1 = x), alone (no
+    static or random ones)."""
     budget = check_int(budget, "policy.budget", 0, g.n)
     if adv.any() or random_adversaries:
         raise InvalidInput("policy.budget", "the frontier policy places all its adversaries itself")
     if g.weighted:
         raise InvalidInput("policy.kind", "the frontier policy is simulated on unweighted graphs")
     z, one = np.zeros(g.n, np.uint8), np.zeros(1, np.int64)
-    return Placer(GRAPH_FRONTIER, z, z, one, one, one, np.zeros(1, np.uint8), 0, np.zeros(g.n), budget)
+    return Placer(GRAPH_FRONTIER, z, z, one, one, one, np.zeros(1, np.uint8), 0, np.zeros(g.n), budget, goal)
 
 
 def simulate_on_graph(
@@ -99,7 +100,7 @@ def simulate_on_graph(
     ``random_adversaries`` y-adversaries more are drawn afresh at every step on uniform
     agents off the static ones: with one, the DU policy of the proof of Theorem 2.2.
     ``frontier_budget`` B runs the DI frontier policy with B adversaries instead (no static
-    placement; the target defaults to all-y, so the time there is reported)."""
+    placement), aimed at ``target`` (default all-y; the time there is reported)."""
     a = parse_alpha(alpha)
     b = check_beta(beta)
     g = parse_graph(graph)
@@ -118,9 +119,9 @@ def simulate_on_graph(
     target_arr = np.array([1 if c == "x" else 0 for c in target], np.uint8) if target else np.zeros(0, np.uint8)
     adv = (sx + 2 * sy).astype(np.int64)
     if frontier_budget is not None:
-        placer = _frontier_placer(g, frontier_budget, adv, random_adversaries)
         if target is None:
             target, target_arr = "y" * g.n, np.zeros(g.n, np.uint8)
+        placer = _frontier_placer(g, frontier_budget, adv, random_adversaries, target_arr)
     else:
         placer = _random_placer(g, adv, random_adversaries, lanes)
     setup = make_setup(g, adv, a.numerator, a.denominator, b, target_arr, occupancy, lanes, placer)

@@ -18,14 +18,16 @@ from solvers.graph.read.graphs import parse_graph
 GRAPH = {"edges": [[0, 1], [1, 2], [2, 3], [3, 0], [0, 2], [3, 4], [4, 5]]}
 
 
-def _placement(g, alpha: Fraction, budget: int, state: np.ndarray) -> np.ndarray:
-    """The compiled rule's y-adversaries in ``state`` (1 = x)."""
+def _placement(g, alpha: Fraction, budget: int, state: np.ndarray, goal: np.ndarray | None = None) -> np.ndarray:
+    """The compiled rule's adversaries in ``state`` (1 = x) aimed at ``goal`` (1 = x; None:
+    all-y): 0 none, 1 x, 2 y per agent."""
     indptr, nbrs = g.csr
     kx = np.array([int(state[nbrs[indptr[i] : indptr[i + 1]]].sum()) for i in range(g.n)], np.int64)
     ox, oy = np.zeros(g.n, np.uint8), np.zeros(g.n, np.uint8)
-    frontier_place(state, kx, indptr.astype(np.int64), alpha.numerator, alpha.denominator, budget, ox, oy)
-    assert not ox.any()
-    return oy
+    goal = np.zeros(g.n, np.uint8) if goal is None else goal
+    frontier_place(state, kx, indptr.astype(np.int64), alpha.numerator, alpha.denominator, budget, goal, ox, oy)
+    assert not (ox & oy).any()
+    return ox + 2 * oy
 
 
 def _graphs(count: int, seed: int):
@@ -45,11 +47,23 @@ def test_the_compiled_rule_is_the_exact_modules_policy_in_every_state(graph, alp
     table = frontier_policy(levels, budget).adv[:, 0]
     for s in range(2**graph.n):
         state = (1 - levels.y[s]).astype(np.uint8)
-        assert np.array_equal(_placement(graph, alpha, budget, state), (table[s] == 2).astype(np.uint8)), s
-        assert not np.any(table[s] == 1)
+        assert np.array_equal(_placement(graph, alpha, budget, state), table[s]), s
+        assert not np.any(table[s] == 1)  # all-y: y-adversaries only
 
 
-def _stationary(graph, alpha: Fraction, beta: float, budget: int) -> np.ndarray:
+@pytest.mark.parametrize("graph, alpha, budget", _graphs(40, 2))
+def test_aimed_at_any_target_the_compiled_rule_is_the_exact_modules_policy(graph, alpha, budget):
+    rng = random.Random(graph.n * 31 + budget)
+    goal_y = np.array([rng.random() < 0.5 for _ in range(graph.n)])
+    levels = move_levels(graph, alpha)
+    table = frontier_policy(levels, budget, goal_y).adv[:, 0]
+    goal = (~goal_y).astype(np.uint8)  # 1 = x
+    for s in range(2**graph.n):
+        state = (1 - levels.y[s]).astype(np.uint8)
+        assert np.array_equal(_placement(graph, alpha, budget, state, goal), table[s]), s
+
+
+def _stationary(graph, alpha: Fraction, beta: float, budget: int, goal: np.ndarray | None = None) -> np.ndarray:
     """The law of log-linear learning under the policy, from its transition matrix; states
     indexed by the bits of the agents at y, as ``occupancy``."""
     g = parse_graph(graph)
@@ -60,10 +74,11 @@ def _stationary(graph, alpha: Fraction, beta: float, budget: int) -> np.ndarray:
     for code in range(size):
         y = np.array([(code >> i) & 1 for i in range(n)])
         state = (1 - y).astype(np.uint8)
-        adv_y = _placement(g, alpha, budget, state)
+        adv = _placement(g, alpha, budget, state, goal)
         for i in range(n):
             nb = nbrs[indptr[i] : indptr[i + 1]]
-            ux, uy = (1 + a) * int(state[nb].sum()), float(len(nb) - int(state[nb].sum())) + adv_y[i]
+            ux = (1 + a) * (int(state[nb].sum()) + (adv[i] == 1))
+            uy = float(len(nb) - int(state[nb].sum())) + (adv[i] == 2)
             stay, move = (ux, uy) if state[i] == 1 else (uy, ux)
             flip = 1.0 / (1.0 + np.exp(beta * (stay - move)))
             T[code, code ^ (1 << i)] += flip / n
@@ -94,6 +109,22 @@ def test_the_simulated_chain_follows_the_policys_exact_law():
     assert res.time_at_target == pytest.approx(law[-1])  # the target defaults to all-y
 
 
+def test_aimed_at_a_target_the_simulated_chain_follows_the_policys_exact_law():
+    target = "xyyxyx"
+    goal = np.array([1 if c == "x" else 0 for c in target], np.uint8)
+    policy = {"kind": "frontier", "budget": 2, "target": target}
+    res = simulate(
+        alpha="3/10", beta=1.0, graph=GRAPH, policy=policy, steps=4_000_000, seed=5, initial="random", occupancy=True
+    )
+    law = np.array(res.occupancy, dtype=float)
+    law /= law.sum()
+    exact = _stationary(GRAPH, Fraction(3, 10), 1.0, 2, goal)
+    assert 0.5 * np.abs(law - exact).sum() < 0.02
+    assert 0.5 * np.abs(exact - _stationary(GRAPH, Fraction(3, 10), 1.0, 2)).sum() > 0.2  # not the all-y policy
+    code = sum(1 << i for i, c in enumerate(target) if c == "y")
+    assert res.time_at_target == pytest.approx(law[code])
+
+
 def test_the_frontier_policy_runs_on_a_graph_beyond_exact_reach():
     res = simulate(
         alpha="3/10",
@@ -116,6 +147,7 @@ def test_the_frontier_policy_runs_on_a_graph_beyond_exact_reach():
         ({"kind": "frontier"}, "policy.budget"),
         ({"kind": "frontier", "budget": 7}, "policy.budget"),
         ({"kind": "frontier", "budget": 1, "y_adversaries": [0]}, "policy.y_adversaries"),
+        ({"kind": "frontier", "budget": 1, "target": "xy"}, "policy.target"),
     ],
 )
 def test_bad_frontier_policies_are_refused_naming_the_field(policy, field):

@@ -165,13 +165,17 @@ def test_a_search_stopped_by_its_time_limit_answers_a_proven_interval():
 
 
 def test_beyond_the_exact_search_a_built_policy_answers_with_a_proven_interval():
-    """A 12-ring (past the exact search's 10 agents): the frontier policy holds all-y with three
-    adversaries (the static worst case cannot), judged exactly; the lower bound is the first
-    target the quick test leaves, and every target below it is one no policy can hold."""
+    """A 12-ring (past the exact search's 10 agents): the frontier policy aimed at a target
+    of 8 y and 4 x agents holds it with three adversaries (the static worst case does
+    nothing; aimed at all-y it gives 10/13), judged exactly: 109/156, the ring solver's
+    finite DI value.  The lower bound is the first target the quick test leaves, and every
+    target below it is one no policy can hold."""
     G = nx.cycle_graph(12)
     wc = worst_case("DI", alpha="3/10", budget=3, graph=G, ties="strict", time_limit=60)
     g = parse_graph(G)
-    assert not wc.proven and wc.efficiency == Fraction(10, 13) and wc.dynamic.si_efficiency == 1
+    ring = worst_case("DI", alpha="3/10", gamma="1/4", n=12, ties="strict")
+    assert not wc.proven and wc.efficiency == Fraction(109, 156) == ring.efficiency and wc.dynamic.si_efficiency == 1
+    assert wc.dynamic.profile.count("x") == 4
     assert wc.lower_bound is not None and wc.lower_bound < wc.efficiency and "beyond the exact search" in wc.note
     v = evaluate_policy(g, Fraction(3, 10), DIPolicy.from_table(g, wc.dynamic.table, 3), wc.dynamic.profile)
     assert v.target_stable and v.target_unique and v.efficiency == wc.efficiency
