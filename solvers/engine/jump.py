@@ -80,7 +80,12 @@ def jump(
         if occ.size:
             code_now ^= np.int64(1) << i
             occ[code_now] += 1
-        if dynamic and re_place(state, ring, kx, indptr, p, q, code, sx, sy, s0, s1, st, sd, nseg, budget, goal, ox, oy, adv):
+        moved = 0
+        if dynamic:
+            moved = re_place(
+                state, ring, kx, indptr, p, q, code, sx, sy, s0, s1, st, sd, nseg, budget, goal, ox, oy, adv
+            )
+        if moved:
             for j in range(n):
                 if ox[j]:
                     tree_set(tree, size, j, placed_rate(j, state, kx, adv, share, offset, to_x, to_y))
