@@ -195,7 +195,7 @@ def _graph_policy(pol) -> dict:
                 raise InvalidInput(f"policy.{field}", "the frontier policy places all its adversaries itself")
         if pol.budget is None:
             raise InvalidInput("policy.budget", "the frontier policy needs its number of adversaries")
-        return {"kind": "frontier", "budget": pol.budget}
+        return {"kind": "frontier", "budget": pol.budget, **({"target": pol.target} if pol.target else {})}
     if pol.kind not in ("static", "random-uninformed"):
         raise InvalidInput(
             "policy.kind",

@@ -193,6 +193,19 @@ def _ring_setup(pol: Policy, target, a, b, occupancy, lanes) -> Setup:
     return make_setup(cycle(n), adv, a.numerator, a.denominator, b, tgt, occupancy, lanes, placer)
 
 
+def _frontier_policy(policy: dict, n: int) -> tuple[str | None, int]:
+    """(target or None for all-y, budget) of a graph's frontier policy, checked."""
+    unknown = set(policy) - {"kind", "budget", "target"}
+    if unknown:
+        raise InvalidInput(f"policy.{sorted(unknown)[0]}", "the frontier policy takes its budget and target only")
+    target, budget = policy.get("target"), policy.get("budget")
+    if budget is None:
+        raise InvalidInput("policy.budget", "the frontier policy needs its number of adversaries")
+    if target is not None and (not isinstance(target, str) or len(target) != n or set(target) - {"x", "y"}):
+        raise InvalidInput("policy.target", f"expected {n} letters x/y (one per agent, in agent order)")
+    return target, budget
+
+
 def _simulate_graph(
     alpha, beta, n, policy, steps, replicas, seed, initial, occupancy, time_limit, progress, graph, trace, lanes
 ):
@@ -205,14 +218,8 @@ def _simulate_graph(
     if hasattr(attack, "profile") and hasattr(attack, "y_adversaries"):
         xs, ys, target = attack.x_adversaries, attack.y_adversaries, attack.profile
     elif isinstance(policy, dict) and policy.get("kind") == "frontier":
-        unknown = set(policy) - {"kind", "budget", "target"}
-        if unknown:
-            raise InvalidInput(f"policy.{sorted(unknown)[0]}", "the frontier policy takes its budget and target only")
-        xs, ys, target, frontier = (), (), policy.get("target"), policy.get("budget")
-        if frontier is None:
-            raise InvalidInput("policy.budget", "the frontier policy needs its number of adversaries")
-        if target is not None and (not isinstance(target, str) or len(target) != graph.n or set(target) - {"x", "y"}):
-            raise InvalidInput("policy.target", f"expected {graph.n} letters x/y (one per agent, in agent order)")
+        xs, ys = (), ()
+        target, frontier = _frontier_policy(policy, graph.n)
     elif isinstance(policy, dict):
         unknown = set(policy) - {"x_adversaries", "y_adversaries", "random_adversaries"}
         if unknown:

@@ -18,6 +18,16 @@ def test_the_frontier_policy_over_http_is_the_library_run(client):
     assert sim["time_at_target"] == lib.time_at_target
 
 
+def test_the_frontier_policy_aimed_at_a_target_over_http_is_the_library_run(client):
+    target = "xy" * 17
+    policy = {"kind": "frontier", "budget": 4, "target": target}
+    r = client.post("/v1/simulate", json={**RUN, "graph": {"family": "karate"}, "policy": policy})
+    assert r.status_code == 200, r.text
+    lib = simulate(graph=nx.karate_club_graph(), policy=policy, **RUN)
+    sim = r.json()["simulation"]
+    assert sim["flips"] == lib.flips > 0 and sim["time_at_target"] == lib.time_at_target
+
+
 @pytest.mark.parametrize(
     "policy, field",
     [
@@ -25,6 +35,7 @@ def test_the_frontier_policy_over_http_is_the_library_run(client):
         ({"kind": "frontier", "budget": 35}, "policy.budget"),
         ({"kind": "frontier", "budget": 1, "y_adversaries": [0]}, "policy.y_adversaries"),
         ({"kind": "aggressive"}, "policy.kind"),
+        ({"kind": "frontier", "budget": 1, "target": "xy"}, "policy.target"),
     ],
 )
 def test_bad_graph_policies_name_the_field(client, policy, field):
