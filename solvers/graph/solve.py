@@ -49,11 +49,14 @@ from .portfolio.memory import MEMORY
 from .read.graphs import Graph
 from .structure import (
     FOREST_DP_SHARE,
+    LAGRANGIAN_SHARE,
     cycle_solution,
+    forest_bound,
     forest_fits,
     forest_solution,
     frontier_solution,
     out_of_time,
+    with_lagrangian,
 )
 from .validate.attack import attack_from, better, no_attack
 
@@ -132,7 +135,12 @@ def solve_si(
         and (sol := frontier_solution(graph, alpha, budget, ties, protected, t0, time_limit)) is not None
     ):
         return sol
+    lag = None
+    if method == "auto" and budget > 0 and is_forest(graph):  # a forest too large for its DP
+        lag = forest_bound(graph, alpha, budget, ties, protected, t0 + LAGRANGIAN_SHARE * time_limit)
     sol = _search(graph, alpha, budget, ties, t0, time_limit, protected, cutoff, target, collect, max_evaluations)
+    if lag is not None and cutoff is None and target is None:
+        sol = with_lagrangian(sol, lag, graph, alpha, ties)
     if sol.certificate.status is Status.FAILED:
         return sol
     if sol.certificate.status is not Status.OPTIMAL:

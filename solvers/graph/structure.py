@@ -1,17 +1,21 @@
 """The exact methods chosen by a graph's structure, as :class:`GraphSolution` s: the ring DP
 on one cycle, the forest DP on a forest, the frontier DP on a narrow graph; each attack is
 re-validated by a minimum cut (``failed`` when its value differs).  :func:`solvers.graph.solve.solve_si`
-tries them before the portfolio and the MILP.
+tries them before the portfolio and the MILP.  A forest too large for its DP gets the
+Lagrangian bound of :mod:`solvers.graph.exact.forest_lagrangian` (:func:`forest_bound`)
+beside the portfolio's answer (:func:`with_lagrangian`).
 """
 
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 from fractions import Fraction
 
 from ..certificate import Certificate, Status
 from .exact.cycle import solve_cycle
 from .exact.forest import MAX_TABLE_BYTES, forest_cost, is_forest, solve_forest_dp
+from .exact.forest_lagrangian import LagrangianBound, forest_lagrangian
 from .exact.frontier import MAX_WIDTH, frontier_order, solve_frontier_dp
 from .exact.milp import GraphSolution
 from .read.graphs import Graph
@@ -24,13 +28,16 @@ __all__ = [
     "FOREST_DP_SHARE",
     "FRONTIER_DP_SHARE",
     "FRONTIER_MAX_AGENTS",
+    "LAGRANGIAN_SHARE",
     "cycle_solution",
     "exact_solution",
+    "forest_bound",
     "forest_fits",
     "forest_seconds",
     "forest_solution",
     "frontier_solution",
     "out_of_time",
+    "with_lagrangian",
 ]
 
 FOREST_PAIR_RATE = 3e10
@@ -49,6 +56,10 @@ answers in the rest (with the all-x bound)."""
 
 FRONTIER_DP_SHARE = 0.3
 """Of the time limit, for the frontier DP; past it the portfolio and the MILP take over."""
+
+LAGRANGIAN_SHARE = 0.4
+"""Of the time limit, for the Lagrangian bound on a forest too large for its DP (each price
+is one pass of the one-row DP: 0.6–1 s on 10⁴ agents); the portfolio has the rest."""
 
 FRONTIER_MAX_AGENTS = 5000
 """Larger graphs skip the frontier DP (their greedy order alone would take a share of the limit)."""
@@ -149,3 +160,33 @@ def out_of_time(graph, alpha, ties, seconds) -> GraphSolution:
         lower_bound=None,
     )
     return GraphSolution(no_attack(graph, alpha, ties), cert)
+
+
+def forest_bound(graph, alpha, budget, ties, protected, deadline) -> LagrangianBound | None:
+    """The Lagrangian bound of a forest (and its best attack within the budget) by ``deadline``."""
+    weights = graph.edge_weights if graph.weighted else None
+    scale = graph.weight_scale
+    return forest_lagrangian(
+        graph, alpha, budget, ties, weights=weights, denominator=scale, protected=protected, deadline=deadline
+    )
+
+
+def with_lagrangian(sol: GraphSolution, lag: LagrangianBound, graph, alpha, ties) -> GraphSolution:
+    """``sol`` with the Lagrangian bound where it is higher and its attack where it is better
+    (re-validated by a minimum cut; an attack whose value differs is not used); optimal when
+    the bound meets the attack."""
+    cert = sol.certificate
+    if cert.status is Status.FAILED or cert.status is Status.OPTIMAL:
+        return sol
+    attack = sol.attack
+    if lag.sx is not None and lag.sy is not None:
+        found = attack_from(graph, alpha, lag.sx, lag.sy, ties)
+        if found is not None and found.efficiency == lag.efficiency:
+            attack = better(attack, found)
+    bound = cert.lower_bound
+    note = cert.message
+    if bound is None or lag.bound > bound:
+        bound = lag.bound
+        note = f"{note}; lower bound by pricing each adversary at {lag.price} (Lagrangian relaxation)".lstrip("; ")
+    status = Status.OPTIMAL if bound == attack.efficiency else cert.status
+    return replace(sol, attack=attack, certificate=replace(cert, lower_bound=bound, status=status, message=note))

@@ -19,7 +19,9 @@ __all__ = ["RootedForest", "ScaledGame"]
 
 
 class ScaledGame:
-    """The integer game of the module docstring."""
+    """The integer game of the module docstring; the tables' welfare counts in units of
+    ``welfare_scale`` (1: the game's own; the Lagrangian bound prices adversaries in
+    fractions of it, :mod:`solvers.graph.exact.forest_lagrangian`)."""
 
     def __init__(
         self,
@@ -37,6 +39,7 @@ class ScaledGame:
         self.U = (denominator * q, denominator * (q + p))  # U[a]: a = 0 (y), 1 (x)
         self.st = 1 if strict else 0
         self.allowed = np.ones(graph.n, dtype=bool) if protected is None else ~np.asarray(protected, dtype=bool)
+        self.welfare_scale = 1
 
 
 class RootedForest:

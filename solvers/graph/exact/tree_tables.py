@@ -50,7 +50,7 @@ def offer_range(game: ScaledGame, rooted: RootedForest, c: int, a: int) -> tuple
     e = rooted.parent_edge[c]
     X, Y = int(game.X[e]), int(game.Y[e])
     big, small, edge = (X, Y, X) if a == 1 else (Y, X, Y)
-    return big, small, edge, -small
+    return big, small, edge * game.welfare_scale, -small
 
 
 def child_offer(game: ScaledGame, rooted: RootedForest, tables, c: int, a: int):

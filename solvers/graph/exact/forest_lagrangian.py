@@ -1,0 +1,193 @@
+"""A proven lower bound on a forest's worst case by Lagrangian relaxation of the budget.
+
+The forest DP (:mod:`solvers.graph.exact.forest`) keeps, per agent, a row per number of
+adversaries: on a long path or under a hub with many subtrees those rows are its cost.
+Pricing each adversary at λ instead removes them: with W(a) the welfare of a feasible
+attack (a profile a that maximizes φ(·; S), uniquely under ``strict``) and |S| its
+adversaries,
+
+    L(λ) = min over feasible attacks of W(a) + λ|S|,   and   W* ≥ L(λ) − λB  for every λ ≥ 0,
+
+since an attack within the budget pays at most λB for its adversaries.  L is computed by
+the same dynamic program with one row (an own adversary adds λ to the welfare instead of a
+row), and g(λ) = L(λ) − λB is concave and piecewise linear: the minimizer read back at λ
+uses k adversaries, and g(λ) + (μ − λ)(k − B) ≥ g(μ) for every μ.  So the best λ is found
+as the crossing of the tangents at two points whose minimizers use more and fewer than B
+adversaries (Kelley's cutting planes), each λ a rational p/d evaluated exactly by scaling
+the welfare by d.  A minimizer with k ≤ B adversaries is a feasible attack (re-validated by
+a minimum cut by the caller); one with exactly B meets the bound, which proves it optimal.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numba as nb
+import numpy as np
+
+from ..read.graphs import Graph
+from .forest_kernel import INF
+from .rooted import RootedForest, ScaledGame
+from .tree_tables import merged_children, split_children
+
+__all__ = ["LagrangianBound", "forest_lagrangian"]
+
+MAX_ROUNDS = 40
+
+
+@dataclass(frozen=True)
+class LagrangianBound:
+    """``bound``: a proven lower bound on the worst-case η; ``sx``, ``sy``: the best
+    minimizer found within the budget (None if none), ``efficiency`` its η as the DP counts
+    it; ``price``: the λ of the bound (per adversary, in welfare units of the game)."""
+
+    bound: Fraction
+    sx: np.ndarray | None
+    sy: np.ndarray | None
+    efficiency: Fraction | None
+    price: Fraction
+    rounds: int
+
+
+@nb.njit(cache=True)
+def _priced_own(P, plo, shift, allowed, price, lo, hi):
+    """One-row :func:`~.forest_kernel.add_own`: the own adversary moves the margin by
+    ``shift`` and costs ``price`` welfare."""
+    out = np.full((1, hi - lo + 1), INF, dtype=np.int64)
+    for i in range(P.shape[1]):
+        v = P[0, i]
+        if v >= INF:
+            continue
+        d = i + plo
+        if d >= lo and v < out[0, min(d, hi) - lo]:
+            out[0, min(d, hi) - lo] = v
+        if allowed and d + shift >= lo and v + price < out[0, min(d + shift, hi) - lo]:
+            out[0, min(d + shift, hi) - lo] = v + price
+    return out
+
+
+@nb.njit(cache=True)
+def _find_priced_own(P, plo, shift, allowed, price, d, value, lo, hi):
+    """(d1, s): the entry of P and own adversary s ∈ {0, 1} behind (margin ≥ d) = value."""
+    for i in range(P.shape[1]):
+        d1 = i + plo
+        if P[0, i] == value and d1 >= lo and min(d1, hi) >= d:
+            return d1, 0
+        if allowed and P[0, i] + price == value and d1 + shift >= lo and min(d1 + shift, hi) >= d:
+            return d1, 1
+    return 0, -1
+
+
+class _Priced:
+    """The one-row DP at one price: tables, L, and the minimizer read back."""
+
+    def __init__(self, game: ScaledGame, rooted: RootedForest, price: int, deadline: float | None):
+        self.game, self.rooted, self.price = game, rooted, price
+        self.tables: list = [None] * len(rooted.parent)
+        for v in rooted.order:
+            if deadline is not None and time.perf_counter() > deadline:
+                raise TimeoutError
+            self.tables[v] = [self._table(v, a) for a in (0, 1)]
+        self.roots = [(r, int(np.argmin([self.tables[r][a][0, 0] for a in (0, 1)]))) for r in rooted.roots]
+        self.value = sum(int(self.tables[r][a][0, 0]) for r, a in self.roots)
+
+    def _table(self, v: int, a: int) -> np.ndarray:
+        P, plo, _, (lo, hi) = merged_children(self.game, self.rooted, self.tables, v, a, 0, keep=False)
+        return _priced_own(P, plo, self.game.U[a], bool(self.game.allowed[v]), self.price, lo, hi)
+
+    def minimizer(self, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """(sx, sy) of an attack behind L (0/1 per agent)."""
+        game, rooted, tables = self.game, self.rooted, self.tables
+        sx, sy = np.zeros(n, np.int64), np.zeros(n, np.int64)
+        stack = [(r, a, game.st, int(tables[r][a][0, 0])) for r, a in self.roots]
+        while stack:
+            v, a, d, value = stack.pop()
+            P, plo, steps, (lo, hi) = merged_children(game, rooted, tables, v, a, 0)
+            d1, own = _find_priced_own(P, plo, game.U[a], bool(game.allowed[v]), self.price, d, value, lo, hi)
+            if own < 0:
+                raise AssertionError("Lagrangian forest DP: no own choice behind a table entry")
+            if own:
+                (sx if a == 1 else sy)[v] = 1
+            rest = value - own * self.price
+            for c, ca, _, cd, cvalue in split_children(game, rooted, tables, v, a, steps, 0, d1, rest):
+                stack.append((c, ca, cd, cvalue))
+        return sx, sy
+
+
+def _evaluate(graph, alpha, ties, weights, denominator, protected, rooted, price: Fraction, deadline):
+    """(L(λ) in welfare units, the minimizer's (sx, sy)) at λ = ``price``."""
+    game = ScaledGame(graph, alpha, weights, denominator, ties == "strict", protected)
+    game.welfare_scale = price.denominator
+    dp = _Priced(game, rooted, price.numerator, deadline)
+    if dp.value >= INF:
+        return None, None
+    sx, sy = dp.minimizer(graph.n)
+    return Fraction(dp.value, price.denominator), (sx, sy)
+
+
+def forest_lagrangian(
+    graph: Graph,
+    alpha: Fraction,
+    budget: int,
+    ties: str,
+    *,
+    weights: np.ndarray | None = None,
+    denominator: int = 1,
+    protected: np.ndarray | None = None,
+    deadline: float | None = None,
+) -> LagrangianBound | None:
+    """The best Lagrangian bound found before ``deadline`` (module docstring), or None when
+    no λ was evaluated in time or no placement gives a feasible attack (``strict``)."""
+    rooted = RootedForest(graph)
+    p, q = alpha.numerator, alpha.denominator
+    r = np.ones(graph.m, np.int64) if weights is None else np.asarray(weights, np.int64)
+    total = int(r.sum()) * (q + p)  # all-x welfare in the game's units
+    best = None  # (bound, price)
+    attack = None  # (welfare, sx, sy)
+    points: list[tuple[Fraction, Fraction, int]] = []  # (λ, g(λ), k − B)
+    rounds = 0
+
+    def probe(price: Fraction) -> bool:
+        nonlocal best, attack, rounds
+        value, found = _evaluate(graph, alpha, ties, weights, denominator, protected, rooted, price, deadline)
+        rounds += 1
+        if value is None or found is None:
+            return False
+        sx, sy = found
+        k = int(sx.sum() + sy.sum())
+        g = value - price * budget
+        if best is None or g > best[0]:
+            best = (g, price)
+        if k <= budget and (attack is None or value - price * k < attack[0]):
+            attack = (value - price * k, sx, sy)
+        points.append((price, g, k - budget))
+        return True
+
+    try:
+        if not probe(Fraction(0)) or points[-1][2] <= 0 or not probe(Fraction(total + 1)):
+            return _result(best, attack, total, rounds)
+        while rounds < MAX_ROUNDS:
+            left = max((pt for pt in points if pt[2] > 0), key=lambda pt: pt[0])
+            right = min((pt for pt in points if pt[2] < 0), key=lambda pt: pt[0], default=None)
+            if right is None or any(pt[2] == 0 for pt in points):
+                break
+            (la, ga, sa), (lb, gb, sb) = left, right
+            cross = (gb - ga + la * sa - lb * sb) / (sa - sb)  # where the two tangents meet
+            if cross <= la or cross >= lb or any(pt[0] == cross for pt in points):
+                break
+            probe(cross)
+    except TimeoutError:
+        pass
+    return _result(best, attack, total, rounds)
+
+
+def _result(best, attack, total: int, rounds: int) -> LagrangianBound | None:
+    if best is None:
+        return None
+    bound = min(max(best[0], Fraction(0)) / total, Fraction(1))
+    if attack is None:
+        return LagrangianBound(bound, None, None, None, best[1], rounds)
+    welfare, sx, sy = attack
+    return LagrangianBound(bound, sx, sy, welfare / total, best[1], rounds)

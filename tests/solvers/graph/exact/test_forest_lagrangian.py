@@ -1,0 +1,114 @@
+"""The Lagrangian lower bound on a forest's worst case (solvers.graph.exact.forest_lagrangian)."""
+
+import random
+from fractions import Fraction
+
+import networkx as nx
+import numpy as np
+import pytest
+
+from solvers import worst_case
+from solvers.graph.exact.forest import solve_forest_dp
+from solvers.graph.exact.forest_lagrangian import forest_lagrangian
+from solvers.graph.read.graphs import parse_graph
+from solvers.graph.validate.mincut import graph_static_stability
+
+from ..brute_force import protected_worst_cases, worst_cases
+
+ALPHAS = [Fraction(0), Fraction(1, 5), Fraction(3, 10), Fraction(1, 2), Fraction(2, 3)]
+
+
+def _forest(rng: random.Random) -> dict:
+    n = rng.randint(2, 8)
+    tree = nx.random_labeled_tree(n, seed=rng.randrange(10**6))
+    weighted = rng.random() < 0.4
+    return {"edges": [[u, v, rng.choice(["1", "2", "1/2"]) if weighted else "1"] for u, v in tree.edges()]}
+
+
+def _cases(count: int, seed: int):
+    rng = random.Random(seed)
+    return [(parse_graph(_forest(rng)), rng.choice(ALPHAS)) for _ in range(count)]
+
+
+def _check(graph, alpha, protected=None):
+    truth = worst_cases(graph, alpha) if protected is None else protected_worst_cases(graph, alpha, protected)
+    mask = None
+    if protected is not None:
+        mask = np.zeros(graph.n, dtype=np.int64)
+        mask[list(protected)] = 1
+    for ties in ("adversary", "strict"):
+        for b in range(graph.n + 1):
+            lag = forest_lagrangian(
+                graph, alpha, b, ties, weights=graph.edge_weights, denominator=graph.weight_scale, protected=mask
+            )
+            if lag is None:
+                continue
+            assert lag.bound <= truth[ties][b], (ties, b)
+            if lag.sx is not None:
+                assert int(lag.sx.sum() + lag.sy.sum()) <= b
+                if mask is not None:
+                    assert not np.any((lag.sx | lag.sy) & mask)
+                st = graph_static_stability(graph, alpha, lag.sx, lag.sy)
+                assert lag.efficiency >= truth[ties][b]
+                if ties == "adversary":
+                    assert st.efficiency == lag.efficiency
+                else:
+                    assert st.unique and st.efficiency == lag.efficiency
+
+
+@pytest.mark.parametrize("graph, alpha", _cases(60, 1))
+def test_the_bound_is_below_brute_force_and_its_attack_is_what_the_cut_says(graph, alpha):
+    _check(graph, alpha)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("graph, alpha", _cases(200, 2))
+def test_two_hundred_more_forests(graph, alpha):
+    _check(graph, alpha)
+
+
+@pytest.mark.parametrize("graph, alpha", _cases(15, 3))
+def test_protected_agents_take_no_adversary_and_the_bound_holds(graph, alpha):
+    _check(graph, alpha, protected={0})
+
+
+@pytest.mark.parametrize(
+    "tree, alpha, budget",
+    [
+        (nx.path_graph(300), Fraction(3, 10), 180),
+        (nx.random_labeled_tree(400, seed=21), Fraction(3, 10), 240),
+        (nx.balanced_tree(2, 7), Fraction(1, 2), 60),
+        (nx.barabasi_albert_graph(300, 1, seed=3), Fraction(3, 10), 90),
+    ],
+)
+def test_the_bound_is_below_the_exact_dp_on_larger_trees(tree, alpha, budget):
+    g = parse_graph(tree)
+    exact = solve_forest_dp(g, alpha, budget, "adversary").efficiency
+    lag = forest_lagrangian(g, alpha, budget, "adversary")
+    assert lag.bound <= exact <= lag.efficiency
+
+
+def test_on_a_3000_agent_path_the_bound_is_the_exact_worst_case():
+    """No duality gap here: the best price (4, in the game's units) gives the DP's value."""
+    g = parse_graph(nx.path_graph(3000))
+    exact = solve_forest_dp(g, Fraction(3, 10), 1800, "adversary").efficiency
+    lag = forest_lagrangian(g, Fraction(3, 10), 1800, "adversary")
+    assert lag.bound == exact == Fraction(25787, 38987) and lag.price == 4
+
+
+def test_a_path_past_the_dps_time_gets_the_bound_in_its_interval():
+    """A 3000-agent path with a 3.5 s limit (its DP is budgeted 3.3 s, over 80 % of it): the
+    answer is the portfolio's, with the Lagrangian bound below the exact worst case."""
+    wc = worst_case("SI", alpha="3/10", gamma="3/5", graph=nx.path_graph(3000), time_limit=3.5)
+    assert wc.certificate.method != "forest-dp" and "Lagrangian" in wc.certificate.message
+    assert wc.lower_bound <= Fraction(25787, 38987) <= wc.efficiency
+
+
+@pytest.mark.slow
+def test_a_long_path_gets_a_tight_proven_interval():
+    """The 10⁴-agent path the exact DP cannot hold in memory: its worst case at α = 3/10,
+    γ = 3/5 is 7817/11817 (the DP with no memory cap, 92 s and 13.6 GiB, bench/RESULTS.md);
+    the Lagrangian bound reaches it, so the product's interval starts there."""
+    wc = worst_case("SI", alpha="3/10", gamma="3/5", graph=nx.path_graph(10_000), time_limit=30)
+    assert wc.lower_bound == Fraction(7817, 11817) <= wc.efficiency
+    assert "Lagrangian" in wc.certificate.message
