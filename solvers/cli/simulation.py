@@ -20,67 +20,61 @@ def _runs(res) -> str:
     return f"{res.replicas}{lanes} × {res.steps}"
 
 
+def _run(args, initial: str, **where):
+    """The simulation of ``where`` (graph= or n=, policy=) with the run's options, a progress bar on stderr."""
+    from ..ring.simulate import simulate
+
+    bar = Progress("simulate")
+    try:
+        return simulate(
+            alpha=args.alpha,
+            beta=args.beta,
+            steps=args.steps,
+            replicas=args.replicas,
+            seed=args.seed,
+            initial=initial,
+            time_limit=args.time_limit,
+            progress=bar.update,
+            lanes=args.lanes,
+            **where,
+        )
+    finally:
+        bar.close()
+
+
+def _print_run(res, at_label: str = "target", skipped: bool = False) -> None:
+    err = "" if res.stderr is None else f" ± {res.stderr:.4f}"
+    at = "" if res.time_at_target is None else f", at {at_label} {res.time_at_target:.4f} of the time"
+    print(f"simulated η = {res.mean_efficiency:.4f}{err} (β = {res.beta:g}, {_runs(res)} steps{at})")
+    extra = " (skipped steps included)" if skipped else ""
+    print(
+        f"speed: {res.steps_per_second:.3g} revision steps/s{extra}, {res.flips_per_second:.3g} flips/s "
+        f"({res.flips} flips)"
+    )
+
+
 def _simulate_frontier_command(args, graph) -> int:
     """DI on a graph: the frontier policy simulated (what it achieves, not a worst case)."""
     from ..graph.api import graph_budget
     from ..graph.read.graphs import parse_graph
-    from ..ring.simulate import simulate
 
     g = parse_graph(graph)
     _, budget = graph_budget(args.gamma, args.budget, g)
-    bar = Progress("simulate")
-    try:
-        res = simulate(
-            alpha=args.alpha,
-            beta=args.beta,
-            graph=g,
-            policy={"kind": "frontier", "budget": budget},
-            steps=args.steps,
-            replicas=args.replicas,
-            seed=args.seed,
-            initial=args.initial or "random",
-            time_limit=args.time_limit,
-            progress=bar.update,
-            lanes=args.lanes,
-        )
-    finally:
-        bar.close()
+    policy = {"kind": "frontier", "budget": budget}
+    res = _run(args, args.initial or "random", graph=g, policy=policy)
     if args.json:
-        dump_json({"policy": {"kind": "frontier", "budget": budget}, "simulation": simulation_json(res)})
+        dump_json({"policy": policy, "simulation": simulation_json(res)})
         return 0
     print(f"DI frontier policy on {g.name}  α = {args.alpha}  budget {budget}: simulated, not a worst case")
-    err = "" if res.stderr is None else f" ± {res.stderr:.4f}"
-    print(
-        f"simulated η = {res.mean_efficiency:.4f}{err} (β = {res.beta:g}, {_runs(res)} steps, "
-        f"at all-y {res.time_at_target:.4f} of the time)"
-    )
-    print(f"speed: {res.steps_per_second:.3g} revision steps/s, {res.flips_per_second:.3g} flips/s ({res.flips} flips)")
+    _print_run(res, "all-y")
     return 0
 
 
 def _simulate_graph_command(args, graph) -> int:
-    from ..ring.simulate import simulate
-
     if args.model == "DI":
         return _simulate_frontier_command(args, graph)
     wc = worst_case(args.model, alpha=args.alpha, gamma=args.gamma, budget=args.budget, ties=args.ties, graph=graph)
-    bar = Progress("simulate")
-    try:
-        res = simulate(
-            alpha=args.alpha,
-            beta=args.beta,
-            graph=graph,
-            policy=wc,
-            steps=args.steps,
-            replicas=args.replicas,
-            seed=args.seed,
-            initial=args.initial or "target",
-            time_limit=args.time_limit,
-            progress=bar.update,
-            lanes=args.lanes,
-        )
-    finally:
-        bar.close()
+    res = _run(args, args.initial or "target", graph=graph, policy=wc)
     if args.json:
         dump_json({"graph_attack": worst_case_json(wc), "simulation": simulation_json(res)})
         return 0
@@ -89,16 +83,12 @@ def _simulate_graph_command(args, graph) -> int:
         f"SI on {wc.graph.name}  α = {wc.alpha}  budget {wc.budget}: exact η = {wc.efficiency} ≈ "
         f"{float(wc.efficiency):.4f}" + ("" if wc.proven else " (NOT PROVEN)")
     )
-    err = "" if res.stderr is None else f" ± {res.stderr:.4f}"
-    at = "" if res.time_at_target is None else f", at target {res.time_at_target:.4f} of the time"
-    print(f"simulated η = {res.mean_efficiency:.4f}{err} (β = {res.beta:g}, {_runs(res)} steps{at})")
-    print(f"speed: {res.steps_per_second:.3g} revision steps/s, {res.flips_per_second:.3g} flips/s ({res.flips} flips)")
+    _print_run(res)
     return 0
 
 
 def simulate_command(args) -> int:
     from ..ring.realize import realize
-    from ..ring.simulate import simulate
 
     graph = graph_from_args(args)
     if graph is not None:
@@ -107,23 +97,7 @@ def simulate_command(args) -> int:
         raise InvalidInput("n" if args.n is None else "gamma", "required on a ring (or give --graph/--family)")
     attack = realize(args.model, alpha=args.alpha, gamma=args.gamma, n=args.n, ties=args.ties, offensive=args.offensive)
     initial = args.initial or ("random" if attack.model == "DU" else "target")
-    bar = Progress("simulate")
-    try:
-        res = simulate(
-            alpha=args.alpha,
-            beta=args.beta,
-            n=args.n,
-            policy=attack,
-            steps=args.steps,
-            replicas=args.replicas,
-            seed=args.seed,
-            initial=initial,
-            time_limit=args.time_limit,
-            progress=bar.update,
-            lanes=args.lanes,
-        )
-    finally:
-        bar.close()
+    res = _run(args, initial, n=args.n, policy=attack)
     if args.json:
         dump_json({"attack": ring_attack_json(attack), "simulation": simulation_json(res)})
         return 0
@@ -132,13 +106,7 @@ def simulate_command(args) -> int:
         f"{attack.adversaries_used} of {attack.budget} adversaries)"
     )
     print(f"target {shown_profile(attack.profile)}   exact η = {attack.efficiency} ≈ {float(attack.efficiency):.4f}")
-    err = "" if res.stderr is None else f" ± {res.stderr:.4f}"
-    at = "" if res.time_at_target is None else f", at target {res.time_at_target:.4f} of the time"
-    print(f"simulated η = {res.mean_efficiency:.4f}{err} (β = {res.beta:g}, {_runs(res)} steps{at})")
-    print(
-        f"speed: {res.steps_per_second:.3g} revision steps/s (skipped steps included), "
-        f"{res.flips_per_second:.3g} flips/s ({res.flips} flips)"
-    )
+    _print_run(res, skipped=True)
     return 0
 
 

@@ -77,25 +77,31 @@ def leaf_entries(G: np.ndarray, g_lo: int) -> np.ndarray | None:
 
 
 @nb.njit(cache=True)
+def _sums(entries, count, n1, n2):
+    """(contribution, welfare) of ``count`` leaves: n₁ and n₂ on the paid entries (those the
+    offer has), the rest on the free one."""
+    n0 = count - n1 - n2
+    c, w = n0 * entries[0, 1], n0 * entries[0, 2]
+    if entries.shape[0] >= 2:
+        c += n1 * entries[1, 1]
+        w += n1 * entries[1, 2]
+    if entries.shape[0] == 3:
+        c += n2 * entries[2, 1]
+        w += n2 * entries[2, 2]
+    return c, w
+
+
+@nb.njit(cache=True)
 def group_table(entries, count, kcap, lo, hi):
     """out[k, clip(c) − lo]: the least welfare of ``count`` leaves taking ``entries`` (free
     entry first) with at most k ≤ kcap adversaries and contribution c ≥ lo (clipped at hi)."""
     paid = entries.shape[0] - 1
     rows = min(count, kcap) + 1 if paid > 0 else 1
     out = np.full((rows, hi - lo + 1), INF, dtype=np.int64)
-    c0, w0 = entries[0, 1], entries[0, 2]
     for n1 in range(rows if paid >= 1 else 1):
         top = min(count - n1, rows - 1 - n1) if paid == 2 else 0
         for n2 in range(top + 1):
-            n0 = count - n1 - n2
-            c = n0 * c0
-            w = n0 * w0
-            if paid >= 1:
-                c += n1 * entries[1, 1]
-                w += n1 * entries[1, 2]
-            if paid == 2:
-                c += n2 * entries[2, 1]
-                w += n2 * entries[2, 2]
+            c, w = _sums(entries, count, n1, n2)
             if c < lo:
                 continue
             j = min(c, hi) - lo
@@ -116,15 +122,7 @@ def group_counts(entries, count, k, d, value, lo, hi):
     for n1 in range(min(count, k) + 1 if paid >= 1 else 1):
         top = min(count - n1, k - n1) if paid == 2 else 0
         for n2 in range(top + 1):
-            n0 = count - n1 - n2
-            c = n0 * entries[0, 1]
-            w = n0 * entries[0, 2]
-            if paid >= 1:
-                c += n1 * entries[1, 1]
-                w += n1 * entries[1, 2]
-            if paid == 2:
-                c += n2 * entries[2, 1]
-                w += n2 * entries[2, 2]
+            c, w = _sums(entries, count, n1, n2)
             if c >= lo and min(c, hi) >= d and w <= value:
-                return n0, n1, n2
+                return count - n1 - n2, n1, n2
     return -1, 0, 0
