@@ -87,3 +87,12 @@ def protected_worst_cases(graph, alpha: Fraction, protected: set[int]) -> dict[s
             if unique:
                 res["strict"][b] = min(res["strict"][b], least)
     return res
+
+
+def truth_and_mask(graph, alpha: Fraction, protected: set[int] | None):
+    """(the brute-force worst cases, avoiding ``protected`` when given; its 0/1 mask or None)."""
+    if protected is None:
+        return worst_cases(graph, alpha), None
+    mask = np.zeros(graph.n, dtype=np.int64)
+    mask[list(protected)] = 1
+    return protected_worst_cases(graph, alpha, protected), mask

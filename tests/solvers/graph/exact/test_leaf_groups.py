@@ -16,7 +16,7 @@ from solvers.graph.exact.milp import solve_graph
 from solvers.graph.read.graphs import parse_graph
 from solvers.graph.validate.mincut import graph_static_stability
 
-from ..brute_force import protected_worst_cases, worst_cases
+from ..brute_force import truth_and_mask
 
 ALPHAS = [Fraction(0), Fraction(1, 5), Fraction(3, 10), Fraction(1, 2), Fraction(2, 3)]
 WEIGHTS = ["1", "1", "2", "1/2"]
@@ -42,11 +42,7 @@ def _cases(count: int, seed: int):
 
 
 def _check(graph, alpha, protected=None):
-    truth = worst_cases(graph, alpha) if protected is None else protected_worst_cases(graph, alpha, protected)
-    mask = None
-    if protected is not None:
-        mask = np.zeros(graph.n, dtype=np.int64)
-        mask[list(protected)] = 1
+    truth, mask = truth_and_mask(graph, alpha, protected)
     for ties in ("adversary", "strict"):
         for b in range(graph.n + 1):
             att = solve_forest_dp(
