@@ -130,13 +130,15 @@ def solve_si(
         sol = forest_solution(graph, alpha, budget, ties, protected, t0 + share * time_limit)
         if sol is not None or method == "exact":
             return sol or out_of_time(graph, alpha, ties, time.perf_counter() - t0)
+    forest = is_forest(graph)  # here too large for its DP: the frontier DP would not do better
     if (
         method == "auto"
+        and not forest
         and (sol := frontier_solution(graph, alpha, budget, ties, protected, t0, time_limit)) is not None
     ):
         return sol
     lag = None
-    if method == "auto" and budget > 0 and is_forest(graph):  # a forest too large for its DP
+    if method == "auto" and budget > 0 and forest:
         lag = forest_bound(graph, alpha, budget, ties, protected, t0 + LAGRANGIAN_SHARE * time_limit)
     sol = _search(graph, alpha, budget, ties, t0, time_limit, protected, cutoff, target, collect, max_evaluations)
     if lag is not None and cutoff is None and target is None:

@@ -163,9 +163,15 @@ def out_of_time(graph, alpha, ties, seconds) -> GraphSolution:
 
 
 def forest_bound(graph, alpha, budget, ties, protected, deadline) -> LagrangianBound | None:
-    """The Lagrangian bound of a forest (and its best attack within the budget) by ``deadline``."""
+    """The Lagrangian bound of a forest (and its best attack within the budget) by ``deadline``;
+    None when one pass of its one-row DP would exceed ``MAX_TABLE_BYTES`` or the time left
+    (budgeted as the DP's, :func:`forest_seconds`, with budget 0: wide weights make wide windows)."""
     weights = graph.edge_weights if graph.weighted else None
     scale = graph.weight_scale
+    cost = forest_cost(graph, alpha, 0, weights, scale)
+    seconds = cost.pairs / FOREST_PAIR_RATE + cost.volume / FOREST_VOLUME_RATE + graph.n * FOREST_AGENT_SECONDS
+    if cost.table_bytes > MAX_TABLE_BYTES or time.perf_counter() + seconds > deadline:
+        return None
     return forest_lagrangian(
         graph, alpha, budget, ties, weights=weights, denominator=scale, protected=protected, deadline=deadline
     )

@@ -343,7 +343,7 @@ def test_a_forest_past_the_milp_limit_is_answered_by_its_dynamic_program(client)
     apply to it (up to the service's graph limit); its answer equals the library's."""
     from solvers import worst_case
 
-    tree = {"family": "path", "n": 2500}
+    tree = {"edges": [[0, j] for j in range(1, 2500)]}  # a star: its DP takes a tenth of a second
     r = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "gamma": "1/5", "graph": tree})
     assert r.status_code == 200, r.text
     lib = worst_case("SI", alpha="1/2", gamma="1/5", graph=tree, time_limit=3)

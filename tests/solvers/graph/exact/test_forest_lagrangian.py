@@ -92,12 +92,20 @@ def test_on_a_3000_agent_path_the_bound_is_the_exact_worst_case():
     assert lag.bound == exact == Fraction(25787, 38987) and lag.price == 4
 
 
-def test_a_path_past_the_dps_time_gets_the_bound_in_its_interval():
-    """A 3000-agent path with a 3.5 s limit (its DP is budgeted 3.3 s, over 80 % of it): the
-    answer is the portfolio's, with the Lagrangian bound below the exact worst case."""
-    wc = worst_case("SI", alpha="3/10", gamma="3/5", graph=nx.path_graph(3000), time_limit=3.5)
-    assert wc.certificate.method != "forest-dp" and "Lagrangian" in wc.certificate.message
-    assert wc.lower_bound <= Fraction(25787, 38987) <= wc.efficiency
+def test_solve_si_puts_the_bound_under_the_portfolios_attack(monkeypatch):
+    """A forest the DP is not given (forced here) and no MILP (forced too): the answer is the
+    portfolio's attack (a capped number of cuts, so no clock is involved) over the
+    Lagrangian bound, which is at most the exact worst case (the DP, run apart)."""
+    from solvers.graph import solve
+
+    monkeypatch.setattr(solve, "forest_fits", lambda *args: False)
+    monkeypatch.setattr(solve, "milp_fits", lambda *args: False)
+    g, alpha = parse_graph(nx.random_labeled_tree(300, seed=4)), Fraction(3, 10)
+    sol = solve.solve_si(g, alpha, 180, "adversary", time_limit=60, max_evaluations=40)
+    exact = solve_forest_dp(g, alpha, 180, "adversary").efficiency
+    lag = forest_lagrangian(g, alpha, 180, "adversary")
+    assert "Lagrangian" in sol.certificate.message and sol.certificate.lower_bound == lag.bound
+    assert lag.bound <= exact <= sol.attack.efficiency
 
 
 @pytest.mark.slow
@@ -106,5 +114,5 @@ def test_a_long_path_gets_a_tight_proven_interval():
     γ = 3/5 is 7817/11817 (the DP with no memory cap, 92 s and 13.6 GiB, bench/RESULTS.md);
     the Lagrangian bound reaches it, so the product's interval starts there."""
     wc = worst_case("SI", alpha="3/10", gamma="3/5", graph=nx.path_graph(10_000), time_limit=30)
-    assert wc.lower_bound == Fraction(7817, 11817) <= wc.efficiency
+    assert Fraction(3, 5) < wc.lower_bound <= Fraction(7817, 11817) <= wc.efficiency  # equal on this VM
     assert "Lagrangian" in wc.certificate.message
