@@ -39,17 +39,20 @@ def _proven(result: dict) -> bool:
     return result["proven"]
 
 
-def _forest_dp_answers(alpha: str, gamma, budget, seconds: float, spec: dict) -> bool:
-    """Is the graph a forest whose dynamic program fits the time limit?  (Then its size is
-    no reason to refuse it: no MILP runs.)  Unreadable input answers no and is refused."""
+def _forest_dp_answers(body: WorstCaseRequest, alpha: str, seconds: float, spec: dict) -> bool:
+    """Is the graph a forest (or, unprotected, a path) whose dynamic program fits the time
+    limit?  (Then its size is no reason to refuse it: no MILP runs.)  Unreadable input
+    answers no and is refused."""
     from solvers.graph.api import graph_budget
     from solvers.graph.read.graphs import parse_graph
-    from solvers.graph.structure import forest_fits
+    from solvers.graph.structure import forest_fits, path_fits
 
     try:
         g = parse_graph(spec)
-        _, b = graph_budget(gamma, budget, g)
-        return forest_fits(g, Fraction(alpha), b, seconds)
+        _, b = graph_budget(body.gamma, body.budget, g)
+        a = Fraction(alpha)
+        path = not body.protected and path_fits(g, a, b, body.ties, seconds)
+        return path or forest_fits(g, a, b, seconds)
     except ValueError:
         return False
 
@@ -65,7 +68,7 @@ def prepare_worst_case(body: WorstCaseRequest, lim: Limits) -> Prepared:
         seconds = search_seconds(lim, body.time_limit)
         exact_forest = None
         if body.model == "SI" and body.method != "milp":
-            exact_forest = partial(_forest_dp_answers, payload["alpha"], body.gamma, body.budget, seconds)
+            exact_forest = partial(_forest_dp_answers, body, payload["alpha"], seconds)
         payload["graph"] = graph_spec(lim, body.graph, agents_limit="max_graph_milp_agents", unless=exact_forest)
         payload["time_limit"] = seconds
         return Prepared("worst_case", payload, payload["time_limit"], keep=_proven)

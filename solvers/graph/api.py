@@ -16,6 +16,7 @@ from .validate.mincut import graph_static_stability
 from ..ring.finite import MAX_FINITE_N
 from .exact.cycle import ring_cycle
 from .exact.forest import MAX_TABLE_BYTES, is_forest
+from .exact.path import path_order
 from .solve import solve_si
 from .structure import forest_seconds
 
@@ -104,7 +105,8 @@ def graph_worst_case(
             f"of at most {MAX_FINITE_N} agents (with protected agents: forests), and this "
             "graph is neither: use auto or milp",
         )
-    if method == "exact" and not cycle_ok and forest_seconds(g, alpha, b) is None:
+    path_ok = (mask is None or not mask.any()) and path_order(g) is not None
+    if method == "exact" and not (cycle_ok or path_ok) and forest_seconds(g, alpha, b) is None:
         raise InvalidInput(
             "method",
             f"exact on this forest would keep more than {MAX_TABLE_BYTES >> 20} MiB of dynamic-program "
@@ -127,7 +129,7 @@ def graph_worst_case(
             f"(validated by a minimum cut), its efficiency an upper bound on the worst case; proven lower "
             f"bound: {bound}"
         )
-    exact = {"forest-dp": "exact", "frontier-dp": "exact", "ring-dp": "exact"}
+    exact = {"forest-dp": "exact", "frontier-dp": "exact", "ring-dp": "exact", "path-dp": "exact"}
     method = {**exact, "portfolio": "portfolio"}.get(cert.method, "milp")
     note = with_weight_note(note, g)
     return dict(

@@ -5,11 +5,14 @@
   Its attack is re-validated by a minimum cut; a disagreement is reported as ``failed``.
 - **One cycle** (up to 2000 agents, unweighted): a ring, answered by the ring's exact finite
   dynamic program laid out along the cycle, re-validated by a minimum cut.
+- **One path** (equal edge weights, no protected agent): the segment dynamic program of
+  :mod:`solvers.graph.exact.path` (a few seconds for 10⁴ agents), re-validated by a
+  minimum cut; if it has not ended within the forest DP's share, the forest's methods follow.
 - **A narrow graph** (ladders, strips, cycles with nearby chords: a greedy linear order of
   the agents whose frontier never exceeds ``MAX_WIDTH``, up to ``FRONTIER_MAX_AGENTS``
   agents): the frontier dynamic program of :mod:`solvers.graph.exact.frontier`, exact, if
   it ends within ``FRONTIER_DP_SHARE`` of the limit; re-validated by a minimum cut.
-  (These three, and their shares of the limit, are in :mod:`solvers.graph.structure`.)
+  (These four, and their shares of the limit, are in :mod:`solvers.graph.structure`.)
 - **Anything else**, or a forest too large for the limit:
   1. the attack portfolio (:mod:`solvers.graph.portfolio.heuristic`) with a share of the
      limit;
@@ -55,6 +58,7 @@ from .structure import (
     forest_fits,
     forest_solution,
     frontier_solution,
+    path_solution,
     out_of_time,
     with_lagrangian,
 )
@@ -125,6 +129,10 @@ def solve_si(
         )
     if method != "milp" and protected is None and (ring := cycle_solution(graph, alpha, budget, ties)) is not None:
         return ring
+    if method != "milp":
+        share = 1.0 if method == "exact" else FOREST_DP_SHARE
+        if (path := path_solution(graph, alpha, budget, ties, protected, t0 + share * time_limit)) is not None:
+            return path
     if (method == "exact" and is_forest(graph)) or (method == "auto" and forest_fits(graph, alpha, budget, time_limit)):
         share = 1.0 if method == "exact" else FOREST_DP_SHARE
         sol = forest_solution(graph, alpha, budget, ties, protected, t0 + share * time_limit)

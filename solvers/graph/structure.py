@@ -1,5 +1,5 @@
 """The exact methods chosen by a graph's structure, as :class:`GraphSolution` s: the ring DP
-on one cycle, the forest DP on a forest, the frontier DP on a narrow graph; each attack is
+on one cycle, the segment DP on one path, the forest DP on a forest, the frontier DP on a narrow graph; each attack is
 re-validated by a minimum cut (``failed`` when its value differs).  :func:`solvers.graph.solve.solve_si`
 tries them before the portfolio and the MILP.  A forest too large for its DP gets the
 Lagrangian bound of :mod:`solvers.graph.exact.forest_lagrangian` (:func:`forest_bound`)
@@ -12,12 +12,15 @@ import time
 from dataclasses import replace
 from fractions import Fraction
 
+import numpy as np
+
 from ..certificate import Certificate, Status
 from .exact.cycle import solve_cycle
 from .exact.forest import MAX_TABLE_BYTES, forest_cost, is_forest, solve_forest_dp
 from .exact.forest_lagrangian import LagrangianBound, forest_lagrangian
 from .exact.frontier import MAX_WIDTH, frontier_order, solve_frontier_dp
 from .exact.milp import GraphSolution
+from .exact.path import path_order, path_seconds, solve_path
 from .read.graphs import Graph
 from .validate.attack import attack_from, better, no_attack
 
@@ -37,6 +40,8 @@ __all__ = [
     "forest_solution",
     "frontier_solution",
     "out_of_time",
+    "path_fits",
+    "path_solution",
     "with_lagrangian",
 ]
 
@@ -90,6 +95,31 @@ def cycle_solution(graph, alpha, budget, ties) -> GraphSolution | None:
     if found is None:
         return None
     return exact_solution(graph, alpha, ties, *found, "ring-dp", time.perf_counter() - start)
+
+
+def path_fits(graph: Graph, alpha: Fraction, budget: int, ties: str, time_limit: float) -> bool:
+    """Is ``graph`` a path whose segment DP should finish within ``time_limit``?"""
+    if path_order(graph) is None:
+        return False
+    seconds = path_seconds(graph.n, alpha, budget, ties)
+    return seconds is not None and seconds <= time_limit * FOREST_DP_SHARE
+
+
+def path_solution(graph, alpha, budget, ties, protected, deadline) -> GraphSolution | None:
+    """The path's segment DP (:mod:`solvers.graph.exact.path`) on a path with equal edge
+    weights and no protected agent (None otherwise, or when it passes ``deadline``)."""
+    if protected is not None and protected.any():
+        return None
+    start = time.perf_counter()
+    order = path_order(graph)
+    if order is None:
+        return None
+    found = solve_path(graph.n, alpha, budget, ties, deadline=deadline)
+    if found is None:
+        return None
+    sx, sy = np.zeros(graph.n, dtype=np.int64), np.zeros(graph.n, dtype=np.int64)
+    sx[order], sy[order] = found.sx, found.sy
+    return exact_solution(graph, alpha, ties, sx, sy, found.efficiency, "path-dp", time.perf_counter() - start)
 
 
 def exact_solution(graph, alpha, ties, sx, sy, value, method: str, seconds: float) -> GraphSolution:

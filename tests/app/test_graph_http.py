@@ -94,7 +94,7 @@ def test_the_worst_case_is_an_interval_one_point_when_proven(client):
     tree = client.post(
         "/v1/worst-case", json={"model": "SI", "alpha": "3/10", "budget": 12, "graph": {"family": "path", "n": 30}}
     ).json()
-    assert tree["proven"] and tree["method"] == "exact" and tree["certificate"]["method"] == "forest-dp"
+    assert tree["proven"] and tree["method"] == "exact" and tree["certificate"]["method"] == "path-dp"
     assert tree["interval"]["lower"] == tree["interval"]["upper"] == tree["efficiency"]
     cut = client.post(
         "/v1/worst-case",
@@ -172,6 +172,14 @@ def test_a_graph_over_the_size_limit_names_the_setting_and_the_surfaces_that_tak
     )
     reason = r.json()["errors"][0]["message"]
     assert r.status_code == 422 and "ADVCOORD_MAX_GRAPH_MILP_AGENTS" in reason and "command line" in reason
+
+
+def test_a_long_path_past_the_milp_limit_is_answered_by_its_segment_dp(client):
+    body = {"model": "SI", "alpha": "3/10", "gamma": "3/5", "graph": {"family": "path", "n": 5000}}
+    wc = client.post("/v1/worst-case", json=body).json()
+    assert wc["proven"] and wc["certificate"]["method"] == "path-dp" and wc["efficiency"]["exact"] == "42987/64987"
+    r = client.post("/v1/worst-case", json={**body, "protected": [0]})
+    assert r.status_code == 422 and "ADVCOORD_MAX_GRAPH_MILP_AGENTS" in r.json()["errors"][0]["message"]
 
 
 def test_worst_case_with_protected_agents_over_http(client):

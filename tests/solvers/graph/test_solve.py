@@ -27,7 +27,8 @@ from .brute_force import protection_values
 def test_a_tree_is_answered_by_the_dp_and_equals_the_milp(tree, alpha, budget, ties):
     auto = worst_case("SI", alpha=alpha, budget=budget, graph=tree, ties=ties)
     milp = worst_case("SI", alpha=alpha, budget=budget, graph=tree, ties=ties, method="milp", time_limit=60)
-    assert auto.method == "exact" and auto.certificate.method == "forest-dp" and auto.proven
+    dp = "path-dp" if nx.is_isomorphic(tree, nx.path_graph(len(tree))) else "forest-dp"
+    assert auto.method == "exact" and auto.certificate.method == dp and auto.proven
     assert milp.method == "milp" and milp.certificate.method == "milp" and milp.proven
     assert auto.efficiency == milp.efficiency == auto.lower_bound == auto.attack.efficiency
 

@@ -132,10 +132,17 @@ def test_the_cost_estimate_grows_with_the_budget_the_denominator_and_the_childre
     assert forest_cost(star, Fraction(1, 2), 100).pairs < forest_cost(path, Fraction(1, 2), 100).pairs / 10  # one group
 
 
+def _path_with_a_leaf(n: int) -> nx.Graph:
+    graph = nx.path_graph(n)
+    graph.add_edge(n // 2, n)
+    return graph
+
+
 def test_a_forest_whose_tables_exceed_the_memory_limit_is_not_given_to_the_dp():
-    """A 4000-agent path keeps 1.6 GiB of tables at α = 3/10, γ = 3/5: exact is refused
-    naming the method, auto answers a proven interval."""
-    graph = nx.path_graph(4000)
+    """A 4000-agent path with a leaf on its middle (a path alone goes to the segment DP)
+    keeps 1.6 GiB of tables at α = 3/10, γ = 3/5: exact is refused naming the method, auto
+    answers a proven interval."""
+    graph = _path_with_a_leaf(4000)
     assert forest_cost(parse_graph(graph), Fraction(3, 10), 2400).table_bytes > MAX_TABLE_BYTES
     with pytest.raises(InvalidInput) as err:
         worst_case("SI", alpha="3/10", gamma="3/5", graph=graph, method="exact")
@@ -145,9 +152,10 @@ def test_a_forest_whose_tables_exceed_the_memory_limit_is_not_given_to_the_dp():
 
 
 def test_a_long_path_stops_the_dp_at_its_limit():
-    """A 3000-agent path's tables are long (≈ 3 s of budgeted work at α = 3/10, γ = 3/5):
-    auto does not start the DP within 2 s, exact stops it between two merges at the limit."""
-    graph = nx.path_graph(3000)
+    """A 3000-agent path's tables (with a leaf on its middle: not a path) are long (≈ 3 s of
+    budgeted work at α = 3/10, γ = 3/5): auto does not start the DP within 2 s, exact stops
+    it between two merges at the limit."""
+    graph = _path_with_a_leaf(3000)
     auto = worst_case("SI", alpha="3/10", gamma="3/5", graph=graph, time_limit=2)
     assert auto.certificate.method != "forest-dp" and auto.lower_bound <= auto.efficiency
     start = time.perf_counter()
