@@ -26,6 +26,7 @@ from .validate.attack import attack_from, better, no_attack
 
 __all__ = [
     "FOREST_AGENT_SECONDS",
+    "FOREST_COLUMN_RATE",
     "FOREST_PAIR_RATE",
     "FOREST_VOLUME_RATE",
     "FOREST_DP_SHARE",
@@ -46,14 +47,16 @@ __all__ = [
 ]
 
 FOREST_PAIR_RATE = 3e10
+FOREST_COLUMN_RATE = 1e9
 FOREST_VOLUME_RATE = 7e7
 FOREST_AGENT_SECONDS = 6e-5
 """The forest DP's time, budgeted before it runs from its :class:`ForestCost`: pairs at
-``FOREST_PAIR_RATE`` a second (its merges, mostly in runs of equal steps), volume at
-``FOREST_VOLUME_RATE`` and ``FOREST_AGENT_SECONDS`` an agent; fitted a little above the
-times measured on this project's 2-core machine on random, balanced and caterpillar trees,
-paths and stars (bench/RESULTS.md).  A forest whose budget exceeds ``FOREST_DP_SHARE`` of
-the time limit, or whose tables exceed ``MAX_TABLE_BYTES``, goes to the portfolio and the MILP."""
+``FOREST_PAIR_RATE`` a second (its merges, mostly in runs of equal steps), column passes at
+``FOREST_COLUMN_RATE``, volume at ``FOREST_VOLUME_RATE`` and ``FOREST_AGENT_SECONDS`` an
+agent; fitted on this project's 2-core machine on random, balanced, caterpillar and
+Barabási–Albert trees and stars (bench/RESULTS.md), at or a little above the times
+measured.  A forest whose budget exceeds ``FOREST_DP_SHARE`` of the time limit, or whose
+tables exceed ``MAX_TABLE_BYTES``, goes to the portfolio and the MILP."""
 
 FOREST_DP_SHARE = 0.8
 """Of the time limit, for the forest DP; if it has not finished by then, the portfolio
@@ -79,7 +82,12 @@ def forest_seconds(graph: Graph, alpha: Fraction, budget: int) -> float | None:
     cost = forest_cost(graph, alpha, budget, weights, graph.weight_scale)
     if cost.table_bytes > MAX_TABLE_BYTES:
         return None
-    return cost.pairs / FOREST_PAIR_RATE + cost.volume / FOREST_VOLUME_RATE + graph.n * FOREST_AGENT_SECONDS
+    return _budgeted(cost, graph.n)
+
+
+def _budgeted(cost, n: int) -> float:
+    pairs = cost.pairs / FOREST_PAIR_RATE + cost.columns / FOREST_COLUMN_RATE
+    return pairs + cost.volume / FOREST_VOLUME_RATE + n * FOREST_AGENT_SECONDS
 
 
 def forest_fits(graph: Graph, alpha: Fraction, budget: int, time_limit: float) -> bool:
@@ -199,7 +207,7 @@ def forest_bound(graph, alpha, budget, ties, protected, deadline) -> LagrangianB
     weights = graph.edge_weights if graph.weighted else None
     scale = graph.weight_scale
     cost = forest_cost(graph, alpha, 0, weights, scale)
-    seconds = cost.pairs / FOREST_PAIR_RATE + cost.volume / FOREST_VOLUME_RATE + graph.n * FOREST_AGENT_SECONDS
+    seconds = _budgeted(cost, graph.n)
     if cost.table_bytes > MAX_TABLE_BYTES or time.perf_counter() + seconds > deadline:
         return None
     return forest_lagrangian(

@@ -95,11 +95,14 @@ partial); a larger forest goes to the portfolio and the MILP, or is refused for
 @dataclass(frozen=True)
 class ForestCost:
     """What the DP will do, known before it runs: ``pairs``, Σ over merges of rows × margins
-    of both sides (the convolutions' worst case); ``volume``, Σ over agents and actions of
-    rows × margins (the passes every table takes); ``table_bytes``, the tables kept for the
-    read-back plus the largest partial table."""
+    of both sides (the convolutions' worst case); ``columns``, Σ over merges of the partial's
+    rows × margins × the child's margins (each pair of columns passes over the partial's
+    column, however few rows the child has: a hub's many small subtrees); ``volume``, Σ over
+    agents and actions of rows × margins (the passes every table takes); ``table_bytes``,
+    the tables kept for the read-back plus the largest partial table."""
 
     pairs: float
+    columns: float
     volume: float
     table_bytes: float
 
@@ -113,7 +116,7 @@ def forest_cost(
     game = ScaledGame(graph, alpha, weights, denominator, False)
     rooted = RootedForest(graph)
     rows = np.minimum(rooted.size, budget) + 1
-    pairs = volume = kept = widest = 0.0
+    pairs = columns = volume = kept = widest = 0.0
     for v in rooted.order:
         children = rooted.children[v]
         for a in (0, 1):
@@ -130,12 +133,13 @@ def forest_cost(
                 else:
                     offer_rows, offer_width = min(count, budget) + 1, min(count * (big + small), nhi - nlo + width) + 1
                 pairs += min(acc, budget + 1) * width * float(offer_rows) * offer_width
+                columns += min(acc, budget + 1) * width * float(offer_width)
                 pairs += offer_rows * offer_rows / 2 if count > 1 else 0.0  # the group's counts
                 acc += int(rooted.size[children[start:end]].sum())
                 width = nhi - nlo + 1
                 widest = max(widest, min(acc, budget + 1) * float(width))
                 volume += min(acc, budget + 1) * float(width)
-    return ForestCost(pairs, volume + kept, 8.0 * (kept + widest))
+    return ForestCost(pairs, columns, volume + kept, 8.0 * (kept + widest))
 
 
 def solve_forest_dp(

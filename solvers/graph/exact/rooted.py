@@ -4,7 +4,11 @@
 entry is an integer (:mod:`solvers.graph.exact.forest`); :class:`RootedForest` roots each
 tree and orders its agents children first, with the leaves of an agent first among its
 children, sorted by edge weight (runs of identical leaves are merged at once:
-:mod:`solvers.graph.exact.leaf_groups`).
+:mod:`solvers.graph.exact.leaf_groups`), then its subtrees from the smallest.  A partial's
+rows grow with the agents merged into it and its margins with the children still to come
+(what they can repair or spoil), so merging the largest subtrees last meets them with
+narrow partials: 14–17× fewer pairs on Barabási–Albert trees of 10⁴ agents, the same on
+random, balanced and caterpillar trees (bench/RESULTS.md).
 """
 
 from __future__ import annotations
@@ -87,9 +91,9 @@ class RootedForest:
             if u >= 0:
                 self.size[u] += self.size[v]
         weights = graph.edge_weights
-        for v in range(n):  # leaves first, by edge weight: identical leaves are merged as runs
-            if len(self.children[v]) > 1:
-                self.children[v].sort(key=lambda c: (int(self.size[c]) > 1, int(weights[self.parent_edge[c]])))
+        for v in range(n):  # leaves first, by edge weight (identical leaves are merged as runs),
+            if len(self.children[v]) > 1:  # then subtrees from the smallest (module docstring)
+                self.children[v].sort(key=lambda c: (int(self.size[c]), int(weights[self.parent_edge[c]])))
 
     def partial_first_rows(self, v: int, first: int) -> list[int]:
         """The first row of each of v's partial tables (children 1…j merged, j = 0…m) that

@@ -161,3 +161,20 @@ def test_a_long_path_stops_the_dp_at_its_limit():
     start = time.perf_counter()
     exact = worst_case("SI", alpha="3/10", gamma="3/5", graph=graph, method="exact", time_limit=1)
     assert time.perf_counter() - start < 3 and not exact.proven
+
+
+def test_children_are_merged_leaves_first_then_subtrees_from_the_smallest():
+    """The order that keeps a hub's partials narrow when its largest subtrees come
+    (solvers.graph.exact.rooted); the tree is a Barabási–Albert tree with large hubs."""
+    from solvers.graph.exact.rooted import RootedForest
+
+    graph = parse_graph(nx.barabasi_albert_graph(400, 1, seed=2))
+    forest = RootedForest(graph)
+    hubs = 0
+    for v, children in enumerate(forest.children):
+        sizes = [int(forest.size[c]) for c in children]
+        assert sizes == sorted(sizes), v
+        hubs += sum(s > 1 for s in sizes) >= 3
+    assert hubs >= 5
+    cost = forest_cost(graph, Fraction(3, 10), 240)
+    assert cost.columns > 0 and cost.pairs >= cost.columns

@@ -109,10 +109,22 @@ def test_solve_si_puts_the_bound_under_the_portfolios_attack(monkeypatch):
 
 
 @pytest.mark.slow
-def test_a_long_path_gets_a_tight_proven_interval():
-    """The 10⁴-agent path the exact DP cannot hold in memory: its worst case at α = 3/10,
-    γ = 3/5 is 7817/11817 (the DP with no memory cap, 92 s and 13.6 GiB, bench/RESULTS.md);
-    the Lagrangian bound reaches it, so the product's interval starts there."""
-    wc = worst_case("SI", alpha="3/10", gamma="3/5", graph=nx.path_graph(10_000), time_limit=30)
-    assert Fraction(3, 5) < wc.lower_bound <= Fraction(7817, 11817) <= wc.efficiency  # equal on this VM
+def test_the_bound_meets_the_long_paths_exact_value():
+    """The 10⁴-agent path at α = 3/10, γ = 3/5: its worst case is 7817/11817 by the path's
+    segment DP (and by the forest DP with no memory cap, 92 s and 13.6 GiB,
+    bench/RESULTS.md); the Lagrangian bound of the forest's one-row DP reaches it."""
+    path = nx.path_graph(10_000)
+    wc = worst_case("SI", alpha="3/10", gamma="3/5", graph=path, time_limit=30)
+    assert wc.proven and wc.certificate.method == "path-dp" and wc.efficiency == Fraction(7817, 11817)
+    assert forest_lagrangian(parse_graph(path), Fraction(3, 10), 6000, "adversary").bound == wc.efficiency
+
+
+@pytest.mark.slow
+def test_a_long_path_with_a_leaf_gets_a_tight_proven_interval():
+    """With one leaf on its middle the path is a tree the forest DP cannot hold in memory:
+    the product's interval starts at the Lagrangian bound."""
+    tree = nx.path_graph(10_000)
+    tree.add_edge(5000, 10_000)
+    wc = worst_case("SI", alpha="3/10", gamma="3/5", graph=tree, time_limit=30)
+    assert Fraction(3, 5) < wc.lower_bound <= wc.efficiency
     assert "Lagrangian" in wc.certificate.message
