@@ -62,7 +62,7 @@ def _as_before(self, graph, *args, **kwargs):
     _init(self, graph, *args, **kwargs)
     weights = graph.edge_weights
     for v, children in enumerate(self.children):
-        children.sort(key=lambda c: (int(self.size[c]) > 1, int(weights[self.parent_edge[c]])))
+        children.sort(key=lambda c: (int(self.size[c]) > 1, int(weights[self.parent_edge[c]]), c))
 
 
 _init = rooted.RootedForest.__init__

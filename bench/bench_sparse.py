@@ -137,7 +137,10 @@ def size_rows(limit: float) -> None:
         ("random tree 10⁴ (seed 25), α = 3/10", nx.random_labeled_tree(10_000, seed=25), "3/10", "1/5", 10.0),
         ("balanced 3-ary tree 9841, α = 3/10", nx.balanced_tree(3, 8), "3/10", "3/5", 10.0),
         ("path 10⁴, α = 3/10", nx.path_graph(10_000), "3/10", "3/5", 10.0),
+        ("path 3·10⁴, α = 3/10", nx.path_graph(30_000), "3/10", "1/5", 10.0),
         ("star 10⁴, α = 1/2", nx.star_graph(9_999), "1/2", "1/5", 10.0),
+        ("Barabási–Albert tree 10⁴, α = 3/10", nx.barabasi_albert_graph(10_000, 1, seed=3), "3/10", "3/5", 10.0),
+        ("the same, limit 15 s", nx.barabasi_albert_graph(10_000, 1, seed=3), "3/10", "3/5", 15.0),
         (
             "random forest 10⁴ (4 trees), α = 1/2",
             nx.disjoint_union_all([nx.random_labeled_tree(2500, seed=s) for s in range(4)]),

@@ -187,8 +187,13 @@ def _simulate_graph(body: SimulateRequest, lim: Limits) -> dict:
 
 
 def _graph_policy(pol) -> dict:
-    """The library's policy dict for a graph: a static placement, DU's policy, or the DI
-    frontier policy (its budget only)."""
+    """The library's policy dict for a graph: a static placement, DU's policy, the DI
+    frontier policy (its budget only) or a DI policy state by state (kind table)."""
+    if pol.kind == "table":
+        if pol.table is None:
+            raise InvalidInput("policy.table", "kind table needs the table: profile → placements")
+        table = {s: [p.model_dump() for p in support] for s, support in pol.table.items()}
+        return {"table": table, "budget": pol.budget, **({"target": pol.target} if pol.target else {})}
     if pol.kind == "frontier":
         for field in ("x_adversaries", "y_adversaries"):
             if getattr(pol, field):
@@ -199,7 +204,8 @@ def _graph_policy(pol) -> dict:
     if pol.kind not in ("static", "random-uninformed"):
         raise InvalidInput(
             "policy.kind",
-            "on a graph static placements, random-uninformed (DU's policy) and frontier (a DI policy) are simulated",
+            "on a graph static placements, random-uninformed (DU's policy), frontier and table (DI policies) "
+            "are simulated",
         )
     placement: dict = {"x_adversaries": pol.x_adversaries, "y_adversaries": pol.y_adversaries}
     if pol.kind == "random-uninformed":

@@ -41,21 +41,24 @@ def flip(i, state, kx, indptr, indices, counts, target):
 @nb.njit(cache=True)
 def jump(
     state, kx, indptr, indices, adv, offset, to_x, to_y, steps, max_flips, seed, reseed,
-    counts, target, p, q, sums, occ, share, code, sx, sy, s0, s1, st, sd, nseg, budget, goal,
+    counts, target, p, q, sums, occ, share, code, sx, sy, s0, s1, st, sd, nseg, budget, goal, mixes,
 ):  # fmt: skip
     """The jump chain (module docstring); the contract of :func:`.scalar.per_step`.  With a
     state-dependent policy (``code`` ≥ 0, :mod:`.placed`) ``adv`` is its current placement,
-    re-placed after each flip, and ``share`` each agent's random y-adversary."""
+    re-placed after each flip, ``share`` each agent's random y-adversary, and ``mixes`` a
+    policy table's shares by state (empty otherwise)."""
     if reseed:
         np.random.seed(seed)
     n = state.size
     dynamic = code >= 0
     ring, ox, oy = (1 - state).astype(np.uint8), np.zeros(n, np.uint8), np.zeros(n, np.uint8)
+    mix = np.full((n if mixes.shape[0] else 0, 3), -1.0)  # a policy table's current shares
     if dynamic:
-        re_place(state, ring, kx, indptr, p, q, code, sx, sy, s0, s1, st, sd, nseg, budget, goal, ox, oy, adv)
+        policy = (code, sx, sy, s0, s1, st, sd, nseg, budget, goal, mixes, mix)
+        re_place(state, ring, kx, indptr, p, q, *policy, ox, oy, adv)
     tree, size = new_tree(n)
     for i in range(n):
-        tree_set(tree, size, i, placed_rate(i, state, kx, adv, share, offset, to_x, to_y))
+        tree_set(tree, size, i, placed_rate(i, state, kx, adv, share, offset, to_x, to_y, mix))
     remaining, flips, acc, hits = steps, 0, 0.0, 0
     code_now = state_code(state) if occ.size else 0
     while remaining > 0:
@@ -83,16 +86,16 @@ def jump(
         moved = 0
         if dynamic:
             moved = re_place(
-                state, ring, kx, indptr, p, q, code, sx, sy, s0, s1, st, sd, nseg, budget, goal, ox, oy, adv
+                state, ring, kx, indptr, p, q, code, sx, sy, s0, s1, st, sd, nseg, budget, goal, mixes, mix, ox, oy, adv
             )
         if moved:
             for j in range(n):
                 if ox[j]:
-                    tree_set(tree, size, j, placed_rate(j, state, kx, adv, share, offset, to_x, to_y))
-        tree_set(tree, size, i, placed_rate(i, state, kx, adv, share, offset, to_x, to_y))
+                    tree_set(tree, size, j, placed_rate(j, state, kx, adv, share, offset, to_x, to_y, mix))
+        tree_set(tree, size, i, placed_rate(i, state, kx, adv, share, offset, to_x, to_y, mix))
         for e in range(indptr[i], indptr[i + 1]):
             j = indices[e]
-            tree_set(tree, size, j, placed_rate(j, state, kx, adv, share, offset, to_x, to_y))
+            tree_set(tree, size, j, placed_rate(j, state, kx, adv, share, offset, to_x, to_y, mix))
         if flips >= max_flips:
             break
     sums[0] += acc

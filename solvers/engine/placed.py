@@ -9,6 +9,10 @@ What the chain adds for them (a static placement is the special case code −1, 
   probability s_i (DU's random adversaries: s_i = count/(n − |T|) off the static set T).
   Placements are redrawn every step independently of the revising agent, so i's flip
   probability is the mixture (1 − s_i)·f_i(its own adversary) + s_i·f_i(y-adversary).
+- **A policy table** (``GRAPH_TABLE``, graphs of at most 16 agents): in state s the
+  placement is drawn at every step, uniformly from the state's support; agent i's flip
+  probability is the mixture Σ_c m_c·f_i(c) over its adversary c ∈ {none, x, y}, m the
+  shares of the support (``mixes[s, i]``), which re-placement copies into ``mix``.
 """
 
 from __future__ import annotations
@@ -21,7 +25,12 @@ import numpy as np
 from .graph_policies import GRAPH_FRONTIER, frontier_place
 from .placements import place
 
-__all__ = ["Placer", "static_placer", "placed_rate", "re_place"]
+__all__ = ["GRAPH_TABLE", "Placer", "static_placer", "placed_rate", "re_place"]
+
+GRAPH_TABLE = 6
+"""The placement code of a policy given state by state (after :data:`.graph_policies.GRAPH_FRONTIER`)."""
+
+_NO_MIXES = np.zeros((0, 0, 3))
 
 
 @dataclass(frozen=True)
@@ -39,6 +48,7 @@ class Placer:
     share: np.ndarray  # float64 per agent
     budget: int = 0  # the graph policies' adversaries (:mod:`.graph_policies`)
     goal: np.ndarray | None = None  # the graph policies' target (uint8 per agent, 1 = x)
+    mixes: np.ndarray | None = None  # a policy table's shares (2ⁿ, n, 3), GRAPH_TABLE
 
     @property
     def arrays(self) -> tuple:
@@ -55,6 +65,7 @@ class Placer:
             self.nseg,
             self.budget,
             np.zeros(0, np.uint8) if self.goal is None else self.goal,
+            _NO_MIXES if self.mixes is None else self.mixes,
         )
 
 
@@ -66,20 +77,45 @@ def static_placer(n: int, share: np.ndarray | None = None) -> Placer:
 
 
 @nb.njit(cache=True)
-def placed_rate(i, state, kx, adv, share, offset, to_x, to_y):
-    """Agent i's flip probability with its adversary and its random share."""
+def placed_rate(i, state, kx, adv, share, offset, to_x, to_y, mix):
+    """Agent i's flip probability with its adversary and its random share, or (a policy
+    table: ``mix`` has a row per agent) the mixture over its adversaries."""
     j = offset[i] + 3 * kx[i]
     table = to_y if state[i] == 1 else to_x
+    if mix.shape[0]:
+        return mix[i, 0] * table[j] + mix[i, 1] * table[j + 1] + mix[i, 2] * table[j + 2]
     f = table[j + adv[i]]
     return f if share[i] <= 0.0 else (1.0 - share[i]) * f + share[i] * table[j + 2]
 
 
 @nb.njit(cache=True)
-def re_place(state, ring, kx, indptr, p, q, code, sx, sy, s0, s1, st, sd, nseg, budget, goal, ox, oy, adv):
+def _table_place(state, mixes, mix, ox) -> int:
+    """``mix`` ← the shares of the state's support (bit i of the state code: agent i at y);
+    the agents whose shares changed are marked in ``ox`` and counted."""
+    code = 0
+    for i in range(state.size):
+        if state[i] == 0:
+            code |= 1 << i
+    changed = 0
+    for i in range(state.size):
+        ox[i] = 0
+        for c in range(3):
+            if mix[i, c] != mixes[code, i, c]:
+                ox[i] = 1
+            mix[i, c] = mixes[code, i, c]
+        changed += ox[i]
+    return changed
+
+
+@nb.njit(cache=True)
+def re_place(state, ring, kx, indptr, p, q, code, sx, sy, s0, s1, st, sd, nseg, budget, goal, mixes, mix, ox, oy, adv):
     """adv (0 none, 1 x, 2 y) of the policy in ``state`` (1 = x; ``ring`` its mirror, 0 = x):
     the agents whose adversary changed are marked in ``ox`` (reused as scratch) and their
     count returned.  A ring policy reads the mirror, a graph policy the state, each agent's
-    x neighbours ``kx``, the graph's row starts and its target ``goal``."""
+    x neighbours ``kx``, the graph's row starts and its target ``goal``; a policy table
+    sets ``mix`` from ``mixes`` instead."""
+    if code == GRAPH_TABLE:
+        return _table_place(state, mixes, mix, ox)
     if code == GRAPH_FRONTIER:
         frontier_place(state, kx, indptr, p, q, budget, goal, ox, oy)
     else:

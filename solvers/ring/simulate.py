@@ -108,7 +108,12 @@ def simulate(
     ``{"x_adversaries": [...], "y_adversaries": [...]}`` by label (``initial`` then
     random, all-x, all-y or a profile), with ``"random_adversaries": c`` for c more
     y-adversaries drawn afresh at every step on uniform agents off the static ones (c = 1
-    with B − 1 static ones drawn uniformly: the DU policy of the proof of Theorem 2.2).
+    with B − 1 static ones drawn uniformly: the DU policy of the proof of Theorem 2.2),
+    the frontier DI policy ``{"kind": "frontier", "budget": B, "target": profile}``, or a DI
+    policy state by state: a DI worst case on the graph (its policy, aimed at its target) or
+    ``{"table": {profile: [placement, ...]}, "target": profile, "budget": B}`` (at most 16
+    agents; each step draws the state's placement uniformly from its list; ``budget``, if
+    given, bounds every placement).
 
     ``trace=T`` (at most MAX_TRACE) also returns the efficiency over time: the run cut into
     min(T, steps) equal windows, each window's mean W_t/W_opt averaged over the replicas.
@@ -214,19 +219,25 @@ def _simulate_graph(
     if n is not None:
         raise InvalidInput("n", "does not apply to a graph (the graph gives the agents)")
     attack = getattr(policy, "attack", policy)  # a graph WorstCase carries its attack
-    extra, frontier = 0, None
-    if hasattr(attack, "profile") and hasattr(attack, "y_adversaries"):
+    extra, frontier, table = 0, None, None
+    dynamic = getattr(policy, "dynamic", None)  # DI on a graph: the policy found, state by state
+    if dynamic is not None:
+        xs, ys, target, table = (), (), dynamic.profile, dynamic.policy
+    elif hasattr(attack, "profile") and hasattr(attack, "y_adversaries"):
         xs, ys, target = attack.x_adversaries, attack.y_adversaries, attack.profile
     elif isinstance(policy, dict) and policy.get("kind") == "frontier":
         xs, ys = (), ()
         target, frontier = _frontier_policy(policy, graph.n)
+    elif isinstance(policy, dict) and "table" in policy:
+        xs, ys = (), ()
+        target, table = _table_policy(policy, graph)
     elif isinstance(policy, dict):
         unknown = set(policy) - {"x_adversaries", "y_adversaries", "random_adversaries"}
         if unknown:
             raise InvalidInput(
                 f"policy.{sorted(unknown)[0]}",
-                "on a graph a policy is a static placement, with random_adversaries, or {'kind': 'frontier', "
-                "'budget': B}",
+                "on a graph a policy is a static placement, with random_adversaries, {'kind': 'frontier', "
+                "'budget': B} or {'table': {profile: [placements]}, 'target': profile}",
             )
         xs, ys, target = policy.get("x_adversaries", ()), policy.get("y_adversaries", ()), None
         extra = policy.get("random_adversaries", 0)
@@ -234,7 +245,7 @@ def _simulate_graph(
         raise InvalidInput(
             "policy",
             "on a graph: a graph worst case, {'x_adversaries': [...], 'y_adversaries': [...], "
-            "'random_adversaries': count} or {'kind': 'frontier', 'budget': B}",
+            "'random_adversaries': count}, {'kind': 'frontier', 'budget': B} or {'table': {...}, 'target': ...}",
         )
     if target is None and initial == "target" and frontier is None:
         initial = "random"
@@ -256,4 +267,18 @@ def _simulate_graph(
         lanes=lanes,
         random_adversaries=extra,
         frontier_budget=frontier,
+        table_policy=table,
     )
+
+
+def _table_policy(policy: dict, graph):
+    """(target or None, DIPolicy) of a policy given state by state (DIPolicy.from_table's form)."""
+    from ..graph.dynamic.policy import DIPolicy
+
+    unknown = set(policy) - {"table", "target", "budget"}
+    if unknown:
+        raise InvalidInput(f"policy.{sorted(unknown)[0]}", "a policy table takes its table, budget and target only")
+    target = policy.get("target")
+    if target is not None and (not isinstance(target, str) or len(target) != graph.n or set(target) - {"x", "y"}):
+        raise InvalidInput("policy.target", f"expected {graph.n} letters x/y (one per agent, in agent order)")
+    return target, DIPolicy.from_table(graph, policy["table"], policy.get("budget"))

@@ -42,3 +42,17 @@ def test_bad_graph_policies_name_the_field(client, policy, field):
     r = client.post("/v1/simulate", json={**RUN, "graph": {"family": "karate"}, "policy": policy})
     assert r.status_code == 422 and r.json()["errors"][0]["field"] == field, r.text
     assert r.headers["content-type"].startswith("application/problem+json")
+
+
+def test_a_policy_table_over_http_is_the_library_run(client):
+    """kind table on a graph (the DI worst case's form, here randomized in two states)."""
+    table = {"xxxx": [{"y_adversaries": [1]}, {"y_adversaries": [2]}], "yyxx": [{"x_adversaries": [2]}, {}]}
+    policy = {"kind": "table", "table": table, "target": "yyyy", "budget": 1}
+    body = {**RUN, "graph": {"family": "path", "n": 4}, "policy": policy}
+    r = client.post("/v1/simulate", json=body)
+    assert r.status_code == 200, r.text
+    lib = simulate(graph=nx.path_graph(4), policy={"table": table, "target": "yyyy", "budget": 1}, **RUN)
+    sim = r.json()["simulation"]
+    assert sim["flips"] == lib.flips > 0 and sim["mean_efficiency"] == lib.mean_efficiency
+    bad = client.post("/v1/simulate", json={**body, "policy": {**policy, "budget": 0}})
+    assert bad.status_code == 422 and bad.json()["errors"][0]["field"].startswith("policy.table.")

@@ -2,9 +2,11 @@
 
 The graph door of the simulation engine (:mod:`solvers.engine.run`, which the ring door
 shares): this module reads the placement or the policy, the target and the initial
-profiles.  The DI policy is the frontier policy aimed at all-y
-(:mod:`solvers.engine.graph_policies`), re-placed after every flip, on graphs of any size:
-what it achieves there is a simulation, not a worst case.  Replica r uses seed ``seed + r``.
+profiles.  A DI policy is the frontier policy aimed at a target
+(:mod:`solvers.engine.graph_policies`), re-placed after every flip, on graphs of any size
+(what it achieves there is a simulation, not a worst case), or a policy given state by
+state on graphs of at most 16 agents (the DI worst case's), each step drawing the
+state's placement uniformly from its support.  Replica r uses seed ``seed + r``.
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...engine.graph_policies import GRAPH_FRONTIER
-from ...engine.placed import Placer, static_placer
+from ...engine.placed import GRAPH_TABLE, Placer, static_placer
 from ...engine.run import PER_STEP_RATE, make_setup, run_replicas
 from ...errors import InvalidInput
 from ...model import parse_alpha
@@ -28,7 +30,7 @@ from ...simulation import (
 )
 from ..read.graphs import parse_graph
 
-__all__ = ["PER_STEP_RATE", "OCCUPANCY_MAX_N", "simulate_on_graph"]
+__all__ = ["PER_STEP_RATE", "OCCUPANCY_MAX_N", "simulate_on_graph", "support_shares"]
 
 OCCUPANCY_MAX_N = 16
 
@@ -74,6 +76,32 @@ def _frontier_placer(g, budget, adv: np.ndarray, random_adversaries, goal: np.nd
     return Placer(GRAPH_FRONTIER, z, z, one, one, one, np.zeros(1, np.uint8), 0, np.zeros(g.n), budget, goal)
 
 
+def support_shares(adv: np.ndarray) -> np.ndarray:
+    """(2ⁿ, n, 3) float: in each state, the share of its distinct placements (``adv`` as
+    :class:`~solvers.graph.dynamic.policy.DIPolicy` keeps them, padded by repeats) that give
+    agent i no adversary, an x- or a y-adversary."""
+    size, width, n = adv.shape
+    first = np.ones((size, width), bool)
+    for j in range(1, width):
+        for k in range(j):
+            first[:, j] &= ~(adv[:, k] == adv[:, j]).all(axis=1)
+    weight = first / first.sum(axis=1, keepdims=True)
+    return np.stack([(weight[:, :, None] * (adv == c)).sum(axis=1) for c in range(3)], axis=2)
+
+
+def _table_placer(g, policy, adv: np.ndarray, random_adversaries) -> Placer:
+    """A DI policy state by state (drawn uniformly from each state's support), alone."""
+    if adv.any() or random_adversaries:
+        raise InvalidInput("policy.table", "a policy table places all its adversaries itself")
+    if g.weighted:
+        raise InvalidInput("policy.table", "policy tables are simulated on unweighted graphs")
+    if policy.n != g.n:
+        raise InvalidInput("policy.table", f"the table is for {policy.n} agents, the graph has {g.n}")
+    z, one = np.zeros(g.n, np.uint8), np.zeros(1, np.int64)
+    mixes = support_shares(policy.adv)
+    return Placer(GRAPH_TABLE, z, z, one, one, one, np.zeros(1, np.uint8), 0, np.zeros(g.n), policy.budget, None, mixes)
+
+
 def simulate_on_graph(
     *,
     alpha,
@@ -93,6 +121,7 @@ def simulate_on_graph(
     lanes: int = 1,
     random_adversaries: int = 0,
     frontier_budget: int | None = None,
+    table_policy=None,
 ) -> SimulationResult:
     """Mean efficiency of log-linear learning on ``graph`` under a static placement
     (``trace``, ``occupancy`` and ``lanes`` as in :func:`solvers.ring.simulate.simulate`;
@@ -100,7 +129,9 @@ def simulate_on_graph(
     ``random_adversaries`` y-adversaries more are drawn afresh at every step on uniform
     agents off the static ones: with one, the DU policy of the proof of Theorem 2.2.
     ``frontier_budget`` B runs the DI frontier policy with B adversaries instead (no static
-    placement), aimed at ``target`` (default all-y; the time there is reported)."""
+    placement), aimed at ``target`` (default all-y; the time there is reported);
+    ``table_policy`` (a :class:`~solvers.graph.dynamic.policy.DIPolicy`) runs that policy,
+    each step drawing the state's placement uniformly from its support."""
     a = parse_alpha(alpha)
     b = check_beta(beta)
     g = parse_graph(graph)
@@ -118,7 +149,9 @@ def simulate_on_graph(
         raise InvalidInput("target", f"expected {g.n} letters x/y (one per agent, in agent order)")
     target_arr = np.array([1 if c == "x" else 0 for c in target], np.uint8) if target else np.zeros(0, np.uint8)
     adv = (sx + 2 * sy).astype(np.int64)
-    if frontier_budget is not None:
+    if table_policy is not None:
+        placer = _table_placer(g, table_policy, adv, random_adversaries)
+    elif frontier_budget is not None:
         if target is None:
             target, target_arr = "y" * g.n, np.zeros(g.n, np.uint8)
         placer = _frontier_placer(g, frontier_budget, adv, random_adversaries, target_arr)
