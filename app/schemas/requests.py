@@ -373,7 +373,8 @@ class PolicyIn(_Strict):
         "aggressive-all-y: the dynamic all-y policies (on a graph: frontier with `budget` adversaries, "
         "simulated); random-uninformed: y_adversaries plus "
         "random_count drawn each step; table (on a graph of at most 16 agents): a DI policy given "
-        "state by state in `table`",
+        "state by state in `table` (validated exactly; simulated drawing each state's placement "
+        "uniformly from its list)",
         examples=["static"],
     )
     table: (
