@@ -5,7 +5,7 @@
   Its attack is re-validated by a minimum cut; a disagreement is reported as ``failed``.
 - **One cycle** (up to 2000 agents, unweighted): a ring, answered by the ring's exact finite
   dynamic program laid out along the cycle, re-validated by a minimum cut.
-- **One path** (equal edge weights, no protected agent): the segment dynamic program of
+- **One path** (unweighted, no protected agent): the segment dynamic program of
   :mod:`solvers.graph.exact.path` (a few seconds for 10⁴ agents), re-validated by a
   minimum cut; if it has not ended within the forest DP's share, the forest's methods follow.
 - **A narrow graph** (ladders, strips, cycles with nearby chords: a greedy linear order of

@@ -114,8 +114,8 @@ def path_fits(graph: Graph, alpha: Fraction, budget: int, ties: str, time_limit:
 
 
 def path_solution(graph, alpha, budget, ties, protected, deadline) -> GraphSolution | None:
-    """The path's segment DP (:mod:`solvers.graph.exact.path`) on a path with equal edge
-    weights and no protected agent (None otherwise, or when it passes ``deadline``)."""
+    """The path's segment DP (:mod:`solvers.graph.exact.path`) on an unweighted path with no
+    protected agent (None otherwise, or when it passes ``deadline``)."""
     if protected is not None and protected.any():
         return None
     start = time.perf_counter()

@@ -64,12 +64,13 @@ class PathAttack:
 
 
 def path_order(graph: Graph) -> list[int] | None:
-    """The agents in path order when ``graph`` is one path of 2 or more agents with equal
-    edge weights, else None."""
+    """The agents in path order when ``graph`` is one unweighted path of 2 or more agents
+    (every weight 1: a weight scales an edge's payoffs but not the adversaries' bonus), else
+    None."""
     n = graph.n
     if n < 2 or graph.m != n - 1 or graph.degrees.max() > 2:
         return None
-    if graph.weighted and len(set(graph.edge_weights.tolist())) > 1:
+    if graph.weighted and (graph.edge_weights != graph.weight_scale).any():
         return None
     indptr, indices = graph.csr
     ends = np.nonzero(graph.degrees == 1)[0]

@@ -157,7 +157,8 @@ def test_path_order_reads_paths_only():
     assert all(shuffled.adjacency[order[i], order[i + 1]] for i in range(49))
     assert path_order(graph_from_networkx(nx.cycle_graph(6))) is None
     assert path_order(graph_from_networkx(nx.star_graph(3))) is None
-    assert path_order(parse_graph({"edges": [["a", "b", "2"], ["b", "c", "2"]]})) is not None
+    assert path_order(parse_graph({"edges": [["a", "b", "1"], ["b", "c", "1"]]})) is not None
+    assert path_order(parse_graph({"edges": [["a", "b", "2"], ["b", "c", "2"]]})) is None  # not the plain game
     assert path_order(parse_graph({"edges": [["a", "b", "2"], ["b", "c", "1"]]})) is None
 
 
