@@ -40,10 +40,11 @@ def _proven(result: dict) -> bool:
 
 
 def _forest_dp_answers(body: WorstCaseRequest, alpha: str, seconds: float, spec: dict) -> bool:
-    """Is the graph a forest (or, unprotected, a path) whose dynamic program fits the time
-    limit?  (Then its size is no reason to refuse it: no MILP runs.)  Unreadable input
-    answers no and is refused."""
+    """Is the graph a forest (or, unprotected, a path or a cycle) whose dynamic program fits
+    the time limit?  (Then its size is no reason to refuse it: no MILP runs.)  Unreadable
+    input answers no and is refused."""
     from solvers.graph.api import graph_budget
+    from solvers.graph.exact.cycle import ring_cycle
     from solvers.graph.read.graphs import parse_graph
     from solvers.graph.structure import forest_fits, path_fits
 
@@ -51,6 +52,8 @@ def _forest_dp_answers(body: WorstCaseRequest, alpha: str, seconds: float, spec:
         g = parse_graph(spec)
         _, b = graph_budget(body.gamma, body.budget, g)
         a = Fraction(alpha)
+        if body.protected is None and ring_cycle(g, a):
+            return True
         path = not body.protected and path_fits(g, a, b, body.ties, seconds)
         return path or forest_fits(g, a, b, seconds)
     except ValueError:

@@ -14,7 +14,7 @@ from ..model import parse_alpha, parse_gamma
 from .read.graphs import Graph, parse_graph
 from .validate.mincut import graph_static_stability
 from ..ring.finite import MAX_FINITE_N
-from .exact.cycle import ring_cycle
+from .exact.cycle import MAX_CYCLE_AGENTS, ring_cycle
 from .exact.forest import MAX_TABLE_BYTES, is_forest
 from .exact.path import path_order
 from .solve import solve_si
@@ -97,12 +97,13 @@ def graph_worst_case(
         if isinstance(protected, (str, bytes)) or not hasattr(protected, "__iter__"):
             raise InvalidInput("protected", f"expected a list of agent labels, got {protected!r}")
         mask = g.indicator(list(protected), "protected")
-    cycle_ok = ring_cycle(g) and mask is None
+    cycle_ok = ring_cycle(g, alpha) and mask is None
     if method == "exact" and not (is_forest(g) or cycle_ok):
         raise InvalidInput(
             "method",
             "exact on a graph is a dynamic program for forests and single unweighted cycles "
-            f"of at most {MAX_FINITE_N} agents (with protected agents: forests), and this "
+            f"of at most {MAX_FINITE_N} agents ({MAX_CYCLE_AGENTS} when α's numerator is at most 100; "
+            "with protected agents: forests), and this "
             "graph is neither: use auto or milp",
         )
     path_ok = (mask is None or not mask.any()) and path_order(g) is not None

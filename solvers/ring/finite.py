@@ -40,6 +40,7 @@ from fractions import Fraction
 import numpy as np
 
 from ..errors import InvalidInput
+from ..segment_chains import Levels, grow_longest
 from .segments import (
     PatternCost,
     feasible_pattern_cost,
@@ -57,6 +58,7 @@ __all__ = [
     "dynamic_budget",
     "single_pair_option",
     "finite_worst_case",
+    "y_levels",
     "parse_offensive",
 ]
 
@@ -115,12 +117,26 @@ def _y_step(prev: np.ndarray, runs, start: int) -> np.ndarray:
     return new
 
 
-def _tables(xr, yr, n: int, m_max: int) -> tuple[list[np.ndarray], list[np.ndarray]]:
-    """CX_m and CY_m for m = 1..m_max (index m−1), from the runs of segment costs."""
+def y_levels(model: str, alpha: Fraction, ties: str, n: int) -> Levels:
+    """The y-segment cost by its levels (:class:`solvers.segment_chains.Levels`), lengths up
+    to n + q + 2 so that the period p of its levels (c_y(l + q) = c_y(l) + p) is seen past n."""
+    top = n + alpha.denominator + 2
+    cost = np.full(top + 1, _INF, dtype=np.int64)
+    for length in range(1, top + 1):
+        c = y_segment_cost(model, length, alpha, ties)
+        cost[length] = _INF if c is None else c
+    return Levels.longest(cost, alpha.numerator, alpha.denominator)
+
+
+def _tables(xr, yr, n: int, m_max: int, ylv: Levels | None = None) -> tuple[list[np.ndarray], list[np.ndarray]]:
+    """CX_m and CY_m for m = 1..m_max (index m−1), from the runs of segment costs; with
+    ``ylv`` (:func:`y_levels`) each CY step is :func:`solvers.segment_chains.grow_longest`,
+    O(p·n) instead of O(runs·n)."""
     CX, CY = [_run_array(xr, n)], [_run_array(yr, n)]
     for m in range(2, m_max + 1):
         CX.append(_x_step(CX[-1], xr, (m - 1) * xr[0][0]))
-        CY.append(_y_step(CY[-1], yr, (m - 1) * yr[0][0]))
+        start = (m - 1) * yr[0][0]  # CY_{m−1} is infinite below
+        CY.append(_y_step(CY[-1], yr, start) if ylv is None else grow_longest(CY[-1], start, ylv))
     return CX, CY
 
 
@@ -167,7 +183,7 @@ def _best_patterns(model, n, alpha, ties, avail):
     m_max = min(n // (xr[0][0] + yr[0][0]), avail // max(min_pair_cost, 1))
     if m_max < 1:
         return None
-    CX, CY = _tables(xr, yr, n, m_max)
+    CX, CY = _tables(xr, yr, n, m_max, y_levels(model, alpha, ties, n))
     best = None
     for m in range(1, m_max + 1):
         total = CX[m - 1] + CY[m - 1][::-1]  # total[X] = CX_m(X) + CY_m(n − X)

@@ -16,7 +16,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from .finite import _INF, _runs, _tables, all_y_option, dynamic_budget
+from .finite import _INF, _runs, _tables, all_y_option, dynamic_budget, y_levels
 from .segments import pattern_half_welfare, x_segment_cost, y_segment_cost
 
 __all__ = ["finite_efficiencies"]
@@ -34,7 +34,7 @@ def _segment_scores(model, n, alpha, ties, avail: np.ndarray) -> list[Fraction |
     m_max = min(n // (xr[0][0] + yr[0][0]), int(avail.max()) // min_pair_cost)
     if m_max < 1:
         return out
-    CX, CY = _tables(xr, yr, n, m_max)
+    CX, CY = _tables(xr, yr, n, m_max, y_levels(model, alpha, ties, n))
     best = np.full(avail.size, np.iinfo(np.int64).max, dtype=np.int64)
     for m in range(1, m_max + 1):
         prefix = np.minimum.accumulate(CX[m - 1] + CY[m - 1][::-1])

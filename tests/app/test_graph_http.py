@@ -167,9 +167,8 @@ def test_each_ring_option_refused_on_a_graph_says_why(client, extra, words):
 
 
 def test_a_graph_over_the_size_limit_names_the_setting_and_the_surfaces_that_take_more(client):
-    r = client.post(
-        "/v1/worst-case", json={"model": "SI", "alpha": "1/2", "budget": 2, "graph": {"family": "ring", "n": 5000}}
-    )
+    torus = {"family": "torus", "rows": 50, "cols": 50}
+    r = client.post("/v1/worst-case", json={"model": "SI", "alpha": "1/2", "budget": 2, "graph": torus})
     reason = r.json()["errors"][0]["message"]
     assert r.status_code == 422 and "ADVCOORD_MAX_GRAPH_MILP_AGENTS" in reason and "command line" in reason
 
@@ -180,6 +179,12 @@ def test_a_long_path_past_the_milp_limit_is_answered_by_its_segment_dp(client):
     assert wc["proven"] and wc["certificate"]["method"] == "path-dp" and wc["efficiency"]["exact"] == "42987/64987"
     r = client.post("/v1/worst-case", json={**body, "protected": [0]})
     assert r.status_code == 422 and "ADVCOORD_MAX_GRAPH_MILP_AGENTS" in r.json()["errors"][0]["message"]
+
+
+def test_a_long_cycle_past_the_milp_limit_is_answered_by_the_ring_dp(client):
+    body = {"model": "SI", "alpha": "3/10", "gamma": "3/5", "graph": {"family": "ring", "n": 5000}}
+    wc = client.post("/v1/worst-case", json=body).json()
+    assert wc["proven"] and wc["certificate"]["method"] == "ring-dp" and wc["efficiency"]["exact"] == "43/65"
 
 
 def test_worst_case_with_protected_agents_over_http(client):
@@ -341,8 +346,8 @@ def test_an_edge_list_is_counted_by_its_agents_not_its_edges(client):
     r = client.post("/v1/worst-case", json={**star, "graph": {"edges": [[0, j] for j in range(1, 2000)]}})
     assert r.status_code == 200, r.text
     assert r.json()["proven"] and r.json()["certificate"]["method"] == "forest-dp"
-    ring = {"edges": [[j, (j + 1) % 2001] for j in range(2001)]}
-    r = client.post("/v1/worst-case", json={**star, "graph": ring})
+    chorded = {"edges": [[j, (j + 1) % 2001] for j in range(2001)] + [[0, 1000]]}  # no DP takes it
+    r = client.post("/v1/worst-case", json={**star, "graph": chorded})
     assert r.status_code == 422 and "got up to 2001" in r.json()["errors"][0]["message"]
 
 

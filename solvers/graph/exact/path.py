@@ -15,7 +15,7 @@ wants the fewest x agents its budget allows:
     X* = min{X : CX(X) + CY(n − X) ≤ B},
 
 CX (CY) the least cost of the x- (y-) segments of total length X (n − X), the (min, +)
-power of the inner cost seeded with the end segments (:mod:`solvers.graph.exact.segment_chains`).
+power of the inner cost seeded with the end segments (:mod:`solvers.segment_chains`).
 A path with ≥ 2 segments starts and ends with an end segment: x…y (m x- and m y-segments),
 x…x (m + 1 and m), y…y (m and m + 1); one segment is all-x or all-y.  Every count m is
 tried; the least welfare wins (ties: fewer adversaries).  The segments' lengths are read
@@ -33,7 +33,7 @@ import numpy as np
 
 from ..read.graphs import Graph
 from .path_segments import COST_INF, SegmentGame, segment_costs, segment_placement
-from .segment_chains import Levels, grow_longest, grow_shortest, split_last
+from ...segment_chains import Levels, grow_longest, grow_shortest, split_last
 
 __all__ = ["CELL_RATE", "MAX_SCAN_CELLS", "PathAttack", "path_order", "path_seconds", "solve_path"]
 

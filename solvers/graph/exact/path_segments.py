@@ -35,9 +35,9 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
-__all__ = ["COST_INF", "SegmentCosts", "SegmentGame", "segment_costs", "segment_placement"]
+from ...segment_chains import COST_INF
 
-COST_INF = np.int64(1) << np.int64(40)
+__all__ = ["COST_INF", "SegmentCosts", "SegmentGame", "segment_costs", "segment_placement"]
 
 
 @dataclass(frozen=True)

@@ -2,6 +2,7 @@
 
 from fractions import Fraction
 
+import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -145,3 +146,31 @@ def test_properties_asymptotic(alpha, g1, g2, ties):
 def test_si_finite_equals_brute_force_n10(alpha, ties):
     for b in range(11):
         assert finite_worst_case("SI", alpha, b, 10, ties).efficiency == brute_force_si(10, alpha, b, ties)
+
+
+@pytest.mark.parametrize("model", ["SI", "DI"])
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+@pytest.mark.parametrize("alpha", [Fraction(0), Fraction(1, 7), Fraction(3, 10), Fraction(1, 2), Fraction(9, 10)])
+def test_the_periodic_y_step_gives_the_run_by_run_tables(model, ties, alpha):
+    """solvers.segment_chains.grow_longest (O(p·n) a step) against the run-by-run step."""
+    from solvers.ring.finite import _runs, _tables, y_levels
+    from solvers.ring.segments import x_segment_cost, y_segment_cost
+
+    n = 240
+    xr = _runs([None, *(x_segment_cost(model, k, alpha, ties) for k in range(1, n + 1))], n)
+    yr = _runs([None, *(y_segment_cost(model, k, alpha, ties) for k in range(1, n + 1))], n)
+    if not xr or not yr:
+        return
+    plain = _tables(xr, yr, n, 30)[1]
+    fast = _tables(xr, yr, n, 30, y_levels(model, alpha, ties, n))[1]
+    assert all(np.array_equal(a, b) for a, b in zip(plain, fast))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("alpha", [Fraction(3, 10), Fraction(1, 2), Fraction(2, 3)])
+def test_a_long_ring_equals_the_run_by_run_tables(alpha, monkeypatch):
+    from solvers.ring import finite
+
+    fast = finite.finite_worst_case("SI", alpha, 1500, 2500, "adversary")
+    monkeypatch.setattr(finite, "y_levels", lambda *args: None)
+    assert finite.finite_worst_case("SI", alpha, 1500, 2500, "adversary").efficiency == fast.efficiency

@@ -14,7 +14,7 @@ from solvers import worst_case
 from solvers.graph.exact.forest import solve_forest_dp
 from solvers.graph.exact.path import MAX_SCAN_CELLS, path_order, solve_path
 from solvers.graph.exact.path_segments import COST_INF, SegmentGame, segment_costs, segment_placement
-from solvers.graph.exact.segment_chains import Levels, grow_longest, grow_shortest, split_last
+from solvers.segment_chains import Levels, grow_longest, grow_shortest, split_last
 from solvers.graph.read.graphs import graph_from_networkx, parse_graph
 from solvers.graph.validate.mincut import graph_static_stability
 from solvers.ring.segments import x_segment_cost, y_segment_cost

@@ -1,5 +1,8 @@
 """Least costs of m segments by their total length: (min, +) powers of a segment cost.
 
+Shared by the ring's finite dynamic program (:mod:`solvers.ring.finite`) and the path's
+(:mod:`solvers.graph.exact.path`).
+
 C_m(L) = min Σ c(l_i) over m segments of total length L.  A y-segment's cost c is
 non-decreasing in its length (a shorter one is held by fewer adversaries), an x-segment's
 non-increasing, and so is C_m; so for each cost level v only one length counts: the longest
@@ -23,9 +26,10 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
-from .path_segments import COST_INF
+__all__ = ["COST_INF", "Levels", "grow_longest", "grow_shortest", "split_last"]
 
-__all__ = ["Levels", "grow_longest", "grow_shortest", "split_last"]
+COST_INF = np.int64(1) << np.int64(40)
+"""A cost no segment has: the length cannot be held."""
 
 
 @dataclass(frozen=True)
