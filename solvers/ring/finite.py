@@ -39,8 +39,9 @@ from fractions import Fraction
 
 import numpy as np
 
+from typing import TYPE_CHECKING
+
 from ..errors import InvalidInput
-from ..segment_chains import Levels, grow_longest
 from .segments import (
     PatternCost,
     feasible_pattern_cost,
@@ -62,7 +63,14 @@ __all__ = [
     "parse_offensive",
 ]
 
+if TYPE_CHECKING:
+    from ..segment_chains import Levels
+
 OFFENSIVE = ("counted", "free")
+
+PERIODIC_FROM_N = 600
+"""Rings from this size take each y step as p running minima (:func:`y_levels`); smaller
+ones run by run, which is as fast there and keeps numba out of a small query's start-up."""
 
 MAX_FINITE_N = 2000
 _INF = np.int64(1 << 40)
@@ -117,9 +125,14 @@ def _y_step(prev: np.ndarray, runs, start: int) -> np.ndarray:
     return new
 
 
-def y_levels(model: str, alpha: Fraction, ties: str, n: int) -> Levels:
+def y_levels(model: str, alpha: Fraction, ties: str, n: int) -> Levels | None:
     """The y-segment cost by its levels (:class:`solvers.segment_chains.Levels`), lengths up
-    to n + q + 2 so that the period p of its levels (c_y(l + q) = c_y(l) + p) is seen past n."""
+    to n + q + 2 so that the period p of its levels (c_y(l + q) = c_y(l) + p) is seen past n;
+    None below ``PERIODIC_FROM_N``."""
+    if n < PERIODIC_FROM_N:
+        return None
+    from ..segment_chains import Levels
+
     top = n + alpha.denominator + 2
     cost = np.full(top + 1, _INF, dtype=np.int64)
     for length in range(1, top + 1):
@@ -132,6 +145,8 @@ def _tables(xr, yr, n: int, m_max: int, ylv: Levels | None = None) -> tuple[list
     """CX_m and CY_m for m = 1..m_max (index m−1), from the runs of segment costs; with
     ``ylv`` (:func:`y_levels`) each CY step is :func:`solvers.segment_chains.grow_longest`,
     O(p·n) instead of O(runs·n)."""
+    if ylv is not None:
+        from ..segment_chains import grow_longest
     CX, CY = [_run_array(xr, n)], [_run_array(yr, n)]
     for m in range(2, m_max + 1):
         CX.append(_x_step(CX[-1], xr, (m - 1) * xr[0][0]))

@@ -156,7 +156,7 @@ def test_the_periodic_y_step_gives_the_run_by_run_tables(model, ties, alpha):
     from solvers.ring.finite import _runs, _tables, y_levels
     from solvers.ring.segments import x_segment_cost, y_segment_cost
 
-    n = 240
+    n = 700  # past PERIODIC_FROM_N
     xr = _runs([None, *(x_segment_cost(model, k, alpha, ties) for k in range(1, n + 1))], n)
     yr = _runs([None, *(y_segment_cost(model, k, alpha, ties) for k in range(1, n + 1))], n)
     if not xr or not yr:
