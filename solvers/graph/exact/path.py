@@ -188,11 +188,8 @@ def solve_path(n: int, alpha: Fraction, budget: int, ties: str, *, deadline: flo
     scans would exceed ``MAX_SCAN_CELLS``, a segment cost is not monotone, or ``deadline``
     (``time.perf_counter()``) passes first or would by the chains' budgeted time."""
     p, q = alpha.numerator, alpha.denominator
-    if (n + q + 3) * (3 * q + 2 * p + 2) > MAX_SCAN_CELLS:
-        return None
-    strict = ties == "strict"
-    sides = {"x": _Side("x", n, p, q, strict), "y": _Side("y", n, p, q, strict)}
-    if not all(s.monotone() for s in sides.values()):
+    sides = _sides(n, alpha, ties)
+    if sides is None:
         return None
     if deadline is not None and time.perf_counter() + _seconds(sides, n, p, budget) > deadline:
         return None
@@ -225,11 +222,18 @@ def solve_path(n: int, alpha: Fraction, budget: int, ties: str, *, deadline: flo
 
 def path_seconds(n: int, alpha: Fraction, budget: int, ties: str) -> float | None:
     """:func:`solve_path`'s budgeted seconds (None when it would decline)."""
+    sides = _sides(n, alpha, ties)
+    return None if sides is None else _seconds(sides, n, alpha.numerator, budget)
+
+
+def _sides(n: int, alpha: Fraction, ties: str) -> dict[str, _Side] | None:
+    """Both actions' segment costs, or None when their scans would exceed ``MAX_SCAN_CELLS``
+    or a cost is not monotone."""
     p, q = alpha.numerator, alpha.denominator
     if (n + q + 3) * (3 * q + 2 * p + 2) > MAX_SCAN_CELLS:
         return None
     sides = {k: _Side(k, n, p, q, ties == "strict") for k in "xy"}
-    return _seconds(sides, n, p, budget) if all(s.monotone() for s in sides.values()) else None
+    return sides if all(s.monotone() for s in sides.values()) else None
 
 
 def _seconds(sides, n: int, p: int, budget: int) -> float:
