@@ -123,9 +123,10 @@ def worst_case(
     ``protected`` (labels, on a graph) are agents no adversary can take: the worst case
     left when the defender protects them, equal to :func:`~solvers.protect`'s V for that set.
 
-    ``"DI"`` with ``graph=`` (at most 10 agents) searches every stationary policy
-    (``randomized=True``, the default) or the deterministic ones (``False``) exactly
-    (:mod:`solvers.graph.dynamic`): the result's ``dynamic`` holds the policy state by state
+    ``"DI"`` with ``graph=`` (at most 10 agents) is the exact worst case over every
+    stationary policy (``randomized=True``, the default) or the deterministic ones
+    (``False``), the same value: randomizing never helps an informed adversary
+    (:mod:`solvers.graph.dynamic.levels`); the result's ``dynamic`` holds the policy state by state
     (``dynamic.table``) and its target; ``proven`` and the certificate's ``lower_bound``
     say how far the search got within ``time_limit``.
     """

@@ -241,8 +241,8 @@ class WorstCaseRequest(_Strict):
     )
     randomized: StrictBool | None = Field(
         None,
-        description="DI on a graph: search randomized stationary policies (true, the default) or "
-        "deterministic ones (false)",
+        description="DI on a graph: the worst case over randomized stationary policies (true, the default) or "
+        "deterministic ones (false); the same value, since randomizing never helps an informed adversary",
         examples=[True],
     )
     protected: (

@@ -140,7 +140,9 @@ def _worst_case_parser(sub) -> None:
         help="seconds for a MILP solve (a graph: for the whole search)",
     )
     p.add_argument("--cross-check", action="store_true", help="also run the exact method (milp)")
-    p.add_argument("--deterministic", action="store_true", help="DI on a graph: search deterministic policies only")
+    p.add_argument(
+        "--deterministic", action="store_true", help="DI on a graph: over deterministic policies only (the same value)"
+    )
     p.add_argument("--json", action="store_true", help="print the result as JSON (the HTTP API's shape)")
 
 

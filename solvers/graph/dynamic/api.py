@@ -47,7 +47,7 @@ def di_worst_case_fields(
             f"policies, judged exactly, on at most {MAX_DI_AGENTS}; got {graph.n}",
         )
     gam, b = graph_budget(gamma, budget, graph)
-    found = di_search(graph, alpha, b, ties=ties, randomized=randomized, time_limit=time_limit)
+    found = di_search(graph, alpha, b, ties=ties, time_limit=time_limit)  # deterministic suffices (levels.py)
     status = Status.OPTIMAL if found.proven else Status.TIME_LIMIT
     cert = Certificate(
         "di-search", status, (), 0.0, 0, found.cut_rounds, 0.0, found.seconds, "", None, found.lower_bound

@@ -6,11 +6,20 @@ In state s agent i has, without an adversary, the resistance r⁰ = [Δ]₊ to f
 (r⁻ = [Δ − b(¬a_i)]₊).  So r⁻ ≤ r⁰ ≤ r⁺, and a placement sets every move of its state to
 one of the three levels by its adversary there.
 
-A state's support sets the least level over its placements (:mod:`.evaluate`), so what
-matters in state s is the set D of defended agents and the set O of attacked ones:
-- deterministic: one placement, |D| + |O| ≤ B;
-- randomized: every placement holds D (a placement without d leaves d at r⁰), and O is
-  covered by placements D ∪ {o}: |D| ≤ B, and |D| ≤ B − 1 when O ≠ ∅.
+A state's support sets the least level over its placements (:mod:`.evaluate`): a move is
+at r⁺ iff every placement defends it (the set D), at r⁻ iff some placement attacks it
+(the set O), else at r⁰; a placement attacking o holds D ∪ {o}, so |D| ≤ B − 1 when O ≠ ∅.
+
+**Randomizing never helps, and one attack per state suffices.**  Let π make t
+stochastically stable (uniquely), and T a least tree into t under π (Young: γ(t) = w(T)).
+Let π' be deterministic: in s ≠ t the placement D_s, with an attacker on the agent whose
+move T takes out of s if some placement of π(s) attacks it (|D_s| + 1 ≤ B, that
+placement holds both); in t the placement D_t.  Every move keeps its level under π' or
+rises (attacks are dropped), and the moves of T keep theirs, so γ'(t) ≤ w'(T) = w(T) = γ(t)
+and γ'(u) ≥ γ(u) for every u.  Hence t is stable (uniquely) under π' too, and the DI
+worst case over randomized stationary policies equals the one over deterministic ones.
+The search (:mod:`.master`) looks among such π' only: per state s ≠ t a tree move, an
+optional attack on it and defenders elsewhere; in t defenders only.
 """
 
 from __future__ import annotations
@@ -49,18 +58,10 @@ def move_levels(graph: Graph, alpha: Fraction) -> Levels:
     return Levels(np.maximum(delta - other, 0), np.maximum(delta, 0), np.maximum(delta + own, 0), y)
 
 
-def policy_from_levels(levels: Levels, defend: np.ndarray, attack: np.ndarray, budget: int, randomized: bool):
-    """The DI policy that defends ``defend`` and attacks ``attack`` (bool (2ⁿ, n)) in each
-    state: one placement D ∪ O, or (randomized, O ≠ ∅) the placements D ∪ {o}, o ∈ O."""
+def policy_from_levels(levels: Levels, defend: np.ndarray, attack: np.ndarray, budget: int) -> DIPolicy:
+    """The deterministic DI policy that defends ``defend`` and attacks ``attack`` (bool
+    (2ⁿ, n)) in each state: one placement D ∪ O."""
     y = levels.y
     own, other = np.where(y == 1, 2, 1).astype(np.uint8), np.where(y == 1, 1, 2).astype(np.uint8)
-    base = np.where(defend, own, 0).astype(np.uint8)
-    if not randomized:
-        return DIPolicy((base + np.where(attack, other, 0).astype(np.uint8))[:, None, :], budget)
-    width = max(1, int(attack.sum(axis=1).max(initial=0)))
-    adv = np.repeat(base[:, None, :], width, axis=1)
-    for s in np.flatnonzero(attack.any(axis=1)):
-        for j, o in enumerate(np.flatnonzero(attack[s])):
-            adv[s, j, o] = other[s, o]
-        adv[s, len(np.flatnonzero(attack[s])) :] = adv[s, 0]
-    return DIPolicy(adv, budget)
+    adv = np.where(defend, own, 0).astype(np.uint8) + np.where(attack, other, 0).astype(np.uint8)
+    return DIPolicy(adv[:, None, :], budget)

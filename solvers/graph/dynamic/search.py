@@ -12,7 +12,10 @@ stable state):
    t stable (uniquely) — then t is the answer, with the policy as its certificate — or
    name the classes whose potential is below C (``strict``: not above it), and a least
    tree into each (:mod:`.cuts`) enters the master as a cut;
-3. a master whose λ* falls below the threshold proves that no policy makes t stable.
+3. an infeasible master proves that no policy makes t stable.
+
+The master searches deterministic policies only: randomizing never helps (the reduction
+in :mod:`.levels`), so ``randomized`` changes what is claimed, not what is searched.
 
 The first stable target is the worst case: every target of lower welfare was proven
 impossible, and η of the returned policy, evaluated again from scratch
@@ -168,10 +171,10 @@ class _Pool:
         return new
 
 
-def _decide(levels: Levels, t: int, budget: int, randomized: bool, strict: bool, deadline: float, pool: _Pool):
+def _decide(levels: Levels, t: int, budget: int, strict: bool, deadline: float, pool: _Pool):
     """(policy making t stable, rounds) / (None, rounds) when none does / (False, rounds) on time."""
     thr = 1 if strict else 0
-    master = Master(levels, t, budget, randomized, thr)
+    master = Master(levels, t, budget, thr)
     for root, succ in pool.trees:
         if root != t:
             master.add_cut(succ)  # a dense row (the tree cost C over every move): milliseconds each
@@ -179,7 +182,7 @@ def _decide(levels: Levels, t: int, budget: int, randomized: bool, strict: bool,
                 return False, 0
     rounds = 0
     while True:
-        status, lam, defend, attack, succ, cost = master.solve(deadline - time.perf_counter())
+        status, defend, attack, succ, cost = master.solve(deadline - time.perf_counter())
         rounds += 1
         if status == "kInfeasible":
             return None, rounds
@@ -193,7 +196,7 @@ def _decide(levels: Levels, t: int, budget: int, randomized: bool, strict: bool,
         where = [k for k, c in enumerate(sp.classes) if t in c]
         unique = len(sp.stable) == 1 and bool(where) and sp.classes[where[0]].size == 1
         if where and where[0] in sp.stable and (not strict or unique):
-            return policy_from_levels(levels, defend, attack, budget, randomized), rounds
+            return policy_from_levels(levels, defend, attack, budget), rounds
         added = 0
         for k, cls in enumerate(sp.classes):
             roots = [int(cls[0])] if t not in cls else ([int(s) for s in cls if s != t][:1] if strict else [])
@@ -209,9 +212,7 @@ def _decide(levels: Levels, t: int, budget: int, randomized: bool, strict: bool,
             raise RuntimeError("DI search: a candidate failed its exact check but gave no new cut")
 
 
-def di_search(
-    graph: Graph, alpha: Fraction, budget: int, *, ties: str, randomized: bool, time_limit: float
-) -> DISearch:
+def di_search(graph: Graph, alpha: Fraction, budget: int, *, ties: str, time_limit: float) -> DISearch:
     """The module docstring's search (arguments checked by the caller).  Past
     :data:`MAX_SEARCH_AGENTS` (up to :data:`~.policy.MAX_DI_AGENTS`) only the quick test
     decides targets: the answer is the better starting policy, proven when no target below
@@ -266,7 +267,7 @@ def di_search(
             if time.perf_counter() > deadline:
                 break
             continue
-        found, r = _decide(levels, t, budget, randomized, ties == "strict", deadline, pool)
+        found, r = _decide(levels, t, budget, ties == "strict", deadline, pool)
         rounds += r
         if found is False:
             return result(best_eta, eta, best_profile, best_policy)

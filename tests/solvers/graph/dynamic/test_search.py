@@ -104,7 +104,7 @@ def test_the_di_worst_case_is_at_most_si_and_its_policy_evaluates_to_it(seed, ti
     assert v.target_stable and (ties == "adversary" or v.target_unique)
     if wc.proven:
         assert v.efficiency == wc.efficiency == wc.lower_bound
-        assert wc.dynamic.deterministic or wc.dynamic.randomized
+        assert wc.dynamic.deterministic  # randomizing never helps (test_levels.py)
 
 
 @pytest.mark.parametrize("G", [nx.path_graph(3), nx.complete_graph(3), nx.star_graph(2)], ids=["P3", "K3", "star"])
@@ -115,7 +115,7 @@ def test_targets_the_quick_test_rules_out_are_ruled_out_by_the_search(G, alpha, 
     for strict in (False, True):
         for t in range(1 << g.n):
             if impossible(lv, t, budget, strict):
-                found, _ = _decide(lv, t, budget, True, strict, float("inf"), _Pool(g))
+                found, _ = _decide(lv, t, budget, strict, float("inf"), _Pool(g))
                 assert found is None, state_profile(t, g.n)
 
 
