@@ -9,10 +9,16 @@ C = Σ r⁰ x − (r⁰ − r⁻) zm.
 
 - **Policy**: zp + x ≤ 1, zm ≤ x, Σ_{e out of s} (zp + zm) ≤ B in every state; no attack
   out of t (an exit of t only enters other roots' trees).
-- **Tree into t**: one x out of every state s ≠ t, none out of t, and (added when a
-  solution breaks them) x(δ⁺(S)) ≥ 1 for sets S ∌ t: Edmonds' cut description of
-  arborescences, whose LP is integral.
-- **Cuts** (added by the search): for a tree T' into another state, w(T') − C ≥ λ.
+- **Tree into t**: one x out of every state s ≠ t, none out of t, no two moves that undo
+  each other, and (added when a solution breaks them) x(δ⁺(S)) ≥ 1 for sets S ∌ t:
+  Edmonds' cut description of arborescences, whose LP is integral.
+- **Cuts** (added by the search), one per tree T' into another state u: rank the states
+  by their depth in T' (then by code); any choice of one move per state s ≠ u into a
+  state ranked before s is a tree into u (ranks fall along every path, so it ends at u),
+  and every tree into u must weigh at least C + λ.  So Σ_s min_{e ∈ A_s} w_e − C ≥ λ,
+  with A_s the moves of s into earlier states, written with a column m_s per state:
+  m_s ≤ w_e for e ∈ A_s.  T' is one such choice: the cut covers it and every tree that
+  swaps moves along the ranking — the defended move of T' and its alternatives at once.
 
 λ is fixed at the threshold (0, or 1 for ``strict``): the master is a feasibility problem.
 t can be made stochastically stable (uniquely) by a policy satisfying the cuts iff the
@@ -30,9 +36,32 @@ from ...highs_banner import silence_highs_banner
 from ...highs_run import run_highs
 from .levels import Levels
 
-__all__ = ["Master"]
+__all__ = ["Master", "cut_values", "ranked_moves"]
 
 _INF = highspy.kHighsInf
+
+
+def ranked_moves(succ: np.ndarray) -> np.ndarray:
+    """A_s for the tree given by successors (−1 at its root), bool (2ⁿ, n): the moves of s
+    into states ranked before s, by depth in the tree and then by code."""
+    size = succ.size
+    n = size.bit_length() - 1
+    depth = np.full(size, -1, np.int64)
+    depth[succ < 0] = 0
+    while (depth < 0).any():
+        todo = np.flatnonzero((depth < 0) & (depth[np.maximum(succ, 0)] >= 0))
+        depth[todo] = depth[succ[todo]] + 1
+    rank = np.empty(size, np.int64)
+    rank[np.lexsort((np.arange(size), depth))] = np.arange(size)
+    codes = np.arange(size)
+    return rank[codes[:, None] ^ (1 << np.arange(n))] < rank[:, None]
+
+
+def cut_values(allowed: np.ndarray, res: np.ndarray) -> np.ndarray:
+    """Σ_s min_{e ∈ A_s} w_e of each cut (``allowed`` (k, 2ⁿ, n)) under resistances ``res``:
+    the least weight of the trees the cut stands for."""
+    least = np.where(allowed, res[None], np.iinfo(np.int64).max).min(axis=2)
+    return np.where(allowed.any(axis=2), least, 0).sum(axis=1)
 
 
 class Master:
@@ -60,6 +89,7 @@ class Master:
         ints = np.arange(3 * E, dtype=np.int32)
         h.changeColsIntegrality(ints.size, ints, np.array([highspy.HighsVarType.kInteger] * ints.size))
         self.subtours: set[bytes] = set()
+        self.flow = False
         self._policy_rows(budget)
         self._tree_rows()
 
@@ -81,9 +111,35 @@ class Master:
         self._rows(np.full(self.size, -_INF), np.full(self.size, float(budget)), rows)
 
     def _tree_rows(self) -> None:
-        n, X = self.n, 2 * self.E
-        others = [s for s in range(self.size) if s != self.t]
+        n, X, t = self.n, 2 * self.E, self.t
+        others = [s for s in range(self.size) if s != t]
         self._rows(np.ones(len(others)), np.ones(len(others)), [(X + s * n + np.arange(n), np.ones(n)) for s in others])
+        pairs = [
+            (np.array([X + s * n + i, X + (s ^ (1 << i)) * n + i]), np.ones(2))
+            for s in others
+            for i in range(n)
+            if s < s ^ (1 << i) != t
+        ]
+        self._rows(np.full(len(pairs), -_INF), np.ones(len(pairs)), pairs)
+
+    def add_flow(self) -> None:
+        """One unit of flow from every state s ≠ t to t along the x: g_e ≤ (2ⁿ − 1) x_e and
+        out − in = 1 at s.  With one x out of every state, x is then a tree into t: the
+        subtour sets all at once, for a target whose candidates keep breaking them."""
+        if self.flow:
+            return
+        self.flow = True
+        n, E, size, t = self.n, self.E, self.size, self.t
+        g0, cap = self.h.getNumCol(), float(size - 1)
+        self.h.addVars(E, np.zeros(E), np.where(self.out_t, 0.0, cap))
+        e = np.flatnonzero(~self.out_t)
+        rows = [(np.array([g0 + j, 2 * E + j]), np.array([1.0, -cap])) for j in e]
+        self._rows(np.full(e.size, -_INF), np.zeros(e.size), rows)
+        agents, rows = np.arange(n), []
+        for s in (s for s in range(size) if s != t):
+            into = (s ^ (1 << agents)) * n + agents
+            rows.append((np.concatenate([g0 + s * n + agents, g0 + into]), np.r_[np.ones(n), -np.ones(n)]))
+        self._rows(np.ones(len(rows)), np.ones(len(rows)), rows)
 
     def add_subtour(self, states: np.ndarray) -> bool:
         """x(δ⁺(S)) ≥ 1 for the set S of ``states`` (t ∉ S); False if it was there already."""
@@ -98,19 +154,24 @@ class Master:
         self._rows([1.0], [_INF], [(2 * self.E + leave, np.ones(leave.size))])
         return True
 
-    def add_cut(self, succ: np.ndarray) -> None:
-        """w(T') − C ≥ λ for the tree T' given by successors (−1 at its root)."""
+    def add_cut(self, allowed: np.ndarray) -> None:
+        """Σ_s m_s − C ≥ λ, m_s ≤ w_e for e ∈ A_s (``allowed``, from :func:`ranked_moves`):
+        the module docstring's cut."""
         n, E = self.n, self.E
-        s = np.flatnonzero(succ >= 0)
-        edges = s * n + np.log2((s ^ succ[s]).astype(np.float64)).astype(np.int64)
-        coef = np.zeros(self.cols)
-        coef[2 * E : 3 * E] = -self.zero  # − C
-        coef[E : 2 * E] = self.down
-        coef[edges] += self.up[edges]  # + w(T')
-        coef[E + edges] -= self.down[edges]
-        coef[-1] = -1.0
-        index = np.flatnonzero(coef)
-        self._rows([-float(self.zero[edges].sum())], [_INF], [(index, coef[index])])
+        states = np.flatnonzero(allowed.any(axis=1))
+        m0 = self.h.getNumCol()
+        self.h.addVars(states.size, np.zeros(states.size), np.full(states.size, _INF))
+        k, i = np.nonzero(allowed[states])
+        e = states[k] * n + i
+        rows = [
+            (np.array([m0 + kk, ee, E + ee]), np.array([1.0, -self.up[ee], self.down[ee] * (not self.out_t[ee])]))
+            for kk, ee in zip(k, e)
+        ]
+        self._rows(np.full(e.size, -_INF), self.zero[e], rows)
+        index = np.concatenate([m0 + np.arange(states.size), np.arange(E, 3 * E), [self.cols - 1]])
+        value = np.concatenate([np.ones(states.size), self.down, -self.zero, [-1.0]])
+        keep = value != 0
+        self._rows([0.0], [_INF], [(index[keep], value[keep])])
 
     def solve(self, time_limit: float):
         """(status name, defend, attack (bool (2ⁿ, n)), successor per state in the tree

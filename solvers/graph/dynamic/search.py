@@ -34,7 +34,6 @@ import numpy as np
 
 from ...errors import InvalidInput
 from ...resistance_trees import potentials
-from ..exact.automorphisms import automorphisms
 from ..read.graphs import Graph
 from ..solve import solve_si
 from .constructed import frontier_policy
@@ -42,11 +41,14 @@ from .cuts import least_tree
 from .evaluate import MAX_CLASSES, evaluate_policy, state_welfare
 from .levels import Levels, move_levels, policy_from_levels
 from .master import Master
+from .pool import CutPool
 from .policy import MAX_DI_AGENTS, DIPolicy, state_profile
 
 __all__ = ["MAX_SEARCH_AGENTS", "DISearch", "di_search"]
 
 MAX_SEARCH_AGENTS = 10
+_POOL_BATCH = 8
+_SUBTOUR_ROUNDS = 8  # then the master gets the flow rows (Master.add_flow)
 
 
 @dataclass(frozen=True, eq=False)
@@ -115,7 +117,8 @@ def impossible(levels: Levels, t: int, budget: int, strict: bool) -> bool:
 
 
 def _stray_sets(succ: np.ndarray, t: int) -> list[np.ndarray]:
-    """The states whose successors never reach t, and each cycle among them."""
+    """The states whose successors never reach t, each cycle among them and (with more than
+    one) the states each cycle drains: every such set needs a move out of it."""
     reach = np.zeros(succ.size, bool)
     reach[t] = True
     for _ in range(succ.size):
@@ -128,6 +131,7 @@ def _stray_sets(succ: np.ndarray, t: int) -> list[np.ndarray]:
     if not stray.size:
         return []
     groups, seen = [stray], np.zeros(succ.size, bool)
+    label = np.full(succ.size, -1, np.int64)
     for s0 in stray:
         path, s = [], int(s0)
         while not seen[s]:
@@ -135,52 +139,25 @@ def _stray_sets(succ: np.ndarray, t: int) -> list[np.ndarray]:
             path.append(s)
             s = int(succ[s])
         if s in path:
+            label[path[path.index(s) :]] = len(groups) - 1
             groups.append(np.array(path[path.index(s) :], np.int64))
+    cycles = len(groups) - 1
+    while (label[stray] < 0).any():
+        todo = stray[label[stray] < 0]
+        label[todo] = label[succ[todo]]
+    if cycles > 1:  # each cycle's basin: the states it drains
+        groups += [stray[label[stray] == c] for c in range(cycles)]
     return groups
 
 
-class _Pool:
-    """Trees into states (successor arrays): any tree into s ≠ t is a valid cut for target
-    t, whatever the policy, so the trees found for one target serve every later one, each
-    with its images under the graph's automorphisms."""
+def _decide(levels: Levels, t: int, budget: int, strict: bool, deadline: float, pool: CutPool):
+    """(policy making t stable, rounds) / (None, rounds) when none does / (False, rounds) on time.
 
-    def __init__(self, graph: Graph):
-        n, codes = graph.n, np.arange(1 << graph.n, dtype=np.int64)
-        self.maps = []
-        for pi in automorphisms(graph, limit=8 * n, seconds=0.5):
-            image = np.zeros(codes.size, np.int64)
-            for i in range(n):
-                image |= ((codes >> i) & 1) << int(pi[i])
-            self.maps.append(image)
-        self.trees: list[tuple[int, np.ndarray]] = []
-        self.seen: set[bytes] = set()
-
-    def add(self, succ: np.ndarray) -> list[tuple[int, np.ndarray]]:
-        """Store ``succ`` and its images; return the new ones as (root, succ)."""
-        new = []
-        for image in self.maps:
-            mapped = np.full(succ.size, -1, np.int64)
-            has = succ >= 0
-            mapped[image[has]] = image[succ[has]]
-            key = mapped.tobytes()
-            if key not in self.seen:
-                self.seen.add(key)
-                tree = (int(np.flatnonzero(mapped < 0)[0]), mapped)
-                self.trees.append(tree)
-                new.append(tree)
-        return new
-
-
-def _decide(levels: Levels, t: int, budget: int, strict: bool, deadline: float, pool: _Pool):
-    """(policy making t stable, rounds) / (None, rounds) when none does / (False, rounds) on time."""
+    The pool's cuts enter the master when a candidate violates them (at most
+    :data:`_POOL_BATCH` a round); the exact check runs on a candidate that violates none."""
     thr = 1 if strict else 0
     master = Master(levels, t, budget, thr)
-    for root, succ in pool.trees:
-        if root != t:
-            master.add_cut(succ)  # a dense row (the tree cost C over every move): milliseconds each
-            if time.perf_counter() > deadline:
-                return False, 0
-    rounds = 0
+    rounds, subtours, used = 0, 0, set[int]()
     while True:
         status, defend, attack, succ, cost = master.solve(deadline - time.perf_counter())
         rounds += 1
@@ -189,27 +166,33 @@ def _decide(levels: Levels, t: int, budget: int, strict: bool, deadline: float, 
         if status != "kOptimal":
             return False, rounds
         stray = [master.add_subtour(group) for group in _stray_sets(succ, t)]
-        if any(stray):
-            continue  # the x were no tree into t: C undercounted it
+        if any(stray):  # the x were no tree into t: C undercounted it
+            subtours += 1
+            if subtours > _SUBTOUR_ROUNDS:
+                master.add_flow()
+            continue
         res = np.where(defend, levels.plus, np.where(attack, levels.minus, levels.zero))
-        sp = potentials(res, MAX_CLASSES)
-        where = [k for k, c in enumerate(sp.classes) if t in c]
-        unique = len(sp.stable) == 1 and bool(where) and sp.classes[where[0]].size == 1
-        if where and where[0] in sp.stable and (not strict or unique):
-            return policy_from_levels(levels, defend, attack, budget), rounds
-        added = 0
-        for k, cls in enumerate(sp.classes):
-            roots = [int(cls[0])] if t not in cls else ([int(s) for s in cls if s != t][:1] if strict else [])
-            for r in roots:
-                if sp.potential[k] < cost + thr - 0.5:
-                    for root, succ in pool.add(least_tree(res, k, list(sp.classes), root=r)[1]):
-                        if root != t:
-                            master.add_cut(succ)
-                            added += 1
-                    if time.perf_counter() > deadline:
-                        return False, rounds
-        if not added:
+        known = pool.violated(t, res, cost + thr - 0.5, used)[:_POOL_BATCH]
+        if not known:
+            sp = potentials(res, MAX_CLASSES)
+            where = [k for k, c in enumerate(sp.classes) if t in c]
+            unique = len(sp.stable) == 1 and bool(where) and sp.classes[where[0]].size == 1
+            if where and where[0] in sp.stable and (not strict or unique):
+                return policy_from_levels(levels, defend, attack, budget), rounds
+            for k, cls in enumerate(sp.classes):
+                roots = [int(cls[0])] if t not in cls else ([int(s) for s in cls if s != t][:1] if strict else [])
+                for r in roots:
+                    if sp.potential[k] < cost + thr - 0.5:
+                        known += [
+                            j for j in pool.add(least_tree(res, k, list(sp.classes), root=r)[1]) if pool.roots[j] != t
+                        ]
+        if not known:
             raise RuntimeError("DI search: a candidate failed its exact check but gave no new cut")
+        for j in known:
+            master.add_cut(pool.allowed[j])
+            used.add(j)
+        if time.perf_counter() > deadline:
+            return False, rounds
 
 
 def di_search(graph: Graph, alpha: Fraction, budget: int, *, ties: str, time_limit: float) -> DISearch:
@@ -241,7 +224,7 @@ def di_search(graph: Graph, alpha: Fraction, budget: int, *, ties: str, time_lim
         static = policy is si_policy
         return DISearch(eta, bound, eta == bound, profile, policy, static, si_eta, decided, rounds, seconds)
 
-    pool = _Pool(graph) if exact else None
+    pool = CutPool(graph) if exact else None
     done: set[int] = set()
     left = None  # beyond the exact search: the first target the quick test leaves
     for t in order:

@@ -13,8 +13,10 @@ from solvers import InvalidInput, worst_case
 from solvers.graph.dynamic import DIPolicy, evaluate_policy, resistance_table, state_welfare
 from solvers.graph.dynamic.levels import move_levels
 from solvers.graph.dynamic.policy import state_profile
-from solvers.graph.dynamic.search import _decide, _Pool, impossible
+from solvers.graph.dynamic.pool import CutPool
+from solvers.graph.dynamic.search import _decide, impossible
 from solvers.graph.read.graphs import parse_graph
+from solvers.resistance_trees import potentials
 
 EDGE = {"edges": [["a", "b"]]}
 PLACEMENTS = [(0, 0), (1, 0), (2, 0), (0, 1), (0, 2)]  # adversary on a, on b: 0 none, 1 x, 2 y
@@ -115,8 +117,45 @@ def test_targets_the_quick_test_rules_out_are_ruled_out_by_the_search(G, alpha, 
     for strict in (False, True):
         for t in range(1 << g.n):
             if impossible(lv, t, budget, strict):
-                found, _ = _decide(lv, t, budget, strict, float("inf"), _Pool(g))
+                found, _ = _decide(lv, t, budget, strict, float("inf"), CutPool(g))
                 assert found is None, state_profile(t, g.n)
+
+
+def _random_policy(rng, levels, t: int, budget: int) -> np.ndarray:
+    """Resistances of a random deterministic policy of the reduced form: in s ≠ t a move
+    attacked or not and defenders elsewhere, in t defenders only."""
+    size, n = levels.zero.shape
+    res = levels.zero.copy()
+    for s in range(size):
+        agents = rng.permutation(n)
+        attack = s != t and rng.random() < 0.7
+        if attack:
+            res[s, agents[0]] = levels.minus[s, agents[0]]
+        for i in agents[int(attack) : int(attack) + int(rng.integers(0, budget - int(attack) + 1))]:
+            res[s, i] = levels.plus[s, i]
+    return res
+
+
+@pytest.mark.parametrize("G", [nx.path_graph(3), nx.star_graph(3), nx.cycle_graph(4)], ids=["P3", "star4", "C4"])
+@pytest.mark.parametrize("alpha, budget", [(Fraction(3, 10), 1), (Fraction(1, 2), 1), (Fraction(1, 2), 2)])
+def test_no_random_policy_holds_a_target_the_search_rules_out(G, alpha, budget):
+    """The impossibility side, attacked at random: 100 random policies per target the
+    search proves impossible, none of which may make it stable (uniquely, for strict).
+    On these graphs such policies hold 43 of the 53 targets the search holds within 100
+    draws."""
+    g, rng = parse_graph(G), np.random.default_rng(7)
+    lv = move_levels(g, alpha)
+    pool = CutPool(g)
+    for strict in (False, True):
+        for t in range(1 << g.n):
+            found, _ = _decide(lv, t, budget, strict, float("inf"), pool)
+            if found is not None:
+                continue
+            for _ in range(100):
+                sp = potentials(_random_policy(rng, lv, t, budget))
+                k = next((c for c, members in enumerate(sp.classes) if t in members), None)
+                held = k in sp.stable and (not strict or (len(sp.stable) == 1 and sp.classes[k].size == 1))
+                assert not held, (state_profile(t, g.n), strict)
 
 
 @pytest.mark.parametrize(
@@ -154,14 +193,16 @@ def test_the_built_frontier_policy_holds_all_y_on_rings_as_the_paper_says(n, alp
 
 
 def test_a_search_stopped_by_its_time_limit_answers_a_proven_interval():
-    """The 6-ring at α = 1/2 with one adversary is not decided in half a second: the answer
-    is the built frontier policy (2/3, evaluated exactly) over a proven lower bound."""
-    wc = worst_case("DI", alpha="1/2", budget=1, graph={"family": "ring", "n": 6}, time_limit=0.5)
+    """The 6-ring at α = 3/10 with two adversaries (strict) is not decided in half a second
+    (nor in 60 s): the answer is the built frontier policy (10/13, evaluated exactly) over a
+    proven lower bound."""
+    ring = {"family": "ring", "n": 6}
+    wc = worst_case("DI", alpha="3/10", budget=2, graph=ring, ties="strict", time_limit=0.5)
     assert not wc.proven and wc.certificate.status.value == "time_limit" and wc.method == "di-search"
-    assert wc.lower_bound is not None and wc.lower_bound <= wc.efficiency == Fraction(2, 3)
-    g = parse_graph({"family": "ring", "n": 6})
-    v = evaluate_policy(g, Fraction(1, 2), DIPolicy.from_table(g, wc.dynamic.table, 1), wc.dynamic.profile)
-    assert v.target_stable and v.efficiency == wc.efficiency and "NOT PROVEN" in wc.note
+    assert wc.lower_bound is not None and wc.lower_bound <= wc.efficiency == Fraction(10, 13)
+    g = parse_graph(ring)
+    v = evaluate_policy(g, Fraction(3, 10), DIPolicy.from_table(g, wc.dynamic.table, 2), wc.dynamic.profile)
+    assert v.target_stable and v.target_unique and v.efficiency == wc.efficiency and "NOT PROVEN" in wc.note
 
 
 def test_beyond_the_exact_search_a_built_policy_answers_with_a_proven_interval():
