@@ -1,6 +1,6 @@
 """The dynamic informed adversary on graphs: exact policy evaluation and the exact search.
 
-Run: .venv/bin/python bench/bench_dynamic.py [--limit S]
+Run: .venv/bin/python bench/bench_dynamic.py [--limit S] [--search-only]
 
 1. Evaluation (``validate`` with a DI table) of a static placement on 16-agent graphs (a
    path, a 4×4 grid, a random tree, a 2×8 ladder, a cycle): all 2¹⁶ states, beside the
@@ -41,6 +41,15 @@ SEARCH_GRAPHS = [
     ("cycle 5", nx.cycle_graph(5)),
     ("path 5", nx.path_graph(5)),
     ("cycle 6", nx.cycle_graph(6)),
+    ("path 6", nx.path_graph(6)),
+    ("cycle 7", nx.cycle_graph(7)),
+    ("path 7", nx.path_graph(7)),
+    ("cycle 8", nx.cycle_graph(8)),
+    ("path 8", nx.path_graph(8)),
+    ("star 8", nx.star_graph(7)),
+    ("random tree 8", nx.random_labeled_tree(8, seed=1)),
+    ("ladder 2×4", nx.ladder_graph(4)),
+    ("G(8, 11)", nx.gnm_random_graph(8, 11, seed=2)),
 ]
 SETTINGS = [("1/2", 1, "adversary"), ("3/10", 2, "strict")]
 
@@ -95,9 +104,11 @@ def search_rows(limit: float) -> None:
 def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--limit", type=float, default=60.0, help="time limit of each DI search (s)")
+    parser.add_argument("--search-only", action="store_true", help="only the second table")
     args = parser.parse_args()
     print(f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, HiGHS threads = 1")
-    evaluation_rows()
+    if not args.search_only:
+        evaluation_rows()
     search_rows(args.limit)
 
 
