@@ -11,7 +11,9 @@ stable state):
 2. the policy's exact stochastic potentials (:mod:`solvers.resistance_trees`) either show
    t stable (uniquely) — then t is the answer, with the policy as its certificate — or
    name the classes whose potential is below C (``strict``: not above it), and a least
-   tree into each (:mod:`.cuts`) enters the master as a cut;
+   tree into each (:mod:`.cuts`) enters the master as a cut that stands for every tree
+   along a ranking of its states (:mod:`.master`), kept in a pool shared by the targets
+   (:mod:`.pool`);
 3. an infeasible master proves that no policy makes t stable.
 
 The master searches deterministic policies only: randomizing never helps (the reduction

@@ -11,6 +11,7 @@ import pytest
 
 from solvers import InvalidInput, worst_case
 from solvers.graph.dynamic import DIPolicy, evaluate_policy, resistance_table, state_welfare
+from solvers.graph.dynamic.constructed import frontier_policy
 from solvers.graph.dynamic.levels import move_levels
 from solvers.graph.dynamic.policy import state_profile
 from solvers.graph.dynamic.pool import CutPool
@@ -185,8 +186,6 @@ def test_randomized_is_refused_off_a_graph_and_for_si():
 def test_the_built_frontier_policy_holds_all_y_on_rings_as_the_paper_says(n, alpha):
     """One adversary holds all-y on a ring iff α ≤ 1/2, uniquely iff α < 1/2 (the frontier
     policy of the paper's DI all-y case); the built policy does the same on the ring graph."""
-    from solvers.graph.dynamic.constructed import frontier_policy
-
     g = parse_graph({"family": "ring", "n": n})
     v = evaluate_policy(g, alpha, frontier_policy(move_levels(g, alpha), 1), "y" * n)
     assert v.target_stable == (alpha <= Fraction(1, 2)) and v.target_unique == (alpha < Fraction(1, 2))
@@ -235,3 +234,16 @@ def test_a_di_search_keeps_its_time_limit_while_it_adds_cuts():
     start = time.perf_counter()
     wc = worst_case("DI", alpha="1/2", budget=1, graph=nx.petersen_graph(), time_limit=3)
     assert time.perf_counter() - start < 12 and wc.lower_bound <= wc.efficiency
+
+
+def test_on_the_five_path_a_policy_beats_the_frontier_policy():
+    """α = 1/2, one adversary, ties allowed: the frontier policy holds all-y (2/3); the
+    search proves 1/2, with a policy that, evaluated again, holds a target of that welfare."""
+    G = nx.path_graph(5)
+    g = parse_graph(G)
+    built = evaluate_policy(g, Fraction(1, 2), frontier_policy(move_levels(g, Fraction(1, 2)), 1), "yyyyy")
+    assert built.target_stable and built.efficiency == Fraction(2, 3)
+    wc = worst_case("DI", alpha="1/2", budget=1, graph=G, time_limit=120)
+    assert wc.proven and wc.efficiency == wc.lower_bound == Fraction(1, 2)
+    v = evaluate_policy(g, Fraction(1, 2), DIPolicy.from_table(g, wc.dynamic.table, 1), wc.dynamic.profile)
+    assert v.target_stable and v.efficiency == Fraction(1, 2)
