@@ -6,7 +6,6 @@ import itertools
 import re
 from fractions import Fraction
 
-import networkx as nx
 import numpy as np
 import pytest
 
@@ -19,22 +18,14 @@ from solvers.ring.resistance import dynamic_stability
 from solvers.ring.resistance import resistance_table as ring_resistance_table
 from solvers.ring.stability import validate
 from tests.solvers.graph.brute_force import profiles, scaled_potentials
+from tests.solvers.graph.dynamic.graphs import random_graph
 
 ALPHAS = [Fraction(0), Fraction(1, 5), Fraction(3, 10), Fraction(1, 2), Fraction(2, 3)]
 
 
 def _random_graph(seed: int):
     rng = np.random.default_rng(seed)
-    n = int(rng.integers(3, 9))
-    G = nx.gnm_random_graph(n, int(rng.integers(n - 1, min(2 * n, n * (n - 1) // 2) + 1)), seed=seed)
-    G.remove_nodes_from([v for v in list(G) if G.degree(v) == 0])
-    if G.number_of_nodes() < 2:
-        G = nx.path_graph(3)
-    weighted = seed % 3 == 0
-    if weighted:
-        for u, v in G.edges:
-            G[u][v]["w"] = str(rng.choice(["1", "2", "3/2", "1/2"]))
-    g = parse_graph(G, weight="w" if weighted else None)
+    g = random_graph(rng, seed, 3, 9)
     k = g.n
     sy = (rng.random(k) < 0.3).astype(np.int64)
     sx = ((rng.random(k) < 0.25) & (sy == 0)).astype(np.int64)

@@ -5,7 +5,6 @@ which knows nothing of the reduction."""
 
 from fractions import Fraction
 
-import networkx as nx
 import numpy as np
 import pytest
 
@@ -13,8 +12,8 @@ from solvers.graph.dynamic import DIPolicy, evaluate_policy, resistance_table, s
 from solvers.graph.dynamic.cuts import least_tree
 from solvers.graph.dynamic.evaluate import state_bits
 from solvers.graph.dynamic.policy import state_profile
-from solvers.graph.read.graphs import parse_graph
 from solvers.resistance_trees import potentials
+from tests.solvers.graph.dynamic.graphs import random_graph
 
 ALPHAS = [Fraction(0), Fraction(1, 5), Fraction(3, 10), Fraction(1, 2), Fraction(2, 3)]
 
@@ -23,15 +22,7 @@ def _randomized_policy(seed: int):
     """A graph of 3–6 agents (a third weighted) and a policy drawing, in every state, from
     a support of 1–3 random placements of at most B adversaries."""
     rng = np.random.default_rng(seed)
-    n = int(rng.integers(3, 7))
-    G = nx.gnm_random_graph(n, int(rng.integers(n - 1, min(2 * n, n * (n - 1) // 2) + 1)), seed=seed)
-    G.remove_nodes_from([v for v in list(G) if G.degree(v) == 0])
-    if G.number_of_nodes() < 2:
-        G = nx.path_graph(3)
-    weighted = seed % 3 == 0
-    for u, v in G.edges:
-        G[u][v]["w"] = str(rng.choice(["1", "2", "3/2", "1/2"]))
-    g = parse_graph(G, weight="w" if weighted else None)
+    g = random_graph(rng, seed, 3, 7)
     budget = int(rng.integers(1, 4))
     adv = np.zeros((1 << g.n, 3, g.n), np.uint8)
     for s in range(1 << g.n):

@@ -236,6 +236,17 @@ def test_a_di_search_keeps_its_time_limit_while_it_adds_cuts():
     assert time.perf_counter() - start < 12 and wc.lower_bound <= wc.efficiency
 
 
+@pytest.mark.slow
+@pytest.mark.parametrize("n, eta", [(6, Fraction(8, 15)), (7, Fraction(5, 9))])
+def test_on_longer_paths_too_a_policy_beats_the_frontier_policy(n, eta):
+    """The 6- and 7-paths in the same setting (about 3 s and 30 s here)."""
+    g = parse_graph(nx.path_graph(n))
+    wc = worst_case("DI", alpha="1/2", budget=1, graph=nx.path_graph(n), time_limit=600)
+    assert wc.proven and wc.efficiency == wc.lower_bound == eta < Fraction(2, 3)
+    v = evaluate_policy(g, Fraction(1, 2), DIPolicy.from_table(g, wc.dynamic.table, 1), wc.dynamic.profile)
+    assert v.target_stable and v.efficiency == eta
+
+
 def test_on_the_five_path_a_policy_beats_the_frontier_policy():
     """α = 1/2, one adversary, ties allowed: the frontier policy holds all-y (2/3); the
     search proves 1/2, with a policy that, evaluated again, holds a target of that welfare."""
