@@ -1,10 +1,12 @@
 """The forest DP's merge (issue 20): the product's kernel against the plain (min, +) product
 over every pair of entries, row by row (the kernel before 2026-12-17, kept here as the
-baseline), in the same run, through the same DP.
+baseline), in the same run, through the same DP; and the product's kernel on int64 tables
+against int32 tables (the product's choice wherever the welfare fits).
 
 Run: .venv/bin/python bench/bench_forest.py [--quick]   (a Markdown table).
-Each row solves one tree at ties = adversary twice: with ``tree_tables.merge`` replaced by
-the plain product, then with the product's; both must give the same welfare.
+Each row solves one tree at ties = adversary three times: with ``tree_tables.merge``
+replaced by the plain product (int64 tables), with the product's kernel on int64 tables,
+then on int32 tables; all must give the same welfare.
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ import networkx as nx
 import numba as nb
 import numpy as np
 
-from solvers.graph.exact import tree_tables
+from solvers.graph.exact import rooted, tree_tables
 from solvers.graph.exact.forest import solve_forest_dp
 from solvers.graph.exact.forest_kernel import INF
 from solvers.graph.read.graphs import parse_graph
@@ -61,21 +63,29 @@ def _caterpillar(n: int, spine: int, seed: int) -> nx.Graph:
     return g
 
 
-def _timed(graph, alpha, budget, merge) -> tuple[float, int]:
-    real = tree_tables.merge
+def _timed(graph, alpha, budget, merge, narrow: bool = False) -> tuple[float, int]:
+    """Seconds and welfare of the DP with ``merge``, on int32 tables if ``narrow`` (where
+    the welfare fits) and int64 otherwise."""
+    real, limit = tree_tables.merge, rooted.NARROW_WELFARE
     tree_tables.merge = merge
+    rooted.NARROW_WELFARE = limit if narrow else 0
     try:
         start = time.perf_counter()
         found = solve_forest_dp(graph, alpha, budget, "adversary")
         assert found is not None
         return time.perf_counter() - start, found.welfare
     finally:
-        tree_tables.merge = real
+        tree_tables.merge, rooted.NARROW_WELFARE = real, limit
+
+
+HEADER = "\n| tree | agents | α | γ | plain product s | product, int64 s | product, int32 s | speed-up | same welfare |"
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--quick", action="store_true", help="the trees of at most 3000 agents")
+    ap.add_argument("--quick", action="store_true", help="the trees of at most 4095 agents")
+    ap.add_argument("--large", action="store_true", help="only the trees of 10⁴ agents")
+    ap.add_argument("--no-plain", action="store_true", help="skip the plain product (minutes on 10⁴ agents)")
     args = ap.parse_args()
     trees = [
         ("random tree 3000", nx.random_labeled_tree(3000, seed=42)),
@@ -83,27 +93,33 @@ def main() -> None:
         ("caterpillar 2000 (spine 500)", _caterpillar(2000, 500, 3)),
         ("balanced binary tree 4095", nx.balanced_tree(2, 11)),
     ]
+    if args.large:
+        trees = []
     if not args.quick:
         trees += [
             ("random tree 10⁴ (seed 21)", nx.random_labeled_tree(10_000, seed=21)),
             ("random tree 10⁴ (seed 25)", nx.random_labeled_tree(10_000, seed=25)),
             ("balanced 3-ary tree 9841", nx.balanced_tree(3, 8)),
+            ("Barabási–Albert tree 10⁴ (seed 3)", nx.barabasi_albert_graph(10_000, 1, seed=3)),
         ]
     print(f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, numba {nb.__version__}")
-    print("\n| tree | agents | α | γ | plain product s | product s | speed-up | same welfare |")
-    print("|---|---:|---|---|---:|---:|---:|---|")
-    warm = parse_graph(nx.path_graph(6))
+    print(HEADER)
+    print("|---|---:|---|---|---:|---:|---:|---:|---|")
+    warm = parse_graph(nx.random_labeled_tree(12, seed=1))
     _timed(warm, Fraction(1, 2), 3, plain_merge)
     _timed(warm, Fraction(1, 2), 3, tree_tables.merge)
+    _timed(warm, Fraction(1, 2), 3, tree_tables.merge, narrow=True)
     for name, tree in trees:
         g = parse_graph(tree)
         for a, gam in (("3/10", "3/5"), ("1/2", "3/5"), ("3/10", "1/5")):
             alpha, budget = Fraction(a), int(Fraction(gam) * g.n)
-            plain, w_plain = _timed(g, alpha, budget, plain_merge)
-            ours, w_ours = _timed(g, alpha, budget, tree_tables.merge)
+            plain, w_plain = (float("nan"), None) if args.no_plain else _timed(g, alpha, budget, plain_merge)
+            wide, w_wide = _timed(g, alpha, budget, tree_tables.merge)
+            ours, w_ours = _timed(g, alpha, budget, tree_tables.merge, narrow=True)
+            same = w_wide == w_ours and w_plain in (None, w_ours)
             print(
-                f"| {name} | {g.n} | {a} | {gam} | {plain:.2f} | {ours:.2f} | {plain / ours:.1f}× | "
-                f"{'yes' if w_plain == w_ours else 'NO'} |",
+                f"| {name} | {g.n} | {a} | {gam} | {plain:.2f} | {wide:.2f} | {ours:.2f} | {plain / ours:.1f}× | "
+                f"{'yes' if same else 'NO'} |",
                 flush=True,
             )
 

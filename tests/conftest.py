@@ -1,12 +1,18 @@
 """Suite-wide set-up."""
 
+import os
 from fractions import Fraction
 
 import networkx as nx
 import pytest
 
 from solvers.graph.exact.fold import PendantFold
+from solvers.graph.exact.forest_speed import SPEED_ENV
 from solvers.graph.read.graphs import parse_graph
+
+# The forest DP's budgets at the reference machine's speed, not this one's (which method
+# answers must not depend on the machine; worker processes inherit it).
+os.environ[SPEED_ENV] = "1"
 
 
 @pytest.fixture(scope="session", autouse=True)

@@ -55,7 +55,7 @@ def _forest_dp_answers(body: WorstCaseRequest, alpha: str, seconds: float, spec:
         if body.protected is None and ring_cycle(g, a):
             return True
         path = not body.protected and path_fits(g, a, b, body.ties, seconds)
-        return path or forest_fits(g, a, b, seconds)
+        return path or forest_fits(g, a, b, seconds, measure=False)  # no timing on the event loop
     except ValueError:
         return False
 

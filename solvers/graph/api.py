@@ -107,7 +107,7 @@ def graph_worst_case(
             "graph is neither: use auto or milp",
         )
     path_ok = (mask is None or not mask.any()) and path_order(g) is not None
-    if method == "exact" and not (cycle_ok or path_ok) and forest_seconds(g, alpha, b) is None:
+    if method == "exact" and not (cycle_ok or path_ok) and forest_seconds(g, alpha, b, measure=False) is None:
         raise InvalidInput(
             "method",
             f"exact on this forest would keep more than {MAX_TABLE_BYTES >> 20} MiB of dynamic-program "

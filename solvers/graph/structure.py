@@ -18,6 +18,7 @@ from ..certificate import Certificate, Status
 from .exact.cycle import solve_cycle
 from .exact.forest import MAX_TABLE_BYTES, forest_cost, is_forest, solve_forest_dp
 from .exact.forest_lagrangian import LagrangianBound, forest_lagrangian
+from .exact.forest_speed import speed_factor
 from .exact.frontier import MAX_WIDTH, frontier_order, solve_frontier_dp
 from .exact.milp import GraphSolution
 from .exact.path import path_order, path_seconds, solve_path
@@ -33,6 +34,7 @@ __all__ = [
     "FRONTIER_DP_SHARE",
     "FRONTIER_MAX_AGENTS",
     "LAGRANGIAN_SHARE",
+    "MEASURE_ABOVE",
     "cycle_solution",
     "exact_solution",
     "forest_bound",
@@ -46,17 +48,22 @@ __all__ = [
     "with_lagrangian",
 ]
 
-FOREST_PAIR_RATE = 3e10
-FOREST_COLUMN_RATE = 1e9
-FOREST_VOLUME_RATE = 7e7
-FOREST_AGENT_SECONDS = 6e-5
+FOREST_PAIR_RATE = 1.5e10
+FOREST_COLUMN_RATE = 3.7e8
+FOREST_VOLUME_RATE = 1.45e8
+FOREST_AGENT_SECONDS = 1.6e-4
 """The forest DP's time, budgeted before it runs from its :class:`ForestCost`: pairs at
 ``FOREST_PAIR_RATE`` a second (its merges, mostly in runs of equal steps), column passes at
 ``FOREST_COLUMN_RATE``, volume at ``FOREST_VOLUME_RATE`` and ``FOREST_AGENT_SECONDS`` an
-agent; fitted on this project's 2-core machine on random, balanced, caterpillar and
-Barabási–Albert trees and stars (bench/RESULTS.md), at or a little above the times
-measured.  A forest whose budget exceeds ``FOREST_DP_SHARE`` of the time limit, or whose
-tables exceed ``MAX_TABLE_BYTES``, goes to the portfolio and the MILP."""
+agent; fitted (least squares, then 25 % added) on one of this project's 2-core machines on
+random, balanced, caterpillar and Barabási–Albert trees, stars and paths with a leaf of
+2000–10⁴ agents (bench/RESULTS.md), and multiplied by this machine's speed against that one
+(:func:`~solvers.graph.exact.forest_speed.speed_factor`) when it exceeds
+``MEASURE_ABOVE`` seconds.  A forest whose budget exceeds ``FOREST_DP_SHARE`` of the time
+limit, or whose tables exceed ``MAX_TABLE_BYTES``, goes to the portfolio and the MILP."""
+
+MEASURE_ABOVE = 0.2
+"""Smaller forests' budgets are not worth measuring the machine for (about 0.3 s, once)."""
 
 FOREST_DP_SHARE = 0.8
 """Of the time limit, for the forest DP; if it has not finished by then, the portfolio
@@ -73,26 +80,28 @@ FRONTIER_MAX_AGENTS = 5000
 """Larger graphs skip the frontier DP (their greedy order alone would take a share of the limit)."""
 
 
-def forest_seconds(graph: Graph, alpha: Fraction, budget: int) -> float | None:
+def forest_seconds(graph: Graph, alpha: Fraction, budget: int, *, measure: bool = True) -> float | None:
     """The forest DP's budgeted seconds on ``graph`` (None when it is not a forest or its
-    tables would exceed ``MAX_TABLE_BYTES``)."""
+    tables would exceed ``MAX_TABLE_BYTES``); ``measure=False``: at the reference machine's
+    speed, never measuring this one's (a quick admission check)."""
     if not is_forest(graph):
         return None
     weights = graph.edge_weights if graph.weighted else None
     cost = forest_cost(graph, alpha, budget, weights, graph.weight_scale)
     if cost.table_bytes > MAX_TABLE_BYTES:
         return None
-    return _budgeted(cost, graph.n)
+    return _budgeted(cost, graph.n, measure)
 
 
-def _budgeted(cost, n: int) -> float:
+def _budgeted(cost, n: int, measure: bool = True) -> float:
     pairs = cost.pairs / FOREST_PAIR_RATE + cost.columns / FOREST_COLUMN_RATE
-    return pairs + cost.volume / FOREST_VOLUME_RATE + n * FOREST_AGENT_SECONDS
+    seconds = pairs + cost.volume / FOREST_VOLUME_RATE + n * FOREST_AGENT_SECONDS
+    return seconds * speed_factor() if measure and seconds > MEASURE_ABOVE else seconds
 
 
-def forest_fits(graph: Graph, alpha: Fraction, budget: int, time_limit: float) -> bool:
+def forest_fits(graph: Graph, alpha: Fraction, budget: int, time_limit: float, *, measure: bool = True) -> bool:
     """Is ``graph`` a forest whose dynamic program should finish within ``time_limit``?"""
-    seconds = forest_seconds(graph, alpha, budget)
+    seconds = forest_seconds(graph, alpha, budget, measure=measure)
     return seconds is not None and seconds <= time_limit * FOREST_DP_SHARE
 
 

@@ -50,6 +50,7 @@ from ..read.graphs import Graph
 from .allocator import keep_freed_blocks
 from .forest_kernel import INF
 from .leaf_groups import leaf_runs
+from .rooted import narrow_tables
 from .tree_tables import (
     RootedForest,
     ScaledGame,
@@ -89,7 +90,8 @@ def is_forest(graph: Graph) -> bool:
 MAX_TABLE_BYTES = 1 << 30
 """The most memory the forest DP's tables may take (kept for the read-back, plus the widest
 partial); a larger forest goes to the portfolio and the MILP, or is refused for
-``method="exact"``.  A path of 4000 agents at α = 3/10, γ = 3/5 needs about 1.6 GiB."""
+``method="exact"``.  A path of 6000 agents at α = 3/10, γ = 3/5 needs about 1.6 GiB
+(int32 tables; twice that where the welfare needs int64)."""
 
 
 @dataclass(frozen=True)
@@ -139,7 +141,8 @@ def forest_cost(
                 width = nhi - nlo + 1
                 widest = max(widest, min(acc, budget + 1) * float(width))
                 volume += min(acc, budget + 1) * float(width)
-    return ForestCost(pairs, columns, volume + kept, 8.0 * (kept + widest))
+    entry = 4.0 if narrow_tables(game.X) else 8.0
+    return ForestCost(pairs, columns, volume + kept, entry * (kept + widest))
 
 
 def solve_forest_dp(
@@ -158,7 +161,7 @@ def solve_forest_dp(
     takes no adversary.  Strict with no placement holding a unique maximizer: the empty
     attack is returned with its all-x welfare (the product counts such a case as η = 1)."""
     keep_freed_blocks()
-    game = ScaledGame(graph, alpha, weights, denominator, ties == "strict", protected)
+    game = ScaledGame(graph, alpha, weights, denominator, ties == "strict", protected, narrow=True)
     rooted = RootedForest(graph)
     first = rooted.first_rows(budget)
     tables: list = [None] * graph.n

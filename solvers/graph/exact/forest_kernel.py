@@ -1,12 +1,16 @@
 """Compiled inner loops of the forest dynamic program (:mod:`solvers.graph.exact.forest`).
 
-Tables are int64 arrays ``T[k, d - lo]``: the welfare of a partial solution that spends at
-most k adversaries and whose potential margin is d (clipped into [lo, hi]); ``INF`` marks the
-impossible.  Every use of a table is monotone in the margin, so what counts is the least
-welfare over margins ≥ d: that is exact from a table's first needed row on, and so is every
-entry no other dominates (fewer adversaries, no less margin, no more welfare); a dominated
-entry may hold more.  ``merge`` is the (min, +) product of two tables over k and d,
-``find_split`` recovers one pair of entries behind a least merged entry.
+Tables are integer arrays ``T[k, d - lo]``: the welfare of a partial solution that spends at
+most k adversaries and whose potential margin is d (clipped into [lo, hi]); ``INF`` (int64
+tables) or ``INF32`` (int32 tables, used when every welfare is below ``NARROW_WELFARE``: half
+the memory, and twice the lanes of the vector units, which for int32 also have a minimum
+instruction) marks the impossible, :func:`inf_of` says which.  A sum of two entries fits
+either type, and no entry is ever above its marker.  Every use of a table is monotone in
+the margin, so what counts is the least welfare over margins ≥ d: that is exact from a
+table's first needed row on, and so is every entry no other dominates (fewer adversaries,
+no less margin, no more welfare); a dominated entry may hold more.  ``merge`` is the
+(min, +) product of two tables over k and d, ``find_split`` recovers one pair of entries
+behind a least merged entry.
 """
 
 from __future__ import annotations
@@ -14,9 +18,28 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
-__all__ = ["INF", "merge", "find_split", "contribution_table", "add_own", "find_own"]
+__all__ = [
+    "INF",
+    "INF32",
+    "NARROW_WELFARE",
+    "inf_of",
+    "merge",
+    "find_split",
+    "contribution_table",
+    "add_own",
+    "find_own",
+]
 
 INF = np.int64(1) << np.int64(60)
+INF32 = np.int32((1 << 30) - 1)
+NARROW_WELFARE = 1 << 29
+"""Tables whose welfare stays below this are int32 (the DP's total welfare Σ X_e decides)."""
+
+
+@nb.njit(inline="always")
+def inf_of(T):
+    """The impossible marker of table ``T``: ``INF32`` for int32, ``INF`` for int64."""
+    return INF32 if T.itemsize == 4 else INF
 
 
 @nb.njit(cache=True)
@@ -41,7 +64,7 @@ def merge(P, plo, G, glo, kcap, nlo, nhi, olo=0):
         return _shifted(P[0, 0], plo, G, glo, kn, nlo, nhi, olo)
     Pt, p_first, p_last = _columns(P)
     Gt, g_first, g_last = _columns(G)
-    out = np.full((width, kn), INF, dtype=np.int64)
+    out = np.full((width, kn), inf_of(P), dtype=P.dtype)
     for i1 in range(w1):
         if p_last[i1] < 0:  # no entry of the column counts
             continue
@@ -51,7 +74,7 @@ def merge(P, plo, G, glo, kcap, nlo, nhi, olo=0):
             if col < 0 or g_last[i2] < 0:
                 continue
             _convolve(f, p_first[i1], Gt[i2, g_first[i2] : g_last[i2] + 1], g_first[i2], olo, out[min(col, width - 1)])
-    res = np.empty((kn, width), dtype=np.int64)
+    res = np.empty((kn, width), dtype=P.dtype)
     for i in range(width):
         for k in range(kn):
             v = out[i, k]
@@ -67,14 +90,15 @@ def _shifted(v, plo, G, glo, kn, nlo, nhi, olo):
     their margins moved by ``plo`` into [nlo, nhi] (rows from ``olo``; G is nonincreasing in
     k, so its row ``olo`` holds the least over the rows up to it)."""
     width = nhi - nlo + 1
-    out = np.full((kn, width), INF, dtype=np.int64)
-    if v >= INF:
+    inf = inf_of(G)
+    out = np.full((kn, width), inf, dtype=G.dtype)
+    if v >= inf:
         return out
     for k in range(olo, kn):
         for i in range(G.shape[1]):
             col = plo + i + glo - nlo
             g = G[k, i]
-            if col < 0 or g >= INF:
+            if col < 0 or g >= inf:
                 continue
             col = min(col, width - 1)
             if v + g < out[k, col]:
@@ -90,16 +114,17 @@ def _columns(T):
     the margin (a parent's acceptance, a contribution, the root's test), so the dominated
     entry can only give merged entries that others match or beat."""
     kn, w = T.shape
+    inf = inf_of(T)
     Tt = np.ascontiguousarray(T.T)
     first = np.full(w, kn, dtype=np.int64)
     last = np.full(w, -1, dtype=np.int64)
-    right = np.full(kn, INF, dtype=np.int64)  # right[k] = min over the columns right of i
+    right = np.full(kn, inf, dtype=T.dtype)  # right[k] = min over the columns right of i
     for i in range(w - 1, -1, -1):
         col = Tt[i]
-        above = INF  # min over rows k' < k of the columns ≥ i
+        above = inf  # min over rows k' < k of the columns ≥ i
         for k in range(kn):
             v = col[k]
-            if v < INF and v < right[k] and v < above:
+            if v < inf and v < right[k] and v < above:
                 if first[i] == kn:
                     first[i] = k
                 last[i] = k
@@ -129,6 +154,7 @@ def _convolve(f, f0, g, g0, olo, out):
     if corner < olo < out.shape[0] and f[n - 1] + g[g.shape[0] - 1] < out[olo]:
         out[olo] = f[n - 1] + g[g.shape[0] - 1]
     j = f0
+    short = -1  # the first of the short runs not yet done (they go together)
     while j < n:
         e = j + 1
         if e < n:
@@ -138,16 +164,22 @@ def _convolve(f, f0, g, g0, olo, out):
             e += 1  # the run is f[j:e]
         length = e - j
         if length * g.shape[0] > 24 * (length + g.shape[0]):
+            if short >= 0:
+                _rows(f, short, j, g, g0, olo, out)
+                short = -1
             _linear_run(f[j], f[j + 1] - f[j], j, e, g, g0, olo, out)
-        else:
-            _rows(f, j, e, g, g0, olo, out)
+        elif short < 0:
+            short = j
         j = e
+    if short >= 0:
+        _rows(f, short, n, g, g0, olo, out)
 
 
 @nb.njit(cache=True)
 def _rows(f, j0, j1, g, g0, olo, out):
     """out[j + g0 + i] ← min(…, f[j] + g[i]) for j0 ≤ j < j1, out rows from ``olo``; the
-    loop over i runs from 0 over contiguous views, so that it vectorizes."""
+    loop over i runs from 0 over contiguous views and stores its minimum unconditionally,
+    so that it vectorizes (a conditional store does not, without masked stores)."""
     kn = out.shape[0]
     for j in range(max(j0, olo - g0 - g.shape[0] + 1), j1):
         m = min(g.shape[0], kn - j - g0)
@@ -158,9 +190,7 @@ def _rows(f, j0, j1, g, g0, olo, out):
         o = out[j + g0 + i0 : j + g0 + m]
         h = g[i0:m]
         for i in range(m - i0):
-            s = v + h[i]
-            if s < o[i]:
-                o[i] = s
+            o[i] = min(o[i], v + h[i])
 
 
 @nb.njit(cache=True)
@@ -207,7 +237,7 @@ def find_split(P, plo, G, glo, k, d, value, nlo, nhi):
                 continue
             for k1 in range(min(k1n, k + 1)):
                 k2 = min(k - k1, k2n - 1)
-                if P[k1, i1] < INF and G[k2, i2] < INF and P[k1, i1] + G[k2, i2] <= value:
+                if P[k1, i1] < inf_of(P) and G[k2, i2] < inf_of(G) and P[k1, i1] + G[k2, i2] <= value:
                     return k1, i1 + plo, k2, i2 + glo
     return -1, 0, -1, 0
 
@@ -220,12 +250,13 @@ def contribution_table(same, same_lo, opposite, opp_top, big, small, edge_same):
     (``opp_top``, its column) counts, contributing −small with no edge welfare.  Returned
     over c ∈ [−small, big]."""
     ks = max(same.shape[0], opposite.shape[0])
-    out = np.full((ks, big + small + 1), INF, dtype=np.int64)
+    inf = inf_of(same)
+    out = np.full((ks, big + small + 1), inf, dtype=same.dtype)
     for k in range(ks):
         ka = min(k, same.shape[0] - 1)
         for i in range(same.shape[1]):
             v = same[ka, i]
-            if v >= INF:
+            if v >= inf:
                 continue
             c = big - small + i + same_lo
             if c > big:
@@ -248,18 +279,19 @@ def add_own(P, plo, shift, allowed, kcap, lo, hi, first=0):
     kn, w = P.shape
     rows = min(kn + (1 if allowed else 0), kcap + 1)
     first = min(first, rows - 1)
-    out = np.full((rows, hi - lo + 1), INF, dtype=np.int64)
+    inf = inf_of(P)
+    out = np.full((rows, hi - lo + 1), inf, dtype=P.dtype)
     for k in range(first, rows):
         for i in range(w):
             d = i + plo
             v = P[min(k, kn - 1), i]
-            if v < INF and d >= lo:
+            if v < inf and d >= lo:
                 j = min(d, hi) - lo
                 if v < out[k, j]:
                     out[k, j] = v
             if allowed and k >= 1:
                 v = P[min(k - 1, kn - 1), i]
-                if v < INF and d + shift >= lo:
+                if v < inf and d + shift >= lo:
                     j = min(d + shift, hi) - lo
                     if v < out[k, j]:
                         out[k, j] = v

@@ -25,7 +25,7 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
-from .forest_kernel import INF
+from .forest_kernel import inf_of
 
 __all__ = ["MIN_GROUP", "leaf_entries", "group_table", "group_counts", "leaf_runs"]
 
@@ -65,7 +65,7 @@ def leaf_entries(G: np.ndarray, g_lo: int) -> np.ndarray | None:
     leaves are merged one by one)."""
     found: list[tuple[int, int, int]] = []
     for k in range(G.shape[0]):
-        for i in np.flatnonzero(G[k] < INF).tolist():
+        for i in np.flatnonzero(G[k] < inf_of(G)).tolist():
             entry = (k, int(i) + g_lo, int(G[k, i]))
             if not any(f[0] <= entry[0] and f[1] >= entry[1] and f[2] <= entry[2] for f in found):
                 found = [f for f in found if not (f[0] == k and f[1] <= entry[1] and f[2] >= entry[2])] + [entry]
@@ -92,12 +92,13 @@ def _sums(entries, count, n1, n2):
 
 
 @nb.njit(cache=True)
-def group_table(entries, count, kcap, lo, hi):
+def group_table(entries, count, kcap, lo, hi, like):
     """out[k, clip(c) − lo]: the least welfare of ``count`` leaves taking ``entries`` (free
-    entry first) with at most k ≤ kcap adversaries and contribution c ≥ lo (clipped at hi)."""
+    entry first) with at most k ≤ kcap adversaries and contribution c ≥ lo (clipped at hi);
+    of the dtype of the table ``like``."""
     paid = entries.shape[0] - 1
     rows = min(count, kcap) + 1 if paid > 0 else 1
-    out = np.full((rows, hi - lo + 1), INF, dtype=np.int64)
+    out = np.full((rows, hi - lo + 1), inf_of(like), dtype=like.dtype)
     for n1 in range(rows if paid >= 1 else 1):
         top = min(count - n1, rows - 1 - n1) if paid == 2 else 0
         for n2 in range(top + 1):

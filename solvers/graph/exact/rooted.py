@@ -18,14 +18,23 @@ from fractions import Fraction
 import numpy as np
 
 from ..read.graphs import Graph
+from .forest_kernel import NARROW_WELFARE
 
-__all__ = ["RootedForest", "ScaledGame"]
+__all__ = ["RootedForest", "ScaledGame", "narrow_tables"]
+
+
+def narrow_tables(X: np.ndarray) -> bool:
+    """Whether int32 tables hold every welfare of a game whose x–x edges pay ``X``: none
+    exceeds Σ X_e (at welfare scale 1)."""
+    return int(X.sum()) < NARROW_WELFARE
 
 
 class ScaledGame:
     """The integer game of the module docstring; the tables' welfare counts in units of
     ``welfare_scale`` (1: the game's own; the Lagrangian bound prices adversaries in
-    fractions of it, :mod:`solvers.graph.exact.forest_lagrangian`)."""
+    fractions of it, :mod:`solvers.graph.exact.forest_lagrangian`).  ``narrow``: the tables
+    are int32 when every welfare fits (:data:`~.forest_kernel.NARROW_WELFARE`), int64
+    otherwise (``dtype``)."""
 
     def __init__(
         self,
@@ -35,6 +44,7 @@ class ScaledGame:
         denominator: int,
         strict: bool,
         protected: np.ndarray | None = None,
+        narrow: bool = False,
     ):
         p, q = alpha.numerator, alpha.denominator
         r = np.ones(graph.m, dtype=np.int64) if weights is None else np.asarray(weights, dtype=np.int64)
@@ -44,6 +54,7 @@ class ScaledGame:
         self.st = 1 if strict else 0
         self.allowed = np.ones(graph.n, dtype=bool) if protected is None else ~np.asarray(protected, dtype=bool)
         self.welfare_scale = 1
+        self.dtype = np.int32 if narrow and narrow_tables(self.X) else np.int64
 
 
 class RootedForest:

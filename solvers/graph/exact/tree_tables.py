@@ -14,7 +14,7 @@ import time
 
 import numpy as np
 
-from .forest_kernel import INF, add_own, contribution_table, find_own, find_split, merge
+from .forest_kernel import INF, add_own, contribution_table, find_own, find_split, merge, inf_of
 from .leaf_groups import group_counts, group_table, leaf_entries, leaf_runs
 from .rooted import RootedForest, ScaledGame
 
@@ -106,7 +106,7 @@ def merged_children(
     children = rooted.children[v]
     windows = partial_windows(game, rooted, v, a, lo, hi, own)
     rows = rooted.partial_first_rows(v, first + (0 if own else 1))
-    P = np.zeros((1, 1), dtype=np.int64)
+    P = np.zeros((1, 1), dtype=game.dtype)
     plo = 0
     steps = []
     for start, end, entries in _units(game, rooted, tables, v, a):
@@ -144,7 +144,7 @@ def _group_offer(entries, count, kcap, plo, P, nlo, nhi):
     land in [nlo, nhi] after the partial P (margins from ``plo``)."""
     lo = max(nlo - (plo + P.shape[1] - 1), count * int(entries[:, 1].min()))
     hi = max(min(nhi - plo, count * int(entries[:, 1].max())), lo)
-    return group_table(entries, count, kcap, lo, hi), lo
+    return group_table(entries, count, kcap, lo, hi, P), lo
 
 
 def with_own(game: ScaledGame, P, plo, a: int, kcap: int, lo: int, hi: int, allowed: bool, first: int = 0):
@@ -162,12 +162,14 @@ def trim_rows(T: np.ndarray) -> np.ndarray:
 
 
 def descend(game, rooted, tables, root, a, k, d, value, kcap, profile, sx, sy) -> None:
-    """Write the choices behind entry (k, d) = ``value`` of the root's table at action a."""
+    """Write the choices behind entry (k, d) = ``value`` of the root's table at action a.
+    Each agent's partials are merged again with the rows its entry (k, ·) needs: from
+    :meth:`RootedForest.partial_first_rows` up to k (no split of k uses more)."""
     stack = [(root, a, k, d, value)]
     while stack:
         v, a, k, d, value = stack.pop()
         profile[v] = a
-        P, plo, steps, (lo, hi) = merged_children(game, rooted, tables, v, a, kcap, first=k)
+        P, plo, steps, (lo, hi) = merged_children(game, rooted, tables, v, a, min(kcap, k), first=k)
         k1, d1, own = find_own(P, plo, game.U[a], bool(game.allowed[v]), k, d, value, lo, hi)
         if k1 < 0 or P[k1, d1 - plo] != value:
             raise AssertionError("forest DP: no split behind a table entry")
@@ -219,10 +221,12 @@ def child_state(game, rooted, tables, c, a, k, contribution, value):
 
 
 def root_values(tables, root: int, budget: int) -> np.ndarray:
-    """best[a, k]: the least welfare of the root's tree at root action a with at most k adversaries."""
+    """best[a, k]: the least welfare of the root's tree at root action a with at most k
+    adversaries (int64, ``INF`` where impossible, whatever the tables' dtype)."""
     rows = budget + 1
     out = np.full((2, rows), INF, dtype=np.int64)
     for a in (0, 1):
-        t = tables[root][a][:, 0]
+        t = tables[root][a][:, 0].astype(np.int64)
+        t[t >= inf_of(tables[root][a])] = INF
         out[a, :] = t[np.minimum(np.arange(rows), t.size - 1)]
     return out

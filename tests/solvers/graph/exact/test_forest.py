@@ -13,6 +13,8 @@ from solvers.errors import InvalidInput
 from solvers.graph.read.graphs import parse_graph
 from solvers.graph.validate.mincut import graph_static_stability
 from solvers.graph.exact.forest import MAX_TABLE_BYTES, forest_cost, is_forest, solve_forest_dp
+from solvers.graph.exact import rooted
+from solvers.graph.exact.rooted import ScaledGame
 
 from ..brute_force import worst_cases
 
@@ -60,6 +62,28 @@ def test_random_forests_equal_brute_force(graph, alpha):
 @pytest.mark.parametrize("graph, alpha", _cases(200, 2))
 def test_two_hundred_random_forests_equal_brute_force(graph, alpha):
     _check_against_brute_force(graph, alpha)
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_int64_tables_give_what_int32_tables_give(seed, monkeypatch):
+    """With every table int64 (as for a welfare past NARROW_WELFARE: huge weights or
+    graphs) the DP gives the same η and adversaries as with int32 tables; trees of 20–120
+    agents, a third weighted, both conventions, budgets up to the whole tree."""
+    rng = random.Random(seed)
+    tree = nx.random_labeled_tree(rng.randint(20, 120), seed=seed)
+    weights = None
+    if seed % 3 == 0:
+        weights = np.array([rng.randint(1, 4) for _ in range(tree.number_of_edges())], dtype=np.int64)
+    g = parse_graph(tree)
+    cases = [(rng.choice(ALPHAS), rng.randint(0, g.n), rng.choice(["adversary", "strict"])) for _ in range(3)]
+    assert ScaledGame(g, Fraction(1, 2), weights, 1, False, narrow=True).dtype == np.int32
+    narrow = [solve_forest_dp(g, a, b, t, weights=weights, denominator=1) for a, b, t in cases]
+    monkeypatch.setattr(rooted, "NARROW_WELFARE", 0)
+    assert ScaledGame(g, Fraction(1, 2), weights, 1, False, narrow=True).dtype == np.int64
+    for (a, b, t), n32 in zip(cases, narrow):
+        n64 = solve_forest_dp(g, a, b, t, weights=weights, denominator=1)
+        assert (n64.welfare, n64.total) == (n32.welfare, n32.total), (a, b, t)
+        assert np.array_equal(n64.sx, n32.sx) and np.array_equal(n64.sy, n32.sy)
 
 
 @pytest.mark.parametrize("spec", [{"family": "ring", "n": 6}, {"family": "grid", "rows": 2, "cols": 3}])
@@ -139,11 +163,11 @@ def _path_with_a_leaf(n: int) -> nx.Graph:
 
 
 def test_a_forest_whose_tables_exceed_the_memory_limit_is_not_given_to_the_dp():
-    """A 4000-agent path with a leaf on its middle (a path alone goes to the segment DP)
-    keeps 1.6 GiB of tables at α = 3/10, γ = 3/5: exact is refused naming the method, auto
-    answers a proven interval."""
-    graph = _path_with_a_leaf(4000)
-    assert forest_cost(parse_graph(graph), Fraction(3, 10), 2400).table_bytes > MAX_TABLE_BYTES
+    """A 6000-agent path with a leaf on its middle (a path alone goes to the segment DP)
+    keeps 1.6 GiB of tables (int32) at α = 3/10, γ = 3/5: exact is refused naming the
+    method, auto answers a proven interval."""
+    graph = _path_with_a_leaf(6000)
+    assert forest_cost(parse_graph(graph), Fraction(3, 10), 3600).table_bytes > MAX_TABLE_BYTES
     with pytest.raises(InvalidInput) as err:
         worst_case("SI", alpha="3/10", gamma="3/5", graph=graph, method="exact")
     assert err.value.field == "method" and "MiB" in str(err.value)

@@ -10,7 +10,7 @@ import pytest
 from solvers import worst_case
 from solvers.certificate import Status
 from solvers.graph.exact.forest import forest_cost, solve_forest_dp
-from solvers.graph.exact.forest_kernel import INF
+from solvers.graph.exact.forest_kernel import INF, INF32
 from solvers.graph.exact.leaf_groups import group_counts, group_table, leaf_entries
 from solvers.graph.exact.milp import solve_graph
 from solvers.graph.read.graphs import parse_graph
@@ -124,11 +124,14 @@ def test_a_leaf_offers_one_free_entry_and_at_most_two_paid_ones():
     assert leaf_entries(G, -10) is None
 
 
-def test_the_group_table_is_the_power_of_one_leaf_and_reads_back():
+@pytest.mark.parametrize(("dtype", "inf"), [(np.int64, INF), (np.int32, INF32)])
+def test_the_group_table_is_the_power_of_one_leaf_and_reads_back(dtype, inf):
+    """Of the tables' dtype (int32 tables mark the impossible with INF32)."""
     entries = np.array([[0, -3, 10], [1, 7, 10], [1, -13, 0]], dtype=np.int64)
     count, kcap, lo, hi = 5, 3, -40, 20
-    table = group_table(entries, count, kcap, lo, hi)
-    best = np.full((kcap + 1, hi - lo + 1), INF, dtype=np.int64)
+    table = group_table(entries, count, kcap, lo, hi, np.zeros((1, 1), dtype=dtype))
+    assert table.dtype == dtype
+    best = np.full((kcap + 1, hi - lo + 1), inf, dtype=dtype)
     for choice in np.ndindex(*(3,) * count):
         k = sum(int(entries[t, 0]) for t in choice)
         c = sum(int(entries[t, 1]) for t in choice)
@@ -138,7 +141,7 @@ def test_the_group_table_is_the_power_of_one_leaf_and_reads_back():
                 best[kk, min(c, hi) - lo] = min(best[kk, min(c, hi) - lo], w)
     assert np.array_equal(table, best)
     for k in range(kcap + 1):
-        for j in np.flatnonzero(table[k] < INF).tolist():
+        for j in np.flatnonzero(table[k] < inf).tolist():
             n0, n1, n2 = group_counts(entries, count, k, j + lo, int(table[k, j]), lo, hi)
             assert n0 + n1 + n2 == count and n1 + n2 <= k
             assert n0 * 10 + n1 * 10 == table[k, j] and min(-3 * n0 + 7 * n1 - 13 * n2, hi) >= j + lo
