@@ -117,8 +117,10 @@ def main() -> None:
             wide, w_wide = _timed(g, alpha, budget, tree_tables.merge)
             ours, w_ours = _timed(g, alpha, budget, tree_tables.merge, narrow=True)
             same = w_wide == w_ours and w_plain in (None, w_ours)
+            gain = "-" if w_plain is None else f"{plain / ours:.1f}×"
+            base = "-" if w_plain is None else f"{plain:.2f}"
             print(
-                f"| {name} | {g.n} | {a} | {gam} | {plain:.2f} | {wide:.2f} | {ours:.2f} | {plain / ours:.1f}× | "
+                f"| {name} | {g.n} | {a} | {gam} | {base} | {wide:.2f} | {ours:.2f} | {gain} | "
                 f"{'yes' if same else 'NO'} |",
                 flush=True,
             )
