@@ -6,7 +6,7 @@ differences (the convolution's linear runs) and irregular stretches."""
 import numpy as np
 import pytest
 
-from solvers.graph.exact.forest_kernel import INF, add_own, find_split, merge
+from solvers.graph.exact.forest_kernel import INF, INF32, add_own, find_split, merge
 
 
 def _table(rng, rows: int, cols: int) -> np.ndarray:
@@ -70,6 +70,21 @@ def test_merge_equals_every_pair_from_the_first_needed_row(P, plo, G, glo, kcap,
     assert np.all(got[:first] == INF)
 
 
+def _narrow(T: np.ndarray) -> np.ndarray:
+    """An int64 table as the DP's int32 tables hold it (INF32 for INF)."""
+    return np.where(T >= INF, INF32, T).astype(np.int32)
+
+
+@pytest.mark.parametrize("P, plo, G, glo, kcap, nlo, nhi, olo", _cases(150, 8) + _cases(30, 9, most_rows=600))
+def test_merge_on_int32_tables_is_the_merge_on_int64_tables(P, plo, G, glo, kcap, nlo, nhi, olo):
+    """Entry for entry, INF32 where int64 has INF (the same code, compiled for each)."""
+    wide = merge(P, plo, G, glo, kcap, nlo, nhi, olo)
+    narrow = merge(_narrow(P), plo, _narrow(G), glo, kcap, nlo, nhi, olo)
+    assert narrow.dtype == np.int32 and np.array_equal(narrow, _narrow(wide))
+    k1, d1, k2, c = find_split(_narrow(P), plo, _narrow(G), glo, narrow.shape[0] - 1, nlo, int(narrow.min()), nlo, nhi)
+    assert (k1 >= 0) == (int(narrow.min()) < INF32)
+
+
 @pytest.mark.parametrize("P, plo, G, glo, kcap, nlo, nhi, olo", _cases(60, 6))
 def test_find_split_reads_back_each_least_entry(P, plo, G, glo, kcap, nlo, nhi, olo):
     got = merge(P, plo, G, glo, kcap, nlo, nhi, olo)
@@ -106,3 +121,5 @@ def test_add_own_from_its_first_row_equals_every_choice(seed, allowed):
     want = np.minimum.accumulate(want, axis=0)
     first = min(first, rows - 1)
     assert np.array_equal(got[first:], want[first:]) and np.all(got[:first] == INF)
+    narrow = add_own(_narrow(P), plo, shift, allowed, kcap, lo, hi, first)
+    assert narrow.dtype == np.int32 and np.array_equal(narrow, _narrow(got))  # int32 tables alike
