@@ -128,7 +128,9 @@ def worst_case(
     (``False``), the same value: randomizing never helps an informed adversary
     (:mod:`solvers.graph.dynamic.levels`); the result's ``dynamic`` holds the policy state by state
     (``dynamic.table``) and its target; ``proven`` and the certificate's ``lower_bound``
-    say how far the search got within ``time_limit``.
+    say how far the search got within ``time_limit``.  On 11–16 agents it is an interval
+    whose upper end a built policy achieves; past 16 agents the interval [0, η] of SI's
+    static attack used in every state (``attack``; a static placement is a DI policy).
     """
     if randomized is not None and (graph is None or parse_model(model) != "DI"):
         raise InvalidInput("randomized", "applies to DI on a graph (deterministic or randomized policies)")
@@ -265,7 +267,9 @@ def _on_graph(
         fields = di_worst_case_fields(
             alpha, gamma, budget, graph, ties, method, time_limit, True if randomized is None else randomized
         )
-        return WorstCase(model="DI", alpha=alpha, k=1, n=None, ties=ties, patterns=(), policy="table", **fields)
+        fields.setdefault("patterns", ())
+        fields.setdefault("policy", "table" if fields.get("dynamic") is not None else "static")
+        return WorstCase(model="DI", alpha=alpha, k=1, n=None, ties=ties, **fields)
     fields = graph_worst_case(alpha, gamma, budget, graph, ties, method, time_limit, protected)
     return WorstCase(model="SI", alpha=alpha, k=1, n=None, ties=ties, patterns=(), policy="static", **fields)
 

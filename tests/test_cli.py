@@ -456,3 +456,14 @@ def test_validate_a_di_policy_table_on_a_graph(capsys, tmp_path):
     policy.write_text("[1, 2]")
     code, _, err = run(capsys, *args)
     assert code == 2 and err.startswith("advcoord: error: policy_file: ")
+
+
+def test_di_past_16_agents_prints_the_interval_and_what_achieves_it(capsys):
+    base = ["worst-case", "--model", "DI", "--alpha", "3/10", "--gamma", "3/5", "--family", "ring", "--param"]
+    code, out, _ = run(capsys, *base, "n=20")
+    assert code == 3 and out.startswith("NOT PROVEN")
+    assert "efficiency ∈ [0, 31/52]" in out and "policy: aggressive" in out and "x^2 y^4" in out
+    code, out, _ = run(capsys, *base[:-3], "--family", "path", "--param", "n=20")
+    assert code == 3 and "DI on path n=20 (20 agents, 19 edges)" in out and "method: si-placement" in out
+    code, _, err = run(capsys, *base, "n=20", "--picture", "x.png")
+    assert code == 2 and "picture:" in err

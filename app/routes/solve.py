@@ -70,7 +70,7 @@ def prepare_worst_case(body: WorstCaseRequest, lim: Limits) -> Prepared:
     if body.graph is not None:  # the MILP stops at time_limit: no estimate needed
         seconds = search_seconds(lim, body.time_limit)
         exact_forest = None
-        if body.model == "SI" and body.method != "milp":
+        if body.model in ("SI", "DI") and body.method != "milp":
             exact_forest = partial(_forest_dp_answers, body, payload["alpha"], seconds)
         payload["graph"] = graph_spec(lim, body.graph, agents_limit="max_graph_milp_agents", unless=exact_forest)
         payload["time_limit"] = seconds

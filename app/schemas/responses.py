@@ -158,8 +158,9 @@ class WorstCaseResponse(BaseModel):
     ties: str = _f("tie convention", "adversary")
     method: str = _f(
         "the method that gave the answer: milp, exact (the ring's envelope or dynamic program, a "
-        "forest's dynamic program), portfolio (a graph too large for the MILP in its time) or "
-        "closed-form (SU, DU)",
+        "forest's dynamic program), portfolio (a graph too large for the MILP in its time), "
+        "di-search (DI on a graph, not proven), si-placement or ring-aggressive (DI past 16 agents: SI's attack, "
+        "or a cycle's aggressive policy, an achieved upper bound) or closed-form (SU, DU)",
         "milp",
     )
     proven: bool = _f(

@@ -146,7 +146,10 @@ class ComparePointOut(BaseModel):
     gamma: RationalOut = _d("γ")
     budget: int = _f("B = ⌊γ|N|⌋", 2)
     si: ClassValueOut = _d("the informed static adversary")
-    di: ClassValueOut = _d("the informed dynamic adversary (exact on at most 10 agents, an interval on 11–16)")
+    di: ClassValueOut = _d(
+        "the informed dynamic adversary (exact on at most 10 agents, an interval on 11–16, past 16 the interval "
+        "[0, η] of SI's attack or a cycle's aggressive policy)"
+    )
     su: ClassValueOut = _d("the uninformed static adversary")
     du: ClassValueOut = _d("the uninformed dynamic adversary (graphs of at most 16 agents)")
     order: str = _f(

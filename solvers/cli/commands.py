@@ -100,9 +100,13 @@ def worst_case_command(args) -> int:
         return code
     if not wc.proven:
         print("NOT PROVEN: the worst case lies in the interval below; the attack shown reaches its upper end")
-    if graph is not None:
-        return _print_graph_worst_case(wc, code) if wc.dynamic is None else _print_graph_dynamic(wc, code)
+    if wc.dynamic is not None:
+        return _print_graph_dynamic(wc, code)
+    if wc.attack is not None:
+        return _print_graph_worst_case(wc, code)
     where = "n → ∞" if wc.n is None else f"n = {wc.n}, budget ⌊γn⌋ = {wc.budget}"
+    if wc.graph is not None:
+        where = f"on {wc.graph.name}, {wc.graph.agents} agents, budget {wc.budget}"
     print(f"{wc.model}  α = {wc.alpha}  γ = {wc.gamma}  ({where}, ties = {wc.ties})")
     print(f"{efficiency_text(wc.efficiency, wc.lower_bound, wc.proven)}   policy: {wc.policy}   method: {wc.method}")
     for p in wc.patterns:
@@ -143,8 +147,10 @@ def _picture(path: str, graph, wc, labels: bool = False) -> None:
             "picture",
             "pictures of an attack are drawn on graphs (give --graph or --family); for rings use `advcoord figure`",
         )
-    fmt = Path(path).suffix.lstrip(".").lower()
     att = wc.attack
+    if att is None:
+        raise InvalidInput("picture", "pictures show a static placement; this DI answer is a policy (--json prints it)")
+    fmt = Path(path).suffix.lstrip(".").lower()
     data = render_attack(
         graph,
         att.profile,
@@ -152,7 +158,7 @@ def _picture(path: str, graph, wc, labels: bool = False) -> None:
         [graph.index(y) for y in att.y_adversaries],
         fmt=fmt,
         labels=labels,
-        title=f"{graph.name}: SI, α = {wc.alpha}, {wc.budget} adversaries: η "
+        title=f"{graph.name}: {wc.model}, α = {wc.alpha}, {wc.budget} adversaries: η "
         + (f"= {wc.efficiency}" if wc.proven else f"∈ [{wc.lower_bound or 0}, {wc.efficiency}] (not proven)"),
     )
     Path(path).write_bytes(data)
@@ -160,7 +166,10 @@ def _picture(path: str, graph, wc, labels: bool = False) -> None:
 
 def _print_graph_worst_case(wc, code: int) -> int:
     g, att, cert = wc.graph, wc.attack, wc.certificate
-    print(f"SI on {g.name} ({g.agents} agents, {g.edges} edges)  α = {wc.alpha}  budget {wc.budget}  ties = {wc.ties}")
+    print(
+        f"{wc.model} on {g.name} ({g.agents} agents, {g.edges} edges)  α = {wc.alpha}  budget {wc.budget}  "
+        f"ties = {wc.ties}"
+    )
     print(f"{efficiency_text(wc.efficiency, wc.lower_bound, wc.proven)}   method: {wc.method}")
     if wc.protected is not None:
         print(f"protected ({len(wc.protected)}): {shown_labels(wc.protected)}")

@@ -8,7 +8,8 @@ side by side on the user's graph along the budget:
 - **SI**: the worst case (:func:`solvers.api.worst_case`), proven or an interval.
 - **DI**: the exact worst case over every stationary policy, on graphs of at most 10 agents
   (:mod:`solvers.graph.dynamic`); on 11–16 agents an interval whose upper end a built policy
-  achieves; not available beyond.
+  achieves; beyond, the interval [0, η] of SI's static attack (a DI policy), or on a cycle
+  of the ring's aggressive policy when lower.
 - **SU**, **DU**: the mean η over the uninformed adversary's random placements, each draw
   exact (:mod:`solvers.graph.uninformed`): the expected damage, with its confidence interval
   (the exact expectation when every placement is enumerated); DU on at most 16 agents.
@@ -79,14 +80,27 @@ _NOT_ASKED = ClassValue(None, None, False, None, "not asked for (models)")
 _LATE = ClassValue(None, None, False, None, "not computed: the time limit was reached first")
 
 
-def _informed(model: str, alpha, budget: int, g: Graph, ties: str, seconds: float) -> ClassValue:
-    from ..api import worst_case
+_DI_PAST = f"achieved by a DI policy (past {MAX_DI_AGENTS} agents none is judged state by state): [0, efficiency]"
 
-    if model == "DI" and g.n > MAX_DI_AGENTS:
-        return ClassValue(None, None, False, None, f"DI is searched on graphs of at most {MAX_DI_AGENTS} agents")
+
+def _informed(model: str, alpha, budget: int, g: Graph, ties: str, seconds: float, si=None) -> ClassValue:
+    """SI or DI by :func:`solvers.api.worst_case`; DI past MAX_DI_AGENTS from ``si`` when
+    SI was computed at this budget (its attack is a DI policy; on a cycle the ring's
+    aggressive policy when lower), so SI is not solved twice."""
+    from ..api import worst_case
+    from .dynamic.api import _ring_aggressive
+
+    if model == "DI" and budget == 0 and si is not None and si.efficiency is not None:
+        return si  # no adversary: the same unattacked game
+    if model == "DI" and g.n > MAX_DI_AGENTS and si is not None and si.efficiency is not None:
+        ring = _ring_aggressive(alpha, budget, g, ties)
+        eff = si.efficiency if ring is None else min(si.efficiency, ring.efficiency)
+        return ClassValue(eff, Fraction(0), False, None, _DI_PAST)
     wc = worst_case(model, alpha=alpha, budget=budget, graph=g, ties=ties, time_limit=max(seconds, 0.2))
     lower = wc.efficiency if wc.proven else wc.lower_bound
-    return ClassValue(wc.efficiency, lower, wc.proven, None, "" if wc.proven else "not proven: [lower, efficiency]")
+    past = model == "DI" and g.n > MAX_DI_AGENTS
+    note = "" if wc.proven else (_DI_PAST if past else "not proven: [lower, efficiency]")
+    return ClassValue(wc.efficiency, lower, wc.proven, None, note)
 
 
 def _uninformed(model: str, alpha, budget: int, g: Graph, ties: str, samples: int, seed: int, seconds: float):
@@ -187,14 +201,18 @@ def compare(
                 continue
             share = left / ((len(plan) - i) * 4 - k)
             if model in ("SI", "DI"):
-                values.append(_informed(model, a, b, g, ties, share))
+                values.append(_informed(model, a, b, g, ties, share, values[0] if values else None))
             else:
                 values.append(_uninformed(model, a, b, g, ties, samples, seed, share))
         si, di, su, du = values
         out.append(ComparisonPoint(gam, b, si, di, su, du, _order(si, du)))
     decided = [p for p in out if p.order in ("information", "sophistication")]
     crossings = tuple((p.gamma, q.gamma) for p, q in zip(decided, decided[1:]) if p.order != q.order)
-    note = "" if g.n <= MAX_DI_AGENTS else f"DI and DU are not available on a graph of more than {MAX_DI_AGENTS} agents"
+    note = (
+        ""
+        if g.n <= MAX_DI_AGENTS
+        else f"past {MAX_DI_AGENTS} agents DI is an interval [0, a DI policy's η] and DU is not available"
+    )
     return Comparison(
         GraphInfo(g.name, g.n, g.m, g.labels, g.weighted), a, ties, samples, seed, tuple(out), crossings, note
     )

@@ -40,7 +40,10 @@ def test_a_family_graph_equals_the_ring_solver(client):
     "body, field",
     [
         ({"model": "SU", "alpha": "1/2", "gamma": "1/2", "graph": SQUARE}, "model"),
-        ({"model": "DI", "alpha": "1/2", "gamma": "1/2", "graph": {"family": "ring", "n": 17}}, "graph"),
+        (
+            {"model": "DI", "alpha": "1/2", "gamma": "1/2", "graph": {"family": "ring", "n": 17}, "method": "exact"},
+            "method",
+        ),
         ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {"family": "ring", "n": 10**6}}, "graph"),
         ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {"edges": [[1, 1]]}}, "graph.edges[0]"),
         ({"model": "SI", "alpha": "1/2", "gamma": "1/2", "graph": {"family": "ring"}}, "graph.n"),
@@ -365,3 +368,10 @@ def test_a_forest_past_the_milp_limit_is_answered_by_its_dynamic_program(client)
         "/v1/worst-case", json={"model": "SI", "alpha": "1/2", "gamma": "1/5", "graph": tree, "method": "milp"}
     )
     assert milp.status_code == 422 and "got up to 2500" in milp.json()["errors"][0]["message"]
+
+
+def test_di_past_16_agents_answers_an_interval(client):
+    body = {"model": "DI", "alpha": "3/10", "gamma": "3/5", "graph": {"family": "ring", "n": 20}}
+    r = client.post("/v1/worst-case", json=body).json()
+    assert r["efficiency"]["exact"] == "31/52" and r["lower_bound"]["exact"] == "0" and not r["proven"]
+    assert r["method"] == "ring-aggressive" and r["policy"] == "aggressive"

@@ -12,7 +12,7 @@ from ..read.graphs import Graph
 from .policy import MAX_DI_AGENTS, DIPolicy
 from .search import MAX_SEARCH_AGENTS, di_search
 
-__all__ = ["DynamicAttack", "di_worst_case_fields"]
+__all__ = ["DynamicAttack", "di_worst_case_fields", "di_static_fields"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -41,11 +41,7 @@ def di_worst_case_fields(
     if method not in ("auto", "exact"):
         raise InvalidInput("method", f"DI on a graph is searched exactly (auto or exact), got {method!r}")
     if graph.n > MAX_DI_AGENTS:
-        raise InvalidInput(
-            "graph",
-            f"DI on a graph is searched exactly on at most {MAX_SEARCH_AGENTS} agents and answered by built "
-            f"policies, judged exactly, on at most {MAX_DI_AGENTS}; got {graph.n}",
-        )
+        return di_static_fields(alpha, gamma, budget, graph, ties, method, time_limit)
     gam, b = graph_budget(gamma, budget, graph)
     found = di_search(graph, alpha, b, ties=ties, time_limit=time_limit)  # deterministic suffices (levels.py)
     status = Status.OPTIMAL if found.proven else Status.TIME_LIMIT
@@ -91,3 +87,76 @@ def di_worst_case_fields(
         graph=GraphInfo(graph.name, graph.n, graph.m, graph.labels, graph.weighted),
         dynamic=attack,
     )
+
+
+def di_static_fields(alpha: Fraction, gamma, budget, graph: Graph, ties: str, method: str, time_limit: float) -> dict:
+    """DI past :data:`MAX_DI_AGENTS` agents, where no policy is judged state by state: the
+    informed static attack (SI's worst case or its best attack found, validated by a
+    minimum cut), used in every state.  A static placement is a DI policy, so its η is an
+    upper bound on the DI worst case, achieved; the only lower bound proven is 0.  So the
+    answer is the interval [0, η_SI], never proven (the module ``solvers.graph.dynamic``)."""
+    from ..api import graph_worst_case
+
+    if method != "auto":
+        raise InvalidInput(
+            "method",
+            f"DI is searched exactly on graphs of at most {MAX_SEARCH_AGENTS} agents; past {MAX_DI_AGENTS} it is "
+            f"answered by the static attack (auto), got {method!r}",
+        )
+    si = graph_worst_case(alpha, gamma, budget, graph, ties, "auto", time_limit)
+    if si["budget"] == 0:  # no adversary: DI and SI are the same unattacked game
+        return si
+    ring = _ring_aggressive(alpha, si["budget"], graph, ties)
+    if ring is not None and ring.efficiency < si["efficiency"]:
+        return _ring_fields(si, ring, graph)
+    si_cert = si["certificate"]
+    cert = Certificate(
+        "si-placement", Status.TIME_LIMIT, (), 0.0, 0, 0, si_cert.build_seconds, si_cert.solve_seconds, "", None,
+        Fraction(0),
+    )  # fmt: skip
+    proof = "SI's proven worst case" if si["proven"] else "the best static attack found (SI not proven)"
+    note = (
+        f"NOT PROVEN: past {MAX_DI_AGENTS} agents no DI policy is evaluated state by state; the answer is {proof}, "
+        "a static placement used in every state (a DI policy, validated by a minimum cut), so the DI worst case "
+        "lies in [0, efficiency]. simulate(graph=..., policy={'kind': 'frontier', 'budget': "
+        f"{si['budget']}}}) measures the frontier policy built for the graph"
+    )
+    return {**si, "method": "si-placement", "certificate": cert, "proven": False, "note": with_weight_note(note, graph)}
+
+
+def _ring_aggressive(alpha: Fraction, budget: int, graph: Graph, ties: str):
+    """The ring solver's finite DI worst case (the paper's aggressive policies, Definition 3,
+    offensive adversary counted) when ``graph`` is one unweighted cycle of at most
+    MAX_FINITE_N agents, else None."""
+    from ...api import worst_case
+    from ...ring.finite import MAX_FINITE_N
+    from ..exact.cycle import cycle_order
+
+    if graph.weighted or graph.n > MAX_FINITE_N or cycle_order(graph) is None:
+        return None
+    return worst_case("DI", alpha=alpha, gamma=Fraction(budget, graph.n), n=graph.n, ties=ties)
+
+
+def _ring_fields(si: dict, ring, graph: Graph) -> dict:
+    """DI on a cycle past MAX_DI_AGENTS: the aggressive policy's exact value on the ring, an
+    achieved upper bound (the ring solver's patterns describe it; lower bound 0)."""
+    cert = Certificate("ring-aggressive", Status.TIME_LIMIT, (), 0.0, 0, 0, 0.0, 0.0, "", None, Fraction(0))
+    note = (
+        f"NOT PROVEN: past {MAX_DI_AGENTS} agents no DI policy is evaluated state by state; this cycle is answered "
+        "by the paper's aggressive policy on the ring (Definition 3, its offensive adversary counted; the ring "
+        "solver's exact value, below SI's static attack), a DI policy, so the DI worst case lies in [0, efficiency]"
+    )
+    return {
+        **si,
+        "method": "ring-aggressive",
+        "efficiency": ring.efficiency,
+        "adversaries_used": ring.adversaries_used,
+        "adversaries_per_agent": ring.adversaries_per_agent,
+        "certificate": cert,
+        "proven": False,
+        "note": with_weight_note(note, graph),
+        "attack": None,
+        "patterns": ring.patterns,
+        "policy": "aggressive",
+        "offensive_adversaries": ring.offensive_adversaries,
+    }

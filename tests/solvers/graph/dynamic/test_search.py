@@ -162,7 +162,7 @@ def test_no_random_policy_holds_a_target_the_search_rules_out(G, alpha, budget):
 @pytest.mark.parametrize(
     "kwargs, field",
     [
-        (dict(graph={"family": "ring", "n": 17}), "graph"),
+        (dict(graph={"family": "ring", "n": 17}, method="exact"), "method"),
         (dict(method="milp"), "method"),
         (dict(protected=["a"]), "protected"),
         (dict(randomized="yes"), "randomized"),
