@@ -108,7 +108,12 @@ def _uninformed(model: str, alpha, budget: int, g: Graph, ties: str, samples: in
 
     if model == "DU" and g.n > MAX_DI_AGENTS:
         return ClassValue(
-            None, None, False, None, f"DU is evaluated exactly on graphs of at most {MAX_DI_AGENTS} agents"
+            None,
+            None,
+            False,
+            None,
+            f"DU is evaluated exactly on graphs of at most {MAX_DI_AGENTS} agents (a simulation measures a finite β, "
+            "not DU's η)",
         )
     u = uninformed(
         model, alpha=alpha, budget=budget, graph=g, ties=ties, samples=samples, seed=seed, time_limit=max(seconds, 0.05)

@@ -97,7 +97,8 @@ def uninformed(
             "graph",
             f"DU is evaluated exactly on graphs of at most {MAX_DI_AGENTS} agents, got {g.n}; on a larger graph run "
             "its policy by simulation: simulate(graph=..., "
-            "policy={'y_adversaries': <B − 1 agents>, 'random_adversaries': 1})",
+            "policy={'y_adversaries': <B − 1 agents>, 'random_adversaries': 1}), which measures learning at its β, "
+            "not DU's η (β → ∞): docs/uninformed.md shows the two apart even on the 8-ring",
         )
     deadline = time.perf_counter() + limit
     run, label = (su_draws, su_label) if model == "SU" else (du_draws, du_label)
