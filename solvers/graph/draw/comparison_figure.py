@@ -32,6 +32,8 @@ def _draw_class(ax, points, field: str, label: str, colour: str, style: str, mar
         return False
     xs = [float(p.gamma) for p, _ in shown]
     ys = [float(v.efficiency) for _, v in shown]
+    if field in ("si", "di") and not all(v.proven for _, v in shown):
+        label = label.replace("(worst case)", "(worst case; the value found where not proven)")
     ax.plot(
         xs, ys, style, color=colour, lw=1.5, marker=marker, ms=5, mfc="none" if field == "di" else colour, label=label
     )
