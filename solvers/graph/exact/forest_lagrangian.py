@@ -81,10 +81,14 @@ def _find_priced_own(P, plo, shift, allowed, price, d, value, lo, hi):
 
 
 class _Priced:
-    """The one-row DP at one price: tables, L, and the minimizer read back."""
+    """The one-row DP at one price (``prices``: one per agent instead): tables, L, and the
+    minimizer read back."""
 
-    def __init__(self, game: ScaledGame, rooted: RootedForest, price: int, deadline: float | None):
-        self.game, self.rooted, self.price = game, rooted, price
+    def __init__(
+        self, game: ScaledGame, rooted: RootedForest, price: int, deadline: float | None, prices=None
+    ):  # fmt: skip
+        self.game, self.rooted = game, rooted
+        self.prices = np.full(len(rooted.parent), price, np.int64) if prices is None else prices
         self.tables: list = [None] * len(rooted.parent)
         for v in rooted.order:
             if deadline is not None and time.perf_counter() > deadline:
@@ -95,7 +99,7 @@ class _Priced:
 
     def _table(self, v: int, a: int) -> np.ndarray:
         P, plo, _, (lo, hi) = merged_children(self.game, self.rooted, self.tables, v, a, 0, keep=False)
-        return _priced_own(P, plo, self.game.U[a], bool(self.game.allowed[v]), self.price, lo, hi)
+        return _priced_own(P, plo, self.game.U[a], bool(self.game.allowed[v]), int(self.prices[v]), lo, hi)
 
     def minimizer(self, n: int) -> tuple[np.ndarray, np.ndarray]:
         """(sx, sy) of an attack behind L (0/1 per agent)."""
@@ -105,26 +109,37 @@ class _Priced:
         while stack:
             v, a, d, value = stack.pop()
             P, plo, steps, (lo, hi) = merged_children(game, rooted, tables, v, a, 0)
-            d1, own = _find_priced_own(P, plo, game.U[a], bool(game.allowed[v]), self.price, d, value, lo, hi)
+            price = int(self.prices[v])
+            d1, own = _find_priced_own(P, plo, game.U[a], bool(game.allowed[v]), price, d, value, lo, hi)
             if own < 0:
                 raise AssertionError("Lagrangian forest DP: no own choice behind a table entry")
             if own:
                 (sx if a == 1 else sy)[v] = 1
-            rest = value - own * self.price
+            rest = value - own * price
             for c, ca, _, cd, cvalue in split_children(game, rooted, tables, v, a, steps, 0, d1, rest):
                 stack.append((c, ca, cd, cvalue))
         return sx, sy
 
 
-def _evaluate(graph, alpha, ties, weights, denominator, protected, rooted, price: Fraction, deadline):
-    """(L(λ) in welfare units, the minimizer's (sx, sy)) at λ = ``price``."""
+def _evaluate(graph, alpha, ties, weights, denominator, protected, rooted, price: Fraction, deadline, cheaper=None):
+    """(L(λ) in welfare units, the minimizer's (sx, sy)) at λ = ``price``.  ``cheaper``
+    (bool per agent) breaks the ties among the minimizers toward adversaries on those agents
+    and away from the others: each agent's price moves by ∓1/M of a welfare unit, M > 2n,
+    so the minimizer found is still one at λ."""
     game = ScaledGame(graph, alpha, weights, denominator, ties == "strict", protected)
-    game.welfare_scale = price.denominator
-    dp = _Priced(game, rooted, price.numerator, deadline)
+    scale = 1 if cheaper is None else 2 * graph.n + 2
+    game.welfare_scale = price.denominator * scale
+    prices = None
+    if cheaper is not None:
+        prices = np.where(cheaper, price.numerator * scale - 1, price.numerator * scale + 1).astype(np.int64)
+        game.price_class = np.asarray(cheaper, np.int64)  # identical leaves group only within a class
+    dp = _Priced(game, rooted, price.numerator * scale, deadline, prices)
     if dp.value >= INF:
         return None, None
     sx, sy = dp.minimizer(graph.n)
-    return Fraction(dp.value, price.denominator), (sx, sy)
+    used = (sx + sy).astype(bool)
+    welfare = dp.value - int(dp.prices[used].sum())  # the minimizer's welfare, in units of 1/(d·M)
+    return Fraction(welfare, game.welfare_scale) + price * int(used.sum()), (sx, sy)
 
 
 def forest_lagrangian(
@@ -149,12 +164,13 @@ def forest_lagrangian(
     points: list[tuple[Fraction, Fraction, int]] = []  # (λ, g(λ), k − B)
     rounds = 0
 
-    def probe(price: Fraction) -> bool:
+    def probe(price: Fraction, cheaper=None) -> int | None:
+        """Evaluate λ = ``price``: the minimizer's k (None: nothing feasible)."""
         nonlocal best, attack, rounds
-        value, found = _evaluate(graph, alpha, ties, weights, denominator, protected, rooted, price, deadline)
+        value, found = _evaluate(graph, alpha, ties, weights, denominator, protected, rooted, price, deadline, cheaper)
         rounds += 1
         if value is None or found is None:
-            return False
+            return None
         sx, sy = found
         k = int(sx.sum() + sy.sum())
         g = value - price * budget
@@ -162,11 +178,12 @@ def forest_lagrangian(
             best = (g, price)
         if k <= budget and (attack is None or value - price * k < attack[0]):
             attack = (value - price * k, sx, sy)
-        points.append((price, g, k - budget))
-        return True
+        if cheaper is None:
+            points.append((price, g, k - budget))
+        return k
 
     try:
-        if not probe(Fraction(0)) or points[-1][2] <= 0 or not probe(Fraction(total + 1)):
+        if probe(Fraction(0)) is None or points[-1][2] <= 0 or probe(Fraction(total + 1)) is None:
             return _result(best, attack, total, rounds)
         while rounds < MAX_ROUNDS:
             left = max((pt for pt in points if pt[2] > 0), key=lambda pt: pt[0])
@@ -178,9 +195,58 @@ def forest_lagrangian(
             if cross <= la or cross >= lb or any(pt[0] == cross for pt in points):
                 break
             probe(cross)
+        if best is not None and (attack is None or attack[0] > best[0]):
+            price = best[1]
+            below = max((pt[2] for pt in points if pt[2] < 0 and pt[0] > price), default=None)
+            above = min((pt[2] for pt in points if pt[2] > 0 and pt[0] < price), default=None)
+            ends = None if below is None or above is None else (below + budget, above + budget)
+            _steer(lambda t: probe(price, _prefix(rooted, t)), len(rooted.order), budget, ends)
     except TimeoutError:
         pass
     return _result(best, attack, total, rounds)
+
+
+def _prefix(rooted: RootedForest, t: int) -> np.ndarray:
+    """The first t agents of ``rooted.order`` (children before parents), as a mask."""
+    out = np.zeros(len(rooted.parent), bool)
+    out[rooted.order[:t]] = True
+    return out
+
+
+def _steer(k_of, n: int, budget: int, ends: tuple[int, int] | None = None) -> None:
+    """At the best price, minimizers that break ties toward adversaries on the first t
+    agents: k_of(0) uses the fewest adversaries among them, k_of(n) the most.  Search t for
+    a minimizer with exactly B (it meets the bound: proven), or the most within B, by
+    regula falsi on a bracket k(t_lo) < B < k(t_hi) (Illinois: an end that stays twice
+    counts half in the interpolation).  ``ends``: estimates of k(0) and k(n) (the k of
+    the probes just above and below the price: k(0) is at least the first, k(n) at most
+    the second), so the search starts inside the bracket without probing its ends."""
+    if ends is None:
+        k_hi = k_of(n)
+        if k_hi is None or k_hi <= budget:
+            return
+        k_lo = k_of(0)
+        if k_lo is None or k_lo >= budget:
+            return
+    else:
+        k_lo, k_hi = ends
+    t_lo, t_hi = 0, n
+    f_lo, f_hi = Fraction(k_lo - budget), Fraction(k_hi - budget)  # the ends' weights, < 0 < weights
+    side = 0
+    while t_hi - t_lo > 1:
+        t = t_lo + int(-f_lo * (t_hi - t_lo) / (f_hi - f_lo))
+        t = min(max(t, t_lo + 1), t_hi - 1)
+        k = k_of(t)
+        if k is None or k == budget:
+            return
+        if k < budget:
+            t_lo, f_lo = t, Fraction(k - budget)
+            f_hi = f_hi / 2 if side < 0 else f_hi
+            side = -1
+        else:
+            t_hi, f_hi = t, Fraction(k - budget)
+            f_lo = f_lo / 2 if side > 0 else f_lo
+            side = 1
 
 
 def _result(best, attack, total: int, rounds: int) -> LagrangianBound | None:

@@ -10,6 +10,14 @@ on the machine the rates were fitted on (``REFERENCE_SECONDS``); the budget is m
 it, clamped to [``MIN_FACTOR``, ``MAX_FACTOR``].  A busy machine measures slower and budgets
 more, which is what a time limit needs.
 
+A shared VM is noisy at the scale of a process: on the AMD VM five processes in a row read
+0.97–2.06 while the same 10⁴-agent DP took 10.6–14.0 s in them, uncorrelated (its readings
+are consistent within a process).  So a reading inside ``DEAD_BAND`` counts as 1, and one
+outside it only by how far it lies beyond the band's edge: the factor follows machines
+that differ (2.7× between the two VMs), not the noise.  An underestimate costs no time
+limit (the DP stops at its deadline and the search takes the rest), only the share of the
+limit it used.
+
 ``ADVCOORD_FOREST_SPEED`` (a positive number) fixes the factor instead of measuring it: the
 test suite sets it to 1 so that which method answers does not depend on the machine.
 """
@@ -28,6 +36,7 @@ from .forest import solve_forest_dp
 __all__ = [
     "CALIBRATION_AGENTS",
     "CALIBRATION_RUNS",
+    "DEAD_BAND",
     "MAX_FACTOR",
     "MIN_FACTOR",
     "REFERENCE_SECONDS",
@@ -39,6 +48,7 @@ CALIBRATION_AGENTS = 400
 CALIBRATION_RUNS = 3
 REFERENCE_SECONDS = 0.055
 MIN_FACTOR, MAX_FACTOR = 0.25, 4.0
+DEAD_BAND = (2 / 3, 2.0)
 SPEED_ENV = "ADVCOORD_FOREST_SPEED"
 
 _measured: float | None = None
@@ -52,8 +62,14 @@ def speed_factor() -> float:
     if fixed:
         return _fixed_factor(fixed)
     if _measured is None:
-        _measured = min(max(calibration_seconds() / REFERENCE_SECONDS, MIN_FACTOR), MAX_FACTOR)
+        _measured = min(max(_beyond_band(calibration_seconds() / REFERENCE_SECONDS), MIN_FACTOR), MAX_FACTOR)
     return _measured
+
+
+def _beyond_band(ratio: float) -> float:
+    """1 inside ``DEAD_BAND``; outside, the ratio over the band's nearer edge."""
+    low, high = DEAD_BAND
+    return ratio / high if ratio > high else ratio / low if ratio < low else 1.0
 
 
 def _fixed_factor(text: str) -> float:

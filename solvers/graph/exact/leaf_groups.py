@@ -53,9 +53,10 @@ def leaf_runs(rooted, game, v: int) -> list[tuple[int, int]]:
     return out
 
 
-def _leaf_key(rooted, game, c: int) -> tuple[int, int, bool]:
+def _leaf_key(rooted, game, c: int) -> tuple[int, int, bool, int]:
     e = rooted.parent_edge[c]
-    return int(game.X[e]), int(game.Y[e]), bool(game.allowed[c])
+    price = 0 if game.price_class is None else int(game.price_class[c])
+    return int(game.X[e]), int(game.Y[e]), bool(game.allowed[c]), price
 
 
 def leaf_entries(G: np.ndarray, g_lo: int) -> np.ndarray | None:

@@ -54,6 +54,7 @@ class ScaledGame:
         self.st = 1 if strict else 0
         self.allowed = np.ones(graph.n, dtype=bool) if protected is None else ~np.asarray(protected, dtype=bool)
         self.welfare_scale = 1
+        self.price_class: np.ndarray | None = None  # per agent, where adversaries are priced apart
         self.dtype = np.int32 if narrow and narrow_tables(self.X) else np.int64
 
 

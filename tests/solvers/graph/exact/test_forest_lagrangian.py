@@ -128,3 +128,52 @@ def test_a_long_path_with_a_leaf_gets_a_tight_proven_interval():
     wc = worst_case("SI", alpha="3/10", gamma="3/5", graph=tree, time_limit=30)
     assert Fraction(3, 5) < wc.lower_bound <= wc.efficiency
     assert "Lagrangian" in wc.certificate.message
+
+
+def _random_tree(rng: random.Random):
+    n = rng.randint(20, 120)
+    tree = nx.random_labeled_tree(n, seed=rng.randrange(10**6))
+    if rng.random() < 0.3:
+        return parse_graph({"edges": [[u, v, rng.choice(["1", "2", "3/2"])] for u, v in tree.edges()]})
+    return parse_graph(tree)
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_breaking_ties_toward_some_agents_keeps_a_minimizer_at_the_same_price(seed):
+    """The steered evaluation (prices moved by ∓1/M per agent) returns the same L(λ) and a
+    minimizer of it: W + λk = L, with W what a minimum cut says of its attack."""
+    from solvers.graph.exact.forest_lagrangian import _evaluate
+    from solvers.graph.exact.rooted import RootedForest
+
+    rng = random.Random(seed)
+    g, alpha = _random_tree(rng), rng.choice(ALPHAS[1:])
+    rooted = RootedForest(g)
+    total = (1 + alpha) * g.total_weight
+    weights, scale = (g.edge_weights, g.weight_scale) if g.weighted else (None, 1)
+    for price in (Fraction(rng.randint(1, 12), rng.randint(1, 4)), Fraction(5)):
+        plain, _ = _evaluate(g, alpha, "adversary", weights, scale, None, rooted, price, None)
+        for t in (0, g.n // 3, g.n):
+            cheaper = np.zeros(g.n, bool)
+            cheaper[rooted.order[:t]] = True
+            value, (sx, sy) = _evaluate(g, alpha, "adversary", weights, scale, None, rooted, price, None, cheaper)
+            assert value == plain
+            st = graph_static_stability(g, alpha, sx, sy)
+            welfare = st.efficiency * total * alpha.denominator * scale  # in the game's units
+            assert welfare + price * int(sx.sum() + sy.sum()) == value
+
+
+@pytest.mark.parametrize(
+    "tree, alpha, budget",
+    [
+        (nx.path_graph(300), Fraction(3, 10), 180),
+        (nx.barabasi_albert_graph(300, 1, seed=3), Fraction(3, 10), 90),
+        (nx.random_labeled_tree(1000, seed=9), Fraction(1, 5), 100),
+    ],
+)
+def test_steering_the_minimizer_to_the_budget_proves_the_worst_case(tree, alpha, budget):
+    """At the best price the tie-break is steered until a minimizer uses exactly B
+    adversaries: its welfare meets the bound, so the bound is the worst case (the DP's)."""
+    g = parse_graph(tree)
+    exact = solve_forest_dp(g, alpha, budget, "adversary").efficiency
+    lag = forest_lagrangian(g, alpha, budget, "adversary")
+    assert lag.bound == exact == lag.efficiency and int(lag.sx.sum() + lag.sy.sum()) == budget

@@ -29,9 +29,10 @@ def measuring(monkeypatch):
 
 @pytest.mark.parametrize(
     ("ratio", "factor"),
-    [(1, 1), (2.5, 2.5), (0.5, 0.5), (100, MAX_FACTOR), (0.01, MIN_FACTOR)],
+    [(1, 1), (1.9, 1), (0.7, 1), (2.5, 1.25), (0.5, 0.75), (100, MAX_FACTOR), (0.01, MIN_FACTOR)],
 )
-def test_the_factor_is_the_calibration_time_over_the_reference_clamped(measuring, ratio, factor):
+def test_the_factor_is_the_calibration_time_over_the_reference_beyond_the_noise_clamped(measuring, ratio, factor):
+    """Inside DEAD_BAND (2/3, 2) a reading is noise (1); outside, it counts beyond the edge."""
     seconds, times = measuring
     seconds[0] = REFERENCE_SECONDS * ratio
     assert speed_factor() == pytest.approx(factor)
@@ -62,7 +63,7 @@ def test_a_large_forest_is_budgeted_at_the_measured_speed_a_small_one_is_not(mea
     assert base_small is not None and base_large is not None
     assert base_small < MEASURE_ABOVE < base_large
     forest_speed._measured = None
-    seconds[0] = 3 * REFERENCE_SECONDS
+    seconds[0] = 6 * REFERENCE_SECONDS  # 3× beyond the noise band's upper edge, 2
     assert forest_seconds(large, alpha, 1800) == pytest.approx(3 * base_large)
     assert forest_seconds(small, alpha, 18) == base_small
     assert forest_seconds(large, alpha, 1800, measure=False) == pytest.approx(base_large)
