@@ -141,6 +141,8 @@ def size_rows(limit: float) -> None:
         ("star 10⁴, α = 1/2", nx.star_graph(9_999), "1/2", "1/5", 10.0),
         ("Barabási–Albert tree 10⁴, α = 3/10", nx.barabasi_albert_graph(10_000, 1, seed=3), "3/10", "3/5", 10.0),
         ("the same, limit 15 s", nx.barabasi_albert_graph(10_000, 1, seed=3), "3/10", "3/5", 15.0),
+        ("the same, limit 30 s", nx.barabasi_albert_graph(10_000, 1, seed=3), "3/10", "3/5", 30.0),
+        ("random tree 5·10⁴, α = 3/10", nx.random_labeled_tree(50_000, seed=1), "3/10", "3/5", 60.0),
         (
             "random forest 10⁴ (4 trees), α = 1/2",
             nx.disjoint_union_all([nx.random_labeled_tree(2500, seed=s) for s in range(4)]),

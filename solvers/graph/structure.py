@@ -72,9 +72,11 @@ answers in the rest (with the all-x bound)."""
 FRONTIER_DP_SHARE = 0.3
 """Of the time limit, for the frontier DP; past it the portfolio and the MILP take over."""
 
-LAGRANGIAN_SHARE = 0.6
+LAGRANGIAN_SHARE = 0.8
 """Of the time limit, for the Lagrangian bound on a forest too large for its DP (each price
-is one pass of the one-row DP: 0.6–1 s on 10⁴ agents, 5–7 prices); the portfolio has the rest."""
+is one pass of the one-row DP: 0.6–1.5 s on 10⁴ agents, 5–7 prices to the best one, then a
+few more to steer its minimizer to the budget, which is the better attack); the portfolio
+has the rest."""
 
 FRONTIER_MAX_AGENTS = 5000
 """Larger graphs skip the frontier DP (their greedy order alone would take a share of the limit)."""
