@@ -183,7 +183,12 @@ def forest_lagrangian(
         return k
 
     try:
-        if probe(Fraction(0)) is None or points[-1][2] <= 0 or probe(Fraction(total + 1)) is None:
+        if probe(Fraction(0)) is None or points[-1][2] <= 0:
+            return _result(best, attack, total, rounds)
+        top = Fraction(total + 1)  # dearer than all the welfare: no adversary is worth it
+        if alpha > 0 or ties == "adversary":  # then L(top) = the welfare of all-x, known
+            points.append((top, total - top * budget, -budget))
+        elif probe(top) is None:
             return _result(best, attack, total, rounds)
         while rounds < MAX_ROUNDS:
             left = max((pt for pt in points if pt[2] > 0), key=lambda pt: pt[0])
