@@ -199,7 +199,7 @@ def forest_lagrangian(
             cross = (gb - ga + la * sa - lb * sb) / (sa - sb)  # where the two tangents meet
             if cross <= la or cross >= lb or any(pt[0] == cross for pt in points):
                 break
-            probe(cross)
+            probe(_simple(cross, la, lb, {pt[0] for pt in points}))
         if best is not None and (attack is None or attack[0] > best[0]):
             price = best[1]
             below = max((pt[2] for pt in points if pt[2] < 0 and pt[0] > price), default=None)
@@ -209,6 +209,19 @@ def forest_lagrangian(
     except TimeoutError:
         pass
     return _result(best, attack, total, rounds)
+
+
+def _simple(cross: Fraction, low: Fraction, high: Fraction, seen: set) -> Fraction:
+    """The simplest price near the tangents' crossing: the first of its approximations with
+    denominators 1, 2, 5, 10, 100 within a quarter of the bracket (low, high) of it, not yet
+    probed; the crossing itself otherwise.  The best price is often a small integer in the
+    game's units (4 or 5 at α = 3/10, 2 at α = 1/2), and any price inside the bracket keeps
+    the cutting planes valid."""
+    for d in (1, 2, 5, 10, 100):
+        near = cross.limit_denominator(d)
+        if low < near < high and abs(near - cross) <= (high - low) / 4 and near not in seen:
+            return near
+    return cross
 
 
 def _prefix(rooted: RootedForest, t: int) -> np.ndarray:
