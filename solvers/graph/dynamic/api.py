@@ -12,7 +12,7 @@ from ..read.graphs import Graph
 from .policy import MAX_DI_AGENTS, DIPolicy
 from .search import MAX_SEARCH_AGENTS, di_search
 
-__all__ = ["DynamicAttack", "di_worst_case_fields", "di_static_fields"]
+__all__ = ["DynamicAttack", "di_worst_case_fields", "di_static_fields", "ring_aggressive"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -106,7 +106,7 @@ def di_static_fields(alpha: Fraction, gamma, budget, graph: Graph, ties: str, me
     si = graph_worst_case(alpha, gamma, budget, graph, ties, "auto", time_limit)
     if si["budget"] == 0:  # no adversary: DI and SI are the same unattacked game
         return si
-    ring = _ring_aggressive(alpha, si["budget"], graph, ties)
+    ring = ring_aggressive(alpha, si["budget"], graph, ties)
     if ring is not None and ring.efficiency < si["efficiency"]:
         return _ring_fields(si, ring, graph)
     si_cert = si["certificate"]
@@ -124,7 +124,7 @@ def di_static_fields(alpha: Fraction, gamma, budget, graph: Graph, ties: str, me
     return {**si, "method": "si-placement", "certificate": cert, "proven": False, "note": with_weight_note(note, graph)}
 
 
-def _ring_aggressive(alpha: Fraction, budget: int, graph: Graph, ties: str):
+def ring_aggressive(alpha: Fraction, budget: int, graph: Graph, ties: str):
     """The ring solver's finite DI worst case (the paper's aggressive policies, Definition 3,
     offensive adversary counted) when ``graph`` is one unweighted cycle of at most
     MAX_FINITE_N agents, else None."""
