@@ -48,16 +48,17 @@ __all__ = [
     "with_lagrangian",
 ]
 
-FOREST_PAIR_RATE = 1.5e10
-FOREST_COLUMN_RATE = 3.7e8
-FOREST_VOLUME_RATE = 1.45e8
-FOREST_AGENT_SECONDS = 1.6e-4
+FOREST_PAIR_RATE = 1.1e10
+FOREST_COLUMN_RATE = 1.17e9
+FOREST_VOLUME_RATE = 1.14e8
+FOREST_AGENT_SECONDS = 1.94e-4
 """The forest DP's time, budgeted before it runs from its :class:`ForestCost`: pairs at
 ``FOREST_PAIR_RATE`` a second (its merges, mostly in runs of equal steps), column passes at
 ``FOREST_COLUMN_RATE``, volume at ``FOREST_VOLUME_RATE`` and ``FOREST_AGENT_SECONDS`` an
-agent; fitted (least squares, then 25 % added) on one of this project's 2-core machines on
-random, balanced, caterpillar and Barabási–Albert trees, stars and paths with a leaf of
-2000–10⁴ agents (bench/RESULTS.md), and multiplied by this machine's speed against that one
+agent; fitted on one of this project's 2-core machines (``bench/fit_forest_rates.py``:
+non-negative least squares on random, balanced, caterpillar and Barabási–Albert trees,
+stars and paths with a leaf of 2000–10⁴ agents, then 25 % added; bench/RESULTS.md), and
+multiplied by this machine's speed against that one
 (:func:`~solvers.graph.exact.forest_speed.speed_factor`) when it exceeds
 ``MEASURE_ABOVE`` seconds.  A forest whose budget exceeds ``FOREST_DP_SHARE`` of the time
 limit, or whose tables exceed ``MAX_TABLE_BYTES``, goes to the portfolio and the MILP."""

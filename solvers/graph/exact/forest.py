@@ -33,13 +33,16 @@ tables, and :func:`solve_forest` re-validates it by a minimum cut.
 
 Cost: Σ over merges of (rows × margins)² at worst, rows ≤ min(subtree size, B) + 1 (the
 margin window has r_e(2q+p) + 1 values), much less where the tables' columns run in equal
-steps (:mod:`solvers.graph.exact.forest_kernel`); and every table is kept for the read-back.
-:func:`forest_cost` gives both before anything runs.
+steps (:mod:`solvers.graph.exact.forest_kernel`); every table is kept for the read-back,
+and the partials behind them as far as ``KEPT_PARTIAL_BYTES`` allows (the rest are merged
+again there).  :func:`forest_cost` gives both before anything runs.
 """
 
 from __future__ import annotations
 
+import os
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -49,22 +52,18 @@ from scipy.sparse.csgraph import connected_components
 from ..read.graphs import Graph
 from .allocator import keep_freed_blocks
 from .forest_kernel import INF
-from .leaf_groups import leaf_runs
-from .rooted import narrow_tables
-from .tree_tables import (
-    RootedForest,
-    ScaledGame,
-    descend,
-    margin_window,
-    merged_children,
-    offer_range,
-    partial_windows,
-    root_values,
-    trim_rows,
-    with_own,
-)
+from .forest_work import MAX_TABLE_BYTES, ForestCost, forest_cost
+from .tree_tables import RootedForest, ScaledGame, descend, merged_children, root_values, trim_rows, with_own
 
-__all__ = ["MAX_TABLE_BYTES", "ForestAttack", "ForestCost", "is_forest", "forest_cost", "solve_forest_dp"]
+__all__ = [
+    "KEPT_PARTIAL_BYTES",
+    "MAX_TABLE_BYTES",
+    "ForestAttack",
+    "ForestCost",
+    "is_forest",
+    "forest_cost",
+    "solve_forest_dp",
+]
 
 
 @dataclass(frozen=True)
@@ -87,62 +86,28 @@ def is_forest(graph: Graph) -> bool:
     return graph.m == graph.n - ncomp
 
 
-MAX_TABLE_BYTES = 1 << 30
-"""The most memory the forest DP's tables may take (kept for the read-back, plus the widest
-partial); a larger forest goes to the portfolio and the MILP, or is refused for
-``method="exact"``.  A path of 6000 agents at α = 3/10, γ = 3/5 needs about 1.6 GiB
-(int32 tables; twice that where the welfare needs int64)."""
+KEPT_PARTIAL_BYTES = 1 << 29
+"""The most memory the forward pass may keep of its partials (agent by agent, in its order,
+until this is spent) so that the read-back need not merge them again: the read-back took a
+quarter of the DP on trees of 10⁴ agents (bench/RESULTS.md)."""
 
 
-@dataclass(frozen=True)
-class ForestCost:
-    """What the DP will do, known before it runs: ``pairs``, Σ over merges of rows × margins
-    of both sides (the convolutions' worst case); ``columns``, Σ over merges of the partial's
-    rows × margins × the child's margins (each pair of columns passes over the partial's
-    column, however few rows the child has: a hub's many small subtrees); ``volume``, Σ over
-    agents and actions of rows × margins (the passes every table takes); ``table_bytes``,
-    the tables kept for the read-back plus the largest partial table."""
+THREADED_SUBTREE = 256
+"""Agents whose subtree holds at least this many agents compute their two tables (a = x, y)
+in two threads, when :func:`forest_threads` allows two."""
 
-    pairs: float
-    columns: float
-    volume: float
-    table_bytes: float
+THREADS_ENV = "ADVCOORD_FOREST_THREADS"
 
 
-def forest_cost(
-    graph: Graph, alpha: Fraction, budget: int, weights: np.ndarray | None = None, denominator: int = 1
-) -> ForestCost:
-    """:class:`ForestCost` of ``graph`` (a forest) at ``alpha`` and ``budget``: the margin
-    windows of every partial as :func:`~solvers.graph.exact.tree_tables.merged_children`
-    sets them (an agent with many children has wide ones)."""
-    game = ScaledGame(graph, alpha, weights, denominator, False)
-    rooted = RootedForest(graph)
-    rows = np.minimum(rooted.size, budget) + 1
-    pairs = columns = volume = kept = widest = 0.0
-    for v in rooted.order:
-        children = rooted.children[v]
-        for a in (0, 1):
-            lo, hi = margin_window(game, rooted, v, a)
-            kept += float(rows[v]) * (hi - lo + 1)
-            acc, width = 1, 1
-            windows = partial_windows(game, rooted, v, a, lo, hi, True)
-            for start, end in leaf_runs(rooted, game, v):
-                big, small, _, _ = offer_range(game, rooted, children[start], a)
-                count = end - start
-                nlo, nhi = windows[end - 1]
-                if count == 1:
-                    offer_rows, offer_width = float(rows[children[start]]), big + small + 1
-                else:
-                    offer_rows, offer_width = min(count, budget) + 1, min(count * (big + small), nhi - nlo + width) + 1
-                pairs += min(acc, budget + 1) * width * float(offer_rows) * offer_width
-                columns += min(acc, budget + 1) * width * float(offer_width)
-                pairs += offer_rows * offer_rows / 2 if count > 1 else 0.0  # the group's counts
-                acc += int(rooted.size[children[start:end]].sum())
-                width = nhi - nlo + 1
-                widest = max(widest, min(acc, budget + 1) * float(width))
-                volume += min(acc, budget + 1) * float(width)
-    entry = 4.0 if narrow_tables(game.X) else 8.0
-    return ForestCost(pairs, columns, volume + kept, entry * (kept + widest))
+def forest_threads() -> int:
+    """The forest DP's threads: ``ADVCOORD_FOREST_THREADS`` (1 or 2), else 2 where the
+    process may run on two cores or more."""
+    fixed = os.environ.get(THREADS_ENV)
+    if fixed:
+        if fixed not in ("1", "2"):
+            raise ValueError(f"{THREADS_ENV} must be 1 or 2, not {fixed!r}")
+        return int(fixed)
+    return 2 if len(os.sched_getaffinity(0)) >= 2 else 1
 
 
 def solve_forest_dp(
@@ -165,23 +130,53 @@ def solve_forest_dp(
     rooted = RootedForest(graph)
     first = rooted.first_rows(budget)
     tables: list = [None] * graph.n
+    kept: list = [None] * graph.n
+    room = KEPT_PARTIAL_BYTES
+    pool = ThreadPoolExecutor(1) if forest_threads() > 1 else None
     try:
         for v in rooted.order:
             if deadline is not None and time.perf_counter() > deadline:
                 raise TimeoutError
-            tables[v] = [None, None]
-            f = int(first[v])
-            for a in (0, 1):
-                P, plo, _, (lo, hi) = merged_children(
-                    game, rooted, tables, v, a, budget, first=f, keep=False, deadline=deadline
-                )
-                tables[v][a] = trim_rows(with_own(game, P, plo, a, budget, lo, hi, bool(game.allowed[v]), f))
+            keep = room > 0 and len(rooted.children[v]) > 0
+            both = pool is not None and rooted.size[v] >= THREADED_SUBTREE
+            merged = _agent_tables(
+                game, rooted, tables, v, budget, int(first[v]), keep, deadline, pool if both else None
+            )
+            tables[v] = [m[4] for m in merged]
+            if keep:
+                kept[v] = [m[:4] for m in merged]
+                room -= sum(m[0].nbytes + sum(s[0].nbytes + s[2].nbytes for s in m[2]) for m in merged)
     except TimeoutError:
         return None
-    return _read_back(game, rooted, tables, graph, budget)
+    finally:
+        if pool is not None:
+            pool.shutdown()
+    return _read_back(game, rooted, tables, graph, budget, kept)
 
 
-def _read_back(game, rooted, tables, graph, budget) -> ForestAttack:
+def _agent_tables(game, rooted, tables, v, budget, first, keep, deadline, pool):
+    """v's two tables (a = 0, 1), each with its merged partial (P, plo, steps, window); a = 1
+    in ``pool``'s thread while a = 0 runs here, when a pool is given (the kernels release the
+    interpreter's lock)."""
+
+    def one(a):
+        P, plo, steps, (lo, hi) = merged_children(
+            game, rooted, tables, v, a, budget, first=first, keep=keep, deadline=deadline
+        )
+        table = trim_rows(with_own(game, P, plo, a, budget, lo, hi, bool(game.allowed[v]), first))
+        return P, plo, steps, (lo, hi), table
+
+    if pool is None:
+        return [one(0), one(1)]
+    other = pool.submit(one, 1)
+    try:
+        mine = one(0)
+    finally:
+        theirs = other.result()
+    return [mine, theirs]
+
+
+def _read_back(game, rooted, tables, graph, budget, kept=None) -> ForestAttack:
     total = int(game.X.sum())
     roots = rooted.roots
     per = [root_values(tables, r, budget) for r in roots]
@@ -213,5 +208,5 @@ def _read_back(game, rooted, tables, graph, budget) -> ForestAttack:
         if t > 0:
             k = int(splits[t - 1][k])
         a = 0 if per[t][0][k_t] <= per[t][1][k_t] else 1
-        descend(game, rooted, tables, roots[t], a, k_t, game.st, int(per[t][a][k_t]), budget, profile, sx, sy)
+        descend(game, rooted, tables, roots[t], a, k_t, game.st, int(per[t][a][k_t]), budget, profile, sx, sy, kept)
     return ForestAttack(profile, sx, sy, int(acc[budget]), total)

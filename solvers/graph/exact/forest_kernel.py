@@ -42,7 +42,7 @@ def inf_of(T):
     return INF32 if T.itemsize == 4 else INF
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, nogil=True)
 def merge(P, plo, G, glo, kcap, nlo, nhi, olo=0):
     """out[k1 + k2, clip(d1 + c) − nlo] = min P[k1, d1 − plo] + G[k2, c − glo]; sums
     below ``nlo`` are dropped, above ``nhi`` clipped to it; olo ≤ k1 + k2 ≤ kcap (the rows
@@ -84,7 +84,7 @@ def merge(P, plo, G, glo, kcap, nlo, nhi, olo=0):
     return res
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, nogil=True)
 def _shifted(v, plo, G, glo, kn, nlo, nhi, olo):
     """:func:`merge` of the one-entry table [v] at margin ``plo`` with G: G's entries plus v,
     their margins moved by ``plo`` into [nlo, nhi] (rows from ``olo``; G is nonincreasing in
@@ -242,7 +242,7 @@ def find_split(P, plo, G, glo, k, d, value, nlo, nhi):
     return -1, 0, -1, 0
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, nogil=True)
 def contribution_table(same, same_lo, opposite, opp_top, big, small, edge_same):
     """What a child offers its parent of action A (module :mod:`tree_dp`): from the child's
     table at A (margins d ≥ same_lo), contribution min(big, big − small + d) and the edge's
@@ -270,7 +270,7 @@ def contribution_table(same, same_lo, opposite, opp_top, big, small, edge_same):
     return out
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, nogil=True)
 def add_own(P, plo, shift, allowed, kcap, lo, hi, first=0):
     """The node's own adversary: out[k, clip(d) − lo] from P[k, d − plo] (none) and from
     P[k − 1, d + shift − plo] (one, if ``allowed``); margins below ``lo`` dropped, above

@@ -92,7 +92,7 @@ def _sums(entries, count, n1, n2):
     return c, w
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, nogil=True)
 def group_table(entries, count, kcap, lo, hi, like):
     """out[k, clip(c) − lo]: the least welfare of ``count`` leaves taking ``entries`` (free
     entry first) with at most k ≤ kcap adversaries and contribution c ≥ lo (clipped at hi);

@@ -161,15 +161,21 @@ def trim_rows(T: np.ndarray) -> np.ndarray:
     return T[:k]
 
 
-def descend(game, rooted, tables, root, a, k, d, value, kcap, profile, sx, sy) -> None:
+def descend(game, rooted, tables, root, a, k, d, value, kcap, profile, sx, sy, kept=None) -> None:
     """Write the choices behind entry (k, d) = ``value`` of the root's table at action a.
-    Each agent's partials are merged again with the rows its entry (k, ·) needs: from
-    :meth:`RootedForest.partial_first_rows` up to k (no split of k uses more)."""
+    An agent's partials are those the forward pass kept (``kept[v][a]``, the
+    :func:`merged_children` result, where given), or merged again with the rows its entry
+    (k, ·) needs: from :meth:`RootedForest.partial_first_rows` up to k (no split of k uses
+    more).  Kept partials hold more rows, each the same least welfare, so any split they
+    show is one behind the entry."""
     stack = [(root, a, k, d, value)]
     while stack:
         v, a, k, d, value = stack.pop()
         profile[v] = a
-        P, plo, steps, (lo, hi) = merged_children(game, rooted, tables, v, a, min(kcap, k), first=k)
+        if kept is not None and kept[v] is not None:
+            P, plo, steps, (lo, hi) = kept[v][a]
+        else:
+            P, plo, steps, (lo, hi) = merged_children(game, rooted, tables, v, a, min(kcap, k), first=k)
         k1, d1, own = find_own(P, plo, game.U[a], bool(game.allowed[v]), k, d, value, lo, hi)
         if k1 < 0 or P[k1, d1 - plo] != value:
             raise AssertionError("forest DP: no split behind a table entry")

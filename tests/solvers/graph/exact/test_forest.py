@@ -202,3 +202,49 @@ def test_children_are_merged_leaves_first_then_subtrees_from_the_smallest():
     assert hubs >= 5
     cost = forest_cost(graph, Fraction(3, 10), 240)
     assert cost.columns > 0 and cost.pairs >= cost.columns
+
+
+@pytest.mark.parametrize("seed", range(6))
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+def test_the_read_back_from_kept_partials_equals_the_one_that_merges_again(seed, ties, monkeypatch):
+    """The forward pass keeps its partials for the read-back (``KEPT_PARTIAL_BYTES``); with
+    none kept, or only the first agents' (a small allowance), every agent is merged again.
+    All three give the same welfare and an attack whose min-cut value is that welfare."""
+    from solvers.graph.exact import forest
+
+    rng = random.Random(seed)
+    graph = parse_graph(nx.barabasi_albert_graph(rng.randint(60, 160), 1, seed=seed))
+    alpha, budget = rng.choice(ALPHAS[1:]), rng.randint(1, 60)
+    found = []
+    for allowance in (forest.KEPT_PARTIAL_BYTES, 0, 20_000):
+        monkeypatch.setattr(forest, "KEPT_PARTIAL_BYTES", allowance)
+        att = solve_forest_dp(graph, alpha, budget, ties)
+        assert int(att.sx.sum() + att.sy.sum()) <= budget
+        check = graph_static_stability(graph, alpha, att.sx, att.sy)
+        assert check.efficiency == att.efficiency
+        found.append(att.welfare)
+    assert found[0] == found[1] == found[2]
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_two_threads_give_the_tables_of_one(seed, monkeypatch):
+    """Agents of large subtrees compute their two tables in two threads: the same attack."""
+    from solvers.graph.exact import forest
+
+    graph = parse_graph(nx.barabasi_albert_graph(400, 1, seed=seed))
+    monkeypatch.setattr(forest, "THREADED_SUBTREE", 8)
+    found = []
+    for threads in ("1", "2"):
+        monkeypatch.setenv(forest.THREADS_ENV, threads)
+        assert forest.forest_threads() == int(threads)
+        att = solve_forest_dp(graph, Fraction(3, 10), 240, "adversary")
+        found.append((att.welfare, att.sx.tolist(), att.sy.tolist(), att.profile.tolist()))
+    assert found[0] == found[1]
+
+
+def test_the_thread_count_is_one_or_two(monkeypatch):
+    from solvers.graph.exact import forest
+
+    monkeypatch.setenv(forest.THREADS_ENV, "3")
+    with pytest.raises(ValueError, match="ADVCOORD_FOREST_THREADS must be 1 or 2"):
+        forest.forest_threads()

@@ -1,0 +1,106 @@
+"""What the forest DP (:mod:`solvers.graph.exact.forest`) will do, known before it runs.
+
+Its merges are (min, +) products over (k, d): a partial's rows k1 (adversaries among the
+children merged so far) against a child's rows k2, each pair of margins.  Only the rows
+that the answer at the budget can need are computed (:meth:`RootedForest.first_rows`,
+:meth:`RootedForest.partial_first_rows`): a partial's rows from its first, a child's from
+its first, and the merged rows from the next partial's first up to the budget.  Near the
+root these are a few rows of thousands (the root itself needs one row: the budget), so the
+pairs are counted over that stretch, not over every row.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numpy as np
+
+from ..read.graphs import Graph
+from .leaf_groups import leaf_runs
+from .rooted import narrow_tables
+from .tree_tables import RootedForest, ScaledGame, margin_window, offer_range, partial_windows
+
+__all__ = ["MAX_TABLE_BYTES", "ForestCost", "forest_cost", "pair_count"]
+
+MAX_TABLE_BYTES = 1 << 30
+"""The most memory the forest DP's tables may take (kept for the read-back, plus the widest
+partial); a larger forest goes to the portfolio and the MILP, or is refused for
+``method="exact"``.  A path of 6000 agents at α = 3/10, γ = 3/5 needs about 1.6 GiB
+(int32 tables; twice that where the welfare needs int64)."""
+
+
+@dataclass(frozen=True)
+class ForestCost:
+    """What the DP will do: ``pairs``, Σ over merges of the row pairs it computes × margins
+    of both sides (the convolutions' worst case); ``columns``, Σ over merges of the
+    partial's rows × margins × the child's margins (each pair of columns passes over the
+    partial's column, however few rows the child has: a hub's many small subtrees);
+    ``volume``, Σ over agents and actions of rows × margins (the passes every table takes);
+    ``table_bytes``, the tables kept for the read-back plus the largest partial table."""
+
+    pairs: float
+    columns: float
+    volume: float
+    table_bytes: float
+
+
+def pair_count(first1: int, last1: int, first2: int, last2: int, lo: int, hi: int) -> int:
+    """#{(k1, k2): first1 ≤ k1 ≤ last1, first2 ≤ k2 ≤ last2, lo ≤ k1 + k2 ≤ hi}."""
+    if last1 < first1 or last2 < first2 or hi < lo:
+        return 0
+    return _at_most(first1, last1, last2 - first2, hi - first2) - _at_most(
+        first1, last1, last2 - first2, lo - 1 - first2
+    )
+
+
+def _at_most(a: int, b: int, m: int, t: int) -> int:
+    """#{(k1, k2): a ≤ k1 ≤ b, 0 ≤ k2 ≤ m, k1 + k2 ≤ t}: m + 1 for each k1 ≤ t − m, then
+    t − k1 + 1 for t − m < k1 ≤ t."""
+    full = max(0, min(b, t - m) - a + 1)
+    lo, hi = max(a, t - m + 1), min(b, t)
+    part = (hi - lo + 1) * (t + 1) - (lo + hi) * (hi - lo + 1) // 2 if hi >= lo else 0
+    return full * (m + 1) + part
+
+
+def forest_cost(
+    graph: Graph, alpha: Fraction, budget: int, weights: np.ndarray | None = None, denominator: int = 1
+) -> ForestCost:
+    """:class:`ForestCost` of ``graph`` (a forest) at ``alpha`` and ``budget``: the margin
+    windows of every partial as :func:`~solvers.graph.exact.tree_tables.merged_children`
+    sets them (an agent with many children has wide ones), the rows as the module says."""
+    game = ScaledGame(graph, alpha, weights, denominator, False)
+    rooted = RootedForest(graph)
+    rows = np.minimum(rooted.size, budget) + 1
+    first = rooted.first_rows(budget)
+    pairs = columns = volume = kept = widest = 0.0
+    for v in rooted.order:
+        children = rooted.children[v]
+        starts = rooted.partial_first_rows(v, int(first[v]))
+        for a in (0, 1):
+            lo, hi = margin_window(game, rooted, v, a)
+            kept += float(rows[v]) * (hi - lo + 1)
+            acc, width = 1, 1
+            windows = partial_windows(game, rooted, v, a, lo, hi, True)
+            for start, end in leaf_runs(rooted, game, v):
+                big, small, _, _ = offer_range(game, rooted, children[start], a)
+                count = end - start
+                nlo, nhi = windows[end - 1]
+                if count == 1:
+                    c = children[start]
+                    offer_first, offer_rows, offer_width = int(first[c]), int(rows[c]), big + small + 1
+                else:
+                    offer_first, offer_rows = 0, min(count, budget) + 1
+                    offer_width = min(count * (big + small), nhi - nlo + width) + 1
+                p_rows = min(acc, budget + 1)
+                out_last = min(p_rows + offer_rows - 2, budget)
+                held = pair_count(starts[start], p_rows - 1, offer_first, offer_rows - 1, starts[end], out_last)
+                pairs += float(held) * width * offer_width
+                columns += max(p_rows - starts[start], 1) * width * float(offer_width)
+                pairs += offer_rows * offer_rows / 2 if count > 1 else 0.0  # the group's counts
+                acc += int(rooted.size[children[start:end]].sum())
+                width = nhi - nlo + 1
+                widest = max(widest, min(acc, budget + 1) * float(width))
+                volume += min(acc, budget + 1) * float(width)
+    entry = 4.0 if narrow_tables(game.X) else 8.0
+    return ForestCost(pairs, columns, volume + kept, entry * (kept + widest))

@@ -1,0 +1,27 @@
+"""The forest DP's work, counted before it runs (solvers.graph.exact.forest_work)."""
+
+import itertools
+from fractions import Fraction
+
+import networkx as nx
+import pytest
+
+from solvers.graph.exact.forest_work import forest_cost, pair_count
+from solvers.graph.read.graphs import parse_graph
+
+
+@pytest.mark.parametrize("first1, last1", [(0, 6), (2, 6), (3, 2), (0, 0)])
+@pytest.mark.parametrize("first2, last2", [(0, 4), (1, 5), (0, -1)])
+@pytest.mark.parametrize("lo, hi", [(0, 20), (3, 7), (8, 8), (-2, 1), (9, 4)])
+def test_pair_count_counts_the_pairs_of_the_stretch(first1, last1, first2, last2, lo, hi):
+    pairs = itertools.product(range(first1, last1 + 1), range(first2, last2 + 1))
+    assert pair_count(first1, last1, first2, last2, lo, hi) == sum(lo <= a + b <= hi for a, b in pairs)
+
+
+def test_a_budget_near_the_forest_size_counts_fewer_pairs_than_every_row():
+    """At B = n − 1 the root needs its last rows only (every agent but one holds an
+    adversary), so far fewer pairs than at B = n / 2, where every row can be needed."""
+    graph = parse_graph(nx.random_labeled_tree(400, seed=3))
+    near = forest_cost(graph, Fraction(3, 10), 399)
+    half = forest_cost(graph, Fraction(3, 10), 200)
+    assert near.pairs < half.pairs / 2
