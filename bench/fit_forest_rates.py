@@ -24,7 +24,7 @@ from scipy.optimize import nnls
 
 from solvers.graph import structure
 from solvers.graph.exact.forest import solve_forest_dp
-from solvers.graph.exact.forest_work import forest_cost
+from solvers.graph.exact.forest_work import forest_cost, forest_threads
 from solvers.graph.read.graphs import parse_graph
 
 MARGIN = 1.25
@@ -78,7 +78,7 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true")
     args = ap.parse_args()
     solve_forest_dp(parse_graph(nx.random_labeled_tree(300, seed=1)), Fraction(3, 10), 180, "adversary")
-    print(f"# {platform.machine()}, Python {platform.python_version()}, {platform.processor() or 'cpu'}")
+    print(f"# {platform.machine()}, Python {platform.python_version()}, forest DP threads = {forest_threads()}")
     rows, names = [], []
     for name, nxg in trees(args.quick):
         graph = parse_graph(nxg)

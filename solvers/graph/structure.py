@@ -48,10 +48,10 @@ __all__ = [
     "with_lagrangian",
 ]
 
-FOREST_PAIR_RATE = 1.1e10
-FOREST_COLUMN_RATE = 1.17e9
-FOREST_VOLUME_RATE = 1.14e8
-FOREST_AGENT_SECONDS = 1.94e-4
+FOREST_PAIR_RATE = 9.26e9
+FOREST_COLUMN_RATE = 8.51e8
+FOREST_VOLUME_RATE = 9.3e7
+FOREST_AGENT_SECONDS = 1.72e-4
 """The forest DP's time, budgeted before it runs from its :class:`ForestCost`: pairs at
 ``FOREST_PAIR_RATE`` a second (its merges, mostly in runs of equal steps), column passes at
 ``FOREST_COLUMN_RATE``, volume at ``FOREST_VOLUME_RATE`` and ``FOREST_AGENT_SECONDS`` an

@@ -40,7 +40,6 @@ again there).  :func:`forest_cost` gives both before anything runs.
 
 from __future__ import annotations
 
-import os
 import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -52,7 +51,7 @@ from scipy.sparse.csgraph import connected_components
 from ..read.graphs import Graph
 from .allocator import keep_freed_blocks
 from .forest_kernel import INF
-from .forest_work import MAX_TABLE_BYTES, ForestCost, forest_cost
+from .forest_work import MAX_TABLE_BYTES, THREADED_SUBTREE, ForestCost, forest_cost, forest_threads
 from .tree_tables import RootedForest, ScaledGame, descend, merged_children, root_values, trim_rows, with_own
 
 __all__ = [
@@ -90,24 +89,6 @@ KEPT_PARTIAL_BYTES = 1 << 29
 """The most memory the forward pass may keep of its partials (agent by agent, in its order,
 until this is spent) so that the read-back need not merge them again: the read-back took a
 quarter of the DP on trees of 10⁴ agents (bench/RESULTS.md)."""
-
-
-THREADED_SUBTREE = 256
-"""Agents whose subtree holds at least this many agents compute their two tables (a = x, y)
-in two threads, when :func:`forest_threads` allows two."""
-
-THREADS_ENV = "ADVCOORD_FOREST_THREADS"
-
-
-def forest_threads() -> int:
-    """The forest DP's threads: ``ADVCOORD_FOREST_THREADS`` (1 or 2), else 2 where the
-    process may run on two cores or more."""
-    fixed = os.environ.get(THREADS_ENV)
-    if fixed:
-        if fixed not in ("1", "2"):
-            raise ValueError(f"{THREADS_ENV} must be 1 or 2, not {fixed!r}")
-        return int(fixed)
-    return 2 if len(os.sched_getaffinity(0)) >= 2 else 1
 
 
 def solve_forest_dp(

@@ -11,6 +11,7 @@ pairs are counted over that stretch, not over every row.
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -21,13 +22,39 @@ from .leaf_groups import leaf_runs
 from .rooted import narrow_tables
 from .tree_tables import RootedForest, ScaledGame, margin_window, offer_range, partial_windows
 
-__all__ = ["MAX_TABLE_BYTES", "ForestCost", "forest_cost", "pair_count"]
+__all__ = [
+    "MAX_TABLE_BYTES",
+    "THREADED_SUBTREE",
+    "THREADS_ENV",
+    "ForestCost",
+    "forest_cost",
+    "forest_threads",
+    "pair_count",
+]
 
 MAX_TABLE_BYTES = 1 << 30
 """The most memory the forest DP's tables may take (kept for the read-back, plus the widest
 partial); a larger forest goes to the portfolio and the MILP, or is refused for
 ``method="exact"``.  A path of 6000 agents at α = 3/10, γ = 3/5 needs about 1.6 GiB
 (int32 tables; twice that where the welfare needs int64)."""
+
+
+THREADED_SUBTREE = 256
+"""Agents whose subtree holds at least this many agents compute their two tables (a = x, y)
+in two threads, when :func:`forest_threads` allows two."""
+
+THREADS_ENV = "ADVCOORD_FOREST_THREADS"
+
+
+def forest_threads() -> int:
+    """The forest DP's threads: ``ADVCOORD_FOREST_THREADS`` (1 or 2), else 2 where the
+    process may run on two cores or more."""
+    fixed = os.environ.get(THREADS_ENV)
+    if fixed:
+        if fixed not in ("1", "2"):
+            raise ValueError(f"{THREADS_ENV} must be 1 or 2, not {fixed!r}")
+        return int(fixed)
+    return 2 if len(os.sched_getaffinity(0)) >= 2 else 1
 
 
 @dataclass(frozen=True)
@@ -64,43 +91,62 @@ def _at_most(a: int, b: int, m: int, t: int) -> int:
 
 
 def forest_cost(
-    graph: Graph, alpha: Fraction, budget: int, weights: np.ndarray | None = None, denominator: int = 1
+    graph: Graph,
+    alpha: Fraction,
+    budget: int,
+    weights: np.ndarray | None = None,
+    denominator: int = 1,
+    threads: int | None = None,
 ) -> ForestCost:
     """:class:`ForestCost` of ``graph`` (a forest) at ``alpha`` and ``budget``: the margin
     windows of every partial as :func:`~solvers.graph.exact.tree_tables.merged_children`
-    sets them (an agent with many children has wide ones), the rows as the module says."""
+    sets them (an agent with many children has wide ones), the rows as the module says.
+    With two ``threads`` (default :func:`forest_threads`) an agent of a large subtree counts
+    the larger of its two tables' work (the two run at once), others the sum."""
     game = ScaledGame(graph, alpha, weights, denominator, False)
     rooted = RootedForest(graph)
     rows = np.minimum(rooted.size, budget) + 1
     first = rooted.first_rows(budget)
-    pairs = columns = volume = kept = widest = 0.0
+    both = (forest_threads() if threads is None else threads) > 1
+    total = np.zeros(3)
+    kept = widest = 0.0
     for v in rooted.order:
-        children = rooted.children[v]
         starts = rooted.partial_first_rows(v, int(first[v]))
+        work = np.zeros((2, 3))
         for a in (0, 1):
             lo, hi = margin_window(game, rooted, v, a)
             kept += float(rows[v]) * (hi - lo + 1)
-            acc, width = 1, 1
-            windows = partial_windows(game, rooted, v, a, lo, hi, True)
-            for start, end in leaf_runs(rooted, game, v):
-                big, small, _, _ = offer_range(game, rooted, children[start], a)
-                count = end - start
-                nlo, nhi = windows[end - 1]
-                if count == 1:
-                    c = children[start]
-                    offer_first, offer_rows, offer_width = int(first[c]), int(rows[c]), big + small + 1
-                else:
-                    offer_first, offer_rows = 0, min(count, budget) + 1
-                    offer_width = min(count * (big + small), nhi - nlo + width) + 1
-                p_rows = min(acc, budget + 1)
-                out_last = min(p_rows + offer_rows - 2, budget)
-                held = pair_count(starts[start], p_rows - 1, offer_first, offer_rows - 1, starts[end], out_last)
-                pairs += float(held) * width * offer_width
-                columns += max(p_rows - starts[start], 1) * width * float(offer_width)
-                pairs += offer_rows * offer_rows / 2 if count > 1 else 0.0  # the group's counts
-                acc += int(rooted.size[children[start:end]].sum())
-                width = nhi - nlo + 1
-                widest = max(widest, min(acc, budget + 1) * float(width))
-                volume += min(acc, budget + 1) * float(width)
+            work[a], peak = _action_work(game, rooted, v, a, budget, rows, first, starts, lo, hi)
+            widest = max(widest, peak)
+        total += work.max(axis=0) if both and rooted.size[v] >= THREADED_SUBTREE else work.sum(axis=0)
     entry = 4.0 if narrow_tables(game.X) else 8.0
-    return ForestCost(pairs, columns, volume + kept, entry * (kept + widest))
+    return ForestCost(float(total[0]), float(total[1]), float(total[2]) + kept, entry * (kept + widest))
+
+
+def _action_work(game, rooted, v, a, budget, rows, first, starts, lo, hi) -> tuple[np.ndarray, float]:
+    """(pairs, columns, volume) of v's table at action a, and its largest partial's size."""
+    children = rooted.children[v]
+    pairs = columns = volume = widest = 0.0
+    acc, width = 1, 1
+    windows = partial_windows(game, rooted, v, a, lo, hi, True)
+    for start, end in leaf_runs(rooted, game, v):
+        big, small, _, _ = offer_range(game, rooted, children[start], a)
+        count = end - start
+        nlo, nhi = windows[end - 1]
+        if count == 1:
+            c = children[start]
+            offer_first, offer_rows, offer_width = int(first[c]), int(rows[c]), big + small + 1
+        else:
+            offer_first, offer_rows = 0, min(count, budget) + 1
+            offer_width = min(count * (big + small), nhi - nlo + width) + 1
+        p_rows = min(acc, budget + 1)
+        out_last = min(p_rows + offer_rows - 2, budget)
+        held = pair_count(starts[start], p_rows - 1, offer_first, offer_rows - 1, starts[end], out_last)
+        pairs += float(held) * width * offer_width
+        columns += max(p_rows - starts[start], 1) * width * float(offer_width)
+        pairs += offer_rows * offer_rows / 2 if count > 1 else 0.0  # the group's counts
+        acc += int(rooted.size[children[start:end]].sum())
+        width = nhi - nlo + 1
+        widest = max(widest, min(acc, budget + 1) * float(width))
+        volume += min(acc, budget + 1) * float(width)
+    return np.array([pairs, columns, volume]), widest

@@ -229,22 +229,22 @@ def test_the_read_back_from_kept_partials_equals_the_one_that_merges_again(seed,
 @pytest.mark.parametrize("seed", range(3))
 def test_two_threads_give_the_tables_of_one(seed, monkeypatch):
     """Agents of large subtrees compute their two tables in two threads: the same attack."""
-    from solvers.graph.exact import forest
+    from solvers.graph.exact import forest, forest_work
 
     graph = parse_graph(nx.barabasi_albert_graph(400, 1, seed=seed))
     monkeypatch.setattr(forest, "THREADED_SUBTREE", 8)
     found = []
     for threads in ("1", "2"):
-        monkeypatch.setenv(forest.THREADS_ENV, threads)
-        assert forest.forest_threads() == int(threads)
+        monkeypatch.setenv(forest_work.THREADS_ENV, threads)
+        assert forest_work.forest_threads() == int(threads)
         att = solve_forest_dp(graph, Fraction(3, 10), 240, "adversary")
         found.append((att.welfare, att.sx.tolist(), att.sy.tolist(), att.profile.tolist()))
     assert found[0] == found[1]
 
 
 def test_the_thread_count_is_one_or_two(monkeypatch):
-    from solvers.graph.exact import forest
+    from solvers.graph.exact import forest_work
 
-    monkeypatch.setenv(forest.THREADS_ENV, "3")
+    monkeypatch.setenv(forest_work.THREADS_ENV, "3")
     with pytest.raises(ValueError, match="ADVCOORD_FOREST_THREADS must be 1 or 2"):
-        forest.forest_threads()
+        forest_work.forest_threads()

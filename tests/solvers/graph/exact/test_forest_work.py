@@ -25,3 +25,13 @@ def test_a_budget_near_the_forest_size_counts_fewer_pairs_than_every_row():
     near = forest_cost(graph, Fraction(3, 10), 399)
     half = forest_cost(graph, Fraction(3, 10), 200)
     assert near.pairs < half.pairs / 2
+
+
+def test_two_threads_count_the_larger_table_of_a_large_subtree():
+    """With two threads an agent of a large subtree counts max, not sum, of its two tables'
+    work: never more than with one thread, and less on a tree of hubs."""
+    graph = parse_graph(nx.barabasi_albert_graph(2000, 1, seed=3))
+    one = forest_cost(graph, Fraction(3, 10), 1200, threads=1)
+    two = forest_cost(graph, Fraction(3, 10), 1200, threads=2)
+    assert two.pairs < one.pairs and two.columns <= one.columns and two.volume <= one.volume
+    assert two.table_bytes == one.table_bytes
