@@ -56,6 +56,7 @@ from .structure import (
     cycle_solution,
     forest_bound,
     forest_fits,
+    forest_plan,
     forest_solution,
     frontier_solution,
     path_solution,
@@ -133,9 +134,10 @@ def solve_si(
         share = 1.0 if method == "exact" else FOREST_DP_SHARE
         if (path := path_solution(graph, alpha, budget, ties, protected, t0 + share * time_limit)) is not None:
             return path
-    if (method == "exact" and is_forest(graph)) or (method == "auto" and forest_fits(graph, alpha, budget, time_limit)):
+    pace = forest_plan(graph, alpha, budget, time_limit) if method == "auto" else None
+    if (method == "exact" and is_forest(graph)) or pace is not None:
         share = 1.0 if method == "exact" else FOREST_DP_SHARE
-        sol = forest_solution(graph, alpha, budget, ties, protected, t0 + share * time_limit)
+        sol = forest_solution(graph, alpha, budget, ties, protected, t0 + share * time_limit, pace)
         if sol is not None or method == "exact":
             return sol or out_of_time(graph, alpha, ties, time.perf_counter() - t0)
     forest = is_forest(graph)  # here too large for its DP: the frontier DP would not do better

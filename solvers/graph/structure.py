@@ -31,6 +31,7 @@ __all__ = [
     "FOREST_PAIR_RATE",
     "FOREST_VOLUME_RATE",
     "FOREST_DP_SHARE",
+    "FOREST_STRETCH",
     "FRONTIER_DP_SHARE",
     "FRONTIER_MAX_AGENTS",
     "LAGRANGIAN_SHARE",
@@ -39,6 +40,8 @@ __all__ = [
     "exact_solution",
     "forest_bound",
     "forest_fits",
+    "forest_pace",
+    "forest_plan",
     "forest_seconds",
     "forest_solution",
     "frontier_solution",
@@ -70,6 +73,12 @@ FOREST_DP_SHARE = 0.8
 """Of the time limit, for the forest DP; if it has not finished by then, the portfolio
 answers in the rest (with the all-x bound)."""
 
+FOREST_STRETCH = 1.5
+"""A forest DP whose budget exceeds its share by up to this factor is started all the same
+(the runs take 0.58–1.25 of their budget, bench/RESULTS.md) and given up as soon as its
+pace shows it cannot end within its share (:func:`solve_forest_dp`'s ``pace``): then the
+Lagrangian bound and the portfolio take the rest."""
+
 FRONTIER_DP_SHARE = 0.3
 """Of the time limit, for the frontier DP; past it the portfolio and the MILP take over."""
 
@@ -87,13 +96,23 @@ def forest_seconds(graph: Graph, alpha: Fraction, budget: int, *, measure: bool 
     """The forest DP's budgeted seconds on ``graph`` (None when it is not a forest or its
     tables would exceed ``MAX_TABLE_BYTES``); ``measure=False``: at the reference machine's
     speed, never measuring this one's (a quick admission check)."""
+    pace = forest_pace(graph, alpha, budget, measure=measure)
+    return None if pace is None else float(pace[-1]) if pace.size else 0.0
+
+
+def forest_pace(graph: Graph, alpha: Fraction, budget: int, *, measure: bool = True) -> np.ndarray | None:
+    """The forest DP's budgeted seconds after each agent of its order, cumulative (the last
+    is :func:`forest_seconds`), or None as there."""
     if not is_forest(graph):
         return None
     weights = graph.edge_weights if graph.weighted else None
     cost = forest_cost(graph, alpha, budget, weights, graph.weight_scale)
     if cost.table_bytes > MAX_TABLE_BYTES:
         return None
-    return _budgeted(cost, graph.n, measure)
+    rates = np.array([1 / FOREST_PAIR_RATE, 1 / FOREST_COLUMN_RATE, 1 / FOREST_VOLUME_RATE])
+    pace = np.cumsum(cost.agent_work @ rates + FOREST_AGENT_SECONDS)
+    seconds = float(pace[-1]) if pace.size else 0.0
+    return pace * speed_factor() if measure and seconds > MEASURE_ABOVE else pace
 
 
 def _budgeted(cost, n: int, measure: bool = True) -> float:
@@ -103,9 +122,19 @@ def _budgeted(cost, n: int, measure: bool = True) -> float:
 
 
 def forest_fits(graph: Graph, alpha: Fraction, budget: int, time_limit: float, *, measure: bool = True) -> bool:
-    """Is ``graph`` a forest whose dynamic program should finish within ``time_limit``?"""
-    seconds = forest_seconds(graph, alpha, budget, measure=measure)
-    return seconds is not None and seconds <= time_limit * FOREST_DP_SHARE
+    """Is ``graph`` a forest whose dynamic program may finish within ``time_limit``: its
+    budget within ``FOREST_STRETCH`` × ``FOREST_DP_SHARE`` of it?"""
+    return forest_plan(graph, alpha, budget, time_limit, measure=measure) is not None
+
+
+def forest_plan(
+    graph: Graph, alpha: Fraction, budget: int, time_limit: float, *, measure: bool = True
+) -> np.ndarray | None:
+    """:func:`forest_pace` where :func:`forest_fits` holds, else None."""
+    pace = forest_pace(graph, alpha, budget, measure=measure)
+    if pace is None or (pace.size and pace[-1] > time_limit * FOREST_DP_SHARE * FOREST_STRETCH):
+        return None
+    return pace
 
 
 def cycle_solution(graph, alpha, budget, ties) -> GraphSolution | None:
@@ -156,8 +185,9 @@ def exact_solution(graph, alpha, ties, sx, sy, value, method: str, seconds: floa
     return GraphSolution(attack, cert)
 
 
-def forest_solution(graph, alpha, budget, ties, protected, deadline) -> GraphSolution | None:
-    """The forest DP's answer as a solution (None when it ran out of time)."""
+def forest_solution(graph, alpha, budget, ties, protected, deadline, pace=None) -> GraphSolution | None:
+    """The forest DP's answer as a solution (None when it ran out of time, or when its
+    ``pace`` (:func:`forest_pace`) showed that it would)."""
     start = time.perf_counter()
     weights = graph.edge_weights if graph.weighted else None
     found = solve_forest_dp(
@@ -169,6 +199,7 @@ def forest_solution(graph, alpha, budget, ties, protected, deadline) -> GraphSol
         denominator=graph.weight_scale,
         protected=protected,
         deadline=deadline,
+        pace=pace,
     )
     if found is None:
         return None

@@ -56,6 +56,7 @@ from .tree_tables import RootedForest, ScaledGame, descend, merged_children, roo
 
 __all__ = [
     "KEPT_PARTIAL_BYTES",
+    "PACE_AFTER",
     "MAX_TABLE_BYTES",
     "ForestAttack",
     "ForestCost",
@@ -91,6 +92,10 @@ until this is spent) so that the read-back need not merge them again: the read-b
 quarter of the DP on trees of 10⁴ agents (bench/RESULTS.md)."""
 
 
+PACE_AFTER = 0.5
+"""Seconds of the DP before its pace is judged (earlier the rate so far is mostly noise)."""
+
+
 def solve_forest_dp(
     graph: Graph,
     alpha: Fraction,
@@ -101,11 +106,15 @@ def solve_forest_dp(
     denominator: int = 1,
     protected: np.ndarray | None = None,
     deadline: float | None = None,
+    pace: np.ndarray | None = None,
 ) -> ForestAttack | None:
     """The worst-case attack on a forest (checked by the caller to be one), or None when
-    ``deadline`` (``time.perf_counter()``) passes first.  ``protected`` (0/1 per agent)
-    takes no adversary.  Strict with no placement holding a unique maximizer: the empty
-    attack is returned with its all-x welfare (the product counts such a case as η = 1)."""
+    ``deadline`` (``time.perf_counter()``) passes first, or when ``pace`` (the budgeted
+    seconds after each agent of the DP's order, cumulative) shows it will: past
+    ``PACE_AFTER`` seconds, the rest of the budget at the rate so far would end past the
+    deadline.  ``protected`` (0/1 per agent) takes no adversary.  Strict with no placement
+    holding a unique maximizer: the empty attack is returned with its all-x welfare (the
+    product counts such a case as η = 1)."""
     keep_freed_blocks()
     game = ScaledGame(graph, alpha, weights, denominator, ties == "strict", protected, narrow=True)
     rooted = RootedForest(graph)
@@ -114,9 +123,11 @@ def solve_forest_dp(
     kept: list = [None] * graph.n
     room = KEPT_PARTIAL_BYTES
     pool = ThreadPoolExecutor(1) if forest_threads() > 1 else None
+    start = time.perf_counter()
     try:
-        for v in rooted.order:
-            if deadline is not None and time.perf_counter() > deadline:
+        for t, v in enumerate(rooted.order):
+            now = time.perf_counter()
+            if deadline is not None and (now > deadline or _behind(pace, t, now - start, deadline - now)):
                 raise TimeoutError
             keep = room > 0 and len(rooted.children[v]) > 0
             both = pool is not None and rooted.size[v] >= THREADED_SUBTREE
@@ -133,6 +144,13 @@ def solve_forest_dp(
         if pool is not None:
             pool.shutdown()
     return _read_back(game, rooted, tables, graph, budget, kept)
+
+
+def _behind(pace: np.ndarray | None, t: int, elapsed: float, left: float) -> bool:
+    """Would the rest of the budget, at the rate so far, take more than ``left`` seconds?"""
+    if pace is None or elapsed < PACE_AFTER or t == 0 or pace[t - 1] <= 0:
+        return False
+    return elapsed / pace[t - 1] * (pace[-1] - pace[t - 1]) > left
 
 
 def _agent_tables(game, rooted, tables, v, budget, first, keep, deadline, pool):

@@ -12,7 +12,7 @@ pairs are counted over that stretch, not over every row.
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from fractions import Fraction
 
 import numpy as np
@@ -70,6 +70,8 @@ class ForestCost:
     columns: float
     volume: float
     table_bytes: float
+    agent_work: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)), compare=False, repr=False)
+    """(pairs, columns, volume) of each agent, in the DP's order (its tables and partials)."""
 
 
 def pair_count(first1: int, last1: int, first2: int, last2: int, lo: int, hi: int) -> int:
@@ -108,19 +110,22 @@ def forest_cost(
     rows = np.minimum(rooted.size, budget) + 1
     first = rooted.first_rows(budget)
     both = (forest_threads() if threads is None else threads) > 1
-    total = np.zeros(3)
+    by_agent = np.zeros((len(rooted.order), 3))
     kept = widest = 0.0
-    for v in rooted.order:
+    for t, v in enumerate(rooted.order):
         starts = rooted.partial_first_rows(v, int(first[v]))
         work = np.zeros((2, 3))
         for a in (0, 1):
             lo, hi = margin_window(game, rooted, v, a)
-            kept += float(rows[v]) * (hi - lo + 1)
+            table = float(rows[v]) * (hi - lo + 1)
+            kept += table
             work[a], peak = _action_work(game, rooted, v, a, budget, rows, first, starts, lo, hi)
+            work[a, 2] += table
             widest = max(widest, peak)
-        total += work.max(axis=0) if both and rooted.size[v] >= THREADED_SUBTREE else work.sum(axis=0)
+        by_agent[t] = work.max(axis=0) if both and rooted.size[v] >= THREADED_SUBTREE else work.sum(axis=0)
+    total = by_agent.sum(axis=0)
     entry = 4.0 if narrow_tables(game.X) else 8.0
-    return ForestCost(float(total[0]), float(total[1]), float(total[2]) + kept, entry * (kept + widest))
+    return ForestCost(float(total[0]), float(total[1]), float(total[2]), entry * (kept + widest), by_agent)
 
 
 def _action_work(game, rooted, v, a, budget, rows, first, starts, lo, hi) -> tuple[np.ndarray, float]:

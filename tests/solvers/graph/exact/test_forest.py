@@ -176,14 +176,15 @@ def test_a_forest_whose_tables_exceed_the_memory_limit_is_not_given_to_the_dp():
 
 
 def test_a_long_path_stops_the_dp_at_its_limit():
-    """A 3000-agent path's tables (with a leaf on its middle: not a path) are long (≈ 3 s of
-    budgeted work at α = 3/10, γ = 3/5): auto does not start the DP within 2 s, exact stops
-    it between two merges at the limit."""
-    graph = _path_with_a_leaf(3000)
-    auto = worst_case("SI", alpha="3/10", gamma="3/5", graph=graph, time_limit=2)
+    """A 4000-agent path's tables (with a leaf on its middle: not a path) are long (≈ 2.8 s
+    of budgeted work at α = 3/10, γ = 3/5, 2.4 s taken on the AMD VM): auto does not start
+    the DP within 1 s (its budget exceeds 1.5 × its share), exact stops it between two
+    merges at the limit."""
+    graph = _path_with_a_leaf(4000)
+    auto = worst_case("SI", alpha="3/10", gamma="3/5", graph=graph, time_limit=1)
     assert auto.certificate.method != "forest-dp" and auto.lower_bound <= auto.efficiency
     start = time.perf_counter()
-    exact = worst_case("SI", alpha="3/10", gamma="3/5", graph=graph, method="exact", time_limit=1)
+    exact = worst_case("SI", alpha="3/10", gamma="3/5", graph=graph, method="exact", time_limit=0.5)
     assert time.perf_counter() - start < 3 and not exact.proven
 
 
@@ -248,3 +249,20 @@ def test_the_thread_count_is_one_or_two(monkeypatch):
     monkeypatch.setenv(forest_work.THREADS_ENV, "3")
     with pytest.raises(ValueError, match="ADVCOORD_FOREST_THREADS must be 1 or 2"):
         forest_work.forest_threads()
+
+
+def test_a_dp_behind_its_pace_gives_up_before_its_deadline(monkeypatch):
+    """A pace that says the first agents should have taken no time at all: past
+    ``PACE_AFTER`` the DP projects the rest far past the deadline and gives up (None) long
+    before the deadline itself."""
+    from solvers.graph.exact import forest
+
+    graph = parse_graph(nx.barabasi_albert_graph(3000, 1, seed=4))
+    monkeypatch.setattr(forest, "PACE_AFTER", 0.0)
+    pace = np.full(graph.n, 1e-9)
+    pace[-1] = 1e3
+    start = time.perf_counter()
+    assert solve_forest_dp(graph, Fraction(3, 10), 1800, "adversary", deadline=start + 60, pace=pace) is None
+    assert time.perf_counter() - start < 30
+    honest = np.linspace(1e-6, 1e-3, graph.n)  # a pace it keeps: the answer comes
+    assert solve_forest_dp(graph, Fraction(3, 10), 100, "adversary", deadline=start + 600, pace=honest) is not None

@@ -98,7 +98,7 @@ def test_solve_si_puts_the_bound_under_the_portfolios_attack(monkeypatch):
     Lagrangian bound, which is at most the exact worst case (the DP, run apart)."""
     from solvers.graph import solve
 
-    monkeypatch.setattr(solve, "forest_fits", lambda *args: False)
+    monkeypatch.setattr(solve, "forest_plan", lambda *args: None)
     monkeypatch.setattr(solve, "milp_fits", lambda *args: False)
     g, alpha = parse_graph(nx.random_labeled_tree(300, seed=4)), Fraction(3, 10)
     sol = solve.solve_si(g, alpha, 180, "adversary", time_limit=60, max_evaluations=40)

@@ -35,3 +35,14 @@ def test_two_threads_count_the_larger_table_of_a_large_subtree():
     two = forest_cost(graph, Fraction(3, 10), 1200, threads=2)
     assert two.pairs < one.pairs and two.columns <= one.columns and two.volume <= one.volume
     assert two.table_bytes == one.table_bytes
+
+
+def test_the_pace_ends_at_the_budget():
+    """The cumulative pace's last entry is the DP's budgeted seconds, and it never falls."""
+    from solvers.graph.structure import forest_pace, forest_seconds
+
+    graph = parse_graph(nx.random_labeled_tree(500, seed=8))
+    pace = forest_pace(graph, Fraction(3, 10), 300, measure=False)
+    assert pace is not None and pace.size == graph.n and (pace[1:] >= pace[:-1]).all()
+    assert pace[-1] == pytest.approx(forest_seconds(graph, Fraction(3, 10), 300, measure=False))
+    assert forest_pace(parse_graph(nx.cycle_graph(5)), Fraction(3, 10), 2) is None
