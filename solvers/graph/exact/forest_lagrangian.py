@@ -28,6 +28,7 @@ import numba as nb
 import numpy as np
 
 from ..read.graphs import Graph
+from .forest import KEPT_PARTIAL_BYTES
 from .forest_kernel import INF
 from .rooted import RootedForest, ScaledGame
 from .tree_tables import merged_children, split_children
@@ -90,6 +91,8 @@ class _Priced:
         self.game, self.rooted = game, rooted
         self.prices = np.full(len(rooted.parent), price, np.int64) if prices is None else prices
         self.tables: list = [None] * len(rooted.parent)
+        self.kept: list = [None] * len(rooted.parent)  # each agent's partials, for the read-back
+        self.room = KEPT_PARTIAL_BYTES
         for v in rooted.order:
             if deadline is not None and time.perf_counter() > deadline:
                 raise TimeoutError
@@ -98,7 +101,14 @@ class _Priced:
         self.value = sum(int(self.tables[r][a][0, 0]) for r, a in self.roots)
 
     def _table(self, v: int, a: int) -> np.ndarray:
-        P, plo, _, (lo, hi) = merged_children(self.game, self.rooted, self.tables, v, a, 0, keep=False)
+        keep = self.room > 0 and len(self.rooted.children[v]) > 0
+        merged = merged_children(self.game, self.rooted, self.tables, v, a, 0, keep=keep)
+        if keep:
+            if self.kept[v] is None:
+                self.kept[v] = [None, None]
+            self.kept[v][a] = merged
+            self.room -= merged[0].nbytes + sum(s[0].nbytes + s[2].nbytes for s in merged[2])
+        P, plo, _, (lo, hi) = merged
         return _priced_own(P, plo, self.game.U[a], bool(self.game.allowed[v]), int(self.prices[v]), lo, hi)
 
     def minimizer(self, n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -108,7 +118,10 @@ class _Priced:
         stack = [(r, a, game.st, int(tables[r][a][0, 0])) for r, a in self.roots]
         while stack:
             v, a, d, value = stack.pop()
-            P, plo, steps, (lo, hi) = merged_children(game, rooted, tables, v, a, 0)
+            if self.kept[v] is not None and self.kept[v][a] is not None:
+                P, plo, steps, (lo, hi) = self.kept[v][a]
+            else:
+                P, plo, steps, (lo, hi) = merged_children(game, rooted, tables, v, a, 0)
             price = int(self.prices[v])
             d1, own = _find_priced_own(P, plo, game.U[a], bool(game.allowed[v]), price, d, value, lo, hi)
             if own < 0:

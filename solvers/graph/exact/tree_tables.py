@@ -104,6 +104,8 @@ def merged_children(
     (``time.perf_counter()``) it raises :class:`TimeoutError` between two merges."""
     lo, hi = margin_window(game, rooted, v, a) if window is None else window
     children = rooted.children[v]
+    if not children:  # a leaf: the empty partial
+        return np.zeros((1, 1), dtype=game.dtype), 0, [], (lo, hi)
     windows = partial_windows(game, rooted, v, a, lo, hi, own)
     rows = rooted.partial_first_rows(v, first + (0 if own else 1))
     P = np.zeros((1, 1), dtype=game.dtype)
