@@ -88,13 +88,12 @@ def _informed(model: str, alpha, budget: int, g: Graph, ties: str, seconds: floa
     SI was computed at this budget (its attack is a DI policy; on a cycle the ring's
     aggressive policy when lower), so SI is not solved twice."""
     from ..api import worst_case
-    from .dynamic.api import ring_aggressive
+    from .dynamic.api import di_past_search
 
     if model == "DI" and budget == 0 and si is not None and si.efficiency is not None:
         return si  # no adversary: the same unattacked game
     if model == "DI" and g.n > MAX_DI_AGENTS and si is not None and si.efficiency is not None:
-        ring = ring_aggressive(alpha, budget, g, ties)
-        eff = si.efficiency if ring is None else min(si.efficiency, ring.efficiency)
+        eff, _ = di_past_search(alpha, budget, g, ties, si.efficiency)
         return ClassValue(eff, Fraction(0), False, None, _DI_PAST)
     wc = worst_case(model, alpha=alpha, budget=budget, graph=g, ties=ties, time_limit=max(seconds, 0.2))
     lower = wc.efficiency if wc.proven else wc.lower_bound

@@ -12,7 +12,7 @@ from ..read.graphs import Graph
 from .policy import MAX_DI_AGENTS, DIPolicy
 from .search import MAX_SEARCH_AGENTS, di_search
 
-__all__ = ["DynamicAttack", "di_worst_case_fields", "di_static_fields", "ring_aggressive"]
+__all__ = ["DynamicAttack", "di_past_search", "di_worst_case_fields", "di_static_fields", "ring_aggressive"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -106,8 +106,8 @@ def di_static_fields(alpha: Fraction, gamma, budget, graph: Graph, ties: str, me
     si = graph_worst_case(alpha, gamma, budget, graph, ties, "auto", time_limit)
     if si["budget"] == 0:  # no adversary: DI and SI are the same unattacked game
         return si
-    ring = ring_aggressive(alpha, si["budget"], graph, ties)
-    if ring is not None and ring.efficiency < si["efficiency"]:
+    _, ring = di_past_search(alpha, si["budget"], graph, ties, si["efficiency"])
+    if ring is not None:
         return _ring_fields(si, ring, graph)
     si_cert = si["certificate"]
     cert = Certificate(
@@ -122,6 +122,16 @@ def di_static_fields(alpha: Fraction, gamma, budget, graph: Graph, ties: str, me
         f"{si['budget']}}}) measures the frontier policy built for the graph"
     )
     return {**si, "method": "si-placement", "certificate": cert, "proven": False, "note": with_weight_note(note, graph)}
+
+
+def di_past_search(alpha: Fraction, budget: int, graph: Graph, ties: str, si_efficiency: Fraction):
+    """DI's achieved value past :data:`MAX_DI_AGENTS` from SI's at the same budget: (η, the
+    ring solver's answer) where the paper's aggressive policy on this cycle is lower
+    (:func:`ring_aggressive`), else (SI's η, None); an upper bound on the DI worst case."""
+    ring = ring_aggressive(alpha, budget, graph, ties)
+    if ring is not None and ring.efficiency < si_efficiency:
+        return ring.efficiency, ring
+    return si_efficiency, None
 
 
 def ring_aggressive(alpha: Fraction, budget: int, graph: Graph, ties: str):
