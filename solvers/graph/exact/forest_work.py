@@ -54,7 +54,9 @@ def forest_threads() -> int:
         if fixed not in ("1", "2"):
             raise ValueError(f"{THREADS_ENV} must be 1 or 2, not {fixed!r}")
         return int(fixed)
-    return 2 if len(os.sched_getaffinity(0)) >= 2 else 1
+    affinity = getattr(os, "sched_getaffinity", None)  # Linux; elsewhere the machine's count
+    cores = len(affinity(0)) if affinity is not None else os.cpu_count() or 1
+    return 2 if cores >= 2 else 1
 
 
 @dataclass(frozen=True)
