@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import argparse
 import platform
-import random
 import time
 from fractions import Fraction
 
@@ -22,20 +21,13 @@ import networkx as nx
 import numpy as np
 from scipy.optimize import nnls
 
+from bench_forest import _caterpillar  # run from bench/ (python bench/fit_forest_rates.py)
 from solvers.graph import structure
 from solvers.graph.exact.forest import solve_forest_dp
 from solvers.graph.exact.forest_work import forest_cost, forest_threads
 from solvers.graph.read.graphs import parse_graph
 
 MARGIN = 1.25
-
-
-def _caterpillar(n: int, spine: int, seed: int) -> nx.Graph:
-    rng = random.Random(seed)
-    g = nx.path_graph(spine)
-    for v in range(spine, n):
-        g.add_edge(v, rng.randrange(spine))
-    return g
 
 
 def _path_with_a_leaf(n: int) -> nx.Graph:
