@@ -109,16 +109,16 @@ def forest_pace(graph: Graph, alpha: Fraction, budget: int, *, measure: bool = T
     cost = forest_cost(graph, alpha, budget, weights, graph.weight_scale)
     if cost.table_bytes > MAX_TABLE_BYTES:
         return None
+    return _paced(cost, measure)
+
+
+def _paced(cost, measure: bool = True) -> np.ndarray:
+    """The budgeted seconds after each agent of ``cost`` (a :class:`ForestCost`), cumulative,
+    at this machine's speed when ``measure`` and the whole exceeds ``MEASURE_ABOVE``."""
     rates = np.array([1 / FOREST_PAIR_RATE, 1 / FOREST_COLUMN_RATE, 1 / FOREST_VOLUME_RATE])
     pace = np.cumsum(cost.agent_work @ rates + FOREST_AGENT_SECONDS)
     seconds = float(pace[-1]) if pace.size else 0.0
     return pace * speed_factor() if measure and seconds > MEASURE_ABOVE else pace
-
-
-def _budgeted(cost, n: int, measure: bool = True) -> float:
-    pairs = cost.pairs / FOREST_PAIR_RATE + cost.columns / FOREST_COLUMN_RATE
-    seconds = pairs + cost.volume / FOREST_VOLUME_RATE + n * FOREST_AGENT_SECONDS
-    return seconds * speed_factor() if measure and seconds > MEASURE_ABOVE else seconds
 
 
 def forest_fits(graph: Graph, alpha: Fraction, budget: int, time_limit: float, *, measure: bool = True) -> bool:
@@ -250,7 +250,8 @@ def forest_bound(graph, alpha, budget, ties, protected, deadline) -> LagrangianB
     weights = graph.edge_weights if graph.weighted else None
     scale = graph.weight_scale
     cost = forest_cost(graph, alpha, 0, weights, scale)
-    seconds = _budgeted(cost, graph.n)
+    pace = _paced(cost)
+    seconds = float(pace[-1]) if pace.size else 0.0
     if cost.table_bytes > MAX_TABLE_BYTES or time.perf_counter() + seconds > deadline:
         return None
     return forest_lagrangian(
