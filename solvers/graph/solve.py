@@ -51,6 +51,7 @@ from .portfolio.heuristic import heuristic_attack
 from .portfolio.memory import MEMORY
 from .read.graphs import Graph
 from .structure import (
+    FOREST_DP_REACH,
     FOREST_DP_SHARE,
     LAGRANGIAN_SHARE,
     cycle_solution,
@@ -136,7 +137,7 @@ def solve_si(
             return path
     pace = forest_plan(graph, alpha, budget, time_limit) if method == "auto" else None
     if (method == "exact" and is_forest(graph)) or pace is not None:
-        share = 1.0 if method == "exact" else FOREST_DP_SHARE
+        share = 1.0 if method == "exact" else FOREST_DP_REACH
         sol = forest_solution(graph, alpha, budget, ties, protected, t0 + share * time_limit, pace)
         if sol is not None or method == "exact":
             return sol or out_of_time(graph, alpha, ties, time.perf_counter() - t0)

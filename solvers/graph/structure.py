@@ -30,6 +30,7 @@ __all__ = [
     "FOREST_COLUMN_RATE",
     "FOREST_PAIR_RATE",
     "FOREST_VOLUME_RATE",
+    "FOREST_DP_REACH",
     "FOREST_DP_SHARE",
     "FOREST_STRETCH",
     "FRONTIER_DP_SHARE",
@@ -70,13 +71,19 @@ MEASURE_ABOVE = 0.2
 """Smaller forests' budgets are not worth measuring the machine for (about 0.3 s, once)."""
 
 FOREST_DP_SHARE = 0.8
-"""Of the time limit, for the forest DP; if it has not finished by then, the portfolio
-answers in the rest (with the all-x bound)."""
+"""Of the time limit, the forest DP's budget admitted (times ``FOREST_STRETCH``); the path's
+segment DP stops there."""
+
+FOREST_DP_REACH = 0.9
+"""Of the time limit, the latest end of a forest DP's forward pass, its pace judged against
+it: an exact answer then still fits the limit with its read-back and its minimum cut
+(0.4–0.6 s on 10⁴ agents).  A DP stopped there leaves the portfolio the rest (with the
+all-x bound); one that gives up early by its pace, the Lagrangian bound too."""
 
 FOREST_STRETCH = 1.5
 """A forest DP whose budget exceeds its share by up to this factor is started all the same
 (the runs take 0.58–1.25 of their budget, bench/RESULTS.md) and given up as soon as its
-pace shows it cannot end within its share (:func:`solve_forest_dp`'s ``pace``): then the
+pace shows it cannot end within ``FOREST_DP_REACH`` of the limit (:func:`solve_forest_dp`'s ``pace``): then the
 Lagrangian bound and the portfolio take the rest."""
 
 FRONTIER_DP_SHARE = 0.3

@@ -63,6 +63,7 @@ __all__ = [
     "is_forest",
     "forest_cost",
     "solve_forest_dp",
+    "warm_kernels",
 ]
 
 
@@ -95,6 +96,23 @@ quarter of the DP on trees of 10⁴ agents (bench/RESULTS.md)."""
 PACE_AFTER = 0.5
 """Seconds of the DP before its pace is judged (earlier the rate so far is mostly noise)."""
 
+_WARM_EDGES = ((0, 1), (0, 2), (0, 3), (0, 4), (4, 5), (4, 6), (6, 7))
+_warmed: set[str] = set()
+
+
+def warm_kernels(dtype) -> None:
+    """Compile the DP's kernels for tables of ``dtype`` (or load them from numba's cache)
+    once per process, by the DP on a fixed 8-agent tree (a run of leaves, a subtree, both
+    tie rules): a paced DP's rate must be its work, not its kernels' compilation, which
+    takes seconds on a fresh install and made 60-agent trees give up on their pace."""
+    key = np.dtype(dtype).name
+    if key in _warmed:
+        return
+    _warmed.add(key)
+    tree = Graph(tuple(range(8)), np.array(_WARM_EDGES, dtype=np.int64), "warm-up")
+    for ties in ("adversary", "strict"):
+        solve_forest_dp(tree, Fraction(3, 10), 3, ties, narrow=key == "int32")
+
 
 def solve_forest_dp(
     graph: Graph,
@@ -107,16 +125,20 @@ def solve_forest_dp(
     protected: np.ndarray | None = None,
     deadline: float | None = None,
     pace: np.ndarray | None = None,
+    narrow: bool = True,
 ) -> ForestAttack | None:
     """The worst-case attack on a forest (checked by the caller to be one), or None when
     ``deadline`` (``time.perf_counter()``) passes first, or when ``pace`` (the budgeted
     seconds after each agent of the DP's order, cumulative) shows it will: past
     ``PACE_AFTER`` seconds, the rest of the budget at the rate so far would end past the
-    deadline.  ``protected`` (0/1 per agent) takes no adversary.  Strict with no placement
+    deadline.  ``protected`` (0/1 per agent) takes no adversary.  ``narrow=False``: int64
+    tables even where int32 would hold every welfare.  Strict with no placement
     holding a unique maximizer: the empty attack is returned with its all-x welfare (the
     product counts such a case as η = 1)."""
     keep_freed_blocks()
-    game = ScaledGame(graph, alpha, weights, denominator, ties == "strict", protected, narrow=True)
+    game = ScaledGame(graph, alpha, weights, denominator, ties == "strict", protected, narrow=narrow)
+    if pace is not None:
+        warm_kernels(game.dtype)
     rooted = RootedForest(graph)
     first = rooted.first_rows(budget)
     tables: list = [None] * graph.n

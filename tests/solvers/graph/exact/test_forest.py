@@ -266,3 +266,29 @@ def test_a_dp_behind_its_pace_gives_up_before_its_deadline(monkeypatch):
     assert time.perf_counter() - start < 30
     honest = np.linspace(1e-6, 1e-3, graph.n)  # a pace it keeps: the answer comes
     assert solve_forest_dp(graph, Fraction(3, 10), 100, "adversary", deadline=start + 600, pace=honest) is not None
+
+
+def test_the_kernels_are_warmed_before_the_pace_is_timed(monkeypatch):
+    """Compiling the kernels (seconds on a fresh install) is not the DP's rate: with a
+    warm-up that takes a second and a pace of a few milliseconds, the 60-agent tree is
+    still solved (before, such DPs gave up and the MILP answered)."""
+    from solvers.graph.exact import forest
+
+    graph = parse_graph(nx.random_labeled_tree(60, seed=11))
+    monkeypatch.setattr(forest, "warm_kernels", lambda dtype: time.sleep(1.0))
+    pace = np.linspace(1e-5, 1e-2, graph.n)
+    found = solve_forest_dp(graph, Fraction(3, 10), 12, "adversary", deadline=time.perf_counter() + 60, pace=pace)
+    assert found is not None and found.efficiency == Fraction(647, 767)
+
+
+@pytest.mark.parametrize("dtype", [np.int32, np.int64])
+def test_the_warm_up_runs_once_per_table_type(monkeypatch, dtype):
+    from solvers.graph.exact import forest
+
+    monkeypatch.setattr(forest, "_warmed", set())
+    calls = []
+    real = forest.solve_forest_dp
+    monkeypatch.setattr(forest, "solve_forest_dp", lambda *a, **k: calls.append(k["narrow"]) or real(*a, **k))
+    forest.warm_kernels(dtype)
+    forest.warm_kernels(dtype)
+    assert calls == [dtype is np.int32] * 2  # both tie rules, once
