@@ -148,7 +148,7 @@ class ComparePointOut(BaseModel):
     si: ClassValueOut = _d("the informed static adversary")
     di: ClassValueOut = _d(
         "the informed dynamic adversary (exact on at most 10 agents, an interval on 11–16, past 16 the interval "
-        "[0, η] of SI's attack or a cycle's aggressive policy)"
+        "[lower, η] of SI's attack or a cycle's aggressive policy, lower the held bound under strict ties, else 0)"
     )
     su: ClassValueOut = _d("the uninformed static adversary")
     du: ClassValueOut = _d("the uninformed dynamic adversary (graphs of at most 16 agents)")

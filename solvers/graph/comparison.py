@@ -80,7 +80,10 @@ _NOT_ASKED = ClassValue(None, None, False, None, "not asked for (models)")
 _LATE = ClassValue(None, None, False, None, "not computed: the time limit was reached first")
 
 
-_DI_PAST = f"achieved by a DI policy (past {MAX_DI_AGENTS} agents none is judged state by state): [0, efficiency]"
+_DI_PAST = (
+    f"achieved by a DI policy (past {MAX_DI_AGENTS} agents none is judged state by state): [lower, efficiency], "
+    "lower 0 under ties='adversary'"
+)
 
 
 def _informed(model: str, alpha, budget: int, g: Graph, ties: str, seconds: float, si=None) -> ClassValue:
@@ -88,13 +91,13 @@ def _informed(model: str, alpha, budget: int, g: Graph, ties: str, seconds: floa
     SI was computed at this budget (its attack is a DI policy; on a cycle the ring's
     aggressive policy when lower), so SI is not solved twice."""
     from ..api import worst_case
-    from .dynamic.api import di_past_search
+    from .dynamic.api import di_past_bound, di_past_search
 
     if model == "DI" and budget == 0 and si is not None and si.efficiency is not None:
         return si  # no adversary: the same unattacked game
     if model == "DI" and g.n > MAX_DI_AGENTS and si is not None and si.efficiency is not None:
         eff, _ = di_past_search(alpha, budget, g, ties, si.efficiency)
-        return ClassValue(eff, Fraction(0), False, None, _DI_PAST)
+        return ClassValue(eff, min(di_past_bound(alpha, budget, g, ties), eff), False, None, _DI_PAST)
     wc = worst_case(model, alpha=alpha, budget=budget, graph=g, ties=ties, time_limit=max(seconds, 0.2))
     lower = wc.efficiency if wc.proven else wc.lower_bound
     past = model == "DI" and g.n > MAX_DI_AGENTS
@@ -215,7 +218,7 @@ def compare(
     note = (
         ""
         if g.n <= MAX_DI_AGENTS
-        else f"past {MAX_DI_AGENTS} agents DI is an interval [0, a DI policy's η] and DU is not available"
+        else f"past {MAX_DI_AGENTS} agents DI is an interval [lower, a DI policy's η] and DU is not available"
     )
     return Comparison(
         GraphInfo(g.name, g.n, g.m, g.labels, g.weighted), a, ties, samples, seed, tuple(out), crossings, note

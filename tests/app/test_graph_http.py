@@ -375,3 +375,8 @@ def test_di_past_16_agents_answers_an_interval(client):
     r = client.post("/v1/worst-case", json=body).json()
     assert r["efficiency"]["exact"] == "31/52" and r["lower_bound"]["exact"] == "0" and not r["proven"]
     assert r["method"] == "ring-aggressive" and r["policy"] == "aggressive"
+    from solvers import worst_case
+
+    strict = client.post("/v1/worst-case", json={**body, "ties": "strict"}).json()
+    lib = worst_case("DI", alpha="3/10", gamma="3/5", graph={"family": "ring", "n": 20}, ties="strict")
+    assert strict["lower_bound"]["exact"] == str(lib.lower_bound) == "28/65" and not strict["proven"]

@@ -9,10 +9,18 @@ from ...certificate import Certificate, Status
 from ...errors import InvalidInput
 from ..api import GraphInfo, graph_budget, with_weight_note
 from ..read.graphs import Graph
+from .held import held_bound
 from .policy import MAX_DI_AGENTS, DIPolicy
 from .search import MAX_SEARCH_AGENTS, di_search
 
-__all__ = ["DynamicAttack", "di_past_search", "di_worst_case_fields", "di_static_fields", "ring_aggressive"]
+__all__ = [
+    "DynamicAttack",
+    "di_past_bound",
+    "di_past_search",
+    "di_worst_case_fields",
+    "di_static_fields",
+    "ring_aggressive",
+]
 
 
 @dataclass(frozen=True, eq=False)
@@ -93,8 +101,8 @@ def di_static_fields(alpha: Fraction, gamma, budget, graph: Graph, ties: str, me
     """DI past :data:`MAX_DI_AGENTS` agents, where no policy is judged state by state: the
     informed static attack (SI's worst case or its best attack found, validated by a
     minimum cut), used in every state.  A static placement is a DI policy, so its η is an
-    upper bound on the DI worst case, achieved; the only lower bound proven is 0.  So the
-    answer is the interval [0, η_SI], never proven (the module ``solvers.graph.dynamic``)."""
+    upper bound on the DI worst case, achieved; the lower bound is :func:`di_past_bound`.
+    So the answer is the interval [bound, η_SI], never proven."""
     from ..api import graph_worst_case
 
     if method != "auto":
@@ -106,22 +114,35 @@ def di_static_fields(alpha: Fraction, gamma, budget, graph: Graph, ties: str, me
     si = graph_worst_case(alpha, gamma, budget, graph, ties, "auto", time_limit)
     if si["budget"] == 0:  # no adversary: DI and SI are the same unattacked game
         return si
-    _, ring = di_past_search(alpha, si["budget"], graph, ties, si["efficiency"])
+    eta, ring = di_past_search(alpha, si["budget"], graph, ties, si["efficiency"])
+    bound = min(di_past_bound(alpha, si["budget"], graph, ties), eta)
     if ring is not None:
-        return _ring_fields(si, ring, graph)
+        return _ring_fields(si, ring, graph, bound, ties)
     si_cert = si["certificate"]
     cert = Certificate(
         "si-placement", Status.TIME_LIMIT, (), 0.0, 0, 0, si_cert.build_seconds, si_cert.solve_seconds, "", None,
-        Fraction(0),
+        bound,
     )  # fmt: skip
     proof = "SI's proven worst case" if si["proven"] else "the best static attack found (SI not proven)"
     note = (
         f"NOT PROVEN: past {MAX_DI_AGENTS} agents no DI policy is evaluated state by state; the answer is {proof}, "
         "a static placement used in every state (a DI policy, validated by a minimum cut), so the DI worst case "
-        "lies in [0, efficiency]. simulate(graph=..., policy={'kind': 'frontier', 'budget': "
-        f"{si['budget']}}}) measures the frontier policy built for the graph"
+        f"lies in [{bound}, efficiency] ({_BOUND_WHY[ties]}). simulate(graph=..., policy={{'kind': 'frontier', "
+        f"'budget': {si['budget']}}}) measures the frontier policy built for the graph"
     )
     return {**si, "method": "si-placement", "certificate": cert, "proven": False, "note": with_weight_note(note, graph)}
+
+
+_BOUND_WHY = {
+    "strict": "the lower bound: the least welfare a strict equilibrium held by at most B defenders can have",
+    "adversary": "no DI lower bound above 0 is known under ties='adversary'",
+}
+
+
+def di_past_bound(alpha: Fraction, budget: int, graph: Graph, ties: str) -> Fraction:
+    """DI's proven lower bound past :data:`MAX_DI_AGENTS`: :func:`.held.held_bound` under
+    ``strict`` (the target must be a strict equilibrium that B defenders hold), else 0."""
+    return held_bound(graph, alpha, budget) if ties == "strict" else Fraction(0)
 
 
 def di_past_search(alpha: Fraction, budget: int, graph: Graph, ties: str, si_efficiency: Fraction):
@@ -147,14 +168,15 @@ def ring_aggressive(alpha: Fraction, budget: int, graph: Graph, ties: str):
     return worst_case("DI", alpha=alpha, gamma=Fraction(budget, graph.n), n=graph.n, ties=ties)
 
 
-def _ring_fields(si: dict, ring, graph: Graph) -> dict:
+def _ring_fields(si: dict, ring, graph: Graph, bound: Fraction, ties: str) -> dict:
     """DI on a cycle past MAX_DI_AGENTS: the aggressive policy's exact value on the ring, an
-    achieved upper bound (the ring solver's patterns describe it; lower bound 0)."""
-    cert = Certificate("ring-aggressive", Status.TIME_LIMIT, (), 0.0, 0, 0, 0.0, 0.0, "", None, Fraction(0))
+    achieved upper bound (the ring solver's patterns describe it), over ``bound``."""
+    cert = Certificate("ring-aggressive", Status.TIME_LIMIT, (), 0.0, 0, 0, 0.0, 0.0, "", None, bound)
     note = (
         f"NOT PROVEN: past {MAX_DI_AGENTS} agents no DI policy is evaluated state by state; this cycle is answered "
         "by the paper's aggressive policy on the ring (Definition 3, its offensive adversary counted; the ring "
-        "solver's exact value, below SI's static attack), a DI policy, so the DI worst case lies in [0, efficiency]"
+        "solver's exact value, below SI's static attack), a DI policy, so the DI worst case lies in "
+        f"[{bound}, efficiency] ({_BOUND_WHY[ties]})"
     )
     return {
         **si,

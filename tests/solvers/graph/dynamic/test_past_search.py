@@ -1,6 +1,7 @@
 """DI on graphs past the policies judged state by state (more than 16 agents): the interval
-[0, η] of a DI policy that is evaluated exactly — SI's static attack, or on a cycle the
-paper's aggressive policy when it goes lower."""
+[bound, η] of a DI policy that is evaluated exactly — SI's static attack, or on a cycle the
+paper's aggressive policy when it goes lower — over the held bound under ``strict``
+(:mod:`solvers.graph.dynamic.held`), 0 under ``adversary``."""
 
 from fractions import Fraction
 
@@ -9,6 +10,8 @@ import pytest
 
 from solvers import InvalidInput, validate, worst_case
 from solvers.graph.comparison import compare
+from solvers.graph.dynamic.held import held_bound
+from solvers.graph.read.graphs import parse_graph
 
 
 @pytest.mark.parametrize("ties", ["adversary", "strict"])
@@ -20,8 +23,10 @@ def test_a_cycle_is_answered_by_the_lower_of_the_aggressive_policy_and_si(n, gam
     ring_di = worst_case("DI", alpha="3/10", gamma=Fraction(b, n), n=n, ties=ties).efficiency
     ring_si = worst_case("SI", alpha="3/10", gamma=Fraction(b, n), n=n, ties=ties).efficiency
     assert di.efficiency == min(ring_di, ring_si) and di.budget == b
-    assert not di.proven and di.lower_bound == 0 and di.model == "DI"
+    bound = held_bound(parse_graph(nx.cycle_graph(n)), Fraction(3, 10), b) if ties == "strict" else 0
+    assert not di.proven and di.lower_bound == min(bound, di.efficiency) and di.model == "DI"
     assert di.method == ("ring-aggressive" if ring_di < ring_si else "si-placement")
+    assert f"[{di.lower_bound}, efficiency]" in di.note
     assert (di.policy == "aggressive") == (di.attack is None)
 
 
@@ -36,11 +41,14 @@ def test_a_cycle_is_answered_by_the_lower_of_the_aggressive_policy_and_si(n, gam
     ids=["tree30", "gnm20", "path40", "grid5x4"],
 )
 @pytest.mark.parametrize("budget", [1, 6, 12])
-def test_past_16_agents_the_answer_is_the_si_attack_validated_by_a_minimum_cut(graph, budget):
-    di = worst_case("DI", alpha="1/2", budget=budget, graph=graph)
-    si = worst_case("SI", alpha="1/2", budget=budget, graph=graph)
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+def test_past_16_agents_the_answer_is_the_si_attack_validated_by_a_minimum_cut(graph, budget, ties):
+    di = worst_case("DI", alpha="1/2", budget=budget, graph=graph, ties=ties)
+    si = worst_case("SI", alpha="1/2", budget=budget, graph=graph, ties=ties)
     assert di.efficiency == si.efficiency and si.proven  # these SI cases are exact
-    assert not di.proven and di.lower_bound == 0 and di.method == "si-placement" and di.policy == "static"
+    bound = held_bound(parse_graph(graph), Fraction(1, 2), budget) if ties == "strict" else 0
+    assert not di.proven and di.lower_bound == min(bound, si.efficiency)
+    assert di.method == "si-placement" and di.policy == "static"
     att = di.attack
     v = validate(
         alpha="1/2",
@@ -49,7 +57,7 @@ def test_past_16_agents_the_answer_is_the_si_attack_validated_by_a_minimum_cut(g
         graph=graph,
     )
     assert v.target_stable and v.efficiency == di.efficiency
-    assert "[0, efficiency]" in di.note
+    assert f"[{di.lower_bound}, efficiency]" in di.note
 
 
 def test_no_adversary_is_the_unattacked_game_and_proven():
@@ -63,11 +71,16 @@ def test_only_auto_answers_past_the_search(method):
         worst_case("DI", alpha="1/2", budget=2, graph=nx.cycle_graph(17), method=method)
 
 
-def test_the_comparison_takes_di_from_the_same_si_answer():
-    c = compare(alpha="3/10", graph=nx.cycle_graph(20), gammas=["0", "1/2", "4/5"], samples=20, models=["SI", "DI"])
+@pytest.mark.parametrize("ties", ["adversary", "strict"])
+def test_the_comparison_takes_di_from_the_same_si_answer(ties):
+    c = compare(
+        alpha="3/10", graph=nx.cycle_graph(20), gammas=["0", "1/2", "4/5"], samples=20, models=["SI", "DI"], ties=ties
+    )
     zero, half, most = c.points
     assert zero.di == zero.si and zero.di.proven and zero.di.efficiency == 1
     for p in (half, most):
-        ring = worst_case("DI", alpha="3/10", gamma=Fraction(p.budget, 20), n=20).efficiency
-        assert p.di.efficiency == min(ring, p.si.efficiency) and p.di.lower == 0 and not p.di.proven
-    assert "[0," in c.note and "DU is not available" in c.note
+        ring = worst_case("DI", alpha="3/10", gamma=Fraction(p.budget, 20), n=20, ties=ties).efficiency
+        bound = held_bound(parse_graph(nx.cycle_graph(20)), Fraction(3, 10), p.budget) if ties == "strict" else 0
+        assert p.di.efficiency == min(ring, p.si.efficiency) and p.di.lower == min(bound, p.di.efficiency)
+        assert not p.di.proven and (p.di.lower > 0) == (ties == "strict")
+    assert "[lower," in c.note and "DU is not available" in c.note
