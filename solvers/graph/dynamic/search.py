@@ -16,6 +16,10 @@ stable state):
    (:mod:`.pool`);
 3. an infeasible master proves that no policy makes t stable.
 
+Before its master a target is tried by two quick tests: :func:`impossible` (its class
+alone) and :func:`.bounds.outpriced` (its least tree with every move attacked against a
+rival's tree that no policy can raise past a ceiling).
+
 The master searches deterministic policies only: randomizing never helps (the reduction
 in :mod:`.levels`), so ``randomized`` changes what is claimed, not what is searched.
 
@@ -38,6 +42,7 @@ from ...errors import InvalidInput
 from ...resistance_trees import potentials
 from ..read.graphs import Graph
 from ..solve import solve_si
+from .bounds import outpriced, rival_ceilings
 from .constructed import frontier_policy
 from .cuts import least_tree
 from .evaluate import MAX_CLASSES, evaluate_policy, state_welfare
@@ -227,13 +232,16 @@ def di_search(graph: Graph, alpha: Fraction, budget: int, *, ties: str, time_lim
         return DISearch(eta, bound, eta == bound, profile, policy, static, si_eta, decided, rounds, seconds)
 
     pool = CutPool(graph) if exact else None
+    ceilings = rival_ceilings(levels, budget) if exact else None
     done: set[int] = set()
     left = None  # beyond the exact search: the first target the quick test leaves
     for t in order:
         if t in done:
             continue
         eta = Fraction(int(welfare[t]), total)
-        if impossible(levels, t, budget, ties == "strict"):
+        if impossible(levels, t, budget, ties == "strict") or (
+            ceilings is not None and outpriced(levels, t, ceilings, ties == "strict")
+        ):
             decided += 1
             if pool is not None:
                 done.update(int(m[t]) for m in pool.maps)

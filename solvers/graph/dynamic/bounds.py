@@ -1,0 +1,69 @@
+"""A target ruled out before its master MILP, by a floor on its trees and a ceiling on a rival's.
+
+If t is stochastically stable under some policy then γ(t) ≤ γ(u) for every other state u
+(``strict``: <, on the integer lattice γ(t) + 1 ≤ γ(u)), γ the stochastic potential.
+
+- **Floor.**  Every move costs at least r⁻ (attacked) whatever the policy, so γ(t) is at
+  least L(t), the least tree into t when every move is attacked.  A tree into t uses no
+  move out of t: with those priced out of reach t is a recurrent class alone, and L(t) is
+  its potential over the classes of the attacked moves (Young; :mod:`solvers.resistance_trees`).
+- **Ceiling.**  Rank the states by their Hamming distance to u: a choice of one move per
+  state s ≠ u that flips an agent on which s and u differ (the set A_s) is a tree into u.
+  The policy raises at most B moves of s, and a move to at most r⁺: so the rival's
+  cheapest move in A_s costs at most min(min r⁺ over A_s, the (B+1)-th least r⁰ over A_s),
+  the second term only where |A_s| > B.  Their sum U(u) bounds γ(u) under every policy.
+
+So L(t) > U(u) (``strict``: L(t) ≥ U(u)) for some u ≠ t proves that no policy makes t
+stable.  U is computed once for all states; L per target that reaches this test.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...resistance_trees import class_distances, min_arborescence, recurrent_classes
+from .levels import Levels
+
+__all__ = ["outpriced", "rival_ceilings", "tree_floor"]
+
+
+def rival_ceilings(levels: Levels, budget: int) -> np.ndarray:
+    """U(u) for every state u (int64, 2ⁿ): the module docstring's ceiling."""
+    size, n = levels.zero.shape
+    codes = np.arange(size)
+    big = np.iinfo(np.int64).max // 4
+    out = np.empty(size, np.int64)
+    for u in range(size):
+        differ = ((codes[:, None] ^ u) >> np.arange(n)) & 1 == 1  # A_s, (2ⁿ, n)
+        plus = np.where(differ, levels.plus, big).min(axis=1)
+        zero = np.sort(np.where(differ, levels.zero, big), axis=1)
+        count = differ.sum(axis=1)
+        least = plus.copy()
+        wide = count > budget
+        if budget < n:
+            least[wide] = np.minimum(plus[wide], zero[wide, budget])
+        least[u] = 0
+        out[u] = int(least.sum())
+    return out
+
+
+def tree_floor(levels: Levels, t: int) -> int:
+    """L(t): the least tree into t with every move at its attacked resistance r⁻."""
+    res = levels.minus.copy()
+    res[t] = int(res.sum()) + 1  # beyond any tree: no move out of t is used
+    classes = recurrent_classes(res)
+    root = next(k for k, c in enumerate(classes) if t in c)
+    if len(classes) == 1:
+        return 0
+    dist = class_distances(res, classes)
+    k = len(classes)
+    weights: list[list[int | None]] = [[None if a == b else dist[a][b] for b in range(k)] for a in range(k)]
+    return min_arborescence(weights, root)
+
+
+def outpriced(levels: Levels, t: int, ceilings: np.ndarray, strict: bool) -> bool:
+    """Does L(t) exceed U(u) for some u ≠ t (``strict``: reach it)?  Then no policy makes t stable."""
+    rivals = np.delete(ceilings, t)
+    if not rivals.size:
+        return False
+    return tree_floor(levels, t) + (1 if strict else 0) > int(rivals.min())
