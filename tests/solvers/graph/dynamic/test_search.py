@@ -11,6 +11,7 @@ import pytest
 
 from solvers import InvalidInput, worst_case
 from solvers.graph.dynamic import DIPolicy, evaluate_policy, resistance_table, state_welfare
+from solvers.graph.dynamic.bounds import outpriced, rival_ceilings
 from solvers.graph.dynamic.constructed import frontier_policy
 from solvers.graph.dynamic.levels import move_levels
 from solvers.graph.dynamic.policy import state_profile
@@ -120,6 +121,26 @@ def test_targets_the_quick_test_rules_out_are_ruled_out_by_the_search(G, alpha, 
             if impossible(lv, t, budget, strict):
                 found, _ = _decide(lv, t, budget, strict, float("inf"), CutPool(g))
                 assert found is None, state_profile(t, g.n)
+
+
+@pytest.mark.parametrize("G", [nx.cycle_graph(4), nx.cycle_graph(5), nx.path_graph(4)], ids=["C4", "C5", "P4"])
+@pytest.mark.parametrize("alpha, budget", [(Fraction(1, 2), 1), (Fraction(3, 10), 1), (Fraction(1, 2), 2)])
+def test_targets_outpriced_by_a_rival_are_ruled_out_by_the_search(G, alpha, budget):
+    """Every target whose least attacked tree outweighs a rival's ceiling has an infeasible
+    master (no policy found by the cuts); the cycles at α = 1/2 with one adversary have such
+    targets (4 of the 4-ring's 6 that the first quick test leaves)."""
+    g = parse_graph(G)
+    lv = move_levels(g, alpha)
+    ceilings = rival_ceilings(lv, budget)
+    ruled = 0
+    for strict in (False, True):
+        for t in range(1 << g.n):
+            if outpriced(lv, t, ceilings, strict):
+                ruled += 1
+                found, _ = _decide(lv, t, budget, strict, float("inf"), CutPool(g))
+                assert found is None, state_profile(t, g.n)
+    if G.number_of_edges() == G.number_of_nodes() and (alpha, budget) == (Fraction(1, 2), 1):
+        assert ruled > 0
 
 
 def _random_policy(rng, levels, t: int, budget: int) -> np.ndarray:
