@@ -77,8 +77,7 @@ class Master:
         self.size, self.n = levels.zero.shape
         self.E = E = self.size * self.n
         self.h = h = highspy.Highs()
-        options = (("output_flag", False), ("threads", 1), ("mip_max_improving_sols", 1))
-        for key, val in options + (("objective_bound", 1e-6 - threshold),):
+        for key, val in (("output_flag", False), ("threads", 1), ("mip_max_improving_sols", 1)):
             h.setOptionValue(key, val)
         self.up = (levels.plus - levels.zero).ravel().astype(float)
         self.down = (levels.zero - levels.minus).ravel().astype(float)
