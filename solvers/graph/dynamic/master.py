@@ -20,14 +20,11 @@ C = Σ r⁰ x − (r⁰ − r⁻) zm.
   m_s ≤ w_e for e ∈ A_s.  T' is one such choice: the cut covers it and every tree that
   swaps moves along the ranking — the defended move of T' and its alternatives at once.
 
-λ is at least the threshold (0, or 1 for ``strict``).  t can be made stochastically stable
-(uniquely) by a policy satisfying the cuts iff the master is feasible; with only some of
-the trees into other states as cuts, and some of the sets S, the master is a relaxation,
-so infeasibility proves that no policy makes t stable; the search checks a feasible
-candidate exactly.  HiGHS maximizes λ (up to ``LAMBDA_CAP``) and stops at its first
-solution: the objective steers its search to candidates with a margin over the rivals
-known, which took single masters 1.4–7× faster than the pure feasibility problem (the
-7-path, the 8-ring and the 8-path at α = 1/2, bench/RESULTS.md).
+λ is fixed at the threshold (0, or 1 for ``strict``): the master is a feasibility problem.
+t can be made stochastically stable (uniquely) by a policy satisfying the cuts iff the
+master is feasible; with only some of the trees into other states as cuts, and some of
+the sets S, the master is a relaxation, so infeasibility proves that no policy makes t
+stable; the search checks a feasible candidate exactly.
 """
 
 from __future__ import annotations
@@ -39,10 +36,9 @@ from ...highs_banner import silence_highs_banner
 from ...highs_run import run_highs
 from .levels import Levels
 
-__all__ = ["LAMBDA_CAP", "Master", "cut_values", "ranked_moves"]
+__all__ = ["Master", "cut_values", "ranked_moves"]
 
 _INF = highspy.kHighsInf
-LAMBDA_CAP = 1e4
 
 
 def ranked_moves(succ: np.ndarray) -> np.ndarray:
@@ -77,7 +73,7 @@ class Master:
         self.size, self.n = levels.zero.shape
         self.E = E = self.size * self.n
         self.h = h = highspy.Highs()
-        for key, val in (("output_flag", False), ("threads", 1), ("mip_max_improving_sols", 1)):
+        for key, val in (("output_flag", False), ("threads", 1), ("mip_rel_gap", 0.0), ("mip_abs_gap", 0.5)):
             h.setOptionValue(key, val)
         self.up = (levels.plus - levels.zero).ravel().astype(float)
         self.down = (levels.zero - levels.minus).ravel().astype(float)
@@ -87,10 +83,9 @@ class Master:
         self.out_t = out_t
         hi = np.concatenate([self.up > 0, (self.down > 0) & ~out_t, ~out_t, [True]]).astype(float)
         lo = np.zeros(hi.size)
-        lo[-1], hi[-1] = float(threshold), max(LAMBDA_CAP, float(threshold))
+        lo[-1] = hi[-1] = float(threshold)
         self.cols = hi.size
         h.addVars(self.cols, lo, hi)
-        h.changeColCost(self.cols - 1, -1.0)  # maximize λ
         ints = np.arange(3 * E, dtype=np.int32)
         h.changeColsIntegrality(ints.size, ints, np.array([highspy.HighsVarType.kInteger] * ints.size))
         self.subtours: set[bytes] = set()
@@ -183,8 +178,6 @@ class Master:
         (−1 at t), C) of the current master."""
         run_highs(self.h, time_limit)
         status = self.h.getModelStatus().name
-        if status == "kSolutionLimit":  # the first solution: a candidate
-            status = "kOptimal"
         if status != "kOptimal":
             return status, None, None, None, float("nan")
         col = np.asarray(self.h.getSolution().col_value)
