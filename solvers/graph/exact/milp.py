@@ -33,8 +33,10 @@ __all__ = ["GraphSolution", "MILP_PROGRESS", "solve_graph"]
 
 _OPTIONS = {"output_flag": False, "threads": 1, "mip_rel_gap": 0.0, "mip_abs_gap": 0.5, "random_seed": 0}
 PRESOLVE_MAX_ROWS = 30_000
-"""Larger models run without HiGHS's presolve: it does not watch the time limit (on a
-10⁴-agent tree's 1.3·10⁵ rows it took 11 s of a 7 s limit)."""
+"""Larger models run without HiGHS's presolve and without its symmetry detection: neither
+watches the time limit (on a 10⁴-agent tree's 1.3·10⁵ rows presolve took 11 s of a 7 s
+limit; on a path of 10⁴ agents with a leaf, 1.2·10⁵ rows, symmetry detection took 40 s of
+a 4 s limit, before any simplex iteration)."""
 
 
 @dataclass(frozen=True)
@@ -60,6 +62,7 @@ def _highs(model, time_limit: float, warm: GraphAttack | None):
     h.setOptionValue("time_limit", max(float(time_limit), 1e-3))
     if len(b.rows) > PRESOLVE_MAX_ROWS:
         h.setOptionValue("presolve", "off")
+        h.setOptionValue("mip_detect_symmetry", False)
     h.addVars(b.size, lb, ub)
     ints = np.flatnonzero(integer).astype(np.int32)
     h.changeColsIntegrality(ints.size, ints, np.array([highspy.HighsVarType.kInteger] * ints.size))

@@ -157,3 +157,17 @@ def test_a_large_model_keeps_a_short_time_limit():
         time.perf_counter() - start < 2 * 2.0 + 2.0
     )  # the limit holds (it took 7 s before), with room for a busy machine
     assert sol.certificate.status in (Status.TIME_LIMIT, Status.OPTIMAL)
+
+
+def test_a_large_model_keeps_its_time_limit():
+    """A path of 10⁴ agents with a leaf (1.2·10⁵ rows): HiGHS's symmetry detection ignored the
+    time limit (46 s of a 6 s limit, before any simplex iteration); without it on large
+    models the solve ends within 1.1 × limit + 2 s."""
+    from solvers.graph.exact.milp import solve_graph
+
+    tree = nx.path_graph(10_000)
+    tree.add_edge(5000, 10_000)
+    start = time.perf_counter()
+    sol = solve_graph(parse_graph(tree), Fraction(3, 10), 6000, "adversary", time_limit=6)
+    assert time.perf_counter() - start <= 1.1 * 6 + 2
+    assert sol.certificate.status in (Status.TIME_LIMIT, Status.OPTIMAL)
