@@ -13,8 +13,9 @@ an x agent needs (2q+p)·X_i ≥ q·R_i + 1 − (q+p)s·[defended], a y agent
 (2q+p)·Y_i ≥ (q+p)·R_i + 1 − q·s·[defended].  The welfare counts every x–x edge from both
 ends and every y–y edge too: W = Σ_{i at x} (q+p)X_i/2 + Σ_{i at y} q·Y_i/2.  So W is at
 least Σ_i c_i, c_i the least of i's two terms at their least weights, and the adversary's
-B defenders lower it at most by the B largest gains c_i(undefended) − c_i(defended).  The
-bound is that sum over the welfare of all-x, (q+p)Σ r_e: exact, in O(|E| + n log n).
+B defenders lower it at most by the B largest gains c_i(undefended) − c_i(defended) (an
+agent that holds no action undefended, one alone, takes a defender first).  The bound is
+that sum over the welfare of all-x, (q+p)Σ r_e: exact, in O(|E| + n log n).
 
 A state that no policy holds alone has no such placement, so the bound is at most the
 welfare of the first target the search's quick test leaves (:func:`.search.impossible`),
@@ -42,24 +43,28 @@ def _least_weight(need: np.ndarray, cap: np.ndarray, width: int) -> np.ndarray:
 
 
 def _cheapest(q: int, p: int, total: np.ndarray, x_need: np.ndarray, y_need: np.ndarray) -> np.ndarray:
-    """2·c_i: the least of (q+p)·X_i and q·Y_i over the actions an agent can hold."""
+    """2·c_i: the least of (q+p)·X_i and q·Y_i over the actions an agent can hold (−1: neither)."""
     width = 2 * q + p
     x_least, y_least = _least_weight(x_need, total, width), _least_weight(y_need, total, width)
-    big = np.iinfo(np.int64).max // 4
-    x_term = np.where(x_least >= 0, (q + p) * x_least, big)
-    y_term = np.where(y_least >= 0, q * y_least, big)
-    return np.minimum(x_term, y_term)
+    x_term = np.where(x_least >= 0, (q + p) * x_least, -1)
+    y_term = np.where(y_least >= 0, q * y_least, -1)
+    return np.where((x_term >= 0) & (y_term >= 0), np.minimum(x_term, y_term), np.maximum(x_term, y_term))
 
 
 def held_bound(graph: Graph, alpha: Fraction, budget: int) -> Fraction:
-    """The module docstring's bound: a lower bound on η_DI under ``ties="strict"``."""
+    """The module docstring's bound: a lower bound on η_DI under ``ties="strict"``.  An agent
+    that holds neither action undefended (one without neighbours) takes a defender first;
+    when the budget cannot hold every agent, no state is stable alone and the bound is 1
+    (the product counts ``strict`` with no state stable alone as η = 1)."""
     p, q, s = alpha.numerator, alpha.denominator, graph.weight_scale
     total = graph.weighted_degrees.astype(np.int64)
     free = _cheapest(q, p, total, q * total + 1, (q + p) * total + 1)
     held = _cheapest(q, p, total, q * total + 1 - (q + p) * s, (q + p) * total + 1 - q * s)
-    gains = np.sort(free - np.minimum(held, free))[::-1]
-    twice = int(free.sum()) - int(gains[: max(budget, 0)].sum())
+    forced = free < 0
     all_x = (q + p) * int(graph.edge_weights.sum())
-    if all_x == 0:
+    if (held < 0).any() or int(forced.sum()) > budget or all_x == 0:
         return Fraction(1)
+    gains = np.sort((free - np.minimum(held, free))[~forced])[::-1]
+    spare = budget - int(forced.sum())
+    twice = int(held[forced].sum()) + int(free[~forced].sum()) - int(gains[:spare].sum())
     return min(Fraction(max(twice, 0), 2 * all_x), Fraction(1))

@@ -64,3 +64,15 @@ def test_more_defenders_never_raise_the_bound():
     graph = parse_graph(nx.barabasi_albert_graph(300, 2, seed=5))
     values = [held_bound(graph, Fraction(3, 10), b) for b in range(0, 301, 25)]
     assert all(a >= b for a, b in zip(values, values[1:])) and values[-1] >= 0
+
+
+@pytest.mark.parametrize("budget", range(0, 5))
+def test_agents_alone_take_a_defender_first(budget):
+    """Two agents alone beside an edge: each needs a defender to be held; with fewer than two
+    no state is stable alone (the bound is 1, as the product counts it), else the bound is
+    at most the quick test's, state by state."""
+    G = nx.Graph([(0, 1)])
+    G.add_nodes_from([2, 3])
+    graph = parse_graph(G)
+    bound = held_bound(graph, Fraction(3, 10), budget)
+    assert bound == 1 if budget < 2 else bound <= _held_targets(graph, Fraction(3, 10), budget)
