@@ -15,6 +15,7 @@ from app.main import create_app
 # Small limits keep every generated request quick: long work is refused up front with 422
 # (estimates; a simulation projected past the limit stops within its first twentieth);
 # they are service settings, not schema changes.
+STORE = tempfile.TemporaryDirectory(prefix="advcoord-st-")  # removed with the module's cluster
 APP = create_app(
     Settings(
         workers=2,
@@ -24,7 +25,7 @@ APP = create_app(
         max_profile_n=2000,
         queue_length=8,
         queue_wait_s=10,
-        job_store=str(Path(tempfile.mkdtemp(prefix="advcoord-st-")) / "jobs.sqlite3"),
+        job_store=str(Path(STORE.name) / "jobs.sqlite3"),
     )
 )
 CONFIG = SchemathesisConfig.from_path(str(Path(__file__).resolve().parents[2] / "schemathesis.toml"))
@@ -38,6 +39,7 @@ def _stop_job_cluster():
     runner = getattr(APP.state, "runner", None)
     if runner is not None:
         runner.close()
+    STORE.cleanup()
 
 
 @pytest.fixture(scope="module", autouse=True)

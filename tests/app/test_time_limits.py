@@ -6,9 +6,6 @@ is killed at the limit (504).  Nothing here measures speed: the limit is the ser
 setting and the problems are larger than any machine solves in it.
 """
 
-import tempfile
-from pathlib import Path
-
 import pytest
 
 from app.config import Settings
@@ -23,15 +20,15 @@ SETTINGS = Settings(
     cache_size=0,
     queue_length=4,
     queue_wait_s=30,
-    job_store=str(Path(tempfile.mkdtemp(prefix="advcoord-limits-")) / "jobs.sqlite3"),
 )
 # sparse enough to be hard for the MILP, too cyclic for the tree DP
 HARD = {"family": "erdos-renyi", "n": 120, "p": 0.04, "seed": 3}
 
 
 @pytest.fixture(scope="module")
-def client():
-    with started(create_app(SETTINGS)) as c:
+def client(tmp_path_factory):
+    store = str(tmp_path_factory.mktemp("limits") / "jobs.sqlite3")
+    with started(create_app(SETTINGS.model_copy(update={"job_store": store}))) as c:
         yield c
 
 

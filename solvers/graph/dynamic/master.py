@@ -19,6 +19,11 @@ C = Σ r⁰ x − (r⁰ − r⁻) zm.
   with A_s the moves of s into earlier states, written with a column m_s per state:
   m_s ≤ w_e for e ∈ A_s.  T' is one such choice: the cut covers it and every tree that
   swaps moves along the ranking — the defended move of T' and its alternatives at once.
+  Each m_s is bounded by c_s of :func:`move_caps` (no policy of budget B lifts the min
+  past it); a move whose w_e cannot fall below c_s gets no row, a state with no such move
+  enters as the constant c_s, and each row is written with its levels cut at c_s
+  (m_s ≤ min(r⁰, c_s) + … : the same integer points, a tighter LP).  On the benchmark's
+  8-agent graphs that leaves 8–23 % of the rows.
 
 λ is fixed at the threshold (0, or 1 for ``strict``): the master is a feasibility problem.
 t can be made stochastically stable (uniquely) by a policy satisfying the cuts iff the
@@ -36,9 +41,23 @@ from ...highs_banner import silence_highs_banner
 from ...highs_run import run_highs
 from .levels import Levels
 
-__all__ = ["Master", "cut_values", "ranked_moves"]
+__all__ = ["Master", "cut_values", "move_caps", "ranked_moves"]
 
 _INF = highspy.kHighsInf
+# Most masters are infeasible, and a proof is what is asked: HiGHS's primal heuristics
+# only cost time there (bench/RESULTS.md, ninth session: the 7-path 48 s → 27 s).
+_HEURISTICS_OFF = tuple(
+    (f"mip_heuristic_run_{name}", False)
+    for name in ("feasibility_jump", "rins", "rens", "root_reduced_cost", "zi_round", "shifting")
+)
+_OPTIONS = (
+    ("output_flag", False),
+    ("threads", 1),
+    ("mip_rel_gap", 0.0),
+    ("mip_abs_gap", 0.5),
+    ("mip_heuristic_effort", 0.0),
+    *_HEURISTICS_OFF,
+)
 
 
 def ranked_moves(succ: np.ndarray) -> np.ndarray:
@@ -64,6 +83,19 @@ def cut_values(allowed: np.ndarray, res: np.ndarray) -> np.ndarray:
     return np.where(allowed.any(axis=2), least, 0).sum(axis=1)
 
 
+def move_caps(plus: np.ndarray, zero: np.ndarray, allowed: np.ndarray, budget: int) -> np.ndarray:
+    """An upper bound on min_{e ∈ A_s} w_e per row of ``allowed`` (r⁺, r⁰ of the same
+    states) that every policy of budget B keeps: each w_e ≤ r⁺_e, and of any B + 1 moves
+    of s one is not defended (w_e ≤ r⁰_e), so the min is at most the (B + 1)-th least r⁰
+    of A_s.  A move whose w_e cannot fall below the bound never decides the min."""
+    big = np.iinfo(np.int64).max
+    cap = np.where(allowed, plus, big).min(axis=1)
+    if budget < allowed.shape[1]:
+        kth = np.sort(np.where(allowed, zero, big), axis=1)[:, budget]
+        cap = np.minimum(cap, kth)
+    return cap
+
+
 class Master:
     """The MILP of the module docstring for target ``t``, kept across cut rounds."""
 
@@ -73,7 +105,7 @@ class Master:
         self.size, self.n = levels.zero.shape
         self.E = E = self.size * self.n
         self.h = h = highspy.Highs()
-        for key, val in (("output_flag", False), ("threads", 1), ("mip_rel_gap", 0.0), ("mip_abs_gap", 0.5)):
+        for key, val in _OPTIONS:
             h.setOptionValue(key, val)
         self.up = (levels.plus - levels.zero).ravel().astype(float)
         self.down = (levels.zero - levels.minus).ravel().astype(float)
@@ -89,7 +121,7 @@ class Master:
         ints = np.arange(3 * E, dtype=np.int32)
         h.changeColsIntegrality(ints.size, ints, np.array([highspy.HighsVarType.kInteger] * ints.size))
         self.subtours: set[bytes] = set()
-        self.flow = False
+        self.flow, self.budget = False, budget
         self._policy_rows(budget)
         self._tree_rows()
 
@@ -154,24 +186,47 @@ class Master:
         self._rows([1.0], [_INF], [(2 * self.E + leave, np.ones(leave.size))])
         return True
 
-    def add_cut(self, allowed: np.ndarray) -> None:
-        """Σ_s m_s − C ≥ λ, m_s ≤ w_e for e ∈ A_s (``allowed``, from :func:`ranked_moves`):
-        the module docstring's cut."""
+    def add_cuts(self, cuts: list[np.ndarray]) -> None:
+        """Σ_s m_s − C ≥ λ, m_s ≤ w_e for e ∈ A_s (each of ``cuts``, from
+        :func:`ranked_moves`): the module docstring's cut, with each m_s bounded by
+        :func:`move_caps` and only the rows of the moves that can fall below that bound.
+        All in one call to HiGHS (each call costs about the model's size)."""
+        m0, caps, lower, upper = self.h.getNumCol(), list[np.ndarray](), list[float](), list[float]()
+        rows = list[tuple[np.ndarray, np.ndarray]]()
+        for allowed in cuts:
+            cap, rows_lo, rows_up, cut_rows = self._cut(allowed, m0 + sum(c.size for c in caps))
+            caps.append(cap)
+            lower += rows_lo
+            upper += rows_up
+            rows += cut_rows
+        if rows:
+            cap = np.concatenate(caps).astype(float)
+            self.h.addVars(cap.size, np.zeros(cap.size), cap)
+            self._rows(lower, upper, rows)
+
+    def _cut(self, allowed: np.ndarray, m0: int):
+        """(the bounds of the cut's m columns, numbered from ``m0``, and its rows)."""
         n, E = self.n, self.E
         states = np.flatnonzero(allowed.any(axis=1))
-        m0 = self.h.getNumCol()
-        self.h.addVars(states.size, np.zeros(states.size), np.full(states.size, _INF))
-        k, i = np.nonzero(allowed[states])
-        e = states[k] * n + i
+        cap = move_caps(self.lv.plus[states], self.lv.zero[states], allowed[states], self.budget)
+        low = np.where(self.out_t.reshape(self.size, n), self.lv.zero, self.lv.minus)[states]
+        free = allowed[states] & (low < cap[:, None])
+        held = free.any(axis=1)  # a state without such a move has m_s = its bound: a constant
+        k, i = np.nonzero(free[held])
+        e = states[held][k] * n + i
+        bound = cap[held][k].astype(float)  # the row at each level, no higher than the bound
+        top = np.minimum(self.zero[e], bound)
+        up, down = np.minimum(self.zero[e] + self.up[e], bound) - top, top - (self.zero[e] - self.down[e])
         rows = [
-            (np.array([m0 + kk, ee, E + ee]), np.array([1.0, -self.up[ee], self.down[ee] * (not self.out_t[ee])]))
-            for kk, ee in zip(k, e)
+            (np.array([m0 + kk, ee, E + ee]), np.array([1.0, -u, d * (not self.out_t[ee])]))
+            for kk, ee, u, d in zip(k, e, up, down)
         ]
-        self._rows(np.full(e.size, -_INF), self.zero[e], rows)
-        index = np.concatenate([m0 + np.arange(states.size), np.arange(E, 3 * E), [self.cols - 1]])
-        value = np.concatenate([np.ones(states.size), self.down, -self.zero, [-1.0]])
+        index = np.concatenate([m0 + np.arange(int(held.sum())), np.arange(E, 3 * E), [self.cols - 1]])
+        value = np.concatenate([np.ones(int(held.sum())), self.down, -self.zero, [-1.0]])
         keep = value != 0
-        self._rows([0.0], [_INF], [(index[keep], value[keep])])
+        rows.append((index[keep], value[keep]))
+        lower = [-_INF] * e.size + [-float(cap[~held].sum())]
+        return cap[held], lower, list(top) + [_INF], rows
 
     def solve(self, time_limit: float):
         """(status name, defend, attack (bool (2ⁿ, n)), successor per state in the tree

@@ -195,9 +195,8 @@ def _decide(levels: Levels, t: int, budget: int, strict: bool, deadline: float, 
                         ]
         if not known:
             raise RuntimeError("DI search: a candidate failed its exact check but gave no new cut")
-        for j in known:
-            master.add_cut(pool.allowed[j])
-            used.add(j)
+        master.add_cuts([pool.allowed[j] for j in known])
+        used.update(known)
         if time.perf_counter() > deadline:
             return False, rounds
 
