@@ -26,6 +26,7 @@ from scipy.sparse import csr_array
 from scipy.sparse.csgraph import connected_components, dijkstra
 
 __all__ = [
+    "class_weights",
     "StochasticPotentials",
     "recurrent_classes",
     "class_distances",
@@ -78,6 +79,13 @@ def class_distances(res: np.ndarray, classes: list[np.ndarray]) -> list[list[int
     graph = csr_array(((res.ravel() * (size + 1) + 1).astype(np.float64), (src, dst)), shape=(size, size))
     dist = dijkstra(graph, directed=True, indices=[int(c[0]) for c in classes])
     return [[int(min(row[c])) // (size + 1) for c in classes] for row in dist]
+
+
+def class_weights(res: np.ndarray, classes: list[np.ndarray]) -> list[list[int | None]]:
+    """The class distances as arc weights for :func:`min_arborescence` (no arc a → a)."""
+    dist = class_distances(res, classes)
+    k = len(classes)
+    return [[None if a == b else dist[a][b] for b in range(k)] for a in range(k)]
 
 
 def min_arborescence(w: list[list[int | None]], root: int) -> int:
@@ -150,8 +158,7 @@ def potentials(res: np.ndarray, max_classes: int | None = None) -> StochasticPot
     k = len(classes)
     if k == 1:
         return StochasticPotentials(tuple(classes), (0,), (0,))
-    dist = class_distances(res, classes)
-    weights: list[list[int | None]] = [[None if a == b else dist[a][b] for b in range(k)] for a in range(k)]
+    weights = class_weights(res, classes)
     pot = [min_arborescence(weights, r) for r in range(k)]
     least = min(pot)
     return StochasticPotentials(tuple(classes), tuple(pot), tuple(c for c in range(k) if pot[c] == least))

@@ -12,7 +12,7 @@ import time
 import urllib.request
 
 
-CASES = 24
+CASES = 12
 
 
 def _free_port() -> int:

@@ -21,27 +21,33 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...resistance_trees import class_distances, min_arborescence, recurrent_classes
+from ...resistance_trees import class_weights, min_arborescence, recurrent_classes
 from .levels import Levels
 
-__all__ = ["outpriced", "rival_ceilings", "tree_floor"]
+__all__ = ["move_caps", "outpriced", "rival_ceilings", "tree_floor"]
+
+
+def move_caps(plus: np.ndarray, zero: np.ndarray, allowed: np.ndarray, budget: int) -> np.ndarray:
+    """An upper bound on min_{e ∈ A_s} w_e per row of ``allowed`` (r⁺, r⁰ of the same
+    states) that every policy of budget B keeps: each w_e ≤ r⁺_e, and of any B + 1 moves
+    of s one is not defended (w_e ≤ r⁰_e), so the min is at most the (B + 1)-th least r⁰
+    of A_s.  A move whose w_e cannot fall below the bound never decides the min."""
+    big = np.iinfo(np.int64).max
+    cap = np.where(allowed, plus, big).min(axis=1)
+    if budget < allowed.shape[1]:
+        kth = np.sort(np.where(allowed, zero, big), axis=1)[:, budget]
+        cap = np.minimum(cap, kth)
+    return cap
 
 
 def rival_ceilings(levels: Levels, budget: int) -> np.ndarray:
     """U(u) for every state u (int64, 2ⁿ): the module docstring's ceiling."""
     size, n = levels.zero.shape
     codes = np.arange(size)
-    big = np.iinfo(np.int64).max // 4
     out = np.empty(size, np.int64)
     for u in range(size):
         differ = ((codes[:, None] ^ u) >> np.arange(n)) & 1 == 1  # A_s, (2ⁿ, n)
-        plus = np.where(differ, levels.plus, big).min(axis=1)
-        zero = np.sort(np.where(differ, levels.zero, big), axis=1)
-        count = differ.sum(axis=1)
-        least = plus.copy()
-        wide = count > budget
-        if budget < n:
-            least[wide] = np.minimum(plus[wide], zero[wide, budget])
+        least = move_caps(levels.plus, levels.zero, differ, budget)
         least[u] = 0
         out[u] = int(least.sum())
     return out
@@ -55,10 +61,7 @@ def tree_floor(levels: Levels, t: int) -> int:
     root = next(k for k, c in enumerate(classes) if t in c)
     if len(classes) == 1:
         return 0
-    dist = class_distances(res, classes)
-    k = len(classes)
-    weights: list[list[int | None]] = [[None if a == b else dist[a][b] for b in range(k)] for a in range(k)]
-    return min_arborescence(weights, root)
+    return min_arborescence(class_weights(res, classes), root)
 
 
 def outpriced(levels: Levels, t: int, ceilings: np.ndarray, strict: bool) -> bool:

@@ -42,9 +42,12 @@ def _least_weight(need: np.ndarray, cap: np.ndarray, width: int) -> np.ndarray:
     return np.where(least <= cap, least, -1)
 
 
-def _cheapest(q: int, p: int, total: np.ndarray, x_need: np.ndarray, y_need: np.ndarray) -> np.ndarray:
-    """2·c_i: the least of (q+p)·X_i and q·Y_i over the actions an agent can hold (−1: neither)."""
+def _cheapest(q: int, p: int, s: int, total: np.ndarray, defended: bool) -> np.ndarray:
+    """2·c_i: the least of (q+p)·X_i and q·Y_i over the actions an agent can hold, by
+    itself or ``defended`` (−1: neither)."""
     width = 2 * q + p
+    x_need = q * total + 1 - ((q + p) * s if defended else 0)
+    y_need = (q + p) * total + 1 - (q * s if defended else 0)
     x_least, y_least = _least_weight(x_need, total, width), _least_weight(y_need, total, width)
     x_term = np.where(x_least >= 0, (q + p) * x_least, -1)
     y_term = np.where(y_least >= 0, q * y_least, -1)
@@ -58,8 +61,7 @@ def held_bound(graph: Graph, alpha: Fraction, budget: int) -> Fraction:
     (the product counts ``strict`` with no state stable alone as η = 1)."""
     p, q, s = alpha.numerator, alpha.denominator, graph.weight_scale
     total = graph.weighted_degrees.astype(np.int64)
-    free = _cheapest(q, p, total, q * total + 1, (q + p) * total + 1)
-    held = _cheapest(q, p, total, q * total + 1 - (q + p) * s, (q + p) * total + 1 - q * s)
+    free, held = _cheapest(q, p, s, total, defended=False), _cheapest(q, p, s, total, defended=True)
     forced = free < 0
     all_x = (q + p) * int(graph.edge_weights.sum())
     if (held < 0).any() or int(forced.sum()) > budget or all_x == 0:

@@ -39,9 +39,10 @@ import numpy as np
 
 from ...highs_banner import silence_highs_banner
 from ...highs_run import run_highs
+from .bounds import move_caps
 from .levels import Levels
 
-__all__ = ["Master", "cut_values", "move_caps", "ranked_moves"]
+__all__ = ["Master", "cut_values", "ranked_moves"]
 
 _INF = highspy.kHighsInf
 # Most masters are infeasible, and a proof is what is asked: HiGHS's primal heuristics
@@ -81,19 +82,6 @@ def cut_values(allowed: np.ndarray, res: np.ndarray) -> np.ndarray:
     the least weight of the trees the cut stands for."""
     least = np.where(allowed, res[None], np.iinfo(np.int64).max).min(axis=2)
     return np.where(allowed.any(axis=2), least, 0).sum(axis=1)
-
-
-def move_caps(plus: np.ndarray, zero: np.ndarray, allowed: np.ndarray, budget: int) -> np.ndarray:
-    """An upper bound on min_{e ∈ A_s} w_e per row of ``allowed`` (r⁺, r⁰ of the same
-    states) that every policy of budget B keeps: each w_e ≤ r⁺_e, and of any B + 1 moves
-    of s one is not defended (w_e ≤ r⁰_e), so the min is at most the (B + 1)-th least r⁰
-    of A_s.  A move whose w_e cannot fall below the bound never decides the min."""
-    big = np.iinfo(np.int64).max
-    cap = np.where(allowed, plus, big).min(axis=1)
-    if budget < allowed.shape[1]:
-        kth = np.sort(np.where(allowed, zero, big), axis=1)[:, budget]
-        cap = np.minimum(cap, kth)
-    return cap
 
 
 class Master:

@@ -25,19 +25,26 @@ def scaled_potentials(graph, alpha: Fraction, sx, sy, P=None):
 
 
 def placement_values(graph, alpha: Fraction):
-    """For every placement (x/y/none per agent): (size, least η over maximizers, unique?)."""
+    """For every placement (x/y/none per agent, in ``itertools.product`` order): (size,
+    least η over maximizers, unique?).  All placements at once, in blocks: φ is the welfare
+    plus each placement's bonus, a matrix product."""
+    p, q, s = alpha.numerator, alpha.denominator, graph.weight_scale
     P = profiles(graph.n)
+    _, welfare = scaled_potentials(graph, alpha, np.zeros(graph.n, np.int64), np.zeros(graph.n, np.int64), P)
+    assign = np.array(list(itertools.product((0, 1, 2), repeat=graph.n)), dtype=np.int64).reshape(-1, graph.n)
+    scale = (1 + alpha) * graph.total_weight * alpha.denominator * graph.weight_scale
+    least_of: dict[int, Fraction] = {}
     out = []
-    for assign in itertools.product((0, 1, 2), repeat=graph.n):  # 0 none, 1 x-adversary, 2 y-adversary
-        sx = np.array([a == 1 for a in assign], dtype=np.int64)
-        sy = np.array([a == 2 for a in assign], dtype=np.int64)
-        phi, welfare = scaled_potentials(graph, alpha, sx, sy, P)
-        best = phi.max()
-        top = np.flatnonzero(phi == best)
-        least = Fraction(int(welfare[top].min()), alpha.denominator * graph.weight_scale) / (
-            (1 + alpha) * graph.total_weight
-        )
-        out.append((int(sx.sum() + sy.sum()), least, top.size == 1))
+    for lo in range(0, assign.shape[0], 2048):
+        block = assign[lo : lo + 2048]
+        sx, sy = (block == 1).astype(np.int64), (block == 2).astype(np.int64)
+        phi = welfare[:, None] + s * ((q + p) * (P @ sx.T) + q * ((1 - P) @ sy.T))
+        top = phi == phi.max(axis=0)
+        least = np.where(top, welfare[:, None], np.iinfo(np.int64).max).min(axis=0)
+        for size, w, count in zip((block > 0).sum(axis=1), least, top.sum(axis=0)):
+            if int(w) not in least_of:
+                least_of[int(w)] = Fraction(int(w)) / scale
+            out.append((int(size), least_of[int(w)], int(count) == 1))
     return out
 
 

@@ -7,7 +7,8 @@ import pytest
 
 from solvers.graph.dynamic.cuts import least_tree
 from solvers.graph.dynamic.levels import move_levels
-from solvers.graph.dynamic.master import move_caps, ranked_moves
+from solvers.graph.dynamic.bounds import move_caps
+from solvers.graph.dynamic.master import ranked_moves
 from solvers.resistance_trees import recurrent_classes
 
 from .graphs import random_graph

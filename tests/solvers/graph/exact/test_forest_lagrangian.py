@@ -125,7 +125,7 @@ def test_a_long_path_with_a_leaf_gets_a_tight_proven_interval():
     the product's interval starts at the Lagrangian bound."""
     tree = nx.path_graph(10_000)
     tree.add_edge(5000, 10_000)
-    wc = worst_case("SI", alpha="3/10", gamma="3/5", graph=tree, time_limit=30)
+    wc = worst_case("SI", alpha="3/10", gamma="3/5", graph=tree, time_limit=10)
     assert Fraction(3, 5) < wc.lower_bound <= wc.efficiency
     assert "Lagrangian" in wc.certificate.message
 
