@@ -69,13 +69,15 @@ def protection_values(graph, alpha: Fraction, budget: int, ties: str) -> list[Fr
             sites.append(sum(1 << i for i, a in enumerate(assign) if a))
             etas.append(least if ties == "adversary" or unique else Fraction(1))
     masks = np.array(sites)
-    order = np.argsort(np.array([float(e) for e in etas]), kind="stable")
+    values = sorted(set(etas))
+    rank = np.array([values.index(e) for e in etas])
+    sets = np.arange(1 << n)
+    avoid = (masks[None, :] & sets[:, None]) == 0  # the empty placement always avoids P
+    least = np.where(avoid, rank[None, :], len(values)).min(axis=1)
     best = [Fraction(-1)] * (n + 1)
     for pm in range(1 << n):
-        hit = [i for i in order if not masks[i] & pm]
-        value = min(etas[i] for i in hit)  # the empty placement always avoids P
         size = bin(pm).count("1")
-        best[size] = max(best[size], value)
+        best[size] = max(best[size], values[int(least[pm])])
     for k in range(1, n + 1):  # |P| ≤ K
         best[k] = max(best[k], best[k - 1])
     return best
