@@ -26,10 +26,10 @@ from scipy.sparse import csr_array
 from scipy.sparse.csgraph import connected_components, dijkstra
 
 __all__ = [
-    "class_weights",
     "StochasticPotentials",
     "recurrent_classes",
     "class_distances",
+    "class_weights",
     "min_arborescence",
     "arborescence_edges",
     "potentials",

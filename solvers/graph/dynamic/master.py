@@ -46,7 +46,7 @@ __all__ = ["Master", "cut_values", "ranked_moves"]
 
 _INF = highspy.kHighsInf
 # Most masters are infeasible, and a proof is what is asked: HiGHS's primal heuristics
-# only cost time there (bench/RESULTS.md, ninth session: the 7-path 48 s → 27 s).
+# only cost time there (bench/RESULTS.md, ninth session: the 7-path 48 s → 25 s).
 _HEURISTICS_OFF = tuple(
     (f"mip_heuristic_run_{name}", False)
     for name in ("feasibility_jump", "rins", "rens", "root_reduced_cost", "zi_round", "shifting")
@@ -182,7 +182,8 @@ class Master:
         m0, caps, lower, upper = self.h.getNumCol(), list[np.ndarray](), list[float](), list[float]()
         rows = list[tuple[np.ndarray, np.ndarray]]()
         for allowed in cuts:
-            cap, rows_lo, rows_up, cut_rows = self._cut(allowed, m0 + sum(c.size for c in caps))
+            cap, rows_lo, rows_up, cut_rows = self._cut(allowed, m0)
+            m0 += cap.size
             caps.append(cap)
             lower += rows_lo
             upper += rows_up
@@ -199,22 +200,22 @@ class Master:
         cap = move_caps(self.lv.plus[states], self.lv.zero[states], allowed[states], self.budget)
         low = np.where(self.out_t.reshape(self.size, n), self.lv.zero, self.lv.minus)[states]
         free = allowed[states] & (low < cap[:, None])
-        held = free.any(axis=1)  # a state without such a move has m_s = its bound: a constant
-        k, i = np.nonzero(free[held])
-        e = states[held][k] * n + i
-        bound = cap[held][k].astype(float)  # the row at each level, no higher than the bound
+        has_rows = free.any(axis=1)  # a state without such a move has m_s = its bound: a constant
+        k, i = np.nonzero(free[has_rows])
+        e = states[has_rows][k] * n + i
+        bound = cap[has_rows][k].astype(float)  # the row at each level, no higher than the bound
         top = np.minimum(self.zero[e], bound)
         up, down = np.minimum(self.zero[e] + self.up[e], bound) - top, top - (self.zero[e] - self.down[e])
         rows = [
             (np.array([m0 + kk, ee, E + ee]), np.array([1.0, -u, d * (not self.out_t[ee])]))
             for kk, ee, u, d in zip(k, e, up, down)
         ]
-        index = np.concatenate([m0 + np.arange(int(held.sum())), np.arange(E, 3 * E), [self.cols - 1]])
-        value = np.concatenate([np.ones(int(held.sum())), self.down, -self.zero, [-1.0]])
+        index = np.concatenate([m0 + np.arange(int(has_rows.sum())), np.arange(E, 3 * E), [self.cols - 1]])
+        value = np.concatenate([np.ones(int(has_rows.sum())), self.down, -self.zero, [-1.0]])
         keep = value != 0
         rows.append((index[keep], value[keep]))
-        lower = [-_INF] * e.size + [-float(cap[~held].sum())]
-        return cap[held], lower, list(top) + [_INF], rows
+        lower = [-_INF] * e.size + [-float(cap[~has_rows].sum())]
+        return cap[has_rows], lower, list(top) + [_INF], rows
 
     def solve(self, time_limit: float):
         """(status name, defend, attack (bool (2ⁿ, n)), successor per state in the tree
