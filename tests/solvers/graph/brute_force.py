@@ -14,13 +14,16 @@ def profiles(n: int) -> np.ndarray:
 
 
 def scaled_potentials(graph, alpha: Fraction, sx, sy, P=None):
-    """q·s·φ(b;S) and q·s·(half-welfare) for every profile b (rows of P; s the weights' scale)."""
+    """q·s·φ(b;S) and q·s·(half-welfare) for every profile b (rows of P; s the weights' scale).
+    ``sx``, ``sy``: one placement (n,), or k of them as rows (k, n): then φ is (2ⁿ, k)."""
     p, q, s = alpha.numerator, alpha.denominator, graph.weight_scale
     P = profiles(graph.n) if P is None else P
+    sx, sy = np.asarray(sx), np.asarray(sy)
     r = graph.edge_weights
     bi, bj = P[:, graph.edges[:, 0]], P[:, graph.edges[:, 1]]
     welfare = (q + p) * ((bi & bj) @ r) + q * (((1 - bi) & (1 - bj)) @ r)
-    phi = welfare + s * ((q + p) * (P @ np.asarray(sx)) + q * ((1 - P) @ np.asarray(sy)))
+    bonus = s * ((q + p) * (P @ sx.T) + q * ((1 - P) @ sy.T))
+    phi = (welfare[:, None] if bonus.ndim == 2 else welfare) + bonus
     return phi, welfare
 
 
@@ -28,17 +31,14 @@ def placement_values(graph, alpha: Fraction):
     """For every placement (x/y/none per agent, in ``itertools.product`` order): (size,
     least η over maximizers, unique?).  All placements at once, in blocks: φ is the welfare
     plus each placement's bonus, a matrix product."""
-    p, q, s = alpha.numerator, alpha.denominator, graph.weight_scale
     P = profiles(graph.n)
-    _, welfare = scaled_potentials(graph, alpha, np.zeros(graph.n, np.int64), np.zeros(graph.n, np.int64), P)
     assign = np.array(list(itertools.product((0, 1, 2), repeat=graph.n)), dtype=np.int64).reshape(-1, graph.n)
     scale = (1 + alpha) * graph.total_weight * alpha.denominator * graph.weight_scale
     least_of: dict[int, Fraction] = {}
     out = []
     for lo in range(0, assign.shape[0], 2048):
         block = assign[lo : lo + 2048]
-        sx, sy = (block == 1).astype(np.int64), (block == 2).astype(np.int64)
-        phi = welfare[:, None] + s * ((q + p) * (P @ sx.T) + q * ((1 - P) @ sy.T))
+        phi, welfare = scaled_potentials(graph, alpha, (block == 1).astype(np.int64), (block == 2).astype(np.int64), P)
         top = phi == phi.max(axis=0)
         least = np.where(top, welfare[:, None], np.iinfo(np.int64).max).min(axis=0)
         for size, w, count in zip((block > 0).sum(axis=1), least, top.sum(axis=0)):
@@ -70,7 +70,8 @@ def protection_values(graph, alpha: Fraction, budget: int, ties: str) -> list[Fr
             etas.append(least if ties == "adversary" or unique else Fraction(1))
     masks = np.array(sites)
     values = sorted(set(etas))
-    rank = np.array([values.index(e) for e in etas])
+    rank_of = {e: i for i, e in enumerate(values)}
+    rank = np.array([rank_of[e] for e in etas])
     sets = np.arange(1 << n)
     avoid = (masks[None, :] & sets[:, None]) == 0  # the empty placement always avoids P
     least = np.where(avoid, rank[None, :], len(values)).min(axis=1)
