@@ -9,9 +9,8 @@ C = Σ r⁰ x − (r⁰ − r⁻) zm.
 
 - **Policy**: zp + x ≤ 1, zm ≤ x, Σ_{e out of s} (zp + zm) ≤ B in every state; no attack
   out of t (an exit of t only enters other roots' trees).
-- **Tree into t**: one x out of every state s ≠ t, none out of t, no two moves that undo
-  each other, and (added when a solution breaks them) x(δ⁺(S)) ≥ 1 for sets S ∌ t:
-  Edmonds' cut description of arborescences, whose LP is integral.
+- **Tree into t**: one x out of every state s ≠ t, none out of t, and the rows of
+  :mod:`.tree_rows` (no move undone, the sets S ∌ t left, the flow).
 - **Cuts** (added by the search), one per tree T' into another state u: rank the states
   by their depth in T' (then by code); any choice of one move per state s ≠ u into a
   state ranked before s is a tree into u (ranks fall along every path, so it ends at u),
@@ -41,6 +40,7 @@ from ...highs_banner import silence_highs_banner
 from ...highs_run import run_highs
 from .bounds import move_caps
 from .levels import Levels
+from .tree_rows import TreeRows
 
 __all__ = ["Master", "cut_values", "ranked_moves"]
 
@@ -84,12 +84,12 @@ def cut_values(allowed: np.ndarray, res: np.ndarray) -> np.ndarray:
     return np.where(allowed.any(axis=2), least, 0).sum(axis=1)
 
 
-class Master:
+class Master(TreeRows):
     """The MILP of the module docstring for target ``t``, kept across cut rounds."""
 
     def __init__(self, levels: Levels, t: int, budget: int, threshold: int):
         silence_highs_banner()
-        self.lv, self.t = levels, t
+        self.lv, self.t, self.threshold = levels, t, float(threshold)
         self.size, self.n = levels.zero.shape
         self.E = E = self.size * self.n
         self.h = h = highspy.Highs()
@@ -108,16 +108,9 @@ class Master:
         h.addVars(self.cols, lo, hi)
         ints = np.arange(3 * E, dtype=np.int32)
         h.changeColsIntegrality(ints.size, ints, np.array([highspy.HighsVarType.kInteger] * ints.size))
-        self.subtours: set[bytes] = set()
-        self.flow, self.budget = False, budget
+        self.X, self.budget = 2 * E, budget
         self._policy_rows(budget)
         self._tree_rows()
-
-    def _rows(self, lower, upper, rows: list[tuple[np.ndarray, np.ndarray]]) -> None:
-        starts = np.cumsum([0] + [len(c) for c, _ in rows[:-1]]).astype(np.int32)
-        index = np.concatenate([c for c, _ in rows]).astype(np.int32)
-        value = np.concatenate([v for _, v in rows]).astype(np.float64)
-        self.h.addRows(len(rows), np.asarray(lower, float), np.asarray(upper, float), index.size, starts, index, value)
 
     def _policy_rows(self, budget: int) -> None:
         E, n = self.E, self.n
@@ -131,48 +124,10 @@ class Master:
         self._rows(np.full(self.size, -_INF), np.full(self.size, float(budget)), rows)
 
     def _tree_rows(self) -> None:
-        n, X, t = self.n, 2 * self.E, self.t
+        n, X, t = self.n, self.X, self.t
         others = [s for s in range(self.size) if s != t]
         self._rows(np.ones(len(others)), np.ones(len(others)), [(X + s * n + np.arange(n), np.ones(n)) for s in others])
-        pairs = [
-            (np.array([X + s * n + i, X + (s ^ (1 << i)) * n + i]), np.ones(2))
-            for s in others
-            for i in range(n)
-            if s < s ^ (1 << i) != t
-        ]
-        self._rows(np.full(len(pairs), -_INF), np.ones(len(pairs)), pairs)
-
-    def add_flow(self) -> None:
-        """One unit of flow from every state s ≠ t to t along the x: g_e ≤ (2ⁿ − 1) x_e and
-        out − in = 1 at s.  With one x out of every state, x is then a tree into t: the
-        subtour sets all at once, for a target whose candidates keep breaking them."""
-        if self.flow:
-            return
-        self.flow = True
-        n, E, size, t = self.n, self.E, self.size, self.t
-        g0, cap = self.h.getNumCol(), float(size - 1)
-        self.h.addVars(E, np.zeros(E), np.where(self.out_t, 0.0, cap))
-        e = np.flatnonzero(~self.out_t)
-        rows = [(np.array([g0 + j, 2 * E + j]), np.array([1.0, -cap])) for j in e]
-        self._rows(np.full(e.size, -_INF), np.zeros(e.size), rows)
-        agents, rows = np.arange(n), []
-        for s in (s for s in range(size) if s != t):
-            into = (s ^ (1 << agents)) * n + agents
-            rows.append((np.concatenate([g0 + s * n + agents, g0 + into]), np.r_[np.ones(n), -np.ones(n)]))
-        self._rows(np.ones(len(rows)), np.ones(len(rows)), rows)
-
-    def add_subtour(self, states: np.ndarray) -> bool:
-        """x(δ⁺(S)) ≥ 1 for the set S of ``states`` (t ∉ S); False if it was there already."""
-        key = np.sort(states).tobytes()
-        if key in self.subtours:
-            return False
-        self.subtours.add(key)
-        n, member = self.n, np.zeros(self.size, bool)
-        member[states] = True
-        edges = (states[:, None] * n + np.arange(n)).ravel()
-        leave = edges[~member[(states[:, None] ^ (1 << np.arange(n))).ravel()]]
-        self._rows([1.0], [_INF], [(2 * self.E + leave, np.ones(leave.size))])
-        return True
+        self._init_tree()
 
     def add_cuts(self, cuts: list[np.ndarray]) -> None:
         """Σ_s m_s − C ≥ λ, m_s ≤ w_e for e ∈ A_s (each of ``cuts``, from
@@ -216,6 +171,26 @@ class Master:
         rows.append((index[keep], value[keep]))
         lower = [-_INF] * e.size + [-float(cap[~has_rows].sum())]
         return cap[has_rows], lower, list(top) + [_INF], rows
+
+    def add_paths(self, paths: list[list[int]]) -> None:
+        """The path cuts of :meth:`.options.OptionMaster.add_paths`: w(P) − Σ_{v ∈ P, v ≠ t} w_T(v) ≥ λ,
+        with w_e = r⁰ + (r⁺ − r⁰) zp − (r⁰ − r⁻) zm and w_T(v) = Σ_i r⁰ x − (r⁰ − r⁻) zm over v's moves."""
+        E, n, rows, lower = self.E, self.n, [], []
+        for path in paths:
+            coef: dict[int, float] = {}
+            const = 0.0
+            for a, b in zip(path[:-1], path[1:]):
+                e = a * n + int(a ^ b).bit_length() - 1
+                const += self.zero[e]
+                coef[e] = coef.get(e, 0.0) + self.up[e]
+                coef[E + e] = coef.get(E + e, 0.0) - self.down[e]
+                for f in range(b * n, (b + 1) * n):
+                    coef[2 * E + f] = coef.get(2 * E + f, 0.0) - self.zero[f]
+                    coef[E + f] = coef.get(E + f, 0.0) + self.down[f]
+            k = np.array([j for j, v in coef.items() if v], np.int64)
+            rows.append((k, np.array([coef[j] for j in k])))
+            lower.append(self.threshold - const)
+        self._rows(lower, [_INF] * len(rows), rows)
 
     def solve(self, time_limit: float):
         """(status name, defend, attack (bool (2ⁿ, n)), successor per state in the tree

@@ -48,6 +48,8 @@ from .cuts import least_tree
 from .evaluate import MAX_CLASSES, evaluate_policy, state_welfare
 from .levels import Levels, move_levels, policy_from_levels
 from .master import Master
+from .options import OptionMaster, option_count
+from .paths import short_paths, violated_paths
 from .pool import CutPool
 from .policy import MAX_DI_AGENTS, DIPolicy, state_profile
 
@@ -55,6 +57,9 @@ __all__ = ["MAX_SEARCH_AGENTS", "DISearch", "di_search"]
 
 MAX_SEARCH_AGENTS = 10
 _POOL_BATCH = 8
+_PATH_BATCH = 20  # path cuts added per candidate (:mod:`.paths`)
+_OPTION_LIMIT = 200_000  # option columns; past it the compact master (:mod:`.master`) alone
+_OPTION_SHARE = 1 / 3  # of a target's time left, for the option master
 _SUBTOUR_ROUNDS = 8  # then the master gets the flow rows (Master.add_flow)
 
 
@@ -157,13 +162,38 @@ def _stray_sets(succ: np.ndarray, t: int) -> list[np.ndarray]:
     return groups
 
 
+def _masters(levels: Levels, t: int, budget: int, threshold: int):
+    """The masters tried for target t, each with the share of the time left it may use:
+    one column per state's option (:mod:`.options`, while they number at most
+    :data:`_OPTION_LIMIT`) for a third of it, then the compact one (:mod:`.master`) — the
+    first proves most targets faster, the second finds some policies the first does not
+    (bench/RESULTS.md, tenth session); both with the path cuts of one and two moves out
+    of t (:mod:`.paths`)."""
+    if option_count(levels, t, budget) <= _OPTION_LIMIT:
+        yield OptionMaster(levels, t, budget, threshold), _OPTION_SHARE
+    yield Master(levels, t, budget, threshold), 1.0
+
+
 def _decide(levels: Levels, t: int, budget: int, strict: bool, deadline: float, pool: CutPool):
-    """(policy making t stable, rounds) / (None, rounds) when none does / (False, rounds) on time.
+    """(policy making t stable, rounds) / (None, rounds) when none does / (False, rounds) on
+    time, from the masters of :func:`_masters` in turn."""
+    rounds = 0
+    for master, share in _masters(levels, t, budget, 1 if strict else 0):
+        left = deadline - time.perf_counter()
+        master.add_paths(short_paths(t, levels.zero.shape[1]))
+        found, r = _run_master(master, levels, t, budget, strict, time.perf_counter() + share * left, pool)
+        rounds += r
+        if found is not False or time.perf_counter() > deadline:
+            return found, rounds
+    return False, rounds
+
+
+def _run_master(master, levels: Levels, t: int, budget: int, strict: bool, deadline: float, pool: CutPool):
+    """:func:`_decide` with one master until ``deadline``.
 
     The pool's cuts enter the master when a candidate violates them (at most
     :data:`_POOL_BATCH` a round); the exact check runs on a candidate that violates none."""
     thr = 1 if strict else 0
-    master = Master(levels, t, budget, thr)
     rounds, subtours, used = 0, 0, set[int]()
     while True:
         status, defend, attack, succ, cost = master.solve(deadline - time.perf_counter())
@@ -172,13 +202,16 @@ def _decide(levels: Levels, t: int, budget: int, strict: bool, deadline: float, 
             return None, rounds
         if status != "kOptimal":
             return False, rounds
+        res = np.where(defend, levels.plus, np.where(attack, levels.minus, levels.zero))
+        paths = violated_paths(res, succ, t, thr, _PATH_BATCH)
+        if paths:
+            master.add_paths(paths)
         stray = [master.add_subtour(group) for group in _stray_sets(succ, t)]
         if any(stray):  # the x were no tree into t: C undercounted it
             subtours += 1
             if subtours > _SUBTOUR_ROUNDS:
                 master.add_flow()
             continue
-        res = np.where(defend, levels.plus, np.where(attack, levels.minus, levels.zero))
         known = pool.violated(t, res, cost + thr - 0.5, used)[:_POOL_BATCH]
         if not known:
             sp = potentials(res, MAX_CLASSES)
@@ -193,7 +226,7 @@ def _decide(levels: Levels, t: int, budget: int, strict: bool, deadline: float, 
                         known += [
                             j for j in pool.add(least_tree(res, k, list(sp.classes), root=r)[1]) if pool.roots[j] != t
                         ]
-        if not known:
+        if not known and not paths:
             raise RuntimeError("DI search: a candidate failed its exact check but gave no new cut")
         master.add_cuts([pool.allowed[j] for j in known])
         used.update(known)

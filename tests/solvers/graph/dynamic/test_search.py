@@ -16,6 +16,7 @@ from solvers.graph.dynamic.constructed import frontier_policy
 from solvers.graph.dynamic.levels import move_levels
 from solvers.graph.dynamic.policy import state_profile
 from solvers.graph.dynamic.pool import CutPool
+from solvers.graph.dynamic import search
 from solvers.graph.dynamic.search import _decide, impossible
 from solvers.graph.read.graphs import parse_graph
 from solvers.resistance_trees import potentials
@@ -73,6 +74,15 @@ def _exhaustive_edge(alpha: Fraction, budget: int, ties: str, randomized: bool) 
     return best
 
 
+@pytest.fixture(params=["options", "compact"])
+def master_kind(request, monkeypatch):
+    """Either master alone: the option master (the compact one after its share of the
+    time), or the compact master only."""
+    if request.param == "compact":
+        monkeypatch.setattr(search, "_OPTION_LIMIT", 0)
+    return request.param
+
+
 @pytest.mark.parametrize("alpha", [Fraction(0), Fraction(3, 10), Fraction(1, 2), Fraction(9, 10)])
 @pytest.mark.parametrize(
     "budget, randomized",
@@ -80,7 +90,7 @@ def _exhaustive_edge(alpha: Fraction, budget: int, ties: str, randomized: bool) 
     ids=["B1-randomized", "B1-deterministic", "B2-deterministic"],
 )
 @pytest.mark.parametrize("ties", ["adversary", "strict"])
-def test_one_edge_equals_the_exhaustive_search(alpha, budget, ties, randomized):
+def test_one_edge_equals_the_exhaustive_search(alpha, budget, ties, randomized, master_kind):
     wc = worst_case("DI", alpha=alpha, budget=budget, graph=EDGE, ties=ties, randomized=randomized, time_limit=60)
     assert wc.proven and wc.efficiency == _exhaustive_edge(alpha, budget, ties, randomized)
 
@@ -160,7 +170,7 @@ def _random_policy(rng, levels, t: int, budget: int) -> np.ndarray:
 
 @pytest.mark.parametrize("G", [nx.path_graph(3), nx.star_graph(3), nx.cycle_graph(4)], ids=["P3", "star4", "C4"])
 @pytest.mark.parametrize("alpha, budget", [(Fraction(3, 10), 1), (Fraction(1, 2), 1), (Fraction(1, 2), 2)])
-def test_no_random_policy_holds_a_target_the_search_rules_out(G, alpha, budget):
+def test_no_random_policy_holds_a_target_the_search_rules_out(G, alpha, budget, master_kind):
     """The impossibility side, attacked at random: 100 random policies per target the
     search proves impossible, none of which may make it stable (uniquely, for strict).
     On these graphs such policies hold 43 of the 53 targets the search holds within 100
