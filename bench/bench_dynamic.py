@@ -50,6 +50,8 @@ SEARCH_GRAPHS = [
     ("random tree 8", nx.random_labeled_tree(8, seed=1)),
     ("ladder 2×4", nx.ladder_graph(4)),
     ("G(8, 11)", nx.gnm_random_graph(8, 11, seed=2)),
+    ("G(7, 10)", nx.gnm_random_graph(7, 10, seed=5)),
+    ("cube 3", nx.hypercube_graph(3)),
 ]
 SETTINGS = [("1/2", 1, "adversary"), ("3/10", 2, "strict")]
 

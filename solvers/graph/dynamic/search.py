@@ -7,7 +7,10 @@ targets t of lower welfare than the better of the two are taken in increasing we
 generation decides whether some policy makes t stochastically stable (``strict``: the only
 stable state):
 
-1. the master (:mod:`.master`) proposes a policy and a tree into t of cost C;
+1. the master proposes a policy and a tree into t of cost C: one column per state's
+   option (:mod:`.options`) for a third of the target's time, then the compact master
+   (:mod:`.master`), both with the path cuts of :mod:`.paths` (a rival's tree rerooted
+   from the master's own);
 2. the policy's exact stochastic potentials (:mod:`solvers.resistance_trees`) either show
    t stable (uniquely) — then t is the answer, with the policy as its certificate — or
    name the classes whose potential is below C (``strict``: not above it), and a least
