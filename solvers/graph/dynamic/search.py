@@ -8,7 +8,7 @@ generation decides whether some policy makes t stochastically stable (``strict``
 stable state):
 
 1. the master proposes a policy and a tree into t of cost C: one column per state's
-   option (:mod:`.options`) for a third of the target's time, then the compact master
+   option (:mod:`.options`) for a quarter of the target's time, then the compact master
    (:mod:`.master`), both with the path cuts of :mod:`.paths` (a rival's tree rerooted
    from the master's own);
 2. the policy's exact stochastic potentials (:mod:`solvers.resistance_trees`) either show
@@ -62,7 +62,7 @@ MAX_SEARCH_AGENTS = 10
 _POOL_BATCH = 8
 _PATH_BATCH = 20  # path cuts added per candidate (:mod:`.paths`)
 _OPTION_LIMIT = 200_000  # option columns; past it the compact master (:mod:`.master`) alone
-_OPTION_SHARE = 1 / 3  # of a target's time left, for the option master
+_OPTION_SHARE = 1 / 4  # of a target's time left, for the option master
 _SUBTOUR_ROUNDS = 8  # then the master gets the flow rows (Master.add_flow)
 
 
@@ -168,7 +168,7 @@ def _stray_sets(succ: np.ndarray, t: int) -> list[np.ndarray]:
 def _masters(levels: Levels, t: int, budget: int, threshold: int):
     """The masters tried for target t, each with the share of the time left it may use:
     one column per state's option (:mod:`.options`, while they number at most
-    :data:`_OPTION_LIMIT`) for a third of it, then the compact one (:mod:`.master`) — the
+    :data:`_OPTION_LIMIT`) for a quarter of it, then the compact one (:mod:`.master`) — the
     first proves most targets faster, the second finds some policies the first does not
     (bench/RESULTS.md, tenth session); both with the path cuts of one and two moves out
     of t (:mod:`.paths`)."""
