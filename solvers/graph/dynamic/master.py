@@ -37,7 +37,6 @@ import highspy
 import numpy as np
 
 from ...highs_banner import silence_highs_banner
-from ...highs_run import run_highs
 from .bounds import move_caps
 from .levels import Levels
 from .tree_rows import TreeRows
@@ -195,11 +194,9 @@ class Master(TreeRows):
     def solve(self, time_limit: float):
         """(status name, defend, attack (bool (2ⁿ, n)), successor per state in the tree
         (−1 at t), C) of the current master."""
-        run_highs(self.h, time_limit)
-        status = self.h.getModelStatus().name
-        if status != "kOptimal":
+        status, col = self._solved(time_limit)
+        if col is None:
             return status, None, None, None, float("nan")
-        col = np.asarray(self.h.getSolution().col_value)
         E, shape = self.E, (self.size, self.n)
         defend, attack = (col[:E] > 0.5).reshape(shape), (col[E : 2 * E] > 0.5).reshape(shape)
         x = (col[2 * E : 3 * E] > 0.5).reshape(shape)

@@ -36,7 +36,6 @@ import highspy
 import numpy as np
 
 from ...highs_banner import silence_highs_banner
-from ...highs_run import run_highs
 from .levels import Levels
 from .master import _OPTIONS
 from .tree_rows import TreeRows
@@ -159,11 +158,10 @@ class OptionMaster(TreeRows):
     def solve(self, time_limit: float):
         """(status name, defend, attack (bool (2ⁿ, n)), successor per state in the tree
         (−1 at t), C) of the current master."""
-        run_highs(self.h, time_limit)
-        status = self.h.getModelStatus().name
-        if status != "kOptimal":
+        status, col = self._solved(time_limit)
+        if col is None:
             return status, None, None, None, float("nan")
-        z = np.asarray(self.h.getSolution().col_value[: self.K]) > 0.5
+        z = col[: self.K] > 0.5
         shape = (self.size, self.n)
         defend, attack = np.zeros(shape, bool), np.zeros(shape, bool)
         defend[self.state[z]] = self.defend[z]

@@ -13,6 +13,8 @@ from __future__ import annotations
 import highspy
 import numpy as np
 
+from ...highs_run import run_highs
+
 __all__ = ["TreeRows"]
 
 _INF = highspy.kHighsInf
@@ -81,3 +83,12 @@ class TreeRows:
         leave = edges[~member[(states[:, None] ^ (1 << np.arange(n))).ravel()]]
         self._rows([1.0], [_INF], [(self.X + leave, np.ones(leave.size))])
         return True
+
+    def _solved(self, time_limit: float) -> tuple[str, np.ndarray | None]:
+        """Run the master within ``time_limit``: (HiGHS's status name, the column values
+        when it is optimal, else None)."""
+        run_highs(self.h, time_limit)
+        status = self.h.getModelStatus().name
+        if status != "kOptimal":
+            return status, None
+        return status, np.asarray(self.h.getSolution().col_value)
