@@ -31,6 +31,7 @@ rows; a cut is one row here and a few hundred there.
 from __future__ import annotations
 
 from itertools import combinations
+from math import comb
 
 import highspy
 import numpy as np
@@ -75,8 +76,16 @@ def _options(levels: Levels, t: int, budget: int):
 
 
 def option_count(levels: Levels, t: int, budget: int) -> int:
-    """The number of option columns the master for ``t`` would have."""
-    return sum(len(_state_options(levels, s, t, budget)) for s in range(levels.zero.shape[0]))
+    """The number of option columns the master for ``t`` would have, counted without
+    listing them: C(k, min(B, k)) defended sets among k raisable moves, per tree move."""
+    raisable = levels.plus > levels.zero
+    k = raisable.sum(axis=1)[:, None] - raisable  # raisable moves other than the tree move
+    count = np.vectorize(lambda m, b: comb(m, min(b, m)), otypes=[object])
+    plain = count(k, budget)
+    attacked = np.where(levels.minus < levels.zero, count(k, max(budget - 1, 0)), 0) if budget else 0
+    total = plain + attacked
+    at_t = comb(int(raisable[t].sum()), min(budget, int(raisable[t].sum())))
+    return int(total.sum() - total[t].sum()) + at_t
 
 
 class OptionMaster(TreeRows):
