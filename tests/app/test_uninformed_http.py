@@ -1,16 +1,32 @@
 """POST /v1/uninformed (issue 22, item 5): the same law as the library, and bad input named."""
 
+import tempfile
+from pathlib import Path
+
 import networkx as nx
 import pytest
 
+from app.main import create_app
 from solvers import uninformed
 from solvers.graph.uninformed.report import uninformed_json
+from tests.app.conftest import TEST_SETTINGS, started
+
+
+@pytest.fixture(scope="module")
+def roomy_client():
+    """A service whose limit on one solve (60 s) none of these draws comes near: its answers
+    make every draw asked for, as the library's do, however loaded the machine (the shared
+    client's 3 s limit leaves a comparison's 36 classes a few hundredths of a second each)."""
+    store = str(Path(tempfile.mkdtemp(prefix="advcoord-test-")) / "jobs.sqlite3")
+    with started(create_app(TEST_SETTINGS.model_copy(update={"request_timeout_s": 60, "job_store": store}))) as c:
+        yield c
+
 
 KARATE = {"model": "SU", "alpha": "3/10", "gamma": "1/5", "graph": {"family": "karate"}, "samples": 40, "seed": 7}
 
 
-def test_su_over_http_is_the_library_law(client):
-    r = client.post("/v1/uninformed", json=KARATE)
+def test_su_over_http_is_the_library_law(roomy_client):
+    r = roomy_client.post("/v1/uninformed", json=KARATE)
     assert r.status_code == 200, r.text
     lib = uninformed_json(uninformed("SU", alpha="3/10", gamma="1/5", graph=nx.karate_club_graph(), samples=40, seed=7))
     body = r.json()
@@ -45,19 +61,21 @@ def test_bad_requests_name_the_field(client, body, field):
 RING8 = {"alpha": "3/10", "graph": {"family": "ring", "n": 8}, "points": 9, "samples": 30, "models": ["SI", "SU", "DU"]}
 
 
-def test_compare_over_http_is_the_library_comparison(client):
+def test_compare_over_http_is_the_library_comparison(roomy_client):
     from solvers import compare
     from solvers.graph.comparison_report import comparison_json
 
-    r = client.post("/v1/compare", json=RING8)
+    r = roomy_client.post("/v1/compare", json={**RING8, "time_limit": 40})
     assert r.status_code == 200, r.text
     lib = comparison_json(
-        compare(alpha="3/10", graph=nx.cycle_graph(8), points=9, samples=30, models=["SI", "SU", "DU"])
+        compare(alpha="3/10", graph=nx.cycle_graph(8), points=9, samples=30, models=["SI", "SU", "DU"], time_limit=40)
     )
     body = r.json()
+    notes = [p[m]["note"] for p in body["points"] for m in ("su", "du") if p[m]["efficiency"] is not None]
+    assert all(n in ("mean of 30 draws", "the exact expectation (every placement drawn)") for n in notes), notes
     assert body["points"] == lib["points"] and body["crossings"] == lib["crossings"]
     assert [p["order"] for p in body["points"]][1:3] == ["sophistication"] * 2
-    pic = client.post("/v1/compare-figure.svg", json=RING8)
+    pic = roomy_client.post("/v1/compare-figure.svg", json=RING8)
     assert (
         pic.status_code == 200
         and pic.headers["content-type"].startswith("image/svg")
