@@ -47,7 +47,7 @@ serve: $(STAMP)
 	$(VENV)/bin/uvicorn app.main:app --host 127.0.0.1 --port $(PORT)
 
 test: lint browser
-	$(PY) -m pytest -n $(TEST_WORKERS) -m "slow or not slow"
+	$(PY) -m pytest -n $(TEST_WORKERS) --dist worksteal -m "slow or not slow"
 
 # ruff: the lint rules and the formatting configured in pyproject.toml (`ruff format .` fixes the latter);
 # mypy: the types of solvers/ and app/ ([tool.mypy] in pyproject.toml)

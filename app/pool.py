@@ -33,7 +33,8 @@ log = logging.getLogger("advcoord.pool")
 
 def worker_main(conn) -> None:
     """Entry point of a worker process: run jobs until the pipe closes."""
-    from solvers.sweep.operations import JOBS, warm_up
+    from solvers.sweep.operations import JOBS
+    from solvers.sweep.warm import warm_up
 
     warm_up()
     conn.send(("ready", None))

@@ -20,7 +20,8 @@ import tempfile
 
 from solvers.sweep import JobStore, SweepRunner, run_sweep, without_timings
 from solvers.sweep.local import prepare_sweep
-from solvers.sweep.operations import run_case, warm_up
+from solvers.sweep.operations import run_case
+from solvers.sweep.warm import warm_up
 
 
 def ring_spec(count: int) -> dict:

@@ -1,6 +1,7 @@
 """Suite-wide set-up."""
 
 import os
+from concurrent.futures import ProcessPoolExecutor
 from fractions import Fraction
 
 import networkx as nx
@@ -13,6 +14,22 @@ from solvers.graph.read.graphs import parse_graph
 # The forest DP's budgets at the reference machine's speed, not this one's (which method
 # answers must not depend on the machine; worker processes inherit it).
 os.environ[SPEED_ENV] = "1"
+
+
+def pytest_configure(config) -> None:
+    """Under pytest-xdist, compile every numba kernel into its on-disk cache once, in the
+    controller and before any worker starts (two processes, one per half of the warm-up).
+
+    In a fresh clone each test worker, each service worker a test starts and each CLI
+    process would otherwise compile the kernels it meets, all at once on the same cores
+    (the first server fixture took 43 s to be ready in a clean clone's run)."""
+    if hasattr(config, "workerinput") or not config.getoption("numprocesses", None):
+        return
+    from solvers.sweep.warm import warm_kernels, warm_solvers
+
+    with ProcessPoolExecutor(2) as pool:
+        for done in [pool.submit(warm_solvers), pool.submit(warm_kernels)]:
+            done.result()
 
 
 @pytest.fixture(scope="session", autouse=True)

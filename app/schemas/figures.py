@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from .requests import GraphIn
+from .graph import GraphIn
 from .responses import GraphInfoOut, RationalOut, SaturationResponse, _f
 
 __all__ = ["FigureDataResponse", "LayoutRequest", "LayoutResponse"]

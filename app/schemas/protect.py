@@ -6,7 +6,8 @@ from typing import Annotated
 
 from pydantic import BaseModel, ConfigDict, Field, StrictInt
 
-from .requests import Alpha, Gamma, GraphIn, Ties, _positive, _positive_schema, _Strict
+from .fields import Alpha, Gamma, Ties, _positive, _positive_schema, _Strict
+from .graph import GraphIn
 from .responses import GraphAttackOut, GraphInfoOut, RationalOut, _d, _f
 
 __all__ = ["ProtectRequest", "ProtectionCurveRequest", "ProtectionResponse", "ProtectionCurveResponse"]

@@ -6,7 +6,8 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, StrictInt
 
-from .requests import Alpha, GraphIn, Rational, Ties, _positive, _positive_schema, _Strict
+from .fields import Alpha, Rational, Ties, _positive, _positive_schema, _Strict
+from .graph import GraphIn
 from .responses import GraphInfoOut, RationalOut, _d, _f
 
 __all__ = ["UninformedRequest", "UninformedResponse", "CompareRequest", "CompareResponse"]

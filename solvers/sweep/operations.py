@@ -17,7 +17,7 @@ from ..ring.simulate import simulate
 from ..ring.stability import validate
 from ..report import curve_json, ring_attack_json, simulation_json, validation_json, worst_case_json
 
-__all__ = ["JOBS", "PROGRESS_TOPIC", "warm_up", "run_case", "run_batch"]
+__all__ = ["JOBS", "PROGRESS_TOPIC", "run_case", "run_batch"]
 
 
 def _worst_case(p: dict) -> dict:
@@ -236,26 +236,6 @@ JOBS = {
     "compare": _compare,
     "compare_figure": _compare_figure,
 }
-
-
-def warm_up() -> None:
-    """Load the compiled kernels and solvers once, so the first request is not the slow one."""
-    from ..graph.exact.forest_speed import speed_factor
-
-    _worst_case({"model": "SI", "alpha": "3/10", "gamma": "3/5"})
-    _worst_case({"model": "DI", "alpha": "3/10", "gamma": "3/5", "n": 10})
-    at = realize("DI", alpha="1/2", gamma="3/5", n=6, ties="strict")
-    validate(alpha="1/2", profile=at.profile, policy=at.policy)
-    simulate(alpha="1/2", beta=1, n=6, policy=at, steps=100)
-    static = realize("SI", alpha="1/2", gamma="3/5", n=6, ties="strict")  # the engine's per-step and jump kernels
-    simulate(alpha="1/2", beta=1, n=6, policy=static, steps=100)
-    simulate(alpha="1/2", beta=25, n=6, policy=static, steps=100)
-    # graphs: the forest DP's kernels (int32 tables on a tree, int64 in the pendant fold), this
-    # machine's speed on them, the portfolio and the graph MILP (so their first request is not cut short)
-    _worst_case({"model": "SI", "alpha": "3/10", "budget": 2, "graph": {"family": "path", "n": 6}})
-    _worst_case({"model": "SI", "alpha": "3/10", "budget": 2, "graph": {"edges": [[0, 1], [1, 2], [1, 3], [3, 4]]}})
-    speed_factor()
-    _worst_case({"model": "SI", "alpha": "3/10", "budget": 2, "graph": {"edges": [[0, 1], [1, 2], [2, 0], [2, 3]]}})
 
 
 def run_case(job: str, payload: dict) -> tuple[bool, dict | None, str, float]:

@@ -26,7 +26,8 @@ import uuid
 from concurrent.futures import CancelledError
 from typing import TYPE_CHECKING
 
-from .operations import PROGRESS_TOPIC, run_batch, warm_up
+from .operations import PROGRESS_TOPIC, run_batch
+from .warm import warm_up
 from .store import JobStore
 
 if TYPE_CHECKING:  # distributed loads with the first job

@@ -1,4 +1,5 @@
-"""A target ruled out before its master MILP, by a floor on its trees and a ceiling on a rival's.
+"""A target ruled out before its master MILP: by its class alone (:func:`impossible`), or by a
+floor on its trees and a ceiling on a rival's (:func:`outpriced`).
 
 If t is stochastically stable under some policy then γ(t) ≤ γ(u) for every other state u
 (``strict``: <, on the integer lattice γ(t) + 1 ≤ γ(u)), γ the stochastic potential.
@@ -24,7 +25,7 @@ import numpy as np
 from ...resistance_trees import class_weights, min_arborescence, recurrent_classes
 from .levels import Levels
 
-__all__ = ["move_caps", "outpriced", "rival_ceilings", "tree_floor"]
+__all__ = ["impossible", "move_caps", "outpriced", "rival_ceilings", "tree_floor"]
 
 
 def move_caps(plus: np.ndarray, zero: np.ndarray, allowed: np.ndarray, budget: int) -> np.ndarray:
@@ -70,3 +71,41 @@ def outpriced(levels: Levels, t: int, ceilings: np.ndarray, strict: bool) -> boo
     if not rivals.size:
         return False
     return tree_floor(levels, t) + (1 if strict else 0) > int(rivals.min())
+
+
+def _reach(edges: np.ndarray, start: np.ndarray, backward: bool) -> np.ndarray:
+    """States reached from ``start`` (bool) along moves marked in ``edges`` ((2ⁿ, n)),
+    or (``backward``) the states that reach it."""
+    codes = np.arange(edges.shape[0], dtype=np.int64)
+    seen = start.copy()
+    while True:
+        grown = seen.copy()
+        for i in range(edges.shape[1]):
+            dest = codes ^ (1 << i)
+            if backward:
+                grown |= edges[:, i] & seen[dest]
+            else:
+                grown[dest[seen & edges[:, i]]] = True
+        if (grown == seen).all():
+            return seen
+        seen = grown
+
+
+def impossible(levels: Levels, t: int, budget: int, strict: bool) -> bool:
+    """A target no policy makes stable, by its class alone.  A move with r⁺ = 0 happens at
+    no cost whatever the policy, so every state it leads to from t's class is in that
+    class, and every state of the class must come back to t by moves that can cost 0
+    (r⁻ = 0); a move out of t that costs 0 undefended and cannot come back must be
+    defended, at most B of them.  ``strict`` (t alone in its class): no forced move out of
+    t, and at most B moves out of t that cost 0 unless defended."""
+    forced, free = levels.plus == 0, levels.minus == 0
+    if strict:
+        return bool(forced[t].any()) or int((levels.zero[t] == 0).sum()) > budget
+    start = np.zeros(forced.shape[0], bool)
+    start[t] = True
+    back = _reach(free, start, backward=True)
+    if not back[_reach(forced, start, backward=False)].all():
+        return True
+    exits = t ^ (1 << np.arange(forced.shape[1]))
+    stuck = (levels.zero[t] == 0) & ~back[exits]  # a costless exit of no return must be defended
+    return int(stuck.sum()) > budget

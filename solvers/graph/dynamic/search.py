@@ -19,7 +19,7 @@ stable state):
    (:mod:`.pool`);
 3. an infeasible master proves that no policy makes t stable.
 
-Before its master a target is tried by two quick tests: :func:`impossible` (its class
+Before its master a target is tried by two quick tests: :func:`.bounds.impossible` (its class
 alone) and :func:`.bounds.outpriced` (its least tree with every move attacked against a
 rival's tree that no policy can raise past a ceiling).
 
@@ -44,9 +44,7 @@ import numpy as np
 from ...errors import InvalidInput
 from ...resistance_trees import potentials
 from ..read.graphs import Graph
-from ..solve import solve_si
-from .bounds import outpriced, rival_ceilings
-from .constructed import frontier_policy
+from .bounds import impossible, outpriced, rival_ceilings
 from .cuts import least_tree
 from .evaluate import MAX_CLASSES, evaluate_policy, state_welfare
 from .levels import Levels, move_levels, policy_from_levels
@@ -55,6 +53,7 @@ from .options import OptionMaster, option_count
 from .paths import short_paths, violated_paths
 from .pool import CutPool
 from .policy import MAX_DI_AGENTS, DIPolicy, state_profile
+from .starts import aimed_policy, frontier_start, static_start
 
 __all__ = ["MAX_SEARCH_AGENTS", "DISearch", "di_search"]
 
@@ -81,54 +80,6 @@ class DISearch:
     targets_decided: int
     cut_rounds: int
     seconds: float
-
-
-def _static_start(graph: Graph, alpha: Fraction, budget: int, ties: str, limit: float):
-    sol = solve_si(graph, alpha, budget, ties, time_limit=limit)
-    if sol.certificate.lower_bound is not None and sol.certificate.lower_bound < sol.attack.efficiency:
-        raise InvalidInput("graph", "the static worst case that starts the DI search was not proven in time")
-    att = sol.attack
-    sx, sy = np.zeros(graph.n, np.int64), np.zeros(graph.n, np.int64)
-    sx[list(att.x_adversaries)], sy[list(att.y_adversaries)] = 1, 1
-    return att.efficiency, "".join(att.profile), DIPolicy.static(graph.n, sx, sy)
-
-
-def _reach(edges: np.ndarray, start: np.ndarray, backward: bool) -> np.ndarray:
-    """States reached from ``start`` (bool) along moves marked in ``edges`` ((2ⁿ, n)),
-    or (``backward``) the states that reach it."""
-    codes = np.arange(edges.shape[0], dtype=np.int64)
-    seen = start.copy()
-    while True:
-        grown = seen.copy()
-        for i in range(edges.shape[1]):
-            dest = codes ^ (1 << i)
-            if backward:
-                grown |= edges[:, i] & seen[dest]
-            else:
-                grown[dest[seen & edges[:, i]]] = True
-        if (grown == seen).all():
-            return seen
-        seen = grown
-
-
-def impossible(levels: Levels, t: int, budget: int, strict: bool) -> bool:
-    """A target no policy makes stable, by its class alone.  A move with r⁺ = 0 happens at
-    no cost whatever the policy, so every state it leads to from t's class is in that
-    class, and every state of the class must come back to t by moves that can cost 0
-    (r⁻ = 0); a move out of t that costs 0 undefended and cannot come back must be
-    defended, at most B of them.  ``strict`` (t alone in its class): no forced move out of
-    t, and at most B moves out of t that cost 0 unless defended."""
-    forced, free = levels.plus == 0, levels.minus == 0
-    if strict:
-        return bool(forced[t].any()) or int((levels.zero[t] == 0).sum()) > budget
-    start = np.zeros(forced.shape[0], bool)
-    start[t] = True
-    back = _reach(free, start, backward=True)
-    if not back[_reach(forced, start, backward=False)].all():
-        return True
-    exits = t ^ (1 << np.arange(forced.shape[1]))
-    stuck = (levels.zero[t] == 0) & ~back[exits]  # a costless exit of no return must be defended
-    return int(stuck.sum()) > budget
 
 
 def _stray_sets(succ: np.ndarray, t: int) -> list[np.ndarray]:
@@ -248,13 +199,13 @@ def di_search(graph: Graph, alpha: Fraction, budget: int, *, ties: str, time_lim
     start = time.perf_counter()
     deadline = start + time_limit
     total = (alpha.numerator + alpha.denominator) * int(graph.edge_weights.sum())
-    si_eta, si_profile, si_policy = _static_start(graph, alpha, budget, ties, 0.5 * time_limit)
+    si_eta, si_profile, si_policy = static_start(graph, alpha, budget, ties, 0.5 * time_limit)
     levels = move_levels(graph, alpha)
-    best_eta, best_profile, best_policy = si_eta, si_profile, si_policy
-    built = frontier_policy(levels, budget)
-    v = evaluate_policy(graph, alpha, built, "y" * graph.n)
-    if v.target_stable and (ties != "strict" or v.target_unique) and v.efficiency < si_eta:
-        best_eta, best_profile, best_policy = v.efficiency, v.worst_profile, built
+    best_eta, best_profile, best_policy = frontier_start(graph, alpha, levels, budget, ties, si_eta) or (
+        si_eta,
+        si_profile,
+        si_policy,
+    )
     welfare = state_welfare(graph, alpha, np.arange(1 << graph.n))
     order = [
         int(s) for s in np.lexsort((np.arange(welfare.size), welfare)) if Fraction(int(welfare[s]), total) < best_eta
@@ -285,7 +236,7 @@ def di_search(graph: Graph, alpha: Fraction, budget: int, *, ties: str, time_lim
                     best_eta, eta if left is None else Fraction(int(welfare[left]), total), best_profile, best_policy
                 )
             continue
-        aimed = _aimed_policy(graph, alpha, levels, budget, t, eta, ties)
+        aimed = aimed_policy(graph, alpha, levels, budget, t, eta, ties)
         if aimed is not None:  # every target below t is ruled out, or left (then its welfare is the bound)
             return result(
                 eta, eta if left is None else Fraction(int(welfare[left]), total), state_profile(t, graph.n), aimed
@@ -308,13 +259,3 @@ def di_search(graph: Graph, alpha: Fraction, budget: int, *, ties: str, time_lim
     return result(
         best_eta, best_eta if left is None else Fraction(int(welfare[left]), total), best_profile, best_policy
     )
-
-
-def _aimed_policy(graph, alpha, levels: Levels, budget: int, t: int, eta: Fraction, ties: str) -> DIPolicy | None:
-    """The frontier policy aimed at target t (:mod:`.constructed`) when, judged exactly, it
-    makes t stochastically stable (``strict``: uniquely) with η the welfare of t."""
-    policy = frontier_policy(levels, budget, levels.y[t].astype(bool))
-    v = evaluate_policy(graph, alpha, policy, state_profile(t, graph.n))
-    if v.target_stable and (ties != "strict" or v.target_unique) and v.efficiency == eta:
-        return policy
-    return None

@@ -132,6 +132,48 @@ def _master(
     return theta, frozenset(int(i) for i in np.flatnonzero(col[:n] > 0.5))
 
 
+def _round(P, upper: Fraction, found: Fraction | None, lower: Fraction, pool: AttackPool, r0: float) -> ProtectionRound:
+    """The record of one round: P, the bounds after it and the attack that cut P off (if any)."""
+    return ProtectionRound(
+        tuple(sorted(P)), upper, found, max(lower, Fraction(0)), len(pool.best), time.perf_counter() - r0
+    )
+
+
+def _attacker(graph: Graph, alpha: Fraction, budget: int, ties: str, P, limit: float, upper: Fraction, lower):
+    """The attacker's best response to P: only attacks below ``upper`` are sought, and a proof
+    that wc(P) ≥ ``lower`` is enough (the MILP stops there)."""
+    mask = np.zeros(graph.n, dtype=np.int64)
+    mask[list(P)] = 1
+    return solve_si(
+        graph,
+        alpha,
+        budget,
+        ties,
+        time_limit=limit,
+        protected=mask,
+        cutoff=upper,
+        target=lower if lower >= 0 else None,
+        collect=True,
+    )
+
+
+def _pool_answer(pool: AttackPool, graph: Graph, alpha: Fraction, ties: str, sol, upper: Fraction, deadline) -> bool:
+    """Pool the attacker's answer with its variants (until ``deadline``) and every other attack it
+    met below ``upper``; whether the answer cuts P off (its η is below ``upper``)."""
+    att = sol.attack
+    found = att.efficiency < upper
+    if found:
+        pool.add(att)
+        room = FAMILY_ROWS // len(pool.perms)  # each variant enters with all its images
+        most = min(FAMILY_CUTS_PER_NODE * graph.n, FAMILY_CUTS_PER_ROOM * room)
+        for variant in attack_family(graph, alpha, ties, att, upper, most=most, deadline=deadline)[:room]:
+            pool.add(variant)
+    for other in sol.others:
+        if other.efficiency < upper:
+            pool.add(other)
+    return found
+
+
 def solve_protection(
     graph: Graph,
     alpha: Fraction,
@@ -171,56 +213,18 @@ def solve_protection(
         if cheap:
             for att in cheap:
                 pool.add(att)
-            rounds.append(
-                ProtectionRound(
-                    tuple(sorted(P)),
-                    upper,
-                    min(a.efficiency for a in cheap),
-                    max(lower, Fraction(0)),
-                    len(pool.best),
-                    time.perf_counter() - r0,
-                )
-            )
+            rounds.append(_round(P, upper, min(a.efficiency for a in cheap), lower, pool, r0))
             continue
-        mask = np.zeros(graph.n, dtype=np.int64)
-        mask[list(P)] = 1
-        sol = solve_si(
-            graph,
-            alpha,
-            budget,
-            ties,
-            time_limit=ATTACKER_SHARE * left,  # the search may pass its limit a little; the call's must hold
-            protected=mask,
-            cutoff=upper,
-            target=lower if lower >= 0 else None,
-            collect=True,
-        )
+        # the search may pass its limit a little; the attacker's call must hold
+        sol = _attacker(graph, alpha, budget, ties, P, ATTACKER_SHARE * left, upper, lower)
         cert, att = sol.certificate, sol.attack
-        found = att.efficiency < upper
-        if found:
-            pool.add(att)
-            family_end = time.perf_counter() + FAMILY_SHARE * max(time_limit - (time.perf_counter() - t0), 0.0)
-            room = FAMILY_ROWS // len(pool.perms)  # each variant enters with all its images
-            most = min(FAMILY_CUTS_PER_NODE * graph.n, FAMILY_CUTS_PER_ROOM * room)
-            for variant in attack_family(graph, alpha, ties, att, upper, most=most, deadline=family_end)[:room]:
-                pool.add(variant)
-        for other in sol.others:
-            if other.efficiency < upper:
-                pool.add(other)
+        family_end = time.perf_counter() + FAMILY_SHARE * max(time_limit - (time.perf_counter() - t0), 0.0)
+        found = _pool_answer(pool, graph, alpha, ties, sol, upper, family_end)
         proven = cert.lower_bound  # wc(P) ≥ it, whatever the status
         if proven is not None and proven > lower:
             remaining = att if found else (pool.available(P) or base)
             best_p, lower, best_att = P, proven, remaining
-        rounds.append(
-            ProtectionRound(
-                tuple(sorted(P)),
-                upper,
-                att.efficiency if found else None,
-                max(lower, Fraction(0)),
-                len(pool.best),
-                time.perf_counter() - r0,
-            )
-        )
+        rounds.append(_round(P, upper, att.efficiency if found else None, lower, pool, r0))
         if cert.status is Status.FAILED:
             status = Status.FAILED
             break

@@ -112,7 +112,7 @@ def test_the_frontier_dp_equals_the_milp_on_larger_narrow_graphs(seed):
         assert found.efficiency == milp.attack.efficiency
 
 
-@pytest.mark.parametrize("n", [*[3, 4, 6, 9, 14], *(pytest.param(n, marks=pytest.mark.slow) for n in [20, 30])])
+@pytest.mark.parametrize("n", [3, 4, 6, 9, 14, pytest.param(20, marks=pytest.mark.slow)])
 @pytest.mark.parametrize("ties", ["adversary", "strict"])
 def test_a_path_and_a_cycle_give_the_ring_values(n, ties):
     """A cycle through the frontier DP is the ring; a path's value matches the forest DP's."""

@@ -1,0 +1,52 @@
+"""The policies the DI search starts from and tries before each target's master: the static
+worst case (a static placement is a DI policy), the frontier policy built for the graph
+(aimed at all-y) and the frontier policy aimed at a target (:mod:`.constructed`), each judged
+exactly by :func:`~.evaluate.evaluate_policy`."""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+
+from ...errors import InvalidInput
+from ..read.graphs import Graph
+from ..solve import solve_si
+from .constructed import frontier_policy
+from .evaluate import evaluate_policy
+from .levels import Levels
+from .policy import DIPolicy, state_profile
+
+__all__ = ["aimed_policy", "frontier_start", "static_start"]
+
+
+def static_start(graph: Graph, alpha: Fraction, budget: int, ties: str, limit: float):
+    """SI's worst case as a DI policy: its η, its profile and the placement used in every
+    state; refused (naming ``graph``) when SI is not proven within ``limit``."""
+    sol = solve_si(graph, alpha, budget, ties, time_limit=limit)
+    if sol.certificate.lower_bound is not None and sol.certificate.lower_bound < sol.attack.efficiency:
+        raise InvalidInput("graph", "the static worst case that starts the DI search was not proven in time")
+    att = sol.attack
+    sx, sy = np.zeros(graph.n, np.int64), np.zeros(graph.n, np.int64)
+    sx[list(att.x_adversaries)], sy[list(att.y_adversaries)] = 1, 1
+    return att.efficiency, "".join(att.profile), DIPolicy.static(graph.n, sx, sy)
+
+
+def frontier_start(graph, alpha, levels: Levels, budget: int, ties: str, si_eta: Fraction):
+    """The frontier policy built for the graph (aimed at all-y), with its η and worst stable
+    state, when judged exactly it makes all-y stable (``strict``: uniquely) below SI's value."""
+    built = frontier_policy(levels, budget)
+    v = evaluate_policy(graph, alpha, built, "y" * graph.n)
+    if v.target_stable and (ties != "strict" or v.target_unique) and v.efficiency < si_eta:
+        return v.efficiency, v.worst_profile, built
+    return None
+
+
+def aimed_policy(graph, alpha, levels: Levels, budget: int, t: int, eta: Fraction, ties: str) -> DIPolicy | None:
+    """The frontier policy aimed at target t (:mod:`.constructed`) when, judged exactly, it
+    makes t stochastically stable (``strict``: uniquely) with η the welfare of t."""
+    policy = frontier_policy(levels, budget, levels.y[t].astype(bool))
+    v = evaluate_policy(graph, alpha, policy, state_profile(t, graph.n))
+    if v.target_stable and (ties != "strict" or v.target_unique) and v.efficiency == eta:
+        return policy
+    return None
