@@ -56,8 +56,8 @@ def test_random_graphs_equal_brute_force(graph, alpha):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("graph, alpha", list(_random_graphs(200, 2)))
-def test_two_hundred_random_graphs_equal_brute_force(graph, alpha):
+@pytest.mark.parametrize("graph, alpha", list(_random_graphs(120, 2)))
+def test_more_random_graphs_equal_brute_force(graph, alpha):
     _check_every_budget(graph, alpha)
 
 

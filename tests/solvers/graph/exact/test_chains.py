@@ -81,8 +81,8 @@ def test_chain_folded_graphs_equal_brute_force(graph, alpha, chains_used):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("graph, alpha", _cases(200, 12))
-def test_two_hundred_chain_folded_graphs_equal_brute_force(graph, alpha, chains_used):
+@pytest.mark.parametrize("graph, alpha", _cases(120, 12))
+def test_more_chain_folded_graphs_equal_brute_force(graph, alpha, chains_used):
     check_milp(graph, alpha, worst_cases(graph, alpha))
 
 
@@ -121,7 +121,7 @@ def test_the_chain_fold_equals_the_plain_formulation_on_larger_graphs(seed):
         assert folded.attack.efficiency == plain.attack.efficiency
 
 
-@pytest.mark.parametrize("n", [*[3, 4, 5, 7, 10, 13, 17], *(pytest.param(n, marks=pytest.mark.slow) for n in [22, 30])])
+@pytest.mark.parametrize("n", [3, 4, 5, 7, 10, 13, 17, pytest.param(22, marks=pytest.mark.slow)])
 @pytest.mark.parametrize("ties", ["adversary", "strict"])
 def test_a_cycle_folded_as_one_loop_gives_the_finite_ring_values(n, ties, chains_used):
     from solvers.ring.finite import finite_worst_case

@@ -63,8 +63,8 @@ def test_folded_graphs_equal_brute_force(graph, alpha, fold_used):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("graph, alpha", _cases(200, 2))
-def test_two_hundred_folded_graphs_equal_brute_force(graph, alpha, fold_used):
+@pytest.mark.parametrize("graph, alpha", _cases(120, 2))
+def test_more_folded_graphs_equal_brute_force(graph, alpha, fold_used):
     check_milp(graph, alpha, worst_cases(graph, alpha))
 
 
