@@ -10,7 +10,7 @@ COPY app ./app
 RUN python3 -m venv /opt/venv \
     && /opt/venv/bin/pip install --no-cache-dir --upgrade pip==26.3 \
     && /opt/venv/bin/pip install --no-cache-dir -c constraints.txt . \
-    && /opt/venv/bin/python -c "from solvers.sweep.operations import warm_up; warm_up()"
+    && /opt/venv/bin/python -c "from solvers.sweep.warm import warm_up; warm_up()"
 
 FROM ${BASE}
 RUN useradd --create-home --uid 10001 --shell /usr/sbin/nologin advcoord
