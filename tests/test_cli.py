@@ -467,3 +467,21 @@ def test_di_past_16_agents_prints_the_interval_and_what_achieves_it(capsys):
     assert code == 3 and "DI on path n=20 (20 agents, 19 edges)" in out and "method: si-placement" in out
     code, _, err = run(capsys, *base, "n=20", "--picture", "x.png")
     assert code == 2 and "picture:" in err
+
+
+def test_a_free_offensive_adversary_is_printed_beside_the_budget_not_in_it(capsys):
+    from solvers import worst_case
+
+    wc = worst_case("DI", alpha="1/2", gamma="3/5", n=20, offensive="free")
+    assert wc.offensive_adversaries == 1
+    code, out, _ = run(
+        capsys, "worst-case", "--model", "DI", "--alpha", "1/2", "--gamma", "3/5", "--n", "20", "--offensive", "free"
+    )
+    assert code == 0
+    assert f"uses {wc.adversaries_used - 1} of 12 adversaries, plus 1 offensive one given free" in out
+    assert wc.adversaries_used - 1 <= 12
+
+
+def test_one_stable_state_is_said_in_the_singular(capsys):
+    code, out, _ = run(capsys, "validate", "--alpha", "1/2", "--profile", "xxxxxx")
+    assert code == 0 and "(1 stochastically stable state, " in out

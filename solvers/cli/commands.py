@@ -116,12 +116,13 @@ def worst_case_command(args) -> int:
         print(f"  {shape:<14} {amount}{need}")
     if wc.offensive_adversaries:
         print(f"  + {wc.offensive_adversaries} offensive adversary (Definition 3)")
+    free = wc.offensive_adversaries if wc.offensive == "free" else 0  # given outside the budget
     used = (
-        f"{wc.adversaries_used} of {wc.budget} adversaries"
+        f"{wc.adversaries_used - free} of {wc.budget} adversaries"
         if wc.adversaries_used is not None
         else f"{wc.adversaries_per_agent} adversaries per agent"
     )
-    print(f"uses {used}" + (" (offensive one not counted)" if wc.offensive == "free" else ""))
+    print(f"uses {used}" + (f", plus {free} offensive one given free" if free else ""))
     cert = wc.certificate
     if cert is not None:
         exact_steps = sum(s.source == "exact" for r in cert.rounds for s in r.trace)
@@ -345,7 +346,8 @@ def validate_command(args) -> int:
         dump_json(validation_json(v))
         return 0
     verdict = "the unique stable state" if v.target_unique else "stable, tied" if v.target_stable else "NOT stable"
-    print(f"{shown_profile(profile)}: {verdict} ({v.stable_states} stochastically stable states, {v.method})")
+    states = "state" if v.stable_states == 1 else "states"
+    print(f"{shown_profile(profile)}: {verdict} ({v.stable_states} stochastically stable {states}, {v.method})")
     worst = "the same" if v.worst_profile == profile else shown_profile(v.worst_profile)
     print(f"η = {v.efficiency} ≈ {float(v.efficiency):.6f}; least-welfare stable state {worst}")
     return 0
