@@ -89,7 +89,8 @@ export function fillTable(table, data) {
 }
 
 function patternText(p) {
-  const share = p.share ? ` on ${p.share.exact} of the agents` : p.repetitions ? ` ×${p.repetitions}` : "";
+  const share = !p.share ? (p.repetitions ? ` ×${p.repetitions}` : "")
+    : p.share.exact === "1" ? " on every agent" : ` on a share ${p.share.exact} of the agents`;
   if (p.kind !== "pattern") return `${p.kind}${share}`;
   return `x${p.lx} y${p.ly} with ${p.adversaries} adversaries (${p.x_adversaries} x, ${p.y_adversaries} y)${share}`;
 }
