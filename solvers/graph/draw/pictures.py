@@ -80,33 +80,15 @@ def render_attack(
         ax.scatter(pos[:, 0], pos[:, 1], s=size, c=colors, edgecolors="black", linewidths=0.5, zorder=3)
         _adversaries(ax, pos, list(x_adversaries), _X, size)
         _adversaries(ax, pos, list(y_adversaries), _Y, size)
-        handles = [
-            plt.Line2D([], [], marker="o", ls="", color=_X, label="agent playing x"),
-            plt.Line2D([], [], marker="o", ls="", color=_Y, label="agent playing y"),
-            plt.Line2D([], [], marker="D", ls="", color=_X, markeredgecolor="black", label="x-adversary"),
-            plt.Line2D([], [], marker="D", ls="", color=_Y, markeredgecolor="black", label="y-adversary"),
-        ]
         if len(protected):
             pts = pos[list(protected)]
             ax.scatter(
                 pts[:, 0], pts[:, 1], s=size * 3.2, facecolors="none", edgecolors=_PROTECTED, linewidths=2.2, zorder=2
             )
-            handles.append(
-                plt.Line2D(
-                    [],
-                    [],
-                    marker="o",
-                    ls="",
-                    markerfacecolor="none",
-                    markeredgecolor=_PROTECTED,
-                    markeredgewidth=2,
-                    label="protected agent",
-                )
-            )
         if labels:
             _labels(ax, graph, pos)
         fig.legend(
-            handles=handles,
+            handles=_legend_handles(bool(len(protected))),
             loc="lower center",
             ncol=columns,
             fontsize=8,
@@ -126,15 +108,47 @@ def render_attack(
     return buf.getvalue()
 
 
+def _legend_handles(protected: bool) -> list:
+    """The legend's entries: the two actions, the two kinds of adversary and (``protected``)
+    the ring of a protected agent."""
+    handles = [
+        plt.Line2D([], [], marker="o", ls="", color=_X, label="agent playing x"),
+        plt.Line2D([], [], marker="o", ls="", color=_Y, label="agent playing y"),
+        plt.Line2D([], [], marker="D", ls="", color=_X, markeredgecolor="black", label="x-adversary"),
+        plt.Line2D([], [], marker="D", ls="", color=_Y, markeredgecolor="black", label="y-adversary"),
+    ]
+    if protected:
+        handles.append(
+            plt.Line2D(
+                [],
+                [],
+                marker="o",
+                ls="",
+                markerfacecolor="none",
+                markeredgecolor=_PROTECTED,
+                markeredgewidth=2,
+                label="protected agent",
+            )
+        )
+    return handles
+
+
 def _labels(ax, graph: Graph, pos: np.ndarray) -> None:
     """Each agent's label (its text form), just above and right of it."""
     from ..read.graphs import label_text
 
     spread = np.ptp(pos, axis=0).max() or 1.0
     size = max(5, min(9, 900 / max(graph.n, 1)))
-    for (x, y), lab in zip(pos, graph.labels):
+    texts = [str(label_text(lab)) for lab in graph.labels]
+    # room on the right for the labels of the rightmost agents (about 0.6 em a character,
+    # in a drawing about 600 points wide): they were cut at the edge
+    longest = max((len(t) for t, x in zip(texts, pos[:, 0]) if x > pos[:, 0].max() - 0.3 * spread), default=0)
+    right = min(0.4, 0.6 * size * longest / 600 + 0.03)
+    left, now = ax.get_xlim()  # what the agents and the adversaries' markers need
+    ax.set_xlim(left, max(now, pos[:, 0].max() + right * spread))
+    for (x, y), text in zip(pos, texts):
         ax.annotate(
-            str(label_text(lab)),
+            text,
             (x, y),
             xytext=(x + 0.022 * spread, y + 0.022 * spread),
             fontsize=size,
