@@ -20,6 +20,8 @@ from solvers import worst_case
 from solvers.graph.dynamic import DIPolicy, resistance_table, state_welfare
 from solvers.graph.read.graphs import parse_graph
 
+from .compact import worst_di
+
 N = 3
 STATES = 1 << N
 PLACEMENTS = [()] + [((i, kind),) for i in range(N) for kind in (1, 2)]  # (agent, 1 = x / 2 = y)
@@ -102,3 +104,10 @@ def test_three_agents_equal_the_exhaustive_search_over_every_deterministic_polic
         for randomized in (False, True):
             wc = worst_case("DI", alpha=alpha, budget=1, graph=graph, ties=ties, randomized=randomized, time_limit=60)
             assert wc.proven and wc.efficiency == truth[ties], (ties, randomized)
+
+
+@pytest.mark.parametrize("graph", [nx.path_graph(3), nx.cycle_graph(3)], ids=["path3", "triangle"])
+@pytest.mark.parametrize("alpha", [Fraction(3, 10), Fraction(1, 2)], ids=str)
+def test_the_compact_milp_equals_the_exhaustive_search_on_three_agents(graph, alpha):
+    g = parse_graph(graph)
+    assert worst_di(g, alpha, 1, randomized=False) == _exhaustive(g, alpha)
