@@ -127,6 +127,7 @@ def dynamic_attack_json(d) -> dict:
         "randomized": d.randomized,
         "static": d.static,
         "si_efficiency": rational_json(d.si_efficiency),
+        "si_proven": d.si_proven,
         "targets_decided": d.targets_decided,
         "cut_rounds": d.cut_rounds,
         "table": {s: [placement(pl) for pl in support] for s, support in d.table.items()},

@@ -458,6 +458,26 @@ def test_validate_a_di_policy_table_on_a_graph(capsys, tmp_path):
     assert code == 2 and err.startswith("advcoord: error: policy_file: ")
 
 
+def test_validate_reads_a_di_worst_case_answer_back(capsys, tmp_path):
+    edges, answer = tmp_path / "p4.txt", tmp_path / "di.json"
+    edges.write_text("a b\nb c\nc d\n")
+    question = ("--model", "DI", "--alpha", "1/2", "--budget", "1", "--graph", str(edges), "--json")
+    code, out, _ = run(capsys, "worst-case", *question)
+    assert code == 0
+    answer.write_text(out)
+    wc = json.loads(out)
+    code, out, _ = run(capsys, "validate", "--alpha", "1/2", "--graph", str(edges), "--attack", str(answer), "--json")
+    data = json.loads(out)
+    assert code == 0 and data["method"] == "resistance-trees" and data["target_stable"]
+    assert data["efficiency"]["exact"] == wc["efficiency"]["exact"] == "4/9"
+    for text in ('{"attack": {"profile": "xx"}}', "{not json", "[1]"):
+        answer.write_text(text)
+        code, _, err = run(capsys, "validate", "--alpha", "1/2", "--graph", str(edges), "--attack", str(answer))
+        assert code == 2 and err.startswith("advcoord: error: attack: "), err
+    code, _, err = run(capsys, "validate", "--alpha", "1/2", "--attack", str(tmp_path / "missing.json"))
+    assert code == 2 and err.startswith("advcoord: error: attack: cannot read"), err
+
+
 def test_di_past_16_agents_prints_the_interval_and_what_achieves_it(capsys):
     base = ["worst-case", "--model", "DI", "--alpha", "3/10", "--gamma", "3/5", "--family", "ring", "--param"]
     code, out, _ = run(capsys, *base, "n=20")

@@ -101,8 +101,16 @@ async def post_validate(body: ValidateRequest, request: Request) -> dict:
     return await run_prepared(request, prepare_validate(body, sync_limits(request)))
 
 
+def _table_needs_kind_table(pol) -> None:
+    if pol.table is not None and pol.kind != "table":
+        raise InvalidInput(
+            "policy.kind", f"a table is a DI policy state by state: kind 'table' (or no kind), got {pol.kind!r}"
+        )
+
+
 def _validate_graph_payload(body: ValidateRequest, lim: Limits) -> dict:
     pol = body.policy
+    _table_needs_kind_table(pol)
     payload = {"alpha": alpha_text(lim, body.alpha), "profile": body.profile, "graph": graph_spec(lim, body.graph)}
     if pol.kind == "table":
         if pol.table is None:
@@ -189,6 +197,7 @@ def _simulate_graph(body: SimulateRequest, lim: Limits) -> dict:
 def _graph_policy(pol) -> dict:
     """The library's policy dict for a graph: a static placement, DU's policy, the DI
     frontier policy (its budget only) or a DI policy state by state (kind table)."""
+    _table_needs_kind_table(pol)
     if pol.kind == "table":
         if pol.table is None:
             raise InvalidInput("policy.table", "kind table needs the table: profile → placements")

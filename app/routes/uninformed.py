@@ -63,7 +63,7 @@ def prepare_compare(body: CompareRequest, lim: Limits) -> Prepared:
     if body.gammas is None and body.points is None:
         payload["points"] = DEFAULT_COMPARE_POINTS
     budgets = len(body.gammas) if body.gammas is not None else payload["points"]
-    refuse_if_too_long(lim, COMPARE_SECONDS_PER_BUDGET * budgets, "points")
+    refuse_if_too_long(lim, COMPARE_SECONDS_PER_BUDGET * budgets, "points", "use fewer points or gammas")
     return Prepared("compare", payload, payload["time_limit"])
 
 

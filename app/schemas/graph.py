@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr
+from pydantic import BaseModel, ConfigDict, Field, StrictFloat, StrictInt, StrictStr
 
 from solvers.graph.read.graphs import Family
 
@@ -31,7 +31,7 @@ class GraphIn(BaseModel):
 
     edges: (
         Annotated[
-            list[Annotated[list[Label | float], Field(min_length=2, max_length=3)]],
+            list[Annotated[list[Label | StrictFloat], Field(min_length=2, max_length=3)]],
             Field(
                 max_length=300_000,
                 description="the edges as [u, v] pairs of agent labels (no self-loops, no repeats), or "

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import Field, StrictBool, StrictInt, StrictStr
+from pydantic import Field, StrictBool, StrictInt, StrictStr, model_validator
 
 from .fields import Gamma, Label, Model, Offensive, Profile, Ties, _Strict
 
@@ -32,9 +32,9 @@ class PolicyIn(_Strict):
         description="static (the default): fixed placement; aggressive: Definition 3 aimed at target; frontier / "
         "aggressive-all-y: the dynamic all-y policies (on a graph: frontier with `budget` adversaries, "
         "simulated); random-uninformed: y_adversaries plus "
-        "random_count drawn each step; table (on a graph of at most 16 agents): a DI policy given "
-        "state by state in `table` (validated exactly; simulated drawing each state's placement "
-        "uniformly from its list)",
+        "random_count drawn each step; table (on a graph of at most 16 agents; the default when `table` "
+        "is given): a DI policy given state by state in `table` (validated exactly; simulated drawing "
+        "each state's placement uniformly from its list)",
         examples=["static"],
     )
     table: (
@@ -94,6 +94,14 @@ class PolicyIn(_Strict):
             examples=[1],
         ),
     ] = 0
+
+    @model_validator(mode="before")
+    @classmethod
+    def _a_table_means_kind_table(cls, data):
+        """A policy given with a table and no kind is a DI policy state by state, as in Python and the CLI."""
+        if isinstance(data, dict) and data.get("table") is not None and "kind" not in data:
+            return {**data, "kind": "table"}
+        return data
 
 
 class AttackSpec(_Strict):

@@ -133,6 +133,11 @@ class DynamicAttackOut(BaseModel):
     randomized: bool = _f("the search ranged over randomized stationary policies (false: deterministic ones)", True)
     static: bool = _f("no dynamic policy beat the static worst case (the policy is SI's placement everywhere)", False)
     si_efficiency: RationalOut = _f("the static (SI) worst case the search started from", {"exact": "1", "value": 1.0})
+    si_proven: bool = _f(
+        "si_efficiency is SI's proven worst case (false: SI was not proven in the time given, and si_efficiency "
+        "is its best placement's value, an upper bound)",
+        True,
+    )
     targets_decided: int = _f("targets of lower welfare the search decided", 5)
     cut_rounds: int = _f("master solves of the search", 28)
     table: dict[str, list[LabelPlacementOut]] = _f(

@@ -206,20 +206,39 @@ def _read_policy_table(source: str) -> dict:
     return data
 
 
-def _read_attack(source: str) -> tuple[str, Policy]:
+def _read_attack(source: str) -> tuple[str, Policy | dict]:
+    """The profile and policy of a JSON answer: ``realize --json`` (a ring), or ``worst-case
+    --json`` on a graph (SI's placement, or DI's policy table)."""
+    try:
+        data = json.loads(sys.stdin.read() if source == "-" else Path(source).read_text())
+    except (OSError, ValueError) as err:
+        raise InvalidInput("attack", f"cannot read a JSON answer from {source!r}: {err}") from None
+    expected = "expected the JSON printed by `advcoord realize --json` or `advcoord worst-case --json` on a graph"
+    if not isinstance(data, dict):
+        raise InvalidInput("attack", expected)
+    try:
+        if isinstance(data.get("dynamic"), dict):  # DI's worst-case --json on a graph
+            dyn = data["dynamic"]
+            return dyn["profile"], {"table": dyn["table"], "budget": data["budget"]}
+        if isinstance(data.get("attack"), dict):  # SI's worst-case --json on a graph
+            return _static_attack(data["attack"])
+        pol = data["policy"]
+        return data["profile"], _ring_policy(pol)
+    except (KeyError, TypeError):
+        raise InvalidInput("attack", expected) from None
+
+
+def _static_attack(att: dict) -> tuple[str, Policy]:
     from ..ring.policies import Policy
 
-    text = sys.stdin.read() if source == "-" else Path(source).read_text()
-    data = json.loads(text)
-    if isinstance(data, dict) and isinstance(data.get("attack"), dict):  # worst-case --json on a graph
-        att = data["attack"]
-        return att["profile"], Policy(
-            "static", len(att["profile"]), tuple(att["x_adversaries"]), tuple(att["y_adversaries"])
-        )
-    pol = data.get("policy") if isinstance(data, dict) else None
-    if not isinstance(pol, dict) or "profile" not in data:
-        raise InvalidInput("attack", "expected the JSON printed by `advcoord realize --json`")
-    return data["profile"], Policy(
+    profile = att["profile"]
+    return profile, Policy("static", len(profile), tuple(att["x_adversaries"]), tuple(att["y_adversaries"]))
+
+
+def _ring_policy(pol: dict) -> Policy:
+    from ..ring.policies import Policy
+
+    return Policy(
         pol["kind"],
         pol["n"],
         tuple(pol["x_adversaries"]),
@@ -243,6 +262,8 @@ def validate_command(args) -> int:
     policy: Policy | dict
     if args.attack is not None:
         profile, policy = _read_attack(args.attack)
+        if isinstance(policy, dict) and graph is None:
+            raise InvalidInput("attack", "a DI policy table is judged on a graph (give --graph or --family)")
     elif args.policy_file is not None:
         profile, policy = args.profile, _read_policy_table(args.policy_file)
     elif graph is not None:

@@ -82,7 +82,8 @@ def _print_graph_dynamic(wc, code: int) -> int:
     kind = "randomized" if d.randomized else "deterministic"
     print(f"DI ({kind} policies) on {g.name} ({g.agents} agents, {g.edges} edges)  α = {wc.alpha}  budget {wc.budget}")
     print(f"{efficiency_text(wc.efficiency, wc.lower_bound, wc.proven)}   method: {wc.method}   ties = {wc.ties}")
-    print(f"target {shown_profile(d.profile)}   static worst case (SI): {d.si_efficiency}")
+    si = f"{d.si_efficiency}" + ("" if d.si_proven else " (not proven in time: an upper bound)")
+    print(f"target {shown_profile(d.profile)}   static worst case (SI): {si}")
     at = d.table[d.profile]
     print(f"at the target: {'; '.join(_placement_text(pl) for pl in at)}")
     busy = sum(1 for support in d.table.values() if any(pl["x_adversaries"] or pl["y_adversaries"] for pl in support))

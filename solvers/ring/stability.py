@@ -216,6 +216,7 @@ def _validate_graph(alpha, profile, policy, method, graph):
     elif isinstance(policy, dict) and "table" in policy:
         return _validate_table(alpha, profile, policy, graph)
     elif isinstance(policy, dict):
+        _static_keys(policy)
         xs, ys = policy.get("x_adversaries", ()), policy.get("y_adversaries", ())
     else:
         raise InvalidInput(
@@ -226,11 +227,25 @@ def _validate_graph(alpha, profile, policy, method, graph):
     return validate_on_graph(alpha=alpha, profile=profile, x_adversaries=xs, y_adversaries=ys, graph=graph)
 
 
+def _static_keys(policy: dict) -> None:
+    """A static placement as a dict: its two lists (and kind 'static'), nothing misspelt."""
+    unknown = set(policy) - {"x_adversaries", "y_adversaries", "kind"}
+    if unknown:
+        raise InvalidInput(
+            f"policy.{sorted(map(str, unknown))[0]}",
+            "a static placement is {'x_adversaries': [...], 'y_adversaries': [...]}; a DI policy is {'table': {...}}",
+        )
+    if policy.get("kind", "static") != "static":
+        raise InvalidInput(
+            "policy.kind", f"on a graph a policy is static or given state by state, got {policy['kind']!r}"
+        )
+
+
 def _validate_table(alpha, profile, policy: dict, graph):
     """A DI policy given as a table (:mod:`solvers.graph.dynamic.policy`), by resistance trees."""
     from ..graph.dynamic import DIPolicy, evaluate_policy
 
-    unknown = set(policy) - {"table", "budget"}
+    unknown = set(policy) - {"table", "budget"} - ({"kind"} if policy.get("kind") == "table" else set())
     if unknown:
         raise InvalidInput(f"policy.{sorted(unknown)[0]}", "a DI policy is {'table': {...}} and an optional 'budget'")
     budget = policy.get("budget")

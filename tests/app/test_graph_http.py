@@ -130,6 +130,8 @@ def test_weighted_edges_over_http(client):
     assert out["efficiency"]["exact"] == str(worst_case(**{k: v for k, v in body.items()}).efficiency)
     bad = client.post("/v1/worst-case", json={**body, "graph": {"edges": [["a", "b", "-2"], ["b", "c", "1"]]}})
     assert bad.status_code == 422 and bad.json()["detail"].startswith("graph.edges[0]: weight must be positive")
+    boolean = client.post("/v1/worst-case", json={**body, "graph": {"edges": [["a", "b", True], ["b", "c", 1]]}})
+    assert boolean.status_code == 422 and boolean.json()["errors"][0]["field"].startswith("graph.edges"), boolean.text
     fam = client.post(
         "/v1/worst-case",
         json={"model": "SI", "alpha": "1/2", "budget": 8, "graph": {"family": "les-miserables", "weight": "weight"}},
@@ -288,6 +290,8 @@ def test_a_di_policy_table_is_evaluated_over_http_as_in_the_library(client):
     body = {"alpha": "1/2", "profile": "yyyy", "graph": {"edges": SQUARE["edges"][:4]}}
     r = client.post("/v1/validate", json={**body, "policy": {"kind": "table", "table": table, "budget": 1}})
     assert r.status_code == 200, r.text
+    bare = client.post("/v1/validate", json={**body, "policy": {"table": table, "budget": 1}})  # the library's form
+    assert bare.status_code == 200 and bare.json() == r.json(), bare.text
     lib = validate(alpha="1/2", profile="yyyy", policy={"table": table, "budget": 1}, graph=body["graph"])
     got = r.json()
     assert got["method"] == "resistance-trees" and got["efficiency"]["exact"] == str(lib.efficiency)
@@ -314,6 +318,7 @@ def test_a_di_policy_table_is_evaluated_over_http_as_in_the_library(client):
         ),
         ({"kind": "table", "table": {"xxxx": [{}]}}, False, "policy.table"),
         ({"kind": "aggressive", "target": "xxyy"}, True, "policy.kind"),
+        ({"kind": "static", "table": {"xxxx": [{"y_adversaries": ["a"]}]}}, True, "policy.kind"),
     ],
 )
 def test_bad_di_tables_over_http_name_the_field(client, policy, graph, field):

@@ -39,6 +39,7 @@ class DynamicAttack:
     randomized: bool  # what was searched: all stationary policies, or deterministic ones
     static: bool
     si_efficiency: Fraction
+    si_proven: bool  # false: SI was not proven in time; si_efficiency is its best placement's value
     targets_decided: int
     cut_rounds: int
 
@@ -70,6 +71,11 @@ def di_worst_case_fields(
         )
     elif found.static:
         note = "no dynamic policy beats the static worst case: the answer is SI's placement, used in every state"
+    if not found.si_proven:
+        note += (" " if note else "") + (
+            "The static worst case that starts the search was not proven in time: si_efficiency is its best "
+            "placement's value (an upper bound on SI's)."
+        )
     used = int(found.policy.adv.astype(bool).sum(axis=2).max(initial=0))
     attack = DynamicAttack(
         found.profile,
@@ -79,6 +85,7 @@ def di_worst_case_fields(
         randomized,
         found.static,
         found.si_efficiency,
+        found.si_proven,
         found.targets_decided,
         found.cut_rounds,
     )

@@ -77,6 +77,7 @@ class DISearch:
     policy: DIPolicy
     static: bool  # the static worst case was not beaten
     si_efficiency: Fraction
+    si_proven: bool  # false: SI was not proven in time, si_efficiency is its placement's value
     targets_decided: int
     cut_rounds: int
     seconds: float
@@ -199,7 +200,7 @@ def di_search(graph: Graph, alpha: Fraction, budget: int, *, ties: str, time_lim
     start = time.perf_counter()
     deadline = start + time_limit
     total = (alpha.numerator + alpha.denominator) * int(graph.edge_weights.sum())
-    si_eta, si_profile, si_policy = static_start(graph, alpha, budget, ties, 0.5 * time_limit)
+    si_eta, si_profile, si_policy, si_proven = static_start(graph, alpha, budget, ties, 0.5 * time_limit)
     levels = move_levels(graph, alpha)
     best_eta, best_profile, best_policy = frontier_start(graph, alpha, levels, budget, ties, si_eta) or (
         si_eta,
@@ -215,7 +216,7 @@ def di_search(graph: Graph, alpha: Fraction, budget: int, *, ties: str, time_lim
     def result(eta: Fraction, bound: Fraction, profile: str, policy: DIPolicy) -> DISearch:
         seconds = time.perf_counter() - start
         static = policy is si_policy
-        return DISearch(eta, bound, eta == bound, profile, policy, static, si_eta, decided, rounds, seconds)
+        return DISearch(eta, bound, eta == bound, profile, policy, static, si_eta, si_proven, decided, rounds, seconds)
 
     pool = CutPool(graph) if exact else None
     ceilings = rival_ceilings(levels, budget) if exact else None

@@ -9,7 +9,6 @@ from fractions import Fraction
 
 import numpy as np
 
-from ...errors import InvalidInput
 from ..read.graphs import Graph
 from ..solve import solve_si
 from .constructed import frontier_policy
@@ -21,15 +20,16 @@ __all__ = ["aimed_policy", "frontier_start", "static_start"]
 
 
 def static_start(graph: Graph, alpha: Fraction, budget: int, ties: str, limit: float):
-    """SI's worst case as a DI policy: its η, its profile and the placement used in every
-    state; refused (naming ``graph``) when SI is not proven within ``limit``."""
+    """SI's worst case as a DI policy: its η, its profile, the placement used in every state,
+    and whether SI was proven within ``limit``.  Unproven, the placement is still a DI policy
+    and its η (validated by a minimum cut) is what it achieves: an upper bound on SI's."""
     sol = solve_si(graph, alpha, budget, ties, time_limit=limit)
-    if sol.certificate.lower_bound is not None and sol.certificate.lower_bound < sol.attack.efficiency:
-        raise InvalidInput("graph", "the static worst case that starts the DI search was not proven in time")
+    lower = sol.certificate.lower_bound
     att = sol.attack
     sx, sy = np.zeros(graph.n, np.int64), np.zeros(graph.n, np.int64)
     sx[list(att.x_adversaries)], sy[list(att.y_adversaries)] = 1, 1
-    return att.efficiency, "".join(att.profile), DIPolicy.static(graph.n, sx, sy)
+    proven = lower is None or lower >= att.efficiency
+    return att.efficiency, "".join(att.profile), DIPolicy.static(graph.n, sx, sy), proven
 
 
 def frontier_start(graph, alpha, levels: Levels, budget: int, ties: str, si_eta: Fraction):

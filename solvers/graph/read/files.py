@@ -38,7 +38,10 @@ def read_graph_file(path: str | Path, *, field: str = "graph", weight: str | Non
         elif suffix == ".gml":
             g = nx.read_gml(p)
         elif suffix == ".json":
-            g = nx.node_link_graph(json.loads(p.read_text()), edges="links")
+            data = json.loads(p.read_text())
+            # networkx ≥ 3.4 writes node-link data with "edges", older releases with "links"
+            key = "links" if isinstance(data, dict) and "links" in data and "edges" not in data else "edges"
+            g = nx.node_link_graph(data, edges=key)
         else:
             g = _read_edge_list(p, field, weight is not None)
             weight = "weight" if weight is not None else None

@@ -136,6 +136,8 @@ def test_the_table_form_round_trips_and_validate_reads_it():
         ({"table": {}, "kind": "static"}, "xxxx", "policy.kind"),
         ({"table": []}, "xxxx", "policy.table"),
         ({"table": {}}, "xxx", "profile"),
+        ({"tabel": {}}, "xxxx", "policy.tabel"),  # misspelt: not read as an empty static placement
+        ({"x_adversaries": ["a"], "kind": "frontier"}, "xxxx", "policy.kind"),
     ],
 )
 def test_bad_tables_name_the_entry(policy, profile, field):

@@ -235,6 +235,18 @@ def test_a_search_stopped_by_its_time_limit_answers_a_proven_interval():
     assert v.target_stable and v.target_unique and v.efficiency == wc.efficiency and "NOT PROVEN" in wc.note
 
 
+def test_a_static_start_not_proven_in_time_still_answers_and_says_so():
+    """With no time for SI, its best placement starts the search anyway (it was refused as bad
+    input, naming the graph): an interval, the placement's value, the note and the flag."""
+    g = parse_graph(nx.path_graph(4))
+    wc = worst_case("DI", alpha="1/2", budget=1, graph=g, time_limit=1e-6)
+    assert not wc.dynamic.si_proven and "not proven in time" in wc.note
+    assert not wc.proven and wc.lower_bound is not None and wc.lower_bound <= wc.efficiency <= wc.dynamic.si_efficiency
+    v = evaluate_policy(g, Fraction(1, 2), DIPolicy.from_table(g, wc.dynamic.table, 1), wc.dynamic.profile)
+    assert v.target_stable and v.efficiency == wc.efficiency
+    assert worst_case("DI", alpha="1/2", budget=1, graph=g, time_limit=10).dynamic.si_proven
+
+
 def test_beyond_the_exact_search_a_built_policy_answers_with_a_proven_interval():
     """A 12-ring (past the exact search's 10 agents): the frontier policy aimed at a target
     of 8 y and 4 x agents holds it with three adversaries (the static worst case does

@@ -1,5 +1,7 @@
 """Graphs as input (solvers.graph.read.graphs, families): every form, labels kept, bad input refused."""
 
+import json
+
 import networkx as nx
 import pytest
 
@@ -108,6 +110,11 @@ def test_files(tmp_path):
     nx.write_graphml(nx.cycle_graph(5), tmp_path / "c.graphml")
     nx.write_gml(nx.path_graph(4), tmp_path / "p.gml")
     assert read_graph_file(tmp_path / "c.graphml").m == 5 and read_graph_file(tmp_path / "p.gml").m == 3
+    data = nx.node_link_data(nx.star_graph(3), edges="edges")  # what networkx writes now
+    (tmp_path / "new.json").write_text(json.dumps(data))
+    data["links"] = data.pop("edges")  # what it wrote before 3.4
+    (tmp_path / "old.json").write_text(json.dumps(data))
+    assert read_graph_file(tmp_path / "new.json").m == read_graph_file(tmp_path / "old.json").m == 3
     (tmp_path / "bad.txt").write_text("a a\n")
     with pytest.raises(InvalidInput, match="self-loop"):
         read_graph_file(tmp_path / "bad.txt")
