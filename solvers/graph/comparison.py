@@ -148,8 +148,6 @@ def _models(models) -> set[str]:
 
 
 def _budgets(gammas, points, g: Graph) -> list[tuple[Fraction, int]]:
-    from ..model import parse_gamma
-
     if gammas is not None and points is not None:
         raise InvalidInput("points", "give gammas or points, not both")
     if gammas is None and points is None:
@@ -159,10 +157,21 @@ def _budgets(gammas, points, g: Graph) -> list[tuple[Fraction, int]]:
             raise InvalidInput("points", f"must be an integer in [2, {MAX_COMPARE_POINTS}], got {points!r}")
         gs = [Fraction(i, points - 1) for i in range(points)]
     else:
-        gs = [parse_gamma(x) for x in gammas]
+        if isinstance(gammas, (str, bytes)) or not hasattr(gammas, "__len__"):
+            raise InvalidInput("gammas", f"expected a list of budgets γ, got {gammas!r}")
+        gs = [_gamma_at(x, i) for i, x in enumerate(gammas)]
         if not 1 <= len(gs) <= MAX_COMPARE_POINTS:
             raise InvalidInput("gammas", f"give 1 to {MAX_COMPARE_POINTS} budgets, got {len(gs)}")
     return sorted({(g_, int(g_ * g.n)) for g_ in gs})
+
+
+def _gamma_at(x, i: int) -> Fraction:
+    from ..model import parse_gamma
+
+    try:
+        return parse_gamma(x)
+    except InvalidInput as err:
+        raise InvalidInput(f"gammas[{i}]", err.reason) from None
 
 
 def compare(

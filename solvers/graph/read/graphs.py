@@ -142,9 +142,17 @@ class Graph:
         out = np.zeros(self.n, dtype=np.int64)
         for k, lab in enumerate(labels):
             if lab not in self._index:
-                raise InvalidInput(f"{field}[{k}]", f"no agent labelled {lab!r} in the graph")
+                raise InvalidInput(f"{field}[{k}]", f"no agent labelled {lab!r} in the graph{self._other_type(lab)}")
             out[self._index[lab]] = 1
         return out
+
+    def _other_type(self, lab) -> str:
+        """A hint when ``lab`` names an agent as text that the graph labels by a number, or back."""
+        other = str(lab) if isinstance(lab, int) else int(lab) if isinstance(lab, str) and lab.isdigit() else None
+        if other is None or other not in self._index:
+            return ""
+        kind = "number" if isinstance(other, int) else "text"
+        return f" (an agent is labelled by the {kind} {other!r}: write {other!r}, not {lab!r})"
 
     def to_networkx(self) -> nx.Graph:
         g = nx.Graph()

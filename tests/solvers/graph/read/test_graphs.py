@@ -133,3 +133,19 @@ def test_files(tmp_path):
 )
 def test_an_edge_lists_bound_counts_its_distinct_labels(spec, agents):
     assert size_bound(spec)[0] == agents
+
+
+@pytest.mark.parametrize(
+    "edges, asked, hint",
+    [
+        ([[7, 8], [8, 9]], ["7"], "(an agent is labelled by the number 7: write 7, not '7')"),
+        ([["7", "8"], ["8", "9"]], [8], "(an agent is labelled by the text '8': write '8', not 8)"),
+        ([[7, 8]], ["x"], None),
+    ],
+)
+def test_a_missing_label_says_when_the_other_type_names_an_agent(edges, asked, hint):
+    g = parse_graph({"edges": edges})
+    with pytest.raises(InvalidInput) as err:
+        g.indicator(asked, "x_adversaries")
+    assert err.value.field == "x_adversaries[0]" and err.value.reason.startswith("no agent labelled")
+    assert (hint in err.value.reason) if hint else "(an agent" not in err.value.reason
