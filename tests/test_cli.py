@@ -453,6 +453,8 @@ def test_validate_a_di_policy_table_on_a_graph(capsys, tmp_path):
     data = json.loads(out)
     assert code == 0 and data["method"] == "resistance-trees" and data["efficiency"]["exact"] == str(lib.efficiency)
     assert data["target_stable"] == lib.target_stable
+    code, _, err = run(capsys, *args, "--y-adversary", "a")  # was dropped silently
+    assert code == 2 and err.startswith("advcoord: error: policy_file: --policy-file gives the adversaries"), err
     policy.write_text("[1, 2]")
     code, _, err = run(capsys, *args)
     assert code == 2 and err.startswith("advcoord: error: policy_file: ")

@@ -259,6 +259,10 @@ def validate_command(args) -> int:
     graph = graph_from_args(args)
     if args.policy_file is not None and (graph is None or args.attack is not None):
         raise InvalidInput("policy_file", "a DI policy table is judged on a graph (give --graph or --family)")
+    placed = args.x_adversary or args.y_adversary or args.x_adversaries or args.y_adversaries
+    if placed and (args.policy_file is not None or args.attack is not None):
+        field = "policy_file" if args.policy_file is not None else "attack"
+        raise InvalidInput(field, f"--{field.replace('_', '-')} gives the adversaries: drop --x/--y-adversary")
     policy: Policy | dict
     if args.attack is not None:
         profile, policy = _read_attack(args.attack)

@@ -111,6 +111,11 @@ class DIPolicy:
 def _placement(graph: Graph, pl, where: str) -> np.ndarray:
     if not isinstance(pl, dict) or set(pl) - {"x_adversaries", "y_adversaries"}:
         raise InvalidInput(where, "a placement is {'x_adversaries': [...], 'y_adversaries': [...]}")
+    for side in ("x_adversaries", "y_adversaries"):
+        labels = list(pl.get(side, ()))
+        twice = next((k for k, lab in enumerate(labels) if lab in labels[:k]), None)
+        if twice is not None:
+            raise InvalidInput(f"{where}.{side}[{twice}]", f"agent {labels[twice]!r} is named twice (one per agent)")
     sx = graph.indicator(pl.get("x_adversaries", ()), f"{where}.x_adversaries")
     sy = graph.indicator(pl.get("y_adversaries", ()), f"{where}.y_adversaries")
     if (sx & sy).any():

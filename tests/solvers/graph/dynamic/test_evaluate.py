@@ -136,7 +136,12 @@ def test_the_table_form_round_trips_and_validate_reads_it():
         ({"table": {}, "kind": "static"}, "xxxx", "policy.kind"),
         ({"table": []}, "xxxx", "policy.table"),
         ({"table": {}}, "xxx", "profile"),
-        ({"tabel": {}}, "xxxx", "policy.tabel"),  # misspelt: not read as an empty static placement
+        ({"tabel": {}}, "xxxx", "policy.tabel"),
+        (
+            {"table": {"xxxx": [{"y_adversaries": ["a", "b", "a"]}]}},
+            "xxxx",
+            "policy.table.xxxx[0].y_adversaries[2]",
+        ),  # misspelt: not read as an empty static placement
         ({"x_adversaries": ["a"], "kind": "frontier"}, "xxxx", "policy.kind"),
     ],
 )
