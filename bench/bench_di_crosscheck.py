@@ -1,6 +1,6 @@
 """The exact DI search against a second exact method on four agents (issue 22, item 2).
 
-Run: .venv/bin/python bench/bench_di_crosscheck.py [--alphas 1/2,9/10] [--budgets 1]
+Run: .venv/bin/python bench/bench_di_crosscheck.py [--alphas 1/2,9/10] [--budgets 1] [--random K]
 
 The second method is the compact MILP of ``tests/solvers/graph/dynamic/compact.py``: one
 multicommodity-flow dual per rival, rivals added when a found policy loses to them. It
@@ -19,12 +19,14 @@ from fractions import Fraction
 from pathlib import Path
 
 import networkx as nx
+import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from solvers import worst_case  # noqa: E402
-from solvers.graph.read.graphs import parse_graph  # noqa: E402
+from solvers.graph.read.graphs import Graph, parse_graph  # noqa: E402
 from tests.solvers.graph.dynamic.compact import worst_di  # noqa: E402
+from tests.solvers.graph.dynamic.graphs import random_graph  # noqa: E402
 
 
 def _weighted_path() -> nx.Graph:
@@ -43,6 +45,15 @@ GRAPHS = [
     ("K4", nx.complete_graph(4), None),
     ("path 4, weights 2, 1/2, 1", _weighted_path(), "w"),
 ]
+
+
+def _random_graphs(count: int) -> list[tuple[str, Graph, None]]:
+    """``count`` random graphs of four agents, as the DI tests draw them (a third weighted)."""
+    out = []
+    for seed in range(count):
+        g = random_graph(np.random.default_rng(2000 + seed), seed, 4, 5)
+        out.append((f"random seed {seed}{', weighted' if g.weighted else ''} ({g.m} edges)", g, None))
+    return out
 
 
 def _row(name, G, weight, alpha, budget, randomized) -> tuple[str, bool]:
@@ -67,6 +78,7 @@ def main() -> None:
     ap.add_argument("--alphas", default="1/2,9/10")
     ap.add_argument("--budgets", default="1")
     ap.add_argument("--graphs", default="", help="comma-separated names; all when empty")
+    ap.add_argument("--random", type=int, default=0, help="instead: this many random graphs of four agents")
     args = ap.parse_args()
     alphas = [Fraction(a) for a in args.alphas.split(",")]
     budgets = [int(b) for b in args.budgets.split(",")]
@@ -76,7 +88,7 @@ def main() -> None:
     print(" compact s | search s |")
     print("|---|---|---|---|---|---|---|---|---|")
     bad = 0
-    for name, G, weight in GRAPHS:
+    for name, G, weight in _random_graphs(args.random) if args.random else GRAPHS:
         if names and name not in names:
             continue
         for alpha in alphas:
