@@ -228,7 +228,9 @@ def target_possible(rows: list[list[Row]], n: int, t: int, strict: bool) -> bool
         beaten = [s for s in range(1 << n) if s != t and (rho[s] < rho[t] or (strict and rho[s] == rho[t]))]
         if not beaten:
             return True
-        rivals.append(min(beaten, key=lambda s: rho[s]))
+        rival = min(beaten, key=lambda s: rho[s])
+        assert rival not in rivals, "the MILP's certificate and networkx's Edmonds disagree"
+        rivals.append(rival)
     return False
 
 
