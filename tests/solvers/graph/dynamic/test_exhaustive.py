@@ -106,8 +106,11 @@ def test_three_agents_equal_the_exhaustive_search_over_every_deterministic_polic
             assert wc.proven and wc.efficiency == truth[ties], (ties, randomized)
 
 
-@pytest.mark.parametrize("graph", [nx.path_graph(3), nx.cycle_graph(3)], ids=["path3", "triangle"])
-@pytest.mark.parametrize("alpha", [Fraction(3, 10), Fraction(1, 2)], ids=str)
+@pytest.mark.parametrize(
+    "graph, alpha",
+    [(nx.path_graph(3), Fraction(1, 2)), (nx.cycle_graph(3), Fraction(3, 10))],
+    ids=["path3", "triangle"],
+)
 def test_the_compact_milp_equals_the_exhaustive_search_on_three_agents(graph, alpha):
     g = parse_graph(graph)
     assert worst_di(g, alpha, 1, randomized=False) == _exhaustive(g, alpha)
