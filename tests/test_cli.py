@@ -460,6 +460,19 @@ def test_validate_a_di_policy_table_on_a_graph(capsys, tmp_path):
     assert code == 2 and err.startswith("advcoord: error: policy_file: ")
 
 
+@pytest.mark.parametrize(
+    "args",
+    [
+        ("--model", "SI", "--budget", "1", "--family", "path", "--param", "n=4"),
+        ("--model", "DI", "--gamma", "1/2", "--n", "8"),
+    ],
+    ids=["SI on a graph", "DI on a ring"],
+)
+def test_deterministic_is_refused_where_it_does_not_apply_naming_the_flag(capsys, args):
+    code, _, err = run(capsys, "worst-case", "--alpha", "1/2", *args, "--deterministic")
+    assert code == 2 and err.startswith("advcoord: error: deterministic: --deterministic applies to DI on a graph"), err
+
+
 def test_validate_reads_a_di_worst_case_answer_back(capsys, tmp_path):
     edges, answer = tmp_path / "p4.txt", tmp_path / "di.json"
     edges.write_text("a b\nb c\nc d\n")

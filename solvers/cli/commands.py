@@ -75,6 +75,8 @@ def worst_case_command(args) -> int:
     if args.protected is not None and graph is None:
         raise InvalidInput("protected", "protected agents apply to a graph (give --graph or --family)")
     protected = None if args.protected is None else graph_labels(graph, args.protected, "protected")
+    if args.deterministic and (graph is None or str(args.model).upper() != "DI"):
+        raise InvalidInput("deterministic", "--deterministic applies to DI on a graph (give --graph or --family)")
     wc = worst_case(
         args.model,
         alpha=args.alpha,
