@@ -1,12 +1,15 @@
 """The dynamic informed adversary on graphs: exact policy evaluation and the exact search.
 
-Run: .venv/bin/python bench/bench_dynamic.py [--limit S] [--search-only]
+Run: .venv/bin/python bench/bench_dynamic.py [--limit S] [--search-only] [--graphs NAME ...]
+     .venv/bin/python bench/bench_dynamic.py --random K [--agents N] [--settings 0,1] [--limit S]
 
 1. Evaluation (``validate`` with a DI table) of a static placement on 16-agent graphs (a
    path, a 4×4 grid, a random tree, a 2×8 ladder, a cycle): all 2¹⁶ states, beside the
    minimum cut of the same placement (the static baseline) in the same run.
 2. The exact DI worst case (randomized policies) on small graphs at two (α, B, ties)
    settings, beside the static worst case (SI) of the same instance in the same run.
+3. ``--random K``: the same on K connected random graphs G(N, m), m drawn from N − 1 to
+   2N (seeds 0 … K − 1), with the median time and the count proven.
 """
 
 from __future__ import annotations
@@ -83,10 +86,12 @@ def evaluation_rows() -> None:
         print(f"| {name} | {g.n} | {1 << g.n} | {classes} | {seconds:.2f} | {cut:.3f} | {'yes' if same else 'NO'} |")
 
 
-def search_rows(limit: float) -> None:
+def search_rows(limit: float, names: list[str] | None = None) -> None:
     print("\n| graph | agents | α | B | ties | SI η | SI s | DI η | proven | lower bound | DI s | targets | solves |")
     print("|---|---:|---|---:|---|---|---:|---|---|---|---:|---:|---:|")
     for name, G in SEARCH_GRAPHS:
+        if names and name not in names:
+            continue
         for alpha, budget, ties in SETTINGS:
             start = time.perf_counter()
             si = worst_case("SI", alpha=alpha, budget=budget, graph=G, ties=ties)
@@ -103,15 +108,52 @@ def search_rows(limit: float) -> None:
             )
 
 
+def random_graphs(count: int, agents: int) -> list[tuple[str, nx.Graph]]:
+    out, seed = [], 0
+    while len(out) < count:
+        rng = np.random.default_rng(seed)
+        G = nx.gnm_random_graph(agents, int(rng.integers(agents - 1, 2 * agents + 1)), seed=seed)
+        if nx.is_connected(G):
+            out.append((f"G({agents}, {G.number_of_edges()}) seed {seed}", G))
+        seed += 1
+    return out
+
+
+def random_rows(count: int, agents: int, limit: float, settings: list[int]) -> None:
+    print("| setting | graphs | proven | median s | slowest s | intervals |")
+    print("|---|---:|---:|---:|---:|---|")
+    graphs = random_graphs(count, agents)
+    for alpha, budget, ties in [SETTINGS[k] for k in settings]:
+        times, open_ = [], []
+        for name, G in graphs:
+            start = time.perf_counter()
+            wc = worst_case("DI", alpha=alpha, budget=budget, graph=G, ties=ties, time_limit=limit)
+            times.append(time.perf_counter() - start)
+            if not wc.proven:
+                open_.append(f"{name}: [{wc.lower_bound}, {wc.efficiency}]")
+        print(
+            f"| α = {alpha}, B = {budget}, {ties} | {len(graphs)} | {len(graphs) - len(open_)} | "
+            f"{float(np.median(times)):.2f} | {max(times):.2f} | {'; '.join(open_) or '—'} |",
+            flush=True,
+        )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--limit", type=float, default=60.0, help="time limit of each DI search (s)")
     parser.add_argument("--search-only", action="store_true", help="only the second table")
+    parser.add_argument("--graphs", nargs="*", help="only these graphs of the second table (names as printed)")
+    parser.add_argument("--random", type=int, default=0, help="instead: K random connected graphs")
+    parser.add_argument("--agents", type=int, default=8, help="agents of the random graphs")
+    parser.add_argument("--settings", default="0,1", help="which of SETTINGS the random graphs run (indices)")
     args = parser.parse_args()
     print(f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, HiGHS threads = 1")
+    if args.random:
+        random_rows(args.random, args.agents, args.limit, [int(k) for k in args.settings.split(",")])
+        return
     if not args.search_only:
         evaluation_rows()
-    search_rows(args.limit)
+    search_rows(args.limit, args.graphs)
 
 
 if __name__ == "__main__":

@@ -30,6 +30,7 @@ rows; a cut is one row here and a few hundred there.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from itertools import combinations
 from math import comb
 
@@ -41,7 +42,7 @@ from .levels import Levels
 from .master import _OPTIONS
 from .tree_rows import TreeRows
 
-__all__ = ["OptionMaster", "option_count"]
+__all__ = ["OptionMaster", "OptionTable", "option_count", "option_table"]
 
 _INF = highspy.kHighsInf
 _BIG = np.iinfo(np.int64).max
@@ -62,8 +63,24 @@ def _state_options(levels: Levels, s: int, t: int, budget: int) -> list[tuple[in
     return out
 
 
-def _options(levels: Levels, t: int, budget: int):
-    """(state, move, attacked, defended (bool (K, n))) of every option, by state."""
+@dataclass(frozen=True, eq=False)
+class OptionTable:
+    """Every undominated option, by state: its state, tree move (−1 at t), whether it
+    attacks that move, the defended moves (bool (K, n)), the level of each move of its
+    state under it (int64 (K, n)), the level of its tree move (0 at t), and ``first``:
+    state s has the options first[s] … first[s + 1] − 1."""
+
+    state: np.ndarray
+    move: np.ndarray
+    attack: np.ndarray
+    defend: np.ndarray
+    level: np.ndarray
+    cost: np.ndarray
+    first: np.ndarray
+
+
+def option_table(levels: Levels, t: int, budget: int) -> OptionTable:
+    """The :class:`OptionTable` of target ``t`` (the module docstring's options)."""
     size, n = levels.zero.shape
     rows = [(s, *o) for s in range(size) for o in _state_options(levels, s, t, budget)]
     state = np.array([r[0] for r in rows], np.int64)
@@ -72,7 +89,12 @@ def _options(levels: Levels, t: int, budget: int):
     defend = np.zeros((len(rows), n), bool)
     for k, r in enumerate(rows):
         defend[k, list(r[3])] = True
-    return state, move, attack, defend
+    level = np.where(defend, levels.plus[state], levels.zero[state])
+    hit = np.flatnonzero((move >= 0) & attack)
+    level[hit, move[hit]] = levels.minus[state[hit], move[hit]]
+    cost = np.where(move >= 0, level[np.arange(state.size), np.maximum(move, 0)], 0)
+    first = np.searchsorted(state, np.arange(size + 1))
+    return OptionTable(state, move, attack, defend, level, cost, first)
 
 
 def option_count(levels: Levels, t: int, budget: int) -> int:
@@ -97,14 +119,10 @@ class OptionMaster(TreeRows):
         self.lv, self.t, self.threshold = levels, t, float(threshold)
         self.size, self.n = size, n = levels.zero.shape
         self.E = E = size * n
-        self.state, self.move, self.attack, self.defend = _options(levels, t, budget)
+        table = option_table(levels, t, budget)
+        self.state, self.move, self.attack, self.defend = table.state, table.move, table.attack, table.defend
+        self.level, self.cost, self.first = table.level, table.cost, table.first
         K = self.K = self.state.size
-        self.first = np.searchsorted(self.state, np.arange(size + 1))  # state s: options first[s] … first[s+1]−1
-        has = self.move >= 0
-        self.level = np.where(self.defend, levels.plus[self.state], levels.zero[self.state])
-        k = np.flatnonzero(has & self.attack)
-        self.level[k, self.move[k]] = levels.minus[self.state[k], self.move[k]]
-        self.cost = np.where(has, self.level[np.arange(K), np.maximum(self.move, 0)], 0)
         self.h = h = highspy.Highs()
         for key, val in _OPTIONS:
             h.setOptionValue(key, val)

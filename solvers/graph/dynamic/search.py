@@ -19,9 +19,11 @@ stable state):
    (:mod:`.pool`);
 3. an infeasible master proves that no policy makes t stable.
 
-Before its master a target is tried by two quick tests: :func:`.bounds.impossible` (its class
-alone) and :func:`.bounds.outpriced` (its least tree with every move attacked against a
-rival's tree that no policy can raise past a ceiling).
+Before its master a target is tried by three quick tests: :func:`.bounds.impossible` (its
+class alone), :func:`.bounds.outpriced` (its least tree with every move attacked against a
+rival's tree that no policy can raise past a ceiling) and :func:`.game.rerooted` (the path
+cuts of every path out of t at once, as a game against every policy, with the free basins
+of :mod:`.basins` that a tree into t must climb out of).
 
 The master searches deterministic policies only: randomizing never helps (the reduction
 in :mod:`.levels`), so ``randomized`` changes what is claimed, not what is searched.
@@ -44,9 +46,11 @@ import numpy as np
 from ...errors import InvalidInput
 from ...resistance_trees import potentials
 from ..read.graphs import Graph
+from .basins import free_basins
 from .bounds import impossible, outpriced, rival_ceilings
 from .cuts import least_tree
 from .evaluate import MAX_CLASSES, evaluate_policy, state_welfare
+from .game import rerooted
 from .levels import Levels, move_levels, policy_from_levels
 from .master import Master
 from .options import OptionMaster, option_count
@@ -63,6 +67,7 @@ _PATH_BATCH = 20  # path cuts added per candidate (:mod:`.paths`)
 _OPTION_LIMIT = 200_000  # option columns; past it the compact master (:mod:`.master`) alone
 _OPTION_SHARE = 1 / 4  # of a target's time left, for the option master
 _SUBTOUR_ROUNDS = 8  # then the master gets the flow rows (Master.add_flow)
+_BASIN_SHARE = 0.6  # of the time limit, by when the free basins' floors (:mod:`.basins`) stop
 
 
 @dataclass(frozen=True, eq=False)
@@ -115,6 +120,19 @@ def _stray_sets(succ: np.ndarray, t: int) -> list[np.ndarray]:
     if cycles > 1:  # each cycle's basin: the states it drains
         groups += [stray[label[stray] == c] for c in range(cycles)]
     return groups
+
+
+def _ruled_out(levels: Levels, t: int, budget: int, strict: bool, ceilings: np.ndarray | None, basins) -> bool:
+    """The quick tests of the module docstring, cheapest first; the ceilings' test and the
+    game only where ``ceilings`` are given and the game's options number at most
+    :data:`_OPTION_LIMIT`."""
+    if impossible(levels, t, budget, strict):
+        return True
+    if ceilings is None:
+        return False
+    if outpriced(levels, t, ceilings, strict):
+        return True
+    return option_count(levels, t, budget) <= _OPTION_LIMIT and rerooted(levels, t, budget, strict, basins)
 
 
 def _masters(levels: Levels, t: int, budget: int, threshold: int):
@@ -220,15 +238,14 @@ def di_search(graph: Graph, alpha: Fraction, budget: int, *, ties: str, time_lim
 
     pool = CutPool(graph) if exact else None
     ceilings = rival_ceilings(levels, budget) if exact else None
+    basins = free_basins(levels, start + _BASIN_SHARE * time_limit) if exact else None
     done: set[int] = set()
     left = None  # beyond the exact search: the first target the quick test leaves
     for t in order:
         if t in done:
             continue
         eta = Fraction(int(welfare[t]), total)
-        if impossible(levels, t, budget, ties == "strict") or (
-            ceilings is not None and outpriced(levels, t, ceilings, ties == "strict")
-        ):
+        if _ruled_out(levels, t, budget, ties == "strict", ceilings, basins):
             decided += 1
             if pool is not None:
                 done.update(int(m[t]) for m in pool.maps)

@@ -6,7 +6,7 @@ import networkx as nx
 import pytest
 
 from solvers.graph.dynamic.levels import move_levels
-from solvers.graph.dynamic.options import _options, option_count
+from solvers.graph.dynamic.options import option_count, option_table
 from solvers.graph.read.graphs import parse_graph
 
 GRAPHS = [nx.path_graph(5), nx.star_graph(6), nx.cycle_graph(7), nx.gnm_random_graph(8, 11, seed=2)]
@@ -17,4 +17,4 @@ GRAPHS = [nx.path_graph(5), nx.star_graph(6), nx.cycle_graph(7), nx.gnm_random_g
 def test_the_count_equals_the_options_listed(G, budget):
     levels = move_levels(parse_graph(G), Fraction(3, 10))
     for t in (0, 5):
-        assert option_count(levels, t, budget) == _options(levels, t, budget)[0].size
+        assert option_count(levels, t, budget) == option_table(levels, t, budget).state.size

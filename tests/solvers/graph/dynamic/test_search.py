@@ -223,10 +223,10 @@ def test_the_built_frontier_policy_holds_all_y_on_rings_as_the_paper_says(n, alp
 
 
 def test_a_search_stopped_by_its_time_limit_answers_a_proven_interval():
-    """The 6-ring at α = 3/10 with two adversaries (strict) is not decided in half a second
+    """The 6-path at α = 3/10 with two adversaries (strict) is not decided in half a second
     (nor in 60 s): the answer is the built frontier policy (10/13, evaluated exactly) over a
-    proven lower bound."""
-    ring = {"family": "ring", "n": 6}
+    proven lower bound.  (The 6-ring, here before, the path game now proves in 0.1 s.)"""
+    ring = {"family": "path", "n": 6}
     wc = worst_case("DI", alpha="3/10", budget=2, graph=ring, ties="strict", time_limit=0.5)
     assert not wc.proven and wc.certificate.status.value == "time_limit" and wc.method == "di-search"
     assert wc.lower_bound is not None and wc.lower_bound <= wc.efficiency == Fraction(10, 13)
