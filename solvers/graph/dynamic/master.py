@@ -50,12 +50,18 @@ _HEURISTICS_OFF = tuple(
     (f"mip_heuristic_run_{name}", False)
     for name in ("feasibility_jump", "rins", "rens", "root_reduced_cost", "zi_round", "shifting")
 )
+# HiGHS 1.16's presolve cycled, past its time limit, on an option master of the 8-agent
+# random tree with two adversaries (bench/RESULTS.md, fourteenth session: over 150 s of a
+# 7.8 s limit); with its rules "parallel rows and columns" (13) or "sparsify" (14) off it
+# ends in 3–4 s.  Both are off.
+_PRESOLVE_RULES_OFF = (1 << 13) | (1 << 14)
 _OPTIONS = (
     ("output_flag", False),
     ("threads", 1),
     ("mip_rel_gap", 0.0),
     ("mip_abs_gap", 0.5),
     ("mip_heuristic_effort", 0.0),
+    ("presolve_rule_off", _PRESOLVE_RULES_OFF),
     *_HEURISTICS_OFF,
 )
 
