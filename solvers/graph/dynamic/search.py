@@ -46,7 +46,7 @@ import numpy as np
 from ...errors import InvalidInput
 from ...resistance_trees import potentials
 from ..read.graphs import Graph
-from .basins import free_basins
+from .basins import Basins, free_basins
 from .bounds import impossible, outpriced, rival_ceilings
 from .cuts import least_tree
 from .evaluate import MAX_CLASSES, evaluate_policy, state_welfare
@@ -122,7 +122,9 @@ def _stray_sets(succ: np.ndarray, t: int) -> list[np.ndarray]:
     return groups
 
 
-def _ruled_out(levels: Levels, t: int, budget: int, strict: bool, ceilings: np.ndarray | None, basins) -> bool:
+def _ruled_out(
+    levels: Levels, t: int, budget: int, strict: bool, ceilings: np.ndarray | None, basins: Basins | None
+) -> bool:
     """The quick tests of the module docstring, cheapest first; the ceilings' test and the
     game only where ``ceilings`` are given and the game's options number at most
     :data:`_OPTION_LIMIT`."""

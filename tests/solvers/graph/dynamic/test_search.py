@@ -279,12 +279,22 @@ def test_a_di_search_keeps_its_time_limit_while_it_adds_cuts():
     assert time.perf_counter() - start < 12 and wc.lower_bound <= wc.efficiency
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("n, eta", [(6, Fraction(8, 15)), (7, Fraction(5, 9))])
-def test_on_longer_paths_too_a_policy_beats_the_frontier_policy(n, eta):
-    """The 6- and 7-paths in the same setting (about 3 s and 30 s here)."""
-    g = parse_graph(nx.path_graph(n))
-    wc = worst_case("DI", alpha="1/2", budget=1, graph=nx.path_graph(n), time_limit=600)
+@pytest.mark.parametrize(
+    "G, eta",
+    [
+        (nx.path_graph(6), Fraction(8, 15)),
+        (nx.path_graph(7), Fraction(5, 9)),
+        (nx.path_graph(8), Fraction(4, 7)),
+        (nx.star_graph(7), Fraction(4, 7)),
+    ],
+    ids=["path6", "path7", "path8", "star8"],
+)
+def test_on_longer_paths_and_the_star_too_a_policy_beats_the_frontier_policy(G, eta):
+    """The 6-, 7- and 8-paths and the 8-star in the same setting: proven by the path game
+    and its basins before any master, in about 0.1–1 s each (the 7-path took 30 s before
+    them, the 8-path and the 8-star were not proven in 300 s)."""
+    g = parse_graph(G)
+    wc = worst_case("DI", alpha="1/2", budget=1, graph=G, time_limit=600)
     assert wc.proven and wc.efficiency == wc.lower_bound == eta < Fraction(2, 3)
     v = evaluate_policy(g, Fraction(1, 2), DIPolicy.from_table(g, wc.dynamic.table, 1), wc.dynamic.profile)
     assert v.target_stable and v.efficiency == eta
