@@ -56,7 +56,8 @@ def test_compare_text_json_and_figure(capsys, tmp_path):
     fig = tmp_path / "c.png"
     code, out, _ = run(capsys, *argv, "--models", "SI,SU,DU", "--figure", str(fig))
     assert code == 0 and "sophistication" in out and "information" in out
-    assert "SI and DU cross between γ = 1/4 and 5/8" in out and fig.read_bytes().startswith(b"\x89PNG")
+    assert "SI and DU cross between γ = 1/4 and 5/8 (tie, undecided in between)\n" in out
+    assert fig.read_bytes().startswith(b"\x89PNG")
     code, out, _ = run(capsys, *argv, "--models", "SI,SU,DU", "--json")
     lib = compare(alpha="3/10", graph=nx.cycle_graph(8), points=9, samples=30, models=["SI", "SU", "DU"])
     assert code == 0 and json.loads(out)["points"] == comparison_json(lib)["points"]

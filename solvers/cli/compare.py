@@ -53,10 +53,16 @@ def compare_command(args) -> int:
         cells = "  ".join(f"{_cell(getattr(p, k)):>17}" for k in ("si", "di", "su", "du"))
         print(f"{str(p.gamma):>8} {p.budget:>5}  {cells}  {p.order}")
     if c.crossings:
-        print("SI and DU cross between γ = " + "; ".join(f"{a} and {b}" for a, b in c.crossings))
+        print("SI and DU cross between γ = " + "; ".join(_crossing(c, a, b) for a, b in c.crossings))
     else:
         print("SI and DU do not cross at these budgets")
     print("worst cases: a number is proven, [lower, found] is not; means: ± half the 95 % interval")
     if c.note:
         print(f"note: {c.note}")
     return 0
+
+
+def _crossing(c, a, b) -> str:
+    """'a and b', saying when points between them tie or are undecided."""
+    between = [p.order for p in c.points if a < p.gamma < b]
+    return f"{a} and {b}" + (f" ({', '.join(sorted(set(between)))} in between)" if between else "")

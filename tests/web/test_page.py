@@ -6,6 +6,7 @@ simulation and jobs panels work, keyboard and narrow windows, a screenshot of ev
 from __future__ import annotations
 
 import json
+from fractions import Fraction
 import re
 
 import pytest
@@ -293,6 +294,14 @@ def test_jumps_are_drawn_as_jumps_and_gamma_sat_is_marked(page):
     assert page.locator("#curves-plot .sat[data-model=DI]").get_attribute("data-gamma") == sat["gamma_sat_di"]["exact"]
 
 
+def _crossing(c: dict, a: dict, b: dict) -> str:
+    """The CLI's wording of one crossing (solvers/cli/compare.py): the orders of the points
+    strictly between its two budgets, when there are any."""
+    low, high = Fraction(a["exact"]), Fraction(b["exact"])
+    between = sorted({p["order"] for p in c["points"] if low < Fraction(p["gamma"]["exact"]) < high})
+    return f"{a['exact']} and {b['exact']}" + (f" ({', '.join(between)} in between)" if between else "")
+
+
 def test_the_four_classes_are_compared_on_the_graph_as_the_api_answers(page, screenshots):
     panel = _open(page, "graph")
     _wait_idle(panel)
@@ -305,7 +314,7 @@ def test_the_four_classes_are_compared_on_the_graph_as_the_api_answers(page, scr
     c = _post(page, "/v1/compare", {**body, "models": ["SI", "SU", "DU"]})
     assert [rows.nth(i).get_attribute("data-order") for i in range(6)] == [p["order"] for p in c["points"]]
     expect(page.locator("#graph-comparison .crossing")).to_have_text(
-        "SI and DU cross between γ = " + "; ".join(f"{a['exact']} and {b['exact']}" for a, b in c["crossings"])
+        "SI and DU cross between γ = " + "; ".join(_crossing(c, a, b) for a, b in c["crossings"])
     )
     expect(page.locator("#graph-comparison img.compare-figure")).to_be_visible()
     panel.screenshot(path=str(screenshots / "desktop-graph-compare.png"))

@@ -11,13 +11,20 @@ function cell(v) {
   return el("td", { title: `${v.efficiency.exact}${v.note ? " — " + v.note : ""}`, text });
 }
 
+/** "a and b", saying when points between them tie or are undecided (as the CLI does). */
+function crossing(c, a, b) {
+  const between = [...new Set(c.points.filter((p) => p.gamma.value > a.value && p.gamma.value < b.value)
+    .map((p) => p.order))].sort();
+  return `${a.exact} and ${b.exact}` + (between.length ? ` (${between.join(", ")} in between)` : "");
+}
+
 export function comparisonTable(c) {
   const head = el("tr", {}, ...["γ", "B", "SI", "DI", "SU (mean)", "DU (mean)", "order"].map((h) => el("th", { text: h })));
   const rows = c.points.map((p) => el("tr", { "data-order": p.order },
     el("td", { text: p.gamma.exact }), el("td", { text: String(p.budget) }),
     cell(p.si), cell(p.di), cell(p.su), cell(p.du), el("td", { class: "order", text: p.order })));
   const cross = c.crossings.length
-    ? `SI and DU cross between γ = ${c.crossings.map(([a, b]) => `${a.exact} and ${b.exact}`).join("; ")}`
+    ? `SI and DU cross between γ = ${c.crossings.map(([a, b]) => crossing(c, a, b)).join("; ")}`
     : "SI and DU do not cross at these budgets";
   return [el("table", { class: "compare" }, el("thead", {}, head), el("tbody", {}, ...rows)),
     el("p", { class: "crossing", text: cross }),

@@ -176,6 +176,12 @@ def label_text(node):
     return str(node)
 
 
+def _short(number: int) -> str:
+    """``number`` in full up to 15 digits, else as about 10^k (k its digits less one)."""
+    text = str(number)
+    return text if len(text) <= 15 else f"about 10^{len(text) - 1}"
+
+
 def _scaled_weights(values: list, field: str) -> tuple[np.ndarray, int]:
     """(integer weights, common scale) of positive rationals; ``field[k]`` names a bad one."""
     exact = []
@@ -194,9 +200,9 @@ def _scaled_weights(values: list, field: str) -> tuple[np.ndarray, int]:
     if scale > MAX_WEIGHT_SCALE or max(scaled, default=0) > MAX_WEIGHT_SCALE:
         raise InvalidInput(
             field,
-            f"the weights need a common denominator of {scale} (scaled weights up to "
-            f"{max(scaled)}), over the {MAX_WEIGHT_SCALE} exact arithmetic keeps fast; round "
-            "them to fewer digits",
+            f"the weights need a common denominator of {_short(scale)} (scaled weights up to "
+            f"{_short(max(scaled))}), over the {MAX_WEIGHT_SCALE} exact arithmetic keeps fast; "
+            "round them to fewer digits",
         )
     return np.array(scaled, dtype=np.int64), scale
 

@@ -213,6 +213,12 @@ def test_weights_beyond_exact_arithmetic_and_exact_on_weighted_cycles_are_refuse
     with pytest.raises(InvalidInput) as err:
         parse_graph({"edges": [[i, i + 1, f"1/{p}"] for i, p in enumerate(primes)]})
     assert err.value.field == "graph.edges" and "common denominator" in str(err.value)
+    assert "of 97728428966475514440913 (" not in str(err.value)  # the primes' product, 23 digits
+    assert "a common denominator of about 10^22 (scaled weights up to about 10^20)" in str(err.value)
+    with pytest.raises(InvalidInput) as err:
+        parse_graph({"edges": [[0, 1, 1e-300], [1, 2, 1]]})
+    assert "denominator of about 10^300 (scaled weights up to about 10^300)" in str(err.value)
+    assert len(str(err.value)) < 200
     cycle = {"edges": [[0, 1, "2"], [1, 2, 1], [2, 3, 1], [3, 4, 1], [4, 0, "1/2"]]}
     with pytest.raises(InvalidInput) as err:
         worst_case("SI", alpha="3/10", budget=1, graph=cycle, method="exact")
