@@ -27,7 +27,18 @@ CASES = [
     (4, "1/2", 1, "strict", "1"),
     (4, "1/2", 2, "adversary", "2/3"),
     (4, "1/2", 2, "strict", "2/3"),  # the paper's family gives 1 here
+    (4, "2/3", 2, "adversary", "3/5"),  # and here
+    (5, "1/2", 2, "strict", "2/3"),  # and on the larger rings in both settings
+    (5, "2/3", 2, "adversary", "3/5"),
+    (6, "1/2", 2, "strict", "2/3"),
+    (6, "2/3", 2, "adversary", "3/5"),
+    (5, "1/2", 2, "adversary", "2/3"),
+    (6, "3/10", 2, "strict", "10/13"),
 ]
+# Where the paper's policies, their offensive adversary counted in the budget, give 1: the
+# exact value equals theirs with that adversary free (one more adversary).
+BEATEN = {(4, "1/2", 2, "strict"), (4, "2/3", 2, "adversary")}
+BEATEN |= {(n, a, 2, t) for n in (5, 6) for a, t in (("1/2", "strict"), ("2/3", "adversary"))}
 
 
 @pytest.mark.parametrize("randomized", [True, False])
@@ -39,8 +50,11 @@ def test_exact_di_on_small_rings_against_the_papers_family(n, alpha, budget, tie
         "DI", alpha=alpha, budget=budget, graph=ring_graph, ties=ties, randomized=randomized, time_limit=300
     )
     assert wc.proven and wc.efficiency == Fraction(exact) <= ring.efficiency
-    if (n, alpha, budget, ties) != (4, "1/2", 2, "strict"):
+    if (n, alpha, budget, ties) not in BEATEN:
         assert wc.efficiency == ring.efficiency
+        return
+    free = worst_case("DI", alpha=alpha, gamma=Fraction(budget, n), n=n, ties=ties, method="exact", offensive="free")
+    assert ring.efficiency == 1 > wc.efficiency == free.efficiency
 
 
 def test_two_adversaries_hold_all_y_on_the_four_ring_where_the_papers_policies_cannot():
