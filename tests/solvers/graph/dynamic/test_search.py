@@ -286,13 +286,15 @@ def test_a_di_search_keeps_its_time_limit_while_it_adds_cuts():
         (nx.path_graph(7), Fraction(5, 9)),
         (nx.path_graph(8), Fraction(4, 7)),
         (nx.star_graph(7), Fraction(4, 7)),
+        (nx.path_graph(9), Fraction(7, 12)),
+        (nx.star_graph(8), Fraction(7, 12)),
     ],
-    ids=["path6", "path7", "path8", "star8"],
+    ids=["path6", "path7", "path8", "star8", "path9", "star9"],
 )
 def test_on_longer_paths_and_the_star_too_a_policy_beats_the_frontier_policy(G, eta):
-    """The 6-, 7- and 8-paths and the 8-star in the same setting: proven by the path game
-    and its basins before any master, in about 0.1–1 s each (the 7-path took 30 s before
-    them, the 8-path and the 8-star were not proven in 300 s)."""
+    """The 6- to 9-paths and the 8- and 9-stars in the same setting: proven by the path game
+    and its basins before any master, in about 0.1–1 s each on 6–8 agents and 6 s on 9 (the
+    7-path took 30 s before them, the 8-path and the 8-star were not proven in 300 s)."""
     g = parse_graph(G)
     wc = worst_case("DI", alpha="1/2", budget=1, graph=G, time_limit=600)
     assert wc.proven and wc.efficiency == wc.lower_bound == eta < Fraction(2, 3)
