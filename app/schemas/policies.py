@@ -39,7 +39,7 @@ class PolicyIn(_Strict):
     )
     table: (
         Annotated[
-            dict[Annotated[StrictStr, Field(pattern="^[xy]+$", max_length=16)], list[PlacementIn]],
+            dict[Annotated[StrictStr, Field(pattern="^[xy]+$", max_length=100_000)], list[PlacementIn]],
             Field(
                 max_length=65_536,
                 description="kind table: profile (x/y per agent, in agent order) → the placements of that "

@@ -329,6 +329,19 @@ def test_bad_di_tables_over_http_name_the_field(client, policy, graph, field):
     assert r.status_code == 422 and r.json()["errors"][0]["field"] == field, r.text
 
 
+@pytest.mark.parametrize("letters", [3, 5, 17])
+def test_a_table_key_of_the_wrong_length_gets_the_librarys_message(client, letters):
+    """A state of 17 letters on a 4-agent graph is answered as the library answers it, not
+    with a schema's limit on the key's length."""
+    key = "x" * letters
+    policy = {"kind": "table", "table": {key: [{"y_adversaries": ["a"]}]}}
+    body = {"alpha": "1/2", "profile": "xxyy", "policy": policy, "graph": {"edges": SQUARE["edges"][:4]}}
+    r = client.post("/v1/validate", json=body)
+    error = r.json()["errors"][0]
+    assert r.status_code == 422 and error["field"] == f"policy.table.{key}", r.text
+    assert "a state is 4 letters x or y" in r.text
+
+
 def test_the_di_worst_case_on_a_graph_over_http_is_the_librarys(client):
     from solvers import worst_case
 

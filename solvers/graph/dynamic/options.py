@@ -21,7 +21,8 @@ Per state and cut this is the convex hull of the options' values, where the comp
 master relaxes each min by its own binaries: the same integer points, a tighter
 relaxation.  Written sparse: c_o = b_s + δ_o with b_s the min
 at r⁰, and Σ_s b_s moved to the right-hand side.  The path cuts of :mod:`.paths` are
-linear in the same columns.
+linear in the same columns, and so is the whole path game of :mod:`.game`, each term
+being fixed by one state's option (:meth:`OptionMaster.add_game`).
 
 On the benchmark's 8-agent graphs with one adversary the master has about 13 600 option
 columns and 3 300 rows before its cuts, where the compact one has 6 100 columns and 5 600
@@ -114,9 +115,9 @@ class OptionMaster(TreeRows):
     """The master of the module docstring for target ``t``; the interface of
     :class:`.master.Master`."""
 
-    def __init__(self, levels: Levels, t: int, budget: int, threshold: int):
+    def __init__(self, levels: Levels, t: int, budget: int, threshold: int, bonus: np.ndarray | None = None):
         silence_highs_banner()
-        self.lv, self.t, self.threshold = levels, t, float(threshold)
+        self.lv, self.t, self.threshold, self.bonus, self.game = levels, t, float(threshold), bonus, False
         self.size, self.n = size, n = levels.zero.shape
         self.E = E = size * n
         table = option_table(levels, t, budget)
@@ -181,6 +182,40 @@ class OptionMaster(TreeRows):
             rows.append((k, coef[k]))
         if rows:
             self._rows([self.threshold] * len(rows), [_INF] * len(rows), rows)
+
+    def add_game(self) -> None:
+        """The path game of :mod:`.game` as rows: every path cut at once, linear in the z.
+
+        A column φ_v per state, the least cost of a walk from v under the chosen options:
+        φ_v ≤ c_o(v → v^i) + φ_{v^i} for every move (c_o summed over v's options times
+        their z: the level out of t, max(0, level − cost) elsewhere), φ_u ≤ −cost_o(u) at
+        every u ≠ t (the walk stops there) and φ_u ≤ −``bonus``[u] where a free basin pays
+        (the constructor's ``bonus``, :meth:`.basins.Basins.bonus`), and φ_t ≥ λ.  Under a
+        policy making t stable with this master's tree a least one, the walks' least costs
+        satisfy every row (:mod:`.game`), so the rows cut off no such point; they ask all
+        paths of the game, where :meth:`add_paths` adds some of them unclipped.  Added
+        once; a second call does nothing."""
+        if self.game:
+            return
+        self.game = True
+        size, n, t, f0, bonus = self.size, self.n, self.t, self.h.getNumCol(), self.bonus
+        self.h.addVars(size, np.full(size, -_INF), np.full(size, _INF))
+        self._rows([self.threshold], [_INF], [(np.array([f0 + t]), np.ones(1))])
+        rows, upper = [], []
+        for v in range(size):
+            ks = np.arange(self.first[v], self.first[v + 1])
+            if v != t:
+                rows.append((np.r_[f0 + v, ks], np.r_[1.0, self.cost[ks].astype(float)]))
+                upper.append(0.0)
+                if bonus is not None and bonus[v] > 0:
+                    rows.append((np.array([f0 + v]), np.ones(1)))
+                    upper.append(-float(bonus[v]))
+            for i in range(n):
+                c = self.level[ks, i] if v == t else np.maximum(self.level[ks, i] - self.cost[ks], 0)
+                k = c != 0
+                rows.append((np.r_[f0 + v, f0 + (v ^ (1 << i)), ks[k]], np.r_[1.0, -1.0, -c[k].astype(float)]))
+                upper.append(0.0)
+        self._rows(np.full(len(rows), -_INF), upper, rows)
 
     def solve(self, time_limit: float):
         """(status name, defend, attack (bool (2ⁿ, n)), successor per state in the tree

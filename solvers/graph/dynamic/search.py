@@ -10,7 +10,8 @@ stable state):
 1. the master proposes a policy and a tree into t of cost C: one column per state's
    option (:mod:`.options`) for a quarter of the target's time, then the compact master
    (:mod:`.master`), both with the path cuts of :mod:`.paths` (a rival's tree rerooted
-   from the master's own);
+   from the master's own), the first also, after a few rounds, with all of them at once:
+   the game of :mod:`.game` as rows over its options (:meth:`.options.OptionMaster.add_game`);
 2. the policy's exact stochastic potentials (:mod:`solvers.resistance_trees`) either show
    t stable (uniquely) — then t is the answer, with the policy as its certificate — or
    name the classes whose potential is below C (``strict``: not above it), and a least
@@ -67,6 +68,9 @@ _PATH_BATCH = 20  # path cuts added per candidate (:mod:`.paths`)
 _OPTION_LIMIT = 200_000  # option columns; past it the compact master (:mod:`.master`) alone
 _OPTION_SHARE = 1 / 4  # of a target's time left, for the option master
 _SUBTOUR_ROUNDS = 8  # then the master gets the flow rows (Master.add_flow)
+# Then the option master gets the game's rows (OptionMaster.add_game): from the start they
+# slowed the masters that decide in a few rounds (bench/RESULTS.md, fifteenth session).
+_GAME_ROUNDS = 8
 _BASIN_SHARE = 0.6  # of the time limit, by when the free basins' floors (:mod:`.basins`) stop
 
 
@@ -137,23 +141,26 @@ def _ruled_out(
     return option_count(levels, t, budget) <= _OPTION_LIMIT and rerooted(levels, t, budget, strict, basins)
 
 
-def _masters(levels: Levels, t: int, budget: int, threshold: int):
+def _masters(levels: Levels, t: int, budget: int, threshold: int, basins: Basins | None):
     """The masters tried for target t, each with the share of the time left it may use:
     one column per state's option (:mod:`.options`, while they number at most
     :data:`_OPTION_LIMIT`) for a quarter of it, then the compact one (:mod:`.master`) — the
     first proves most targets faster, the second finds some policies the first does not
     (bench/RESULTS.md, tenth session); both with the path cuts of one and two moves out
-    of t (:mod:`.paths`)."""
+    of t (:mod:`.paths`), the first with the game's rows too after
+    :data:`_GAME_ROUNDS` rounds, its walker stopping in the free ``basins``."""
     if option_count(levels, t, budget) <= _OPTION_LIMIT:
-        yield OptionMaster(levels, t, budget, threshold), _OPTION_SHARE
+        yield OptionMaster(levels, t, budget, threshold, None if basins is None else basins.bonus(t)), _OPTION_SHARE
     yield Master(levels, t, budget, threshold), 1.0
 
 
-def _decide(levels: Levels, t: int, budget: int, strict: bool, deadline: float, pool: CutPool):
+def _decide(
+    levels: Levels, t: int, budget: int, strict: bool, deadline: float, pool: CutPool, basins: Basins | None = None
+):
     """(policy making t stable, rounds) / (None, rounds) when none does / (False, rounds) on
     time, from the masters of :func:`_masters` in turn."""
     rounds = 0
-    for master, share in _masters(levels, t, budget, 1 if strict else 0):
+    for master, share in _masters(levels, t, budget, 1 if strict else 0, basins):
         left = deadline - time.perf_counter()
         master.add_paths(short_paths(t, levels.zero.shape[1]))
         found, r = _run_master(master, levels, t, budget, strict, time.perf_counter() + share * left, pool)
@@ -171,6 +178,8 @@ def _run_master(master, levels: Levels, t: int, budget: int, strict: bool, deadl
     thr = 1 if strict else 0
     rounds, subtours, used = 0, 0, set[int]()
     while True:
+        if rounds == _GAME_ROUNDS and isinstance(master, OptionMaster):
+            master.add_game()
         status, defend, attack, succ, cost = master.solve(deadline - time.perf_counter())
         rounds += 1
         if status == "kInfeasible":
@@ -240,13 +249,15 @@ def di_search(graph: Graph, alpha: Fraction, budget: int, *, ties: str, time_lim
 
     pool = CutPool(graph) if exact else None
     ceilings = rival_ceilings(levels, budget) if exact else None
-    basins = free_basins(levels, start + _BASIN_SHARE * time_limit) if exact else None
+    basins: Basins | None = None  # found at the first target the game and the option master take
     done: set[int] = set()
     left = None  # beyond the exact search: the first target the quick test leaves
     for t in order:
         if t in done:
             continue
         eta = Fraction(int(welfare[t]), total)
+        if basins is None and exact and option_count(levels, t, budget) <= _OPTION_LIMIT:
+            basins = free_basins(levels, start + _BASIN_SHARE * time_limit)
         if _ruled_out(levels, t, budget, ties == "strict", ceilings, basins):
             decided += 1
             if pool is not None:
@@ -266,7 +277,7 @@ def di_search(graph: Graph, alpha: Fraction, budget: int, *, ties: str, time_lim
             if time.perf_counter() > deadline:
                 break
             continue
-        found, r = _decide(levels, t, budget, ties == "strict", deadline, pool)
+        found, r = _decide(levels, t, budget, ties == "strict", deadline, pool, basins)
         rounds += r
         if found is False:
             return result(best_eta, eta, best_profile, best_policy)

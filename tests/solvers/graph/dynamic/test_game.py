@@ -10,9 +10,11 @@ import pytest
 from solvers.graph.dynamic.basins import forest_floor, free_basins
 from solvers.graph.dynamic.game import path_game_value, rerooted
 from solvers.graph.dynamic.levels import move_levels
+from solvers.graph.dynamic.options import OptionMaster
+from solvers.graph.dynamic.paths import short_paths
 from solvers.graph.dynamic.policy import state_profile
 from solvers.graph.dynamic.pool import CutPool
-from solvers.graph.dynamic.search import _decide
+from solvers.graph.dynamic.search import _decide, _run_master
 from solvers.graph.read.graphs import parse_graph
 from solvers.resistance_trees import potentials
 
@@ -47,6 +49,32 @@ def test_no_state_a_random_policy_holds_is_ruled_out(seed):
                 assert path_game_value(levels, int(t), budget, basins=basins) >= (1 if strict else 0)
                 assert not rerooted(levels, int(t), budget, strict)
                 checked += 1
+    assert checked >= 4
+
+
+@pytest.mark.parametrize("seed", range(24))
+def test_the_game_rows_keep_every_state_a_random_policy_holds(seed):
+    """The option master with the game as rows (OptionMaster.add_game, with the basins),
+    run to the end, finds a policy for every state a random policy of budget 1–2 makes
+    stable (uniquely, where it is the only stable state and alone in its class): the rows
+    cut off no policy that holds its target (random graphs of 3–5 agents)."""
+    rng = np.random.default_rng(700 + seed)
+    g = random_graph(rng, seed, 3, 6)
+    budget = 1 + seed % 2
+    levels = move_levels(g, ALPHAS[seed % len(ALPHAS)])
+    basins = free_basins(levels)
+    checked = 0
+    for _ in range(4):
+        sp = potentials(_policy(rng, levels, budget))
+        for k in sp.stable:
+            t = int(sp.classes[k][0])
+            strict = len(sp.stable) == 1 and sp.classes[k].size == 1
+            master = OptionMaster(levels, t, budget, 1 if strict else 0, basins.bonus(t))
+            master.add_game()
+            master.add_paths(short_paths(t, g.n))
+            found, _ = _run_master(master, levels, t, budget, strict, float("inf"), CutPool(g))
+            assert found is not None and found is not False, (state_profile(t, g.n), strict)
+            checked += 1
     assert checked >= 4
 
 
