@@ -141,3 +141,18 @@ def test_the_basins_rule_out_the_star_target_no_path_does():
     assert path_game_value(lv, t, 1) == 0
     assert path_game_value(lv, t, 1, basins=basins) == -3
     assert basins.floor.max() == 4
+
+
+def test_the_game_rows_find_a_policy_the_plain_option_master_is_slow_to():
+    """A random tree of 6 agents at α = 1/5 with two adversaries under ``strict``: its
+    target yxxyyx is held by a policy the option master with the game's rows finds in its
+    second round (without them it had none after 11 rounds and 15 s; bench/RESULTS.md,
+    fifteenth session), and the search checks that policy exactly."""
+    g = parse_graph(nx.random_labeled_tree(6, seed=2))
+    levels = move_levels(g, Fraction(1, 5))
+    t = _code("yxxyyx")
+    master = OptionMaster(levels, t, 2, 1, free_basins(levels).bonus(t))
+    master.add_game()
+    master.add_paths(short_paths(t, g.n))
+    found, rounds = _run_master(master, levels, t, 2, True, float("inf"), CutPool(g))
+    assert found is not None and found is not False and rounds <= 3
