@@ -28,27 +28,34 @@ def _code(profile: str) -> int:
     return sum(1 << i for i, a in enumerate(profile) if a == "y")
 
 
-@pytest.mark.parametrize("seed", range(30))
-def test_no_state_a_random_policy_holds_is_ruled_out(seed):
-    """Random policies of budget 1–2 (each agent defended or attacked at random, not the
-    reduced form the game searches) on random graphs of 3–6 agents, a third weighted: the
-    game's value at every stable state is ≥ 0, and ≥ 1 where that state is the only stable
-    one and alone in its class."""
-    rng = np.random.default_rng(300 + seed)
-    g = random_graph(rng, seed, 3, 7)
+def _random_holds(base: int, seed: int, high: int, per_class: int):
+    """(graph, levels, budget, basins, t, strict) for the stable states of four random
+    policies of budget 1–2 (each agent defended or attacked at random, not the reduced
+    form the game searches) on a random graph of 3 to ``high`` − 1 agents, a third
+    weighted; ``strict`` where t is the only stable state and alone in its class."""
+    rng = np.random.default_rng(base + seed)
+    g = random_graph(rng, seed, 3, high)
     budget = 1 + seed % 2
     levels = move_levels(g, ALPHAS[seed % len(ALPHAS)])
     basins = free_basins(levels)
-    checked = 0
     for _ in range(4):
         sp = potentials(_policy(rng, levels, budget))
-        unique = len(sp.stable) == 1
         for k in sp.stable:
-            for t in sp.classes[k][:2]:
-                strict = unique and sp.classes[k].size == 1
-                assert path_game_value(levels, int(t), budget, basins=basins) >= (1 if strict else 0)
-                assert not rerooted(levels, int(t), budget, strict)
-                checked += 1
+            strict = len(sp.stable) == 1 and sp.classes[k].size == 1
+            for t in sp.classes[k][:per_class]:
+                yield g, levels, budget, basins, int(t), strict
+
+
+@pytest.mark.parametrize("seed", range(30))
+def test_no_state_a_random_policy_holds_is_ruled_out(seed):
+    """Random policies on random graphs of 3–6 agents (:func:`_random_holds`): the game's
+    value at every stable state is ≥ 0, and ≥ 1 where that state is the only stable one
+    and alone in its class."""
+    checked = 0
+    for _, levels, budget, basins, t, strict in _random_holds(300, seed, 7, 2):
+        assert path_game_value(levels, t, budget, basins=basins) >= (1 if strict else 0)
+        assert not rerooted(levels, t, budget, strict)
+        checked += 1
     assert checked >= 4
 
 
@@ -58,23 +65,14 @@ def test_the_game_rows_keep_every_state_a_random_policy_holds(seed):
     run to the end, finds a policy for every state a random policy of budget 1–2 makes
     stable (uniquely, where it is the only stable state and alone in its class): the rows
     cut off no policy that holds its target (random graphs of 3–5 agents)."""
-    rng = np.random.default_rng(700 + seed)
-    g = random_graph(rng, seed, 3, 6)
-    budget = 1 + seed % 2
-    levels = move_levels(g, ALPHAS[seed % len(ALPHAS)])
-    basins = free_basins(levels)
     checked = 0
-    for _ in range(4):
-        sp = potentials(_policy(rng, levels, budget))
-        for k in sp.stable:
-            t = int(sp.classes[k][0])
-            strict = len(sp.stable) == 1 and sp.classes[k].size == 1
-            master = OptionMaster(levels, t, budget, 1 if strict else 0, basins.bonus(t))
-            master.add_game()
-            master.add_paths(short_paths(t, g.n))
-            found, _ = _run_master(master, levels, t, budget, strict, float("inf"), CutPool(g))
-            assert found is not None and found is not False, (state_profile(t, g.n), strict)
-            checked += 1
+    for g, levels, budget, basins, t, strict in _random_holds(700, seed, 6, 1):
+        master = OptionMaster(levels, t, budget, 1 if strict else 0, basins.bonus(t))
+        master.add_game()
+        master.add_paths(short_paths(t, g.n))
+        found, _ = _run_master(master, levels, t, budget, strict, float("inf"), CutPool(g))
+        assert found is not None and found is not False, (state_profile(t, g.n), strict)
+        checked += 1
     assert checked >= 4
 
 
