@@ -32,6 +32,7 @@ rows; a cut is one row here and a few hundred there.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from itertools import combinations
 from math import comb
 
@@ -101,14 +102,22 @@ def option_table(levels: Levels, t: int, budget: int) -> OptionTable:
 def option_count(levels: Levels, t: int, budget: int) -> int:
     """The number of option columns the master for ``t`` would have, counted without
     listing them: C(k, min(B, k)) defended sets among k raisable moves, per tree move."""
+    per_state, raisable = _tree_move_options(levels, budget)
+    at_t = comb(int(raisable[t]), min(budget, int(raisable[t])))
+    return int(sum(per_state) - per_state[t]) + at_t
+
+
+@lru_cache(maxsize=4)
+def _tree_move_options(levels: Levels, budget: int) -> tuple[tuple[int, ...], np.ndarray]:
+    """Per state, its options as a state off the target (all tree moves), and its number
+    of raisable moves; kept for the last few searches (``levels`` hashes by identity)."""
     raisable = levels.plus > levels.zero
     k = raisable.sum(axis=1)[:, None] - raisable  # raisable moves other than the tree move
     count = np.vectorize(lambda m, b: comb(m, min(b, m)), otypes=[object])
     plain = count(k, budget)
     attacked = np.where(levels.minus < levels.zero, count(k, max(budget - 1, 0)), 0) if budget else 0
     total = plain + attacked
-    at_t = comb(int(raisable[t].sum()), min(budget, int(raisable[t].sum())))
-    return int(total.sum() - total[t].sum()) + at_t
+    return tuple(int(v) for v in total.sum(axis=1)), raisable.sum(axis=1)
 
 
 class OptionMaster(TreeRows):
