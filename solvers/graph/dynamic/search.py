@@ -24,7 +24,9 @@ Before its master a target is tried by three quick tests: :func:`.bounds.impossi
 class alone), :func:`.bounds.outpriced` (its least tree with every move attacked against a
 rival's tree that no policy can raise past a ceiling) and :func:`.game.rerooted` (the path
 cuts of every path out of t at once, as a game against every policy, with the free basins
-of :mod:`.basins` that a tree into t must climb out of).
+of :mod:`.basins` that a tree into t must climb out of); a target they leave, by two
+policies aimed at it and judged exactly (:func:`.starts.aimed_policy`: the frontier
+policy and the policy on its attacked least tree, :mod:`.tree_policy`).
 
 The master searches deterministic policies only: randomizing never helps (the reduction
 in :mod:`.levels`), so ``randomized`` changes what is claimed, not what is searched.

@@ -1,7 +1,8 @@
 """The policies the DI search starts from and tries before each target's master: the static
 worst case (a static placement is a DI policy), the frontier policy built for the graph
-(aimed at all-y) and the frontier policy aimed at a target (:mod:`.constructed`), each judged
-exactly by :func:`~.evaluate.evaluate_policy`."""
+(aimed at all-y), and aimed at a target the frontier policy (:mod:`.constructed`) and the
+policy on its attacked least tree (:mod:`.tree_policy`), each judged exactly by
+:func:`~.evaluate.evaluate_policy`."""
 
 from __future__ import annotations
 
@@ -13,8 +14,9 @@ from ..read.graphs import Graph
 from ..solve import solve_si
 from .constructed import frontier_policy
 from .evaluate import evaluate_policy
-from .levels import Levels
+from .levels import Levels, policy_from_levels
 from .policy import DIPolicy, state_profile
+from .tree_policy import attacked_tree, tree_policy
 
 __all__ = ["aimed_policy", "frontier_start", "static_start"]
 
@@ -43,10 +45,16 @@ def frontier_start(graph, alpha, levels: Levels, budget: int, ties: str, si_eta:
 
 
 def aimed_policy(graph, alpha, levels: Levels, budget: int, t: int, eta: Fraction, ties: str) -> DIPolicy | None:
-    """The frontier policy aimed at target t (:mod:`.constructed`) when, judged exactly, it
-    makes t stochastically stable (``strict``: uniquely) with η the welfare of t."""
-    policy = frontier_policy(levels, budget, levels.y[t].astype(bool))
-    v = evaluate_policy(graph, alpha, policy, state_profile(t, graph.n))
-    if v.target_stable and (ties != "strict" or v.target_unique) and v.efficiency == eta:
-        return policy
+    """The frontier policy aimed at target t (:mod:`.constructed`), else the policy on t's
+    attacked least tree (:mod:`.tree_policy`), the first that, judged exactly, makes t
+    stochastically stable (``strict``: uniquely) with η the welfare of t."""
+    target = state_profile(t, graph.n)
+    for policy in (frontier_policy(levels, budget, levels.y[t].astype(bool)), _tree_aimed(levels, t, budget)):
+        v = evaluate_policy(graph, alpha, policy, target)
+        if v.target_stable and (ties != "strict" or v.target_unique) and v.efficiency == eta:
+            return policy
     return None
+
+
+def _tree_aimed(levels: Levels, t: int, budget: int) -> DIPolicy:
+    return policy_from_levels(levels, *tree_policy(levels, t, budget, attacked_tree(levels, t)), budget)
