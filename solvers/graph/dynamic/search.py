@@ -24,9 +24,10 @@ Before its master a target is tried by three quick tests: :func:`.bounds.impossi
 class alone), :func:`.bounds.outpriced` (its least tree with every move attacked against a
 rival's tree that no policy can raise past a ceiling) and :func:`.game.rerooted` (the path
 cuts of every path out of t at once, as a game against every policy, with the free basins
-of :mod:`.basins` that a tree into t must climb out of); a target they leave, by two
-policies aimed at it and judged exactly (:func:`.starts.aimed_policy`: the frontier
-policy and the policy on its attacked least tree, :mod:`.tree_policy`).
+of :mod:`.basins` that a tree into t must climb out of); a target they leave, by policies
+aimed at it and judged exactly (:func:`.starts.aimed_policy`: the frontier policy and the
+policies on its attacked least trees, their defenders learned from the rivals' trees,
+:mod:`.tree_policy`).
 
 The master searches deterministic policies only: randomizing never helps (the reduction
 in :mod:`.levels`), so ``randomized`` changes what is claimed, not what is searched.
@@ -73,6 +74,7 @@ _SUBTOUR_ROUNDS = 8  # then the master gets the flow rows (Master.add_flow)
 # Then the option master gets the game's rows (OptionMaster.add_game): from the start they
 # slowed the masters that decide in a few rounds (bench/RESULTS.md, fifteenth session).
 _GAME_ROUNDS = 8
+_LEARN_ROUNDS = 20  # rounds of learning the defenders of a target's tree policy (:mod:`.tree_policy`)
 _BASIN_SHARE = 0.6  # of the time limit, by when the free basins' floors (:mod:`.basins`) stop
 
 
@@ -269,7 +271,7 @@ def di_search(graph: Graph, alpha: Fraction, budget: int, *, ties: str, time_lim
                     best_eta, eta if left is None else Fraction(int(welfare[left]), total), best_profile, best_policy
                 )
             continue
-        aimed = aimed_policy(graph, alpha, levels, budget, t, eta, ties)
+        aimed = aimed_policy(graph, alpha, levels, budget, t, eta, ties, _LEARN_ROUNDS if exact else 0)
         if aimed is not None:  # every target below t is ruled out, or left (then its welfare is the bound)
             return result(
                 eta, eta if left is None else Fraction(int(welfare[left]), total), state_profile(t, graph.n), aimed

@@ -1,5 +1,6 @@
-"""The policy on a tree into the target (solvers/graph/dynamic/tree_policy.py): within the
-budget and the reduced form, and it holds targets the frontier policy does not."""
+"""The policies on a tree into the target (solvers/graph/dynamic/tree_policy.py): within the
+budget and the reduced form, judged as the exact evaluation judges them, and holding
+targets the frontier policy does not."""
 
 from fractions import Fraction
 
@@ -9,10 +10,11 @@ import pytest
 
 from solvers.graph.dynamic.constructed import frontier_policy
 from solvers.graph.dynamic.evaluate import evaluate_policy, state_welfare
-from solvers.graph.dynamic.levels import move_levels
+from solvers.graph.dynamic.levels import move_levels, policy_from_levels
+from solvers.graph.dynamic.policy import state_profile
 from solvers.graph.dynamic.search import di_search
 from solvers.graph.dynamic.starts import aimed_policy
-from solvers.graph.dynamic.tree_policy import attacked_tree, tree_policy
+from solvers.graph.dynamic.tree_policy import attacked_tree, learned_policy, tree_policy
 from solvers.graph.read.graphs import parse_graph
 
 from .graphs import random_graph
@@ -50,7 +52,29 @@ def test_the_policy_keeps_the_budget_and_the_reduced_form(seed):
         assert defend[s].sum() == min(budget - attack[s].sum(), free)
 
 
-G12 = nx.gnm_random_graph(8, 13, seed=12)  # the benchmark's random graph of seed 12
+@pytest.mark.parametrize("seed", range(24))
+def test_a_learned_policy_holds_its_target_by_the_exact_evaluation(seed):
+    """Every policy :func:`learned_policy` returns (random graphs of 3–6 agents, every
+    target, both surcharges, both tie rules) holds t when judged from scratch; and some
+    do (the test would pass vacuously otherwise)."""
+    g, alpha, budget, levels, _ = _instance(seed)
+    held = 0
+    for t in range(1 << g.n):
+        for surcharge in (0, 1):
+            succ = attacked_tree(levels, t, surcharge)
+            for strict in (False, True):
+                found = learned_policy(levels, t, budget, succ, strict, 3)
+                if found is None:
+                    continue
+                v = evaluate_policy(g, alpha, policy_from_levels(levels, *found, budget), state_profile(t, g.n))
+                assert v.target_stable and (v.target_unique or not strict)
+                held += 1
+    assert held >= 1
+
+
+G12 = nx.gnm_random_graph(8, 13, seed=12)  # the benchmark's random graphs of seeds 12, 13 and 1
+G13 = nx.gnm_random_graph(8, 15, seed=13)
+G1 = nx.gnm_random_graph(8, 11, seed=1)
 
 
 def test_the_attacked_tree_holds_a_target_the_frontier_policy_does_not():
@@ -71,3 +95,31 @@ def test_the_attacked_tree_holds_a_target_the_frontier_policy_does_not():
     assert v.target_unique and v.efficiency == eta
     found = di_search(g, alpha, 2, ties="strict", time_limit=60)
     assert (found.efficiency, found.proven, found.cut_rounds, found.profile) == (eta, True, 0, "yyyyxyyy")
+
+
+def test_learned_defenders_hold_a_target_the_plain_tree_policy_does_not():
+    """G(8, 15) of seed 13, α = 3/10, two adversaries, ``strict``: the target xyyyyyyy
+    (η = 28/39, the answer) is held neither by the frontier policy nor by the plain policy
+    on its tree (surcharge 1), and is once the defenders are learned; the masters had taken
+    26 s to find a policy."""
+    g, alpha = parse_graph(G13), Fraction(3, 10)
+    levels = move_levels(g, alpha)
+    t = sum(1 << i for i, a in enumerate("xyyyyyyy") if a == "y")
+    succ = attacked_tree(levels, t, 1)
+    plain = evaluate_policy(g, alpha, policy_from_levels(levels, *tree_policy(levels, t, 2, succ), 2), "xyyyyyyy")
+    assert not (plain.target_stable and plain.target_unique)
+    assert learned_policy(levels, t, 2, succ, True, 0) is None
+    found = learned_policy(levels, t, 2, succ, True, 20)
+    assert found is not None
+    v = evaluate_policy(g, alpha, policy_from_levels(levels, *found, 2), "xyyyyyyy")
+    assert v.target_unique and v.efficiency == Fraction(28, 39)
+    result = di_search(g, alpha, 2, ties="strict", time_limit=60)
+    assert (result.efficiency, result.proven, result.cut_rounds) == (Fraction(28, 39), True, 0)
+
+
+def test_an_interval_closes_when_a_learned_policy_holds_the_first_target_left():
+    """G(8, 11) of seed 1 (α = 3/10, two adversaries, ``strict``) was [9/13, 10/13] after
+    60 s: a learned policy holds its first target left, xyyyyyxx, so 9/13 is proven."""
+    g = parse_graph(G1)
+    result = di_search(g, Fraction(3, 10), 2, ties="strict", time_limit=60)
+    assert (result.efficiency, result.proven, result.profile) == (Fraction(9, 13), True, "xyyyyyxx")
