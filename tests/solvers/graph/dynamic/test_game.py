@@ -14,7 +14,8 @@ from solvers.graph.dynamic.options import OptionMaster
 from solvers.graph.dynamic.paths import short_paths
 from solvers.graph.dynamic.policy import state_profile
 from solvers.graph.dynamic.pool import CutPool
-from solvers.graph.dynamic.search import _decide, _run_master
+from solvers.graph.dynamic.rounds import run_master
+from solvers.graph.dynamic.search import _decide
 from solvers.graph.read.graphs import parse_graph
 from solvers.resistance_trees import potentials
 
@@ -70,7 +71,7 @@ def test_the_game_rows_keep_every_state_a_random_policy_holds(seed):
         master = OptionMaster(levels, t, budget, 1 if strict else 0, basins.bonus(t))
         master.add_game()
         master.add_paths(short_paths(t, g.n))
-        found, _ = _run_master(master, levels, t, budget, strict, float("inf"), CutPool(g))
+        found, _ = run_master(master, levels, t, budget, strict, float("inf"), CutPool(g))
         assert found is not None and found is not False, (state_profile(t, g.n), strict)
         checked += 1
     assert checked >= 4
@@ -152,5 +153,5 @@ def test_the_game_rows_find_a_policy_the_plain_option_master_is_slow_to():
     master = OptionMaster(levels, t, 2, 1, free_basins(levels).bonus(t))
     master.add_game()
     master.add_paths(short_paths(t, g.n))
-    found, rounds = _run_master(master, levels, t, 2, True, float("inf"), CutPool(g))
+    found, rounds = run_master(master, levels, t, 2, True, float("inf"), CutPool(g))
     assert found is not None and found is not False and rounds <= 3

@@ -223,13 +223,15 @@ def test_the_built_frontier_policy_holds_all_y_on_rings_as_the_paper_says(n, alp
 
 
 def test_a_search_stopped_by_its_time_limit_answers_a_proven_interval():
-    """The 6-path at α = 3/10 with two adversaries (strict) is not decided in half a second
-    (nor in 60 s): the answer is the built frontier policy (10/13, evaluated exactly) over a
-    proven lower bound.  (The 6-ring, here before, the path game now proves in 0.1 s.)"""
+    """The 6-path at α = 3/10 with two adversaries (strict) is not decided in 3 s (nor in
+    60 s): its first target left, yyxxyy (33/65), is the proven lower bound, and the scan
+    past it finds a learned tree policy that holds xxyyxx (36/65, evaluated exactly) — the
+    upper end, where the frontier policy's 10/13 was before the scan went past the first
+    target left.  (The 6-ring, here before, the path game now proves in 0.1 s.)"""
     ring = {"family": "path", "n": 6}
-    wc = worst_case("DI", alpha="3/10", budget=2, graph=ring, ties="strict", time_limit=0.5)
+    wc = worst_case("DI", alpha="3/10", budget=2, graph=ring, ties="strict", time_limit=3)
     assert not wc.proven and wc.certificate.status.value == "time_limit" and wc.method == "di-search"
-    assert wc.lower_bound is not None and wc.lower_bound <= wc.efficiency == Fraction(10, 13)
+    assert (wc.lower_bound, wc.efficiency, wc.dynamic.profile) == (Fraction(33, 65), Fraction(36, 65), "xxyyxx")
     g = parse_graph(ring)
     v = evaluate_policy(g, Fraction(3, 10), DIPolicy.from_table(g, wc.dynamic.table, 2), wc.dynamic.profile)
     assert v.target_stable and v.target_unique and v.efficiency == wc.efficiency and "NOT PROVEN" in wc.note
