@@ -138,63 +138,50 @@ def _decide(
     return False, rounds
 
 
-def di_search(graph: Graph, alpha: Fraction, budget: int, *, ties: str, time_limit: float) -> DISearch:
-    """The module docstring's search (arguments checked by the caller).  Past
-    :data:`MAX_SEARCH_AGENTS` (up to :data:`~.policy.MAX_DI_AGENTS`) only the quick test
-    decides targets: the answer is the better starting policy, proven when no target below
-    it survives the test, else an interval whose lower end is the first target it leaves."""
-    if graph.n > MAX_DI_AGENTS:
-        raise InvalidInput("graph", f"DI policies are evaluated on graphs of at most {MAX_DI_AGENTS} agents")
-    exact = graph.n <= MAX_SEARCH_AGENTS
-    start = time.perf_counter()
-    deadline = start + time_limit
-    total = (alpha.numerator + alpha.denominator) * int(graph.edge_weights.sum())
-    si_eta, si_profile, si_policy, si_proven = static_start(graph, alpha, budget, ties, 0.5 * time_limit)
-    levels = move_levels(graph, alpha)
-    best_eta, best_profile, best_policy = frontier_start(graph, alpha, levels, budget, ties, si_eta) or (
-        si_eta,
-        si_profile,
-        si_policy,
-    )
-    welfare = state_welfare(graph, alpha, np.arange(1 << graph.n))
-    order = [
-        int(s) for s in np.lexsort((np.arange(welfare.size), welfare)) if Fraction(int(welfare[s]), total) < best_eta
-    ]
-    rounds = decided = 0
+class _Targets:
+    """The targets below the starting policy, in increasing welfare, and what is known of
+    them: the scan's place, the targets decided (with their images under the graph's
+    automorphisms, which share a verdict), the shared pool of cuts and the free basins."""
 
-    def result(eta: Fraction, bound: Fraction, profile: str, policy: DIPolicy) -> DISearch:
-        seconds = time.perf_counter() - start
-        static = policy is si_policy
-        return DISearch(eta, bound, eta == bound, profile, policy, static, si_eta, si_proven, decided, rounds, seconds)
+    def __init__(self, graph: Graph, alpha: Fraction, levels: Levels, budget: int, ties: str, below: Fraction):
+        self.graph, self.alpha, self.levels, self.budget, self.ties = graph, alpha, levels, budget, ties
+        self.exact = graph.n <= MAX_SEARCH_AGENTS
+        self.total = (alpha.numerator + alpha.denominator) * int(graph.edge_weights.sum())
+        self.welfare = state_welfare(graph, alpha, np.arange(1 << graph.n))
+        ranked = np.lexsort((np.arange(self.welfare.size), self.welfare))
+        self.order = [int(s) for s in ranked if self.eta(int(s)) < below]
+        self.pool = CutPool(graph) if self.exact else None
+        self.ceilings = rival_ceilings(levels, budget) if self.exact else None
+        self.basins: Basins | None = None  # found at the first target the game and the option master take
+        self.done: set[int] = set()
+        self.seen = self.decided = self.rounds = 0
 
-    pool = CutPool(graph) if exact else None
-    ceilings = rival_ceilings(levels, budget) if exact else None
-    basins: Basins | None = None  # found at the first target the game and the option master take
-    done: set[int] = set()
-    seen = 0  # targets the scan has passed, in order
+    def eta(self, t: int) -> Fraction:
+        return Fraction(int(self.welfare[t]), self.total)
 
-    def eta_of(t: int) -> Fraction:
-        return Fraction(int(welfare[t]), total)
+    def settle(self, t: int) -> None:
+        self.decided += 1
+        if self.pool is not None:
+            self.done.update(int(m[t]) for m in self.pool.maps)
 
-    def scan(until: float) -> tuple[list[int], tuple[int, DIPolicy] | None]:
+    def scan(self, until: float, basins_by: float) -> tuple[list[int], tuple[int, DIPolicy] | None]:
         """On from the scan's place: the quick tests, then the aimed policies, until one
         holds its target (returned with it), every target is seen, or ``until``; and the
-        targets left between."""
-        nonlocal basins, decided, seen
+        targets left on the way."""
+        lv, budget = self.levels, self.budget
         left: list[int] = []
-        while seen < len(order):
-            t = order[seen]
-            seen += 1
-            if t in done:
+        while self.seen < len(self.order):
+            t = self.order[self.seen]
+            self.seen += 1
+            if t in self.done:
                 continue
-            if basins is None and exact and option_count(levels, t, budget) <= _OPTION_LIMIT:
-                basins = free_basins(levels, start + _BASIN_SHARE * time_limit)
-            if _ruled_out(levels, t, budget, ties == "strict", ceilings, basins):
-                decided += 1
-                if pool is not None:
-                    done.update(int(m[t]) for m in pool.maps)
+            if self.basins is None and self.exact and option_count(lv, t, budget) <= _OPTION_LIMIT:
+                self.basins = free_basins(lv, basins_by)
+            if _ruled_out(lv, t, budget, self.ties == "strict", self.ceilings, self.basins):
+                self.settle(t)
             else:
-                aimed = aimed_policy(graph, alpha, levels, budget, t, eta_of(t), ties, _LEARN_ROUNDS if exact else 0)
+                rounds = _LEARN_ROUNDS if self.exact else 0
+                aimed = aimed_policy(self.graph, self.alpha, lv, budget, t, self.eta(t), self.ties, rounds)
                 if aimed is not None:
                     return left, (t, aimed)
                 left.append(t)
@@ -202,27 +189,65 @@ def di_search(graph: Graph, alpha: Fraction, budget: int, *, ties: str, time_lim
                 break
         return left, None
 
-    left, hit = scan(start + _SCAN_SHARE * time_limit if exact else deadline)
+    def decide(self, t: int, deadline: float):
+        """A policy making t stable / None (no policy does) / False (not decided in time)."""
+        if self.pool is None:  # beyond the exact search a target left is not decided
+            return False
+        found, r = _decide(self.levels, t, self.budget, self.ties == "strict", deadline, self.pool, self.basins)
+        self.rounds += r
+        if found is not False:
+            self.settle(t)
+        if found is not None and found is not False:
+            v = evaluate_policy(self.graph, self.alpha, found, state_profile(t, self.graph.n))
+            assert v.target_stable and v.efficiency == self.eta(t) and (self.ties != "strict" or v.target_unique)
+        return found
+
+
+def di_search(graph: Graph, alpha: Fraction, budget: int, *, ties: str, time_limit: float) -> DISearch:
+    """The module docstring's search (arguments checked by the caller).  Past
+    :data:`MAX_SEARCH_AGENTS` (up to :data:`~.policy.MAX_DI_AGENTS`) only the quick test
+    decides targets: the answer is the better starting policy, proven when no target below
+    it survives the test, else an interval whose lower end is the first target it leaves."""
+    if graph.n > MAX_DI_AGENTS:
+        raise InvalidInput("graph", f"DI policies are evaluated on graphs of at most {MAX_DI_AGENTS} agents")
+    start = time.perf_counter()
+    deadline = start + time_limit
+    si_eta, si_profile, si_policy, si_proven = static_start(graph, alpha, budget, ties, 0.5 * time_limit)
+    levels = move_levels(graph, alpha)
+    best = frontier_start(graph, alpha, levels, budget, ties, si_eta) or (si_eta, si_profile, si_policy)
+    targets = _Targets(graph, alpha, levels, budget, ties, best[0])
+
+    def result(bound: Fraction) -> DISearch:
+        eta, profile, policy = best
+        seconds, static = time.perf_counter() - start, policy is si_policy
+        return DISearch(
+            eta,
+            bound,
+            eta == bound,
+            profile,
+            policy,
+            static,
+            si_eta,
+            si_proven,
+            targets.decided,
+            targets.rounds,
+            seconds,
+        )
+
+    basins_by = start + _BASIN_SHARE * time_limit
+    left, hit = targets.scan(start + _SCAN_SHARE * time_limit if targets.exact else deadline, basins_by)
     while True:
         if hit is not None:  # an achieved policy: the answer, or the interval's upper end
-            best_eta, best_profile, best_policy = eta_of(hit[0]), state_profile(hit[0], graph.n), hit[1]
-        for t in left:
-            if t in done:
-                continue
-            if pool is None:  # beyond the exact search a target left is not decided
-                return result(best_eta, eta_of(t), best_profile, best_policy)
-            found, r = _decide(levels, t, budget, ties == "strict", deadline, pool, basins)
-            rounds += r
+            best = (targets.eta(hit[0]), state_profile(hit[0], graph.n), hit[1])
+        for t in (t for t in left if t not in targets.done):
+            found = targets.decide(t, deadline)
             if found is False:
-                return result(best_eta, eta_of(t), best_profile, best_policy)
-            decided += 1
-            done.update(int(m[t]) for m in pool.maps)  # a target's images under automorphisms share its verdict
+                return result(targets.eta(t))
             if found is not None:  # every target below t is ruled out
-                v = evaluate_policy(graph, alpha, found, state_profile(t, graph.n))
-                assert v.target_stable and v.efficiency == eta_of(t) and (ties != "strict" or v.target_unique)
-                return result(eta_of(t), eta_of(t), state_profile(t, graph.n), found)
-        if hit is not None or seen == len(order):  # every target below ruled out
-            return result(best_eta, best_eta, best_profile, best_policy)
+                best = (targets.eta(t), state_profile(t, graph.n), found)
+                return result(best[0])
+        if hit is not None or targets.seen == len(targets.order):  # every target below is ruled out
+            return result(best[0])
         if time.perf_counter() > deadline:  # every target before the scan's place is ruled out
-            return result(best_eta, eta_of(order[seen]), best_profile, best_policy)
-        left, hit = scan(deadline)
+            return result(targets.eta(targets.order[targets.seen]))
+        left, hit = targets.scan(deadline, basins_by)
