@@ -72,7 +72,7 @@ MAX_SEARCH_AGENTS = 10
 _OPTION_LIMIT = 200_000  # option columns; past it the compact master (:mod:`.master`) alone
 _OPTION_SHARE = 1 / 4  # of a target's time left, for the option master
 _LEARN_ROUNDS = 20  # rounds of learning the defenders of a target's tree policy (:mod:`.tree_policy`)
-_SCAN_SHARE = 0.3  # of the time limit, for the first scan of the targets (:func:`di_search`)
+_SCAN_SHARE = 0.15  # of the time limit, for the first scan of the targets (:func:`di_search`)
 _BASIN_SHARE = 0.6  # of the time limit, by when the free basins' floors (:mod:`.basins`) stop
 
 
